@@ -1,0 +1,61 @@
+cmake_minimum_required(VERSION 3.20)
+project(spudsim VERSION 0.1.0 LANGUAGES C CXX)
+
+# ---- options (kept few on purpose) ----
+option(SPUDSIM_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(SPUDSIM_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+option(SPUDSIM_WERROR "Treat warnings as errors" OFF)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "" FORCE)
+endif()
+
+find_package(PkgConfig REQUIRED)
+# Bullet in double precision: the float64 .pc adds -DBT_USE_DOUBLE_PRECISION; src/core/bullet_double.h
+# static_asserts it, because a float build links cleanly against these libraries and then crashes.
+pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 CONFIG QUIET)
+find_package(HDF5 REQUIRED COMPONENTS C)
+
+add_compile_options(-Wall -Wextra)
+# Reproducibility: no fused multiply-add contraction, so results do not depend on the compiler's choice.
+add_compile_options(-ffp-contract=off)
+if(SPUDSIM_WERROR)
+  add_compile_options(-Werror)
+endif()
+if(SPUDSIM_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# ---- the library: one folder per layer (core -> io -> app); see README "Layout" ----
+file(GLOB_RECURSE SPUDSIM_SOURCES CONFIGURE_DEPENDS src/core/*.cpp src/io/*.cpp src/verify/*.cpp)
+add_library(spudsim_lib STATIC ${SPUDSIM_SOURCES})
+target_include_directories(spudsim_lib PUBLIC src ${HDF5_INCLUDE_DIRS})
+target_link_libraries(spudsim_lib PUBLIC PkgConfig::BULLET Eigen3::Eigen yaml-cpp ${HDF5_C_LIBRARIES})
+
+file(GLOB SPUDSIM_APP_SOURCES CONFIGURE_DEPENDS src/app/*.cpp)
+add_executable(spudsim ${SPUDSIM_APP_SOURCES})
+target_link_libraries(spudsim PRIVATE spudsim_lib)
+
+file(GLOB SPUDSIM_BENCH_SOURCES CONFIGURE_DEPENDS bench/*.cpp)
+if(SPUDSIM_BENCH_SOURCES)
+  add_executable(spudsim_bench ${SPUDSIM_BENCH_SOURCES})
+  target_link_libraries(spudsim_bench PRIVATE spudsim_lib)
+endif()
+
+if(SPUDSIM_BUILD_TESTS AND CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  file(GLOB SPUDSIM_TEST_SOURCES CONFIGURE_DEPENDS tests/*.cpp)
+  add_executable(spudsim_tests ${SPUDSIM_TEST_SOURCES})
+  target_link_libraries(spudsim_tests PRIVATE spudsim_lib GTest::gtest GTest::gtest_main)
+  target_compile_definitions(spudsim_tests PRIVATE SPUDSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  include(GoogleTest)
+  gtest_discover_tests(spudsim_tests DISCOVERY_TIMEOUT 60)
+endif()

@@ -1,0 +1,230 @@
+#include "core/collision_detection.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include "core/bullet_double.h"
+#include "core/sphere_triangle.h"
+
+namespace spudsim {
+
+namespace {
+
+constexpr int kClumpGroup = 1;
+constexpr int kPartGroup = 2;
+constexpr int kKindClump = 0;
+constexpr int kKindPart = 1;
+
+struct PartShape {
+  std::unique_ptr<btTriangleMesh> mesh;
+  std::unique_ptr<btBvhTriangleMeshShape> shape;
+  std::unique_ptr<btCollisionObject> object;
+};
+
+// A candidate contact between one sphere and one triangle of a part, in the part's frame.
+struct TriangleCandidate {
+  Vec3 surface_point;
+  Vec3 normal;
+  double distance;
+  int triangle;
+  Vec3 vertices[3];
+};
+
+class TriangleCollector final : public btTriangleCallback {
+ public:
+  TriangleCollector(const Vec3& centre, double radius, std::vector<TriangleCandidate>& out)
+      : centre_(centre), radius_(radius), out_(out) {}
+  void processTriangle(btVector3* tri, int, int triangle_index) override {
+    const Vec3 a = from_bt(tri[0]), b = from_bt(tri[1]), c = from_bt(tri[2]);
+    const ClosestPoint cp = closest_point_on_triangle(centre_, a, b, c);
+    const Vec3 d = centre_ - cp.point;
+    const double dist2 = d.squaredNorm();
+    if (dist2 >= radius_ * radius_) return;
+    const double dist = std::sqrt(dist2);
+    Vec3 normal;
+    if (dist > 1e-12 * radius_) {
+      normal = d / dist;            // two-sided: push the centre away from whichever side it is on
+    } else {
+      normal = (b - a).cross(c - a).normalized();   // centre on the surface: fall back to the face normal
+    }
+    out_.push_back(TriangleCandidate{cp.point, normal, dist, triangle_index, {a, b, c}});
+  }
+
+ private:
+  Vec3 centre_;
+  double radius_;
+  std::vector<TriangleCandidate>& out_;
+};
+
+// A flat mesh reports one sphere through every triangle whose closest point is within reach: the
+// triangle under the centre (face) and its neighbours (their shared edges and vertices). Those are one
+// physical contact. Merge rule: take candidates nearest first; drop a candidate whose closest point lies
+// on the triangle of an already accepted one, since that triangle already holds a point at least as close.
+// Genuine separate contacts (a sphere in a concave spoon touches several faces) lie on different
+// triangles and are all kept.
+void keep_genuine_contacts(std::vector<TriangleCandidate>& candidates, double tolerance) {
+  std::sort(candidates.begin(), candidates.end(), [](const TriangleCandidate& x, const TriangleCandidate& y) {
+    if (x.distance != y.distance) return x.distance < y.distance;
+    return x.triangle < y.triangle;
+  });
+  std::size_t kept = 0;
+  for (std::size_t i = 0; i < candidates.size(); ++i) {
+    bool redundant = false;
+    for (std::size_t k = 0; k < kept && !redundant; ++k) {
+      const TriangleCandidate& acc = candidates[k];
+      const ClosestPoint on =
+          closest_point_on_triangle(candidates[i].surface_point, acc.vertices[0], acc.vertices[1], acc.vertices[2]);
+      redundant = (on.point - candidates[i].surface_point).squaredNorm() <= tolerance * tolerance;
+    }
+    if (!redundant) candidates[kept++] = candidates[i];
+  }
+  candidates.resize(kept);
+}
+
+}  // namespace
+
+struct CollisionDetection::Bullet {
+  btDefaultCollisionConfiguration configuration;
+  btCollisionDispatcher dispatcher{&configuration};
+  btDbvtBroadphase broadphase;
+  btCollisionWorld world{&dispatcher, &broadphase, &configuration};
+  std::map<int, std::unique_ptr<btCompoundShape>> template_shapes;
+  std::vector<std::unique_ptr<btSphereShape>> sphere_shapes;
+  std::vector<std::unique_ptr<btCollisionObject>> clumps;
+  std::vector<PartShape> parts;
+  std::vector<TriangleCandidate> scratch;
+};
+
+CollisionDetection::CollisionDetection(double broadphase_margin) : bullet_(std::make_unique<Bullet>()) {
+  // Bullet's default fattening is 5 cm, which floods the broadphase of a potato bed with far pairs.
+  gDbvtMargin = broadphase_margin;
+  bullet_->world.setForceUpdateAllAabbs(true);
+}
+
+CollisionDetection::~CollisionDetection() {
+  for (auto& o : bullet_->clumps) bullet_->world.removeCollisionObject(o.get());
+  for (auto& p : bullet_->parts) bullet_->world.removeCollisionObject(p.object.get());
+}
+
+void CollisionDetection::add_clump(const ClumpTemplate& shape, int template_id) {
+  auto& compound = bullet_->template_shapes[template_id];
+  if (!compound) {
+    compound = std::make_unique<btCompoundShape>(/*enableDynamicAabbTree=*/false, int(shape.spheres.size()));
+    for (const Sphere& s : shape.spheres) {
+      bullet_->sphere_shapes.push_back(std::make_unique<btSphereShape>(s.radius));
+      btTransform local;
+      local.setIdentity();
+      local.setOrigin(to_bt(s.centre));
+      compound->addChildShape(local, bullet_->sphere_shapes.back().get());
+    }
+  }
+  auto object = std::make_unique<btCollisionObject>();
+  object->setCollisionShape(compound.get());
+  object->setActivationState(DISABLE_DEACTIVATION);   // a DEM bed never sleeps
+  object->setUserIndex(int(bullet_->clumps.size()));
+  object->setUserIndex2(kKindClump);
+  bullet_->world.addCollisionObject(object.get(), kClumpGroup, kClumpGroup | kPartGroup);
+  bullet_->clumps.push_back(std::move(object));
+}
+
+void CollisionDetection::add_part(const TriangleMesh& mesh) {
+  PartShape p;
+  // 32-bit indices, 4-component (btScalar = double) vertices: the 3-component storage would be float.
+  p.mesh = std::make_unique<btTriangleMesh>(true, true);
+  for (const auto& t : mesh.triangles)
+    p.mesh->addTriangle(to_bt(mesh.vertices.at(t[0])), to_bt(mesh.vertices.at(t[1])),
+                        to_bt(mesh.vertices.at(t[2])), /*removeDuplicateVertices=*/false);
+  p.shape = std::make_unique<btBvhTriangleMeshShape>(p.mesh.get(), /*useQuantizedAabbCompression=*/true);
+  p.shape->setMargin(0.0);
+  p.object = std::make_unique<btCollisionObject>();
+  p.object->setCollisionShape(p.shape.get());
+  p.object->setActivationState(DISABLE_DEACTIVATION);
+  p.object->setUserIndex(int(bullet_->parts.size()));
+  p.object->setUserIndex2(kKindPart);
+  bullet_->world.addCollisionObject(p.object.get(), kPartGroup, kClumpGroup);
+  bullet_->parts.push_back(std::move(p));
+}
+
+void CollisionDetection::detect(const ParticleState& particles, const SphereArrays& spheres,
+                                const std::vector<ClumpTemplate>& templates, const std::vector<PartState>& parts,
+                                ContactList& out) {
+  out.clear();
+  for (std::size_t i = 0; i < particles.size(); ++i)
+    bullet_->clumps[i]->setWorldTransform(to_bt(Pose{particles.position[i], particles.orientation[i]}));
+  for (std::size_t i = 0; i < parts.size(); ++i) bullet_->parts[i].object->setWorldTransform(to_bt(parts[i].pose));
+  bullet_->world.updateAabbs();
+  bullet_->broadphase.calculateOverlappingPairs(&bullet_->dispatcher);
+
+  btBroadphasePairArray& pairs = bullet_->broadphase.getOverlappingPairCache()->getOverlappingPairArray();
+  for (int i = 0; i < pairs.size(); ++i) {
+    const auto* o0 = static_cast<const btCollisionObject*>(pairs[i].m_pProxy0->m_clientObject);
+    const auto* o1 = static_cast<const btCollisionObject*>(pairs[i].m_pProxy1->m_clientObject);
+    if (o0->getUserIndex2() == kKindClump && o1->getUserIndex2() == kKindClump) {
+      clump_clump(o0->getUserIndex(), o1->getUserIndex(), particles, spheres, templates, out);
+    } else if (o0->getUserIndex2() == kKindClump) {
+      clump_part(o0->getUserIndex(), o1->getUserIndex(), spheres, parts[o1->getUserIndex()], out);
+    } else if (o1->getUserIndex2() == kKindClump) {
+      clump_part(o1->getUserIndex(), o0->getUserIndex(), spheres, parts[o0->getUserIndex()], out);
+    }
+  }
+  // A fixed order makes force sums, and so whole runs, independent of Bullet's pair-cache order.
+  std::sort(out.sphere_sphere.begin(), out.sphere_sphere.end(),
+            [](const SphereSphereContact& x, const SphereSphereContact& y) { return x.key() < y.key(); });
+  std::stable_sort(out.sphere_wall.begin(), out.sphere_wall.end(),
+                   [](const SphereWallContact& x, const SphereWallContact& y) { return x.key() < y.key(); });
+}
+
+void CollisionDetection::clump_clump(int a, int b, const ParticleState& particles, const SphereArrays& spheres,
+                                     const std::vector<ClumpTemplate>& templates, ContactList& out) const {
+  const double bound_a = templates[particles.template_id[a]].bounding_radius;
+  const double bound_b = templates[particles.template_id[b]].bounding_radius;
+  const Vec3& xa = particles.position[a];
+  const Vec3& xb = particles.position[b];
+  if ((xa - xb).squaredNorm() >= (bound_a + bound_b) * (bound_a + bound_b)) return;
+  for (int i = spheres.first_sphere[a]; i < spheres.first_sphere[a + 1]; ++i) {
+    const double reach = spheres.radius[i] + bound_b;
+    if ((spheres.centre[i] - xb).squaredNorm() >= reach * reach) continue;
+    for (int j = spheres.first_sphere[b]; j < spheres.first_sphere[b + 1]; ++j) {
+      const double touch = spheres.radius[i] + spheres.radius[j];
+      const Vec3 d = spheres.centre[i] - spheres.centre[j];
+      const double dist2 = d.squaredNorm();
+      if (dist2 >= touch * touch) continue;
+      const int sa = std::min(i, j), sb = std::max(i, j);
+      const double dist = std::sqrt(dist2);
+      SphereSphereContact c;
+      c.sphere_a = sa;
+      c.sphere_b = sb;
+      c.normal = dist > 0.0 ? Vec3((spheres.centre[sa] - spheres.centre[sb]) / dist) : Vec3::UnitZ();
+      c.overlap = touch - dist;
+      c.point = spheres.centre[sb] + c.normal * (spheres.radius[sb] - 0.5 * c.overlap);
+      out.sphere_sphere.push_back(c);
+    }
+  }
+}
+
+void CollisionDetection::clump_part(int clump, int part, const SphereArrays& spheres, const PartState& part_state,
+                                    ContactList& out) const {
+  const auto& shape = *bullet_->parts[part].shape;
+  auto& candidates = bullet_->scratch;
+  for (int s = spheres.first_sphere[clump]; s < spheres.first_sphere[clump + 1]; ++s) {
+    const double r = spheres.radius[s];
+    const Vec3 local = part_state.pose.to_local(spheres.centre[s]);
+    candidates.clear();
+    TriangleCollector collector(local, r, candidates);
+    shape.processAllTriangles(&collector, to_bt(local - Vec3::Constant(r)), to_bt(local + Vec3::Constant(r)));
+    if (candidates.empty()) continue;
+    keep_genuine_contacts(candidates, 1e-9 + 1e-6 * r);
+    for (const TriangleCandidate& c : candidates) {
+      SphereWallContact w;
+      w.sphere = s;
+      w.part = part;
+      w.normal = part_state.pose.orientation * c.normal;
+      w.overlap = r - c.distance;
+      w.point = part_state.pose.to_world(c.surface_point) - w.normal * (0.5 * w.overlap);
+      out.sphere_wall.push_back(w);
+    }
+  }
+}
+
+}  // namespace spudsim

@@ -1,0 +1,153 @@
+#include "core/contact_forces.h"
+
+#include <algorithm>
+
+namespace spudsim {
+
+PairTable make_pair_table(const MaterialTable& materials) {
+  PairTable t;
+  t.materials = materials.size();
+  t.entries.resize(t.materials * t.materials);
+  for (std::size_t a = 0; a < t.materials; ++a)
+    for (std::size_t b = 0; b < t.materials; ++b)
+      if (materials.has_interaction(a, b))
+        t.entries[a * t.materials + b] =
+            PairCoefficients::from(materials.material(a), materials.material(b), materials.interaction(a, b));
+  return t;
+}
+
+namespace {
+
+void reset_accumulators(const ContactForceInputs& in, ParticleState& p, std::vector<PartState>& parts) {
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    p.force[i] = in.templates[p.template_id[i]].mass * in.gravity;   // Eq 4: + m g
+    p.torque[i].setZero();
+    p.rolling_torque[i].setZero();
+  }
+  for (PartState& s : parts) {
+    s.force.setZero();
+    s.torque.setZero();
+  }
+}
+
+// The history of `key` from the previous step, or zero: a merge-join, since both lists are sorted.
+Vec3 take_pair_history(const std::vector<PairHistory>& old, std::size_t& cursor, std::uint64_t key) {
+  while (cursor < old.size() && old[cursor].key < key) ++cursor;
+  return (cursor < old.size() && old[cursor].key == key) ? old[cursor].displacement : Vec3::Zero();
+}
+
+void sphere_sphere_forces(const ContactForceInputs& in, const ContactList& contacts, const SphereArrays& spheres,
+                          ParticleState& p, ContactHistory& history) {
+  std::vector<PairHistory> next;
+  next.reserve(contacts.sphere_sphere.size());
+  std::size_t cursor = 0;
+  for (const SphereSphereContact& c : contacts.sphere_sphere) {
+    const int a = spheres.body[c.sphere_a], b = spheres.body[c.sphere_b];
+    const ClumpTemplate& ta = in.templates[p.template_id[a]];
+    const ClumpTemplate& tb = in.templates[p.template_id[b]];
+    const Vec3 lever_a = c.point - p.position[a];
+    const Vec3 lever_b = c.point - p.position[b];
+    ContactKinematics k;
+    k.overlap = c.overlap;
+    k.normal = c.normal;
+    k.relative_velocity = (p.velocity[a] + p.angular_velocity[a].cross(lever_a)) -
+                          (p.velocity[b] + p.angular_velocity[b].cross(lever_b));
+    const double ra = spheres.radius[c.sphere_a], rb = spheres.radius[c.sphere_b];
+    k.effective_radius = ra * rb / (ra + rb);                    // Eq 5
+    k.effective_mass = ta.mass * tb.mass / (ta.mass + tb.mass);  // Eq 15
+    const PairCoefficients& coeff = in.pairs.at(ta.material, tb.material);
+
+    Vec3 xi = take_pair_history(history.pairs, cursor, c.key());
+    const ContactForce f = hertz_mindlin(k, coeff, in.options, in.dt, xi);
+    next.push_back(PairHistory{c.key(), xi});
+
+    p.force[a] += f.force_on_a;
+    p.force[b] -= f.force_on_a;
+    p.torque[a] += lever_a.cross(f.force_on_a);
+    p.torque[b] -= lever_b.cross(f.force_on_a);
+    if (in.options.rolling_model == RollingModel::kEdemOwnAngularVelocity) {
+      p.rolling_torque[a] +=
+          rolling_resistance_torque(coeff.rolling_friction, f.normal_spring, lever_a.norm(), p.angular_velocity[a]);
+      p.rolling_torque[b] +=
+          rolling_resistance_torque(coeff.rolling_friction, f.normal_spring, lever_b.norm(), p.angular_velocity[b]);
+    } else {
+      const Vec3 t = rolling_resistance_torque(coeff.rolling_friction, f.normal_spring, k.effective_radius,
+                                               p.angular_velocity[a] - p.angular_velocity[b]);
+      p.rolling_torque[a] += t;
+      p.rolling_torque[b] -= t;
+    }
+  }
+  history.pairs.swap(next);
+}
+
+void sphere_wall_forces(const ContactForceInputs& in, const ContactList& contacts, const SphereArrays& spheres,
+                        ParticleState& p, std::vector<PartState>& parts, ContactHistory& history) {
+  std::vector<WallHistory> next;
+  next.reserve(contacts.sphere_wall.size());
+  const std::vector<WallHistory>& old = history.walls;
+  std::size_t cursor = 0;
+  std::vector<bool> used;
+  const auto& list = contacts.sphere_wall;
+  for (std::size_t begin = 0; begin < list.size();) {
+    const std::uint64_t key = list[begin].key();
+    std::size_t end = begin;
+    while (end < list.size() && list[end].key() == key) ++end;
+    while (cursor < old.size() && old[cursor].key < key) ++cursor;
+    std::size_t old_end = cursor;
+    while (old_end < old.size() && old[old_end].key == key) ++old_end;
+    used.assign(old_end - cursor, false);
+
+    for (std::size_t ci = begin; ci < end; ++ci) {
+      const SphereWallContact& c = list[ci];
+      // Inherit the history whose normal is closest (within 60 degrees) to this contact's.
+      Vec3 xi = Vec3::Zero();
+      int best = -1;
+      double best_dot = 0.5;
+      for (std::size_t h = cursor; h < old_end; ++h) {
+        const double d = old[h].normal.dot(c.normal);
+        if (!used[h - cursor] && d > best_dot) { best_dot = d; best = int(h); }
+      }
+      if (best >= 0) { used[best - cursor] = true; xi = old[best].displacement; }
+
+      const int body = spheres.body[c.sphere];
+      const ClumpTemplate& t = in.templates[p.template_id[body]];
+      const KinematicPart& part = in.parts[c.part];
+      PartState& ps = parts[c.part];
+      const Vec3 lever = c.point - p.position[body];
+      ContactKinematics k;
+      k.overlap = c.overlap;
+      k.normal = c.normal;
+      k.relative_velocity =
+          p.velocity[body] + p.angular_velocity[body].cross(lever) - ps.twist.velocity_at(c.point);
+      k.effective_radius = spheres.radius[c.sphere];   // wall: infinite radius
+      k.effective_mass = t.mass;                        // kinematic wall: infinite mass
+      const PairCoefficients& coeff = in.pairs.at(t.material, part.material);
+      const ContactForce f = hertz_mindlin(k, coeff, in.options, in.dt, xi);
+      next.push_back(WallHistory{key, c.normal, xi});
+
+      p.force[body] += f.force_on_a;
+      p.torque[body] += lever.cross(f.force_on_a);
+      ps.force -= f.force_on_a;
+      ps.torque -= (c.point - ps.pose.position).cross(f.force_on_a);
+      const Vec3 omega = in.options.rolling_model == RollingModel::kEdemOwnAngularVelocity
+                             ? p.angular_velocity[body]
+                             : Vec3(p.angular_velocity[body] - ps.twist.angular);
+      const double arm =
+          in.options.rolling_model == RollingModel::kEdemOwnAngularVelocity ? lever.norm() : k.effective_radius;
+      p.rolling_torque[body] += rolling_resistance_torque(coeff.rolling_friction, f.normal_spring, arm, omega);
+    }
+    begin = end;
+  }
+  history.walls.swap(next);
+}
+
+}  // namespace
+
+void compute_contact_forces(const ContactForceInputs& in, const ContactList& contacts, const SphereArrays& spheres,
+                            ParticleState& particles, std::vector<PartState>& part_states, ContactHistory& history) {
+  reset_accumulators(in, particles, part_states);
+  sphere_sphere_forces(in, contacts, spheres, particles, history);
+  sphere_wall_forces(in, contacts, spheres, particles, part_states, history);
+}
+
+}  // namespace spudsim

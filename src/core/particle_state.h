@@ -1,0 +1,39 @@
+#pragma once
+// The mutable state of all clumps (structure of arrays, one entry per clump) and the per-sphere arrays
+// derived from it. The immutable shapes are in ClumpTemplate.
+#include <cstdint>
+#include <vector>
+
+#include "core/clump_template.h"
+#include "core/math_types.h"
+
+namespace spudsim {
+
+struct ParticleState {
+  std::vector<int> template_id;            // index into Model::templates
+  std::vector<std::uint64_t> id;           // persistent particle id, unique over a run
+  std::vector<Vec3> position;              // m, centre of mass
+  std::vector<Quat> orientation;           // body (principal) frame -> world
+  std::vector<Vec3> velocity;              // m/s, of the centre of mass
+  std::vector<Vec3> angular_momentum;      // kg m^2/s, world frame, about the centre of mass
+  std::vector<Vec3> angular_velocity;      // rad/s, world frame; derived: R I^-1 R^T L
+  // Accumulators, zeroed at the start of every step's force stage.
+  std::vector<Vec3> force;                 // N
+  std::vector<Vec3> torque;                // N m, contact lever torques about the centre of mass
+  std::vector<Vec3> rolling_torque;        // N m, Eq 6 torques (limited in the integrator)
+
+  std::size_t size() const { return position.size(); }
+};
+
+// World-space spheres of every clump, rebuilt each step from the clump poses. A clump's spheres are
+// contiguous: clump c owns spheres [first_sphere[c], first_sphere[c+1]).
+struct SphereArrays {
+  std::vector<int> first_sphere;           // size = clumps + 1
+  std::vector<int> body;                   // owning clump of each sphere
+  std::vector<double> radius;              // m
+  std::vector<Vec3> centre;                // m, world
+
+  std::size_t size() const { return radius.size(); }
+};
+
+}  // namespace spudsim

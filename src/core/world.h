@@ -1,0 +1,77 @@
+#pragma once
+// The Bullet-backed DEM world: a Model, the particle and part state, and one step() that runs the
+// stages in order. Knows nothing of metering machines.
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "core/collision_detection.h"
+#include "core/contact_forces.h"
+#include "core/contact_history.h"
+#include "core/contact_list.h"
+#include "core/model.h"
+#include "core/particle_state.h"
+
+namespace spudsim {
+
+// Wall-clock seconds spent in each stage of step(), summed since construction (for benchmarks).
+struct StageTimes {
+  double kinematics = 0.0;   // parts and sphere centres
+  double collision = 0.0;    // Bullet broadphase + sphere narrowphase
+  double contact_law = 0.0;  // forces, torques, histories
+  double integration = 0.0;
+};
+
+struct ClumpInit {
+  int template_id = 0;
+  Pose pose;                              // of the centre of mass and principal frame
+  Vec3 velocity = Vec3::Zero();           // m/s
+  Vec3 angular_velocity = Vec3::Zero();   // rad/s, world frame
+};
+
+class World {
+ public:
+  // Checks dt against the Rayleigh time (throws std::invalid_argument past model.max_rayleigh_fraction).
+  explicit World(Model model);
+
+  // Adds a clump; returns its index. Its persistent id is the number of clumps ever added before it.
+  int add_clump(const ClumpInit& init);
+
+  // One time step: the stages in order.
+  void step();
+
+  const Model& model() const { return model_; }
+  const ParticleState& particles() const { return particles_; }
+  ParticleState& mutable_particles() { return particles_; }   // for restarts and tests
+  const SphereArrays& spheres() const { return spheres_; }
+  const std::vector<PartState>& parts() const { return part_states_; }
+  const ContactList& contacts() const { return contacts_; }
+  const ContactHistory& history() const { return history_; }
+  ContactHistory& mutable_history() { return history_; }
+  double time() const { return time_; }                       // s
+  std::uint64_t step_count() const { return step_count_; }
+  double rayleigh_time() const { return rayleigh_time_; }     // s
+  const StageTimes& stage_times() const { return stage_times_; }
+  // Restores time and step counter (the kinematic phase is a function of time).
+  void set_clock(double time, std::uint64_t step_count);
+
+ private:
+  void move_parts();              // kinematic parts: pose and velocity at the current time
+  void update_sphere_centres();   // clump poses -> world sphere centres
+
+  Model model_;
+  PairTable pair_table_;
+  double rayleigh_time_ = 0.0;
+  CollisionDetection collision_;
+  ParticleState particles_;
+  SphereArrays spheres_;
+  std::vector<PartState> part_states_;
+  ContactList contacts_;
+  ContactHistory history_;
+  double time_ = 0.0;
+  std::uint64_t step_count_ = 0;
+  std::uint64_t next_id_ = 0;
+  StageTimes stage_times_;
+};
+
+}  // namespace spudsim
