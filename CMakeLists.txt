@@ -36,7 +36,14 @@ endif()
 # ---- the library: one folder per layer (core -> io -> app); see README "Layout" ----
 file(GLOB_RECURSE SPUDSIM_SOURCES CONFIGURE_DEPENDS src/core/*.cpp src/io/*.cpp src/verify/*.cpp)
 add_library(spudsim_lib STATIC ${SPUDSIM_SOURCES})
-target_include_directories(spudsim_lib PUBLIC src ${HDF5_INCLUDE_DIRS})
+# The LIGGGHTS oblique-impact reference, compiled in so `spudsim verify` needs no source tree.
+file(READ ${PROJECT_SOURCE_DIR}/tests/reference/liggghts/oblique_impact.csv SPUDSIM_LIGGGHTS_CSV)
+file(WRITE ${PROJECT_BINARY_DIR}/generated/liggghts_oblique_csv.h.in
+     "#pragma once\nstatic const char* const kLiggghtsObliqueCsv = R\"csv(@SPUDSIM_LIGGGHTS_CSV@)csv\";\n")
+configure_file(${PROJECT_BINARY_DIR}/generated/liggghts_oblique_csv.h.in
+               ${PROJECT_BINARY_DIR}/generated/liggghts_oblique_csv.h @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS tests/reference/liggghts/oblique_impact.csv)
+target_include_directories(spudsim_lib PUBLIC src ${HDF5_INCLUDE_DIRS} PRIVATE ${PROJECT_BINARY_DIR}/generated)
 target_link_libraries(spudsim_lib PUBLIC PkgConfig::BULLET Eigen3::Eigen yaml-cpp ${HDF5_C_LIBRARIES})
 
 file(GLOB SPUDSIM_APP_SOURCES CONFIGURE_DEPENDS src/app/*.cpp)

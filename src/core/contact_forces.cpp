@@ -23,6 +23,7 @@ void reset_accumulators(const ContactForceInputs& in, ParticleState& p, std::vec
     p.force[i] = in.templates[p.template_id[i]].mass * in.gravity;   // Eq 4: + m g
     p.torque[i].setZero();
     p.rolling_torque[i].setZero();
+    p.rolling_resistance[i] = 0.0;
   }
   for (PartState& s : parts) {
     s.force.setZero();
@@ -66,10 +67,10 @@ void sphere_sphere_forces(const ContactForceInputs& in, const ContactList& conta
     p.torque[a] += lever_a.cross(f.force_on_a);
     p.torque[b] -= lever_b.cross(f.force_on_a);
     if (in.options.rolling_model == RollingModel::kEdemOwnAngularVelocity) {
-      p.rolling_torque[a] +=
-          rolling_resistance_torque(coeff.rolling_friction, f.normal_spring, lever_a.norm(), p.angular_velocity[a]);
-      p.rolling_torque[b] +=
-          rolling_resistance_torque(coeff.rolling_friction, f.normal_spring, lever_b.norm(), p.angular_velocity[b]);
+      // Eq 6 with each body's own omega: every contact's torque is along -omega_hat of that body, so only
+      // the magnitudes are summed here and the integrator applies them against the rotation.
+      p.rolling_resistance[a] += coeff.rolling_friction * f.normal_spring * lever_a.norm();
+      p.rolling_resistance[b] += coeff.rolling_friction * f.normal_spring * lever_b.norm();
     } else {
       const Vec3 t = rolling_resistance_torque(coeff.rolling_friction, f.normal_spring, k.effective_radius,
                                                p.angular_velocity[a] - p.angular_velocity[b]);
@@ -129,12 +130,13 @@ void sphere_wall_forces(const ContactForceInputs& in, const ContactList& contact
       p.torque[body] += lever.cross(f.force_on_a);
       ps.force -= f.force_on_a;
       ps.torque -= (c.point - ps.pose.position).cross(f.force_on_a);
-      const Vec3 omega = in.options.rolling_model == RollingModel::kEdemOwnAngularVelocity
-                             ? p.angular_velocity[body]
-                             : Vec3(p.angular_velocity[body] - ps.twist.angular);
-      const double arm =
-          in.options.rolling_model == RollingModel::kEdemOwnAngularVelocity ? lever.norm() : k.effective_radius;
-      p.rolling_torque[body] += rolling_resistance_torque(coeff.rolling_friction, f.normal_spring, arm, omega);
+      if (in.options.rolling_model == RollingModel::kEdemOwnAngularVelocity) {
+        p.rolling_resistance[body] += coeff.rolling_friction * f.normal_spring * lever.norm();   // Eq 6
+      } else {
+        p.rolling_torque[body] += rolling_resistance_torque(coeff.rolling_friction, f.normal_spring,
+                                                            k.effective_radius,
+                                                            p.angular_velocity[body] - ps.twist.angular);
+      }
     }
     begin = end;
   }

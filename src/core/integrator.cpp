@@ -22,13 +22,16 @@ void integrate_clumps(const std::vector<ClumpTemplate>& templates, double dt, Pa
 
     Vec3& L = p.angular_momentum[i];
     L += dt * p.torque[i];                                              // Eq 9, world frame
-    const Vec3 omega = angular_velocity_from_momentum(t, p.orientation[i], L);
-    const Vec3 rolling_delta = angular_velocity_from_momentum(t, p.orientation[i], dt * p.rolling_torque[i]);
+    const Vec3 omega = angular_velocity_from_momentum(t, p.orientation[i], L);   // omega_trial
+    Vec3 rolling = p.rolling_torque[i];
+    const double omega_norm = omega.norm();
+    if (p.rolling_resistance[i] > 0.0 && omega_norm > 0.0) rolling -= (p.rolling_resistance[i] / omega_norm) * omega;
+    const Vec3 rolling_delta = angular_velocity_from_momentum(t, p.orientation[i], dt * rolling);
     double scale = 1.0;
     const double delta2 = rolling_delta.squaredNorm();
     const double along = omega.dot(rolling_delta);
     if (delta2 > 0.0 && along < 0.0) scale = std::min(1.0, -along / delta2);   // limiter, see header
-    L += (scale * dt) * p.rolling_torque[i];
+    L += (scale * dt) * rolling;
 
     const Vec3 omega_new = angular_velocity_from_momentum(t, p.orientation[i], L);
     p.orientation[i] = (quat_from_rotation_vector(dt * omega_new) * p.orientation[i]).normalized();

@@ -5,12 +5,18 @@
 // advanced through the world-frame angular momentum L (dL/dt = torque holds exactly in the world frame,
 // so no gyroscopic term is needed): omega = R I^-1 R^T L, q <- exp(omega dt) q.
 //
-// Rolling-resistance limiter. Eq 6 gives a torque of constant size against the rotation, which on a
-// resting body flips sign every step and makes it jitter or creep. The summed rolling torque of each
-// body is therefore scaled by s in [0, 1] so that, on its own, it can at most bring the angular velocity
-// to the point of the line omega + s * I^-1 tau_r dt nearest zero: it never reverses the rotation within
-// a step. A rolling torque that would speed the body up (possible only with the relative-velocity
-// variant) is applied unchanged.
+// Rolling resistance and its limiter. Eq 6 gives a torque of constant size against the rotation, which
+// on a resting body flips sign every step: it jitters, and since the torque vanishes in the steps where
+// omega happens to be zero, the body creeps downhill at half the rate one step of the driving torque
+// gives (17 um/s for a 40 mm sphere on a 4 degree slope with dt 2e-5 s, measured before this limiter).
+// So the rolling torque is applied here, after the contact torques:
+//  - EDEM variant (default): the summed magnitude M = sum mu_r F_n^s r acts along -omega_trial_hat, where
+//    omega_trial is the angular velocity the contact torques alone would give at the end of the step;
+//  - LIGGGHTS variant: the summed per-contact torques, with the directions of the relative rotations.
+// The rolling torque is scaled by s in [0, 1] so that on its own it can at most bring omega_trial to the
+// point of the line omega_trial + s I^-1 tau_r dt nearest zero: it never reverses the rotation within a
+// step, and a body whose driving torque is below the resistance stays exactly at rest. A rolling torque
+// that would speed the body up (possible only with the relative variant) is applied unchanged.
 #include <vector>
 
 #include "core/clump_template.h"

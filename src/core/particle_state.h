@@ -20,7 +20,9 @@ struct ParticleState {
   // Accumulators, zeroed at the start of every step's force stage.
   std::vector<Vec3> force;                 // N
   std::vector<Vec3> torque;                // N m, contact lever torques about the centre of mass
-  std::vector<Vec3> rolling_torque;        // N m, Eq 6 torques (limited in the integrator)
+  std::vector<Vec3> rolling_torque;        // N m, Eq 6 torques with their own direction (LIGGGHTS variant)
+  std::vector<double> rolling_resistance;  // N m, sum of mu_r F_n^s r (EDEM variant): applied against the
+                                           // body's rotation by the integrator (see integrator.h)
 
   std::size_t size() const { return position.size(); }
 };

@@ -38,6 +38,7 @@ int World::add_clump(const ClumpInit& init) {
   particles_.force.push_back(Vec3::Zero());
   particles_.torque.push_back(Vec3::Zero());
   particles_.rolling_torque.push_back(Vec3::Zero());
+  particles_.rolling_resistance.push_back(0.0);
   const int clump = int(particles_.size()) - 1;
   for (const Sphere& s : t.spheres) {
     spheres_.body.push_back(clump);
