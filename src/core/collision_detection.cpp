@@ -57,28 +57,31 @@ class TriangleCollector final : public btTriangleCallback {
   std::vector<TriangleCandidate>& out_;
 };
 
-// A flat mesh reports one sphere through every triangle whose closest point is within reach: the
-// triangle under the centre (face) and its neighbours (their shared edges and vertices). Those are one
-// physical contact. Merge rule: take candidates nearest first; drop a candidate whose closest point lies
-// on the triangle of an already accepted one, since that triangle already holds a point at least as close.
-// Genuine separate contacts (a sphere in a concave spoon touches several faces) lie on different
-// triangles and are all kept.
+// A mesh reports one sphere through every triangle within reach: the triangle under the centre and its
+// neighbours, whose closest points lie on their edges and vertices. A genuine contact is a local minimum
+// of the distance from the centre over the surface. So a candidate is kept only if no triangle whose
+// closest point is at least as near contains the candidate's point: then no step along the surface from
+// it gets nearer. That drops the neighbours of a flat or gently curved patch (one contact, whatever the
+// triangulation), merges the copies of an edge or vertex contact reported by each triangle sharing it,
+// and keeps the genuine separate contacts of a sphere in a concave spoon or a V-groove (each a local
+// minimum, on triangles not containing each other's points).
 void keep_genuine_contacts(std::vector<TriangleCandidate>& candidates, double tolerance) {
   std::sort(candidates.begin(), candidates.end(), [](const TriangleCandidate& x, const TriangleCandidate& y) {
     if (x.distance != y.distance) return x.distance < y.distance;
     return x.triangle < y.triangle;
   });
-  std::size_t kept = 0;
-  for (std::size_t i = 0; i < candidates.size(); ++i) {
-    bool redundant = false;
-    for (std::size_t k = 0; k < kept && !redundant; ++k) {
-      const TriangleCandidate& acc = candidates[k];
-      const ClosestPoint on =
-          closest_point_on_triangle(candidates[i].surface_point, acc.vertices[0], acc.vertices[1], acc.vertices[2]);
-      redundant = (on.point - candidates[i].surface_point).squaredNorm() <= tolerance * tolerance;
+  std::vector<char> keep(candidates.size(), 1);
+  for (std::size_t i = 1; i < candidates.size(); ++i) {
+    for (std::size_t k = 0; k < i && keep[i]; ++k) {
+      const TriangleCandidate& nearer = candidates[k];
+      const ClosestPoint on = closest_point_on_triangle(candidates[i].surface_point, nearer.vertices[0],
+                                                        nearer.vertices[1], nearer.vertices[2]);
+      if ((on.point - candidates[i].surface_point).squaredNorm() <= tolerance * tolerance) keep[i] = 0;
     }
-    if (!redundant) candidates[kept++] = candidates[i];
   }
+  std::size_t kept = 0;
+  for (std::size_t i = 0; i < candidates.size(); ++i)
+    if (keep[i]) candidates[kept++] = candidates[i];
   candidates.resize(kept);
 }
 
