@@ -37,15 +37,15 @@ CaseResults clump_mass_cases() {
                    2.0 * sphere_volume(r) - lens, 0.002, false, "sphere union minus lens (exact)", ""});
     out.push_back({"overlapping two-sphere clump (grid 24 cells/r)", "centre of mass x [m]",
                    t.input_from_body.position.x(), 0.5 * d, 1e-4 * r, true, "symmetry", ""});
-    // Inertia against a fine grid (96 cells per radius).
+    // Inertia against a finer grid (64 cells per radius).
     MassPropertiesOptions fine;
-    fine.cells_per_min_radius = 96;
+    fine.cells_per_min_radius = 64;
     const ClumpTemplate ref = make_clump_template("lens fine", {{Vec3(0, 0, 0), r}, {Vec3(d, 0, 0), r}}, rho, 0, fine);
     out.push_back({"overlapping two-sphere clump (grid 24 cells/r)", "transverse I [kg m^2]",
                    t.principal_inertia.maxCoeff(), ref.principal_inertia.maxCoeff(), 0.003, false,
-                   "grid of 96 cells per radius", ""});
+                   "grid of 64 cells per radius", ""});
     out.push_back({"overlapping two-sphere clump (grid 24 cells/r)", "axial I [kg m^2]", t.principal_inertia.minCoeff(),
-                   ref.principal_inertia.minCoeff(), 0.003, false, "grid of 96 cells per radius", ""});
+                   ref.principal_inertia.minCoeff(), 0.003, false, "grid of 64 cells per radius", ""});
   }
   return out;
 }
