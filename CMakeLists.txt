@@ -21,6 +21,9 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 CONFIG QUIET)
 find_package(HDF5 REQUIRED COMPONENTS C)
+# Mesh files (STL, OBJ, PLY) of machine parts; through pkg-config like Bullet, since the Debian assimp
+# CMake config also pulls in draco's and minizip's.
+pkg_check_modules(ASSIMP REQUIRED IMPORTED_TARGET assimp)
 
 add_compile_options(-Wall -Wextra)
 # Reproducibility: no fused multiply-add contraction, so results do not depend on the compiler's choice.
@@ -44,7 +47,9 @@ configure_file(${PROJECT_BINARY_DIR}/generated/liggghts_oblique_csv.h.in
                ${PROJECT_BINARY_DIR}/generated/liggghts_oblique_csv.h @ONLY)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS tests/reference/liggghts/oblique_impact.csv)
 target_include_directories(spudsim_lib PUBLIC src ${HDF5_INCLUDE_DIRS} PRIVATE ${PROJECT_BINARY_DIR}/generated)
-target_link_libraries(spudsim_lib PUBLIC PkgConfig::BULLET Eigen3::Eigen yaml-cpp ${HDF5_C_LIBRARIES})
+target_link_libraries(spudsim_lib PUBLIC PkgConfig::BULLET Eigen3::Eigen yaml-cpp ${HDF5_C_LIBRARIES} PkgConfig::ASSIMP)
+
+target_compile_definitions(spudsim_lib PUBLIC SPUDSIM_VERSION="${PROJECT_VERSION}")
 
 file(GLOB SPUDSIM_APP_SOURCES CONFIGURE_DEPENDS src/app/*.cpp)
 add_executable(spudsim ${SPUDSIM_APP_SOURCES})
@@ -61,7 +66,7 @@ if(SPUDSIM_BUILD_TESTS AND CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
   find_package(GTest REQUIRED)
   file(GLOB SPUDSIM_TEST_SOURCES CONFIGURE_DEPENDS tests/*.cpp)
   add_executable(spudsim_tests ${SPUDSIM_TEST_SOURCES})
-  target_link_libraries(spudsim_tests PRIVATE spudsim_lib GTest::gtest GTest::gtest_main)
+  target_link_libraries(spudsim_tests PRIVATE spudsim_lib GTest::gmock GTest::gtest GTest::gtest_main)
   target_compile_definitions(spudsim_tests PRIVATE SPUDSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   include(GoogleTest)
   gtest_discover_tests(spudsim_tests DISCOVERY_TIMEOUT 60)

@@ -54,6 +54,9 @@ class World {
   const StageTimes& stage_times() const { return stage_times_; }
   // Restores time and step counter (the kinematic phase is a function of time).
   void set_clock(double time, std::uint64_t step_count);
+  // The id the next added clump gets; restarts set it back (it must exceed every live id).
+  std::uint64_t next_id() const { return next_id_; }
+  void set_next_id(std::uint64_t id) { next_id_ = id; }
 
  private:
   void move_parts();              // kinematic parts: pose and velocity at the current time

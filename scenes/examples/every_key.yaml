@@ -1,0 +1,80 @@
+# A small scene that uses every key of the schema (src/io/scene.h), as a reference to copy from.
+# Two potato shapes drop onto a tilted chute (a mesh file), past a rotating paddle and a pushing plate,
+# into a steel tray. SI units unless a `unit` key says otherwise; angles in degrees.
+#   spudsim run scenes/examples/every_key.yaml --out out/every_key
+
+materials:
+  builtin: paper_table4                  # potato, steel, plastic and their six interactions (Table 4)
+  rubber:                                # a user material given by Young's modulus ...
+    density: 1100                        # kg/m^3
+    youngs_modulus: 5.0e6                # Pa
+    poisson_ratio: 0.45
+  tough_plastic:                         # ... and one given by shear modulus, as EDEM takes it
+    density: 1250                        # kg/m^3
+    shear_modulus: 8.0e8                 # Pa
+    poisson_ratio: 0.38
+
+interactions:                            # pairs not covered by the builtin table (a listed pair overrides it)
+  - {pair: [potato, rubber], restitution: 0.6, static_friction: 0.7, rolling_friction: 0.05}
+  - {pair: [potato, tough_plastic], restitution: 0.65, static_friction: 0.5, rolling_friction: 0.3}
+  - {pair: [potato, potato], restitution: 0.79, static_friction: 0.45, rolling_friction: 0.022}
+
+templates:
+  potato_small:                          # three spheres in a row, in mm
+    material: potato
+    unit: mm
+    spheres:
+      - [-12, 0, 0, 15]
+      - [0, 0, 0, 18]
+      - [12, 0, 0, 15]
+  potato_round:                          # one sphere, in m, with its own density
+    material: potato
+    density: 1080                        # kg/m^3, instead of the material's 1048
+    spheres: [[0, 0, 0, 0.02]]
+
+parts:
+  - name: tray                           # the floor: a rectangle mesh split into cells
+    material: steel
+    mesh: {rectangle: {size: [0.5, 0.3], cells: [5, 3]}}        # m
+    pose: {position: [0.1, 0, 0]}
+    motion: {type: static}
+  - name: chute                          # a mesh file, in mm, tilted 20 degrees about y
+    material: tough_plastic
+    mesh: {file: ../../tests/data/chute_mm.obj, unit: mm, scale: 1.0}
+    pose:
+      position: [0, 0, 0.15]
+      rotation_deg: {axis: [0, 1, 0], angle: 20}
+  - name: paddle                         # a box spinning about a vertical axis through its centre
+    material: rubber
+    mesh: {box: {lo: [-0.06, -0.005, 0.0], hi: [0.06, 0.005, 0.03]}}
+    pose: {position: [0.2, 0, 0.0]}
+    motion: {type: rotating, pivot: [0.2, 0, 0], axis: [0, 0, 1], rate: 6.28}    # rad/s
+  - name: pusher                         # a plate moving at constant velocity
+    material: steel
+    mesh: {box: {lo: [0, -0.1, 0], hi: [0.005, 0.1, 0.05]}}
+    pose: {position: [-0.14, 0, 0]}
+    motion: {type: linear, velocity: [0.05, 0, 0]}                # m/s
+
+particles:
+  - {template: potato_small, position: [-0.05, 0, 0.25]}
+  - template: potato_small
+    position: [-0.05, 0.06, 0.25]        # m, of the frame the spheres were written in
+    rotation_deg: {axis: [0, 0, 1], angle: 30}
+    velocity: [0.1, 0, 0]                # m/s
+    angular_velocity: [0, 0, 2]          # rad/s
+  - {template: potato_round, position: [-0.05, -0.06, 0.26]}
+
+simulation:
+  dt: 2.0e-5                             # s; checked against max_rayleigh_fraction of the Rayleigh time
+  duration: 0.2                          # s
+  output_interval: 0.01                  # s
+  checkpoint_interval: 0.1               # s; a checkpoint is also written at the end
+  gravity: [0, 0, -9.81]                 # m/s^2
+  seed: 7                                # the run's random stream (std::mt19937_64)
+  max_rayleigh_fraction: 0.4
+  broadphase_margin: 0.002               # m
+  contact:
+    coulomb_cap: tangential_spring       # or total_tangential
+    friction_load: compressive_only      # or absolute_normal
+    clip_attractive_normal: false
+    rolling_model: edem                  # or liggghts

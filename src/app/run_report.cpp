@@ -1,0 +1,72 @@
+#include "app/run_report.h"
+
+#include <cstdio>
+#include <limits>
+
+#include "core/timestep.h"
+
+namespace spudsim {
+
+namespace {
+
+std::string count(std::size_t n, const char* noun) {
+  return std::to_string(n) + " " + noun + (n == 1 ? "" : "s");
+}
+
+std::string vec(const Vec3& v) {
+  char s[96];
+  std::snprintf(s, sizeof s, "[%.4g, %.4g, %.4g]", v.x(), v.y(), v.z());
+  return s;
+}
+
+}  // namespace
+
+void print_scene_report(std::ostream& out, const Scene& scene) {
+  const Model& m = scene.model;
+  out << "scene " << scene.file << ": " << count(scene.particles.size(), "clump") << ", "
+      << count(m.templates.size(), "template") << ", " << count(m.parts.size(), "part") << "\n";
+  for (const std::string& o : scene.overrides) out << "  --set " << o << "\n";
+
+  // The sphere that sets the Rayleigh time (timestep.h), named so the user knows what limits dt.
+  double rayleigh = std::numeric_limits<double>::infinity();
+  std::string limiting;
+  for (const ClumpTemplate& t : m.templates)
+    for (const Sphere& s : t.spheres) {
+      const double tr = rayleigh_time(m.materials.material(std::size_t(t.material)), s.radius);
+      if (tr < rayleigh) {
+        rayleigh = tr;
+        char what[128];
+        std::snprintf(what, sizeof what, "template '%s', r = %.4g mm", t.name.c_str(), 1e3 * s.radius);
+        limiting = what;
+      }
+    }
+  char line[256];
+  if (limiting.empty()) {
+    std::snprintf(line, sizeof line, "dt = %.4g s (no templates: no Rayleigh limit)\n", m.dt);
+  } else {
+    std::snprintf(line, sizeof line, "Rayleigh time %.4g s (%s); dt = %.4g s = %.2f %% of it (limit %.0f %%)\n",
+                  rayleigh, limiting.c_str(), m.dt, 100.0 * m.dt / rayleigh, 100.0 * m.max_rayleigh_fraction);
+  }
+  out << line;
+  std::snprintf(line, sizeof line, "duration %.4g s, output every %.4g s\n", scene.run.duration,
+                scene.run.output_interval);
+  out << line;
+
+  for (std::size_t i = 0; i < scene.meshes.size(); ++i) {
+    const MeshReport& r = scene.meshes[i];
+    // The part frame box as read, and where it sits in the world at t = 0 (corners moved by the pose).
+    const Pose pose = m.parts[i].motion->pose_at(0.0);
+    Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+    for (int c = 0; c < 8; ++c) {
+      const Vec3 corner((c & 1) ? r.hi.x() : r.lo.x(), (c & 2) ? r.hi.y() : r.lo.y(), (c & 4) ? r.hi.z() : r.lo.z());
+      const Vec3 w = pose.to_world(corner);
+      lo = lo.cwiseMin(w);
+      hi = hi.cwiseMax(w);
+    }
+    out << "part '" << r.part << "' (" << r.source << "): " << r.vertices << " vertices, " << r.triangles
+        << " triangles, bounding box " << vec(r.lo) << " .. " << vec(r.hi) << " m; at t = 0 in the world "
+        << vec(lo) << " .. " << vec(hi) << " m\n";
+  }
+}
+
+}  // namespace spudsim

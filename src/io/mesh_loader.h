@@ -1,0 +1,33 @@
+#pragma once
+// Triangle meshes of machine parts from STL, OBJ or PLY files (assimp), in metres.
+#include <stdexcept>
+#include <string>
+
+#include "core/kinematic_part.h"
+
+namespace spudsim {
+
+// A mesh file that is missing, unreadable or holds no triangles. The message names the path and why.
+class MeshError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct Bounds {
+  Vec3 lo = Vec3::Zero(), hi = Vec3::Zero();   // m
+};
+Bounds bounding_box(const TriangleMesh& mesh);
+
+struct LoadedMesh {
+  TriangleMesh mesh;   // m, in the file's frame times metres_per_unit
+  Bounds bounds;       // m, of the vertices read
+};
+
+// Reads every mesh of the file (node transforms applied) into one triangle list, with
+// aiProcess_Triangulate | aiProcess_JoinIdenticalVertices. Normals, colours and texture coordinates are
+// dropped first, so vertices are joined by position alone (an STL repeats each corner once per face with
+// that face's normal). metres_per_unit: 1 for m, 1e-3 for mm, times any scale. Assimp stores vertices as
+// float: positions carry a relative error of about 6e-8 of their magnitude.
+LoadedMesh load_mesh(const std::string& path, double metres_per_unit);
+
+}  // namespace spudsim

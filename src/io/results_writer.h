@@ -1,0 +1,64 @@
+#pragma once
+// Results files (HDF5): the scene, the templates and part meshes once, then one group per output frame.
+//
+// Layout (every dataset has a "units" string attribute; "-" means dimensionless):
+//   /                      attributes: format "spudsim-results", format_version, scene_file, scene_name,
+//                          scene_text (the file as read), overrides (the --set list, one per line),
+//                          spudsim_version, scene_hash, dt (s), seed, duration (s), output_interval (s)
+//   /templates/<k>         k = template id; attributes name, material; datasets radius (s) m,
+//                          offset (s x 3) m in the principal body frame, mass kg, volume m^3,
+//                          principal_inertia (3) kg m^2
+//   /parts/<k>             k = part index; attributes name, material; vertices (v x 3) m in the part frame,
+//                          triangles (t x 3) vertex indices
+//   /frames/NNNNNN         frames numbered 000000, 000001, ... in time order; datasets time (s), step,
+//                          id (n), template_id (n), position (n x 3) m, orientation (n x 4) unit quaternion
+//                          w, x, y, z (principal frame -> world), velocity (n x 3) m/s,
+//                          angular_velocity (n x 3) rad/s, and a group parts/ with position (p x 3) m,
+//                          orientation (p x 4), force (p x 3) N and torque (p x 3) N m about the part
+//                          position, both summed over the last step's contacts.
+//
+// Why a group per frame rather than extendible datasets: the number of particles will change during a run
+// (fill, sinks), which extendible (frames x n x 3) datasets cannot hold without an offsets index; a group
+// per frame is self-describing, and a run stopped part way leaves only whole frames (each frame is written,
+// then the file is flushed; SIGINT/SIGTERM end a run between frames). A process killed outright (SIGKILL,
+// power loss) in the middle of a frame may leave HDF5 metadata half written: the file format gives no
+// guarantee there, which is one more reason checkpoints are separate files. Frames come a few per second of
+// simulated time, so the per-group overhead is small.
+#include <cstdint>
+#include <string>
+
+#include "core/world.h"
+#include "io/hdf5_handle.h"
+#include "io/scene.h"
+
+namespace spudsim {
+
+class ResultsWriter {
+ public:
+  // Creates (or truncates) `path` and writes the root attributes, templates and parts.
+  static ResultsWriter create(const std::string& path, const Scene& scene);
+  // Reopens the results of an earlier run of the same scene (checked by hash) to continue it from a
+  // checkpoint at `step`: frames after that step are deleted, new frames follow the kept ones.
+  static ResultsWriter reopen(const std::string& path, const Scene& scene, std::uint64_t step);
+
+  ResultsWriter(ResultsWriter&&) = default;
+  ResultsWriter& operator=(ResultsWriter&&) = default;
+  ~ResultsWriter() { close(); }
+
+  // Writes the world's current state as the next frame and flushes the file (H5Fflush), so the file is
+  // readable up to this frame whatever happens to the process afterwards.
+  void write_frame(const World& world);
+  std::size_t frames() const { return frames_; }
+  const std::string& path() const { return path_; }
+  // Closes the file; later writes throw. Idempotent.
+  void close();
+
+ private:
+  ResultsWriter(std::string path, H5Id file, std::size_t frames);
+  std::string path_;
+  H5Id file_;
+  H5Id frames_group_;
+  std::size_t frames_ = 0;
+};
+
+}  // namespace spudsim

@@ -1,0 +1,48 @@
+#pragma once
+// The run loop behind `spudsim run`: steps a Simulation to the scene's duration, writing a results frame
+// every output_interval, a checkpoint every checkpoint_interval and at the end, and stopping cleanly
+// (whole frames, a final checkpoint) when asked to by a signal flag.
+#include <csignal>
+#include <cstdint>
+#include <functional>
+#include <string>
+
+#include "core/world.h"
+#include "io/scene.h"
+
+namespace spudsim {
+
+// The scene's times as whole step counts (rounded to the nearest step; at least one step each).
+struct Schedule {
+  std::uint64_t total_steps = 0;
+  std::uint64_t steps_per_output = 1;
+  std::uint64_t steps_per_checkpoint = 0;   // 0: only at the end
+};
+Schedule make_schedule(const Scene& scene);
+
+struct RunProgress {
+  const World& world;
+  std::uint64_t first_step;    // where this run (or restart) began
+  std::uint64_t total_steps;
+};
+
+struct RunOptions {
+  std::string out_dir;   // created if missing; holds results.h5 and checkpoint.bin
+  std::string restart;   // checkpoint to continue from; empty for a new run
+  // Polled after every step: non-zero means stop (set by a SIGINT/SIGTERM handler).
+  const volatile std::sig_atomic_t* stop = nullptr;
+  std::function<void(const RunProgress&)> on_step;   // after every step, e.g. for a progress bar
+};
+
+struct RunSummary {
+  bool interrupted = false;
+  std::uint64_t first_step = 0, last_step = 0, total_steps = 0;
+  std::size_t frames = 0;          // frames now in the results file
+  double wall_seconds = 0.0;       // s, of the stepping loop
+  std::string results_path, checkpoint_path;
+};
+
+// Throws SceneError/CheckpointError/Hdf5Error for bad inputs; a stop request is not an error.
+RunSummary run_scene(const Scene& scene, const RunOptions& options);
+
+}  // namespace spudsim

@@ -1,0 +1,82 @@
+#pragma once
+// Scene files: YAML -> a Model, the clumps present at t = 0, and the run settings.
+//
+// ---- Schema (every key; scenes/examples/every_key.yaml uses them all). SI units unless a `unit` says. ----
+//   materials:                      map name -> material, or the word `paper_table4`
+//     builtin: paper_table4         optional: start from paper_table4_materials() (potato, steel, plastic and
+//                                   their six interactions); entries below add materials or replace one
+//     NAME: {density: kg/m3, shear_modulus: Pa, poisson_ratio: -}   or   {density, youngs_modulus: Pa, poisson_ratio}
+//   interactions:                   list; every pair of materials that can touch needs one (or the builtin's)
+//     - {pair: [a, b], restitution: (0, 1], static_friction: >= 0, rolling_friction: >= 0}
+//   templates:                      map name -> clump template (index = order in the file)
+//     NAME: {material: NAME, density: kg/m3 (optional, default the material's), unit: m|mm|cm (optional, m),
+//            spheres: [[x, y, z, r], ...]}       sphere centres and radii in `unit`, in any frame
+//   parts:                          list of kinematic machine parts
+//     - name: NAME
+//       material: NAME
+//       mesh: {file: PATH, unit: m|mm|cm, scale: 1.0}   PATH relative to the scene file; STL, OBJ or PLY
+//          or {box: {lo: [x, y, z], hi: [x, y, z]}}     m, in the part frame
+//          or {rectangle: {size: [sx, sy], cells: [nx, ny]}}   m, in the part frame's z = 0 plane
+//       pose: {position: [x, y, z], rotation_deg: {axis: [x, y, z], angle: deg}}     optional: identity
+//       motion: {type: static}                           optional: static
+//            or {type: linear, velocity: [vx, vy, vz]}   m/s
+//            or {type: rotating, pivot: [x, y, z], axis: [x, y, z], rate: rad/s}   about a fixed world axis
+//   particles:                      list of clumps present at t = 0
+//     - {template: NAME, position: [x, y, z], rotation_deg: {axis, angle}, velocity: m/s, angular_velocity: rad/s}
+//       position and rotation place the frame the template's spheres were written in (not the principal
+//       frame); only `template` and `position` are required. (A random `fill:` entry, via
+//       src/core/packing.h, is the planned extension: see read_particles in scene_particles.cpp.)
+//   simulation:
+//     dt: s (required; <= max_rayleigh_fraction * Rayleigh time)     duration: s (required)
+//     output_interval: s (required)   checkpoint_interval: s (optional; default only at the end)
+//     gravity: [0, 0, -9.81] m/s^2    seed: 0 (the run's std::mt19937_64)
+//     max_rayleigh_fraction: 0.4      broadphase_margin: 0.002 m
+//     contact: {coulomb_cap: tangential_spring|total_tangential, friction_load: compressive_only|absolute_normal,
+//               clip_attractive_normal: false, rolling_model: edem|liggghts}   (each optional; defaults first)
+// Every error (unknown key, wrong type, missing key, missing mesh, value out of range, dt past the Rayleigh
+// limit) throws SceneError naming the file, line, key path and expectation.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/model.h"
+#include "core/world.h"
+
+namespace spudsim {
+
+struct RunSettings {
+  double duration = 0.0;                      // s, simulated time of the whole run
+  double output_interval = 0.0;               // s, between results frames (rounded to whole steps)
+  std::optional<double> checkpoint_interval;  // s; unset: a checkpoint only at the end
+  std::uint64_t seed = 0;                     // seeds the run's std::mt19937_64
+};
+
+// What was read for one part's mesh, for the run report.
+struct MeshReport {
+  std::string part;
+  std::string source;        // "box", "rectangle" or the mesh file's path
+  std::size_t vertices = 0, triangles = 0;
+  Vec3 lo = Vec3::Zero(), hi = Vec3::Zero();   // m, bounding box in the part's own frame
+};
+
+struct Scene {
+  std::string file;                      // the scene file's path as given
+  std::string name;                      // file name without extension: default output folder out/<name>/
+  std::string text;                      // the file's text, unmodified
+  std::vector<std::string> overrides;    // the --set overrides applied, as typed
+  Model model;
+  std::vector<ClumpInit> particles;      // clumps at t = 0, in the order they are added to the World
+  RunSettings run;
+  std::vector<MeshReport> meshes;        // one per part, in Model::parts order
+  // FNV-1a of everything that determines the dynamics: the scene after overrides (without duration,
+  // output_interval and checkpoint_interval, so a restart may extend a run) and the parts' meshes.
+  // A checkpoint is only restored into a scene with the same hash.
+  std::uint64_t hash = 0;
+};
+
+// Reads and checks a scene file; `overrides` are "key.path[i].leaf=value" strings applied before parsing.
+// Throws SceneError.
+Scene load_scene(const std::string& path, const std::vector<std::string>& overrides = {});
+
+}  // namespace spudsim

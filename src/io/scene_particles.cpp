@@ -1,0 +1,49 @@
+// `particles:` section: the clumps present at t = 0.
+#include "io/scene_sections.h"
+
+namespace spudsim {
+
+namespace {
+
+int read_template_name(const Field& name, const Model& model) {
+  const std::string s = name.text();
+  std::vector<std::string> known;
+  for (std::size_t i = 0; i < model.templates.size(); ++i) {
+    if (model.templates[i].name == s) return int(i);
+    known.push_back(model.templates[i].name);
+  }
+  name.fail("unknown template '" + s + "'; expected " + (known.empty() ? "a template defined in templates:" : list_choices(known)));
+}
+
+// One explicitly placed clump. position and rotation_deg place the frame the template's spheres were
+// written in; the World wants the pose of the centre of mass and principal frame, hence input_from_body.
+ClumpInit read_clump(const Field& f, const Model& model) {
+  f.allow_only({"template", "position", "rotation_deg", "velocity", "angular_velocity"});
+  ClumpInit c;
+  c.template_id = read_template_name(f.at("template"), model);
+  const ClumpTemplate& t = model.templates[std::size_t(c.template_id)];
+  const Vec3 position = f.at("position").vec3();                                              // m
+  const Quat rotation = f.has("rotation_deg") ? read_rotation_deg(f.at("rotation_deg")) : Quat::Identity();
+  c.pose.position = position + rotation * t.input_from_body.position;
+  c.pose.orientation = (rotation * t.input_from_body.orientation).normalized();
+  if (const auto v = f.get("velocity")) c.velocity = v->vec3();                               // m/s
+  if (const auto w = f.get("angular_velocity")) c.angular_velocity = w->vec3();               // rad/s
+  return c;
+}
+
+}  // namespace
+
+std::vector<ClumpInit> read_particles(const Field& particles, const Model& model) {
+  std::vector<ClumpInit> out;
+  for (const Field& entry : particles.items()) {
+    // Extension point: a `fill:` entry (random packing of a region) is to be read here into a
+    // PackingRequest (src/core/packing.h) kept on the Scene (e.g. Scene::fills), which
+    // Simulation::from_scene expands with random_packing(world, request, rng) after the explicit clumps,
+    // so the draws come from the run's checkpointed std::mt19937_64 and a restart repeats them.
+    if (entry.has("fill")) entry.at("fill").fail("random fill is not implemented yet; place clumps explicitly");
+    out.push_back(read_clump(entry, model));
+  }
+  return out;
+}
+
+}  // namespace spudsim

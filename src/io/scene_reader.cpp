@@ -1,0 +1,74 @@
+// load_scene: reads the file, applies --set overrides, checks the top level and calls the section
+// readers (scene_*.cpp) in dependency order, then hashes the result.
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "io/hash.h"
+#include "io/scene.h"
+#include "io/scene_error.h"
+#include "io/scene_overrides.h"
+#include "io/scene_sections.h"
+
+namespace spudsim {
+
+namespace {
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw SceneError(path, 0, "", "cannot open scene file");
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// What determines the dynamics: the effective YAML minus the keys that only say how long to run and how
+// often to write, plus the mesh geometry (a mesh file can change without the scene text changing).
+std::uint64_t scene_hash(const YAML::Node& root, const Model& model) {
+  YAML::Node copy = YAML::Clone(root);
+  if (copy["simulation"].IsMap())
+    for (const char* key : {"duration", "output_interval", "checkpoint_interval"}) copy["simulation"].remove(key);
+  Fnv1a h;
+  h.text(YAML::Dump(copy));
+  for (const KinematicPart& part : model.parts) {
+    h.u64(part.mesh.vertices.size());
+    for (const Vec3& v : part.mesh.vertices) { h.f64(v.x()); h.f64(v.y()); h.f64(v.z()); }
+    h.u64(part.mesh.triangles.size());
+    for (const auto& t : part.mesh.triangles) for (int i : t) h.u64(std::uint64_t(std::int64_t(i)));
+  }
+  return h.value();
+}
+
+}  // namespace
+
+Scene load_scene(const std::string& path, const std::vector<std::string>& overrides) {
+  Scene scene;
+  scene.file = path;
+  scene.name = std::filesystem::path(path).stem().string();
+  scene.text = read_text(path);
+  scene.overrides = overrides;
+
+  SceneSource source{path, {}};
+  YAML::Node root;
+  try {
+    root = YAML::Load(scene.text);
+  } catch (const YAML::ParserException& e) {
+    throw SceneError(path, e.mark.line + 1, "", "YAML syntax error: " + e.msg);
+  }
+  if (!root.IsMap()) throw SceneError(path, root.Mark().is_null() ? 0 : root.Mark().line + 1, "",
+                                      "expected a map of sections (materials, templates, parts, particles, simulation)");
+  apply_overrides(root, overrides, source);
+
+  const Field top(root, "", source);
+  top.allow_only({"materials", "interactions", "templates", "parts", "particles", "simulation"});
+  const std::string scene_dir = std::filesystem::path(path).parent_path().string();
+  scene.model.materials = read_materials(top);
+  if (const auto t = top.get("templates")) read_templates(*t, scene.model);
+  if (const auto p = top.get("parts")) read_parts(*p, scene_dir, scene.model, scene.meshes);
+  if (const auto p = top.get("particles")) scene.particles = read_particles(*p, scene.model);
+  read_simulation(top.at("simulation"), scene.model, scene.run);
+  scene.hash = scene_hash(root, scene.model);
+  return scene;
+}
+
+}  // namespace spudsim

@@ -1,0 +1,36 @@
+#pragma once
+// Internal to the scene reader: one function per top-level section of a scene file, called in this
+// order by load_scene() (scene_reader.cpp), and the small readers they share.
+#include <string>
+#include <vector>
+
+#include "core/model.h"
+#include "io/scene.h"
+#include "io/yaml_field.h"
+
+namespace spudsim {
+
+// `materials:` and `interactions:` (the latter may be absent when the builtin table covers every pair).
+MaterialTable read_materials(const Field& root);
+// `templates:`, appended to model.templates in file order.
+void read_templates(const Field& templates, Model& model);
+// `parts:`; mesh files are resolved relative to scene_dir.
+void read_parts(const Field& parts, const std::string& scene_dir, Model& model, std::vector<MeshReport>& meshes);
+// `particles:`, the clumps present at t = 0.
+std::vector<ClumpInit> read_particles(const Field& particles, const Model& model);
+// `simulation:`, into the model (dt, gravity, contact options...) and the run settings.
+void read_simulation(const Field& simulation, Model& model, RunSettings& run);
+
+// ---- shared small readers ----
+// "m", "mm" or "cm" -> metres per unit.
+double read_length_unit(const Field& unit);
+// {axis: [x, y, z], angle: deg} -> unit quaternion.
+Quat read_rotation_deg(const Field& rotation);
+// The material named by a scalar field, or a failure listing the known names.
+int read_material_name(const Field& name, const MaterialTable& materials);
+// Fails at `where` unless every pair (material, m) for m in `others` has an interaction: an undefined pair
+// would silently get zero stiffness.
+void require_interactions(const Field& where, int material, const std::vector<int>& others,
+                          const MaterialTable& materials);
+
+}  // namespace spudsim
