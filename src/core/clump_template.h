@@ -24,6 +24,11 @@ struct ClumpTemplate {
   // The frame the spheres were given in, relative to the body frame: input_point = input_from_body * body
   // point. Lets a user place a clump by the frame they described it in.
   Pose input_from_body;
+
+  // The pose of the body (centre of mass, principal axes) when the input frame is placed at `input`.
+  Pose body_pose(const Pose& input) const {
+    return Pose{input.to_world(input_from_body.position), (input.orientation * input_from_body.orientation).normalized()};
+  }
 };
 
 // How the mass properties of overlapping spheres are integrated.

@@ -24,8 +24,7 @@ ClumpInit read_clump(const Field& f, const Model& model) {
   const ClumpTemplate& t = model.templates[std::size_t(c.template_id)];
   const Vec3 position = f.at("position").vec3();                                              // m
   const Quat rotation = f.has("rotation_deg") ? read_rotation_deg(f.at("rotation_deg")) : Quat::Identity();
-  c.pose.position = position + rotation * t.input_from_body.position;
-  c.pose.orientation = (rotation * t.input_from_body.orientation).normalized();
+  c.pose = t.body_pose(Pose{position, rotation});
   if (const auto v = f.get("velocity")) c.velocity = v->vec3();                               // m/s
   if (const auto w = f.get("angular_velocity")) c.angular_velocity = w->vec3();               // rad/s
   return c;

@@ -83,15 +83,18 @@ CupRecord sphere_in_pyramid_cup(int subdivisions, double wall_angle_deg) {
 
 double carried_speed(double plate_speed, double time) {
   TestMaterial m;
-  m.pair = Interaction{0.5, 0.5, 0.0};
+  // The 10-sphere potato rests on its two middle spheres, whose centres are at the height of its centre
+  // of mass: without rolling resistance it rocks like a ball and never settles to the plate's speed. So
+  // this case uses the paper's potato-steel pair (Table 4: e 0.71, mu_s 0.445, mu_r 0.269).
+  m.pair = Interaction{0.71, 0.445, 0.269};
   Model model = single_material_model(m, kDt, Vec3(0, 0, -kG));
-  const int tripod = add_tripod_template(model, kRadius, 2.5 * kRadius);
+  const int potato = add_reference_potato_template(model);
   add_plate(model, 2.0, 4, {},
             std::make_shared<LinearMotion>(Pose{Vec3(0.5, 0, 0), Quat::Identity()}, Vec3(plate_speed, 0, 0)));
   World world(std::move(model));
   ClumpInit init;
-  init.template_id = tripod;
-  init.pose.position = Vec3(0, 0, kRadius - 2.0e-5);
+  init.template_id = potato;
+  init.pose = world.model().templates[potato].body_pose(Pose{Vec3(0, 0, 0.0315 + 0.002), Quat::Identity()});
   world.add_clump(init);
   while (world.time() < time - 0.5 * kDt) world.step();
   return world.particles().velocity[0].x();
@@ -121,8 +124,8 @@ CaseResults mesh_contact_cases() {
   }
   {
     const double v = 0.2;
-    out.push_back({"tripod on moving plate", "speed after 0.3 s [m/s]", carried_speed(v, 0.3), v, 0.005, false,
-                   "carried at the plate's speed", "mu_s 0.5"});
+    out.push_back({"potato (10 spheres) on moving plate", "speed after 0.5 s [m/s]", carried_speed(v, 0.5), v, 0.005,
+                   false, "carried at the plate's speed", "Table 4 potato-steel pair"});
   }
   return out;
 }

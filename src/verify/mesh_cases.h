@@ -19,8 +19,8 @@ struct CupRecord {
 };
 CupRecord sphere_in_pyramid_cup(int subdivisions, double wall_angle_deg);
 
-// A tripod resting on a plate that moves at constant speed (m/s) along x: the tripod's speed after
-// `time` s.
+// The 10-sphere reference potato dropped onto a plate that moves at constant speed (m/s) along x: its
+// speed after `time` s.
 double carried_speed(double plate_speed, double time);
 
 CaseResults mesh_contact_cases();

@@ -29,6 +29,21 @@ int add_tripod_template(Model& model, double radius, double spacing) {
   return int(model.templates.size()) - 1;
 }
 
+std::vector<Sphere> reference_potato_spheres() {
+  std::vector<Sphere> s;
+  const double x[5] = {-0.024, -0.012, 0.0, 0.012, 0.024};
+  const double r[5] = {0.021, 0.028, 0.0315, 0.028, 0.021};
+  for (double y : {-0.0055, 0.0055})
+    for (int i = 0; i < 5; ++i) s.push_back(Sphere{Vec3(x[i], y, 0.0), r[i]});
+  return s;
+}
+
+int add_reference_potato_template(Model& model) {
+  const double density = model.materials.material(0).density;
+  model.templates.push_back(make_clump_template("potato", reference_potato_spheres(), density, 0));
+  return int(model.templates.size()) - 1;
+}
+
 int add_plate(Model& model, double size, int cells, const Pose& pose, std::shared_ptr<const PartMotion> motion) {
   KinematicPart part;
   part.name = "plate";
