@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <map>
 
 #include "core/bullet_double.h"
@@ -20,6 +21,8 @@ struct PartShape {
   std::unique_ptr<btTriangleMesh> mesh;
   std::unique_ptr<btBvhTriangleMeshShape> shape;
   std::unique_ptr<btCollisionObject> object;
+  Vec3 local_lo, local_hi;   // AABB of the mesh in the part's frame
+  double reach = 0.0;        // largest distance of a vertex from the part's frame origin
 };
 
 // A candidate contact between one sphere and one triangle of a part, in the part's frame.
@@ -92,14 +95,27 @@ struct CollisionDetection::Bullet {
   btCollisionDispatcher dispatcher{&configuration};
   btDbvtBroadphase broadphase;
   btCollisionWorld world{&dispatcher, &broadphase, &configuration};
-  std::map<int, std::unique_ptr<btCompoundShape>> template_shapes;
-  std::vector<std::unique_ptr<btSphereShape>> sphere_shapes;
+  std::map<int, std::unique_ptr<btSphereShape>> template_shapes;   // bounding sphere + skin/2, per template
   std::vector<std::unique_ptr<btCollisionObject>> clumps;
   std::vector<PartShape> parts;
   std::vector<TriangleCandidate> scratch;
 };
 
-CollisionDetection::CollisionDetection(double broadphase_margin) : bullet_(std::make_unique<Bullet>()) {
+namespace {
+
+std::uint64_t pair_key(int a, int b) { return (std::uint64_t(a) << 32) | std::uint32_t(b); }
+
+// Largest displacement of any point of a mesh (within `reach` of its frame origin) from pose p0 to p1.
+double max_mesh_displacement(const Pose& p0, const Pose& p1, double reach) {
+  const Quat rel = p1.orientation * p0.orientation.conjugate();
+  // |(R1 - R0) v| = |(R_rel - I) R0 v| <= 2 sin(theta/2) |v|, and sin(theta/2) = |vec(q_rel)|.
+  return (p1.position - p0.position).norm() + 2.0 * rel.vec().norm() * reach;
+}
+
+}  // namespace
+
+CollisionDetection::CollisionDetection(double broadphase_margin)
+    : bullet_(std::make_unique<Bullet>()), skin_(broadphase_margin) {
   // Bullet's default fattening is 5 cm, which floods the broadphase of a potato bed with far pairs.
   gDbvtMargin = broadphase_margin;
   bullet_->world.setForceUpdateAllAabbs(true);
@@ -111,35 +127,39 @@ CollisionDetection::~CollisionDetection() {
 }
 
 void CollisionDetection::add_clump(const ClumpTemplate& shape, int template_id) {
-  auto& compound = bullet_->template_shapes[template_id];
-  if (!compound) {
-    compound = std::make_unique<btCompoundShape>(/*enableDynamicAabbTree=*/false, int(shape.spheres.size()));
-    for (const Sphere& s : shape.spheres) {
-      bullet_->sphere_shapes.push_back(std::make_unique<btSphereShape>(s.radius));
-      btTransform local;
-      local.setIdentity();
-      local.setOrigin(to_bt(s.centre));
-      compound->addChildShape(local, bullet_->sphere_shapes.back().get());
-    }
-  }
+  // The broadphase shape is the template's bounding sphere grown by half the skin: Bullet's narrowphase
+  // never runs, so only the AABB matters, and a sphere's AABB is rotation-invariant and tighter than the
+  // AABB of a rotated compound. Two clumps whose bounding spheres are within the skin always overlap.
+  auto& bound = bullet_->template_shapes[template_id];
+  if (!bound) bound = std::make_unique<btSphereShape>(shape.bounding_radius + 0.5 * skin_);
   auto object = std::make_unique<btCollisionObject>();
-  object->setCollisionShape(compound.get());
+  object->setCollisionShape(bound.get());
   object->setActivationState(DISABLE_DEACTIVATION);   // a DEM bed never sleeps
   object->setUserIndex(int(bullet_->clumps.size()));
   object->setUserIndex2(kKindClump);
   bullet_->world.addCollisionObject(object.get(), kClumpGroup, kClumpGroup | kPartGroup);
   bullet_->clumps.push_back(std::move(object));
+  lists_valid_ = false;
 }
 
 void CollisionDetection::add_part(const TriangleMesh& mesh) {
   PartShape p;
+  p.local_lo = Vec3::Constant(1e300);
+  p.local_hi = Vec3::Constant(-1e300);
+  p.reach = 0.0;
+  for (const auto& v : mesh.vertices) {
+    p.local_lo = p.local_lo.cwiseMin(v);
+    p.local_hi = p.local_hi.cwiseMax(v);
+    p.reach = std::max(p.reach, v.norm());
+  }
   // 32-bit indices, 4-component (btScalar = double) vertices: the 3-component storage would be float.
   p.mesh = std::make_unique<btTriangleMesh>(true, true);
   for (const auto& t : mesh.triangles)
     p.mesh->addTriangle(to_bt(mesh.vertices.at(t[0])), to_bt(mesh.vertices.at(t[1])),
                         to_bt(mesh.vertices.at(t[2])), /*removeDuplicateVertices=*/false);
   p.shape = std::make_unique<btBvhTriangleMeshShape>(p.mesh.get(), /*useQuantizedAabbCompression=*/true);
-  p.shape->setMargin(0.0);
+  // The part's broadphase box is grown by half the skin, like the clumps' (the sum covers the skin).
+  p.shape->setMargin(0.5 * skin_);
   p.object = std::make_unique<btCollisionObject>();
   p.object->setCollisionShape(p.shape.get());
   p.object->setActivationState(DISABLE_DEACTIVATION);
@@ -147,86 +167,139 @@ void CollisionDetection::add_part(const TriangleMesh& mesh) {
   p.object->setUserIndex2(kKindPart);
   bullet_->world.addCollisionObject(p.object.get(), kPartGroup, kClumpGroup);
   bullet_->parts.push_back(std::move(p));
+  lists_valid_ = false;
 }
 
-void CollisionDetection::detect(const ParticleState& particles, const SphereArrays& spheres,
-                                const std::vector<ClumpTemplate>& templates, const std::vector<PartState>& parts,
-                                ContactList& out) {
-  out.clear();
+bool CollisionDetection::lists_still_valid(const SphereArrays& spheres, const std::vector<PartState>& parts) const {
+  if (!lists_valid_ || reference_centres_.size() != spheres.size() || reference_part_poses_.size() != parts.size())
+    return false;
+  const double half = 0.5 * skin_;
+  for (std::size_t i = 0; i < parts.size(); ++i)
+    if (!(max_mesh_displacement(reference_part_poses_[i], parts[i].pose, bullet_->parts[i].reach) <= half))
+      return false;
+  const double limit = half * half;
+  for (std::size_t s = 0; s < spheres.size(); ++s)
+    if (!((spheres.centre[s] - reference_centres_[s]).squaredNorm() <= limit)) return false;   // NaN: rebuild
+  return true;
+}
+
+void CollisionDetection::rebuild_lists(const ParticleState& particles, const SphereArrays& spheres,
+                                       const std::vector<ClumpTemplate>& templates,
+                                       const std::vector<PartState>& parts) {
   for (std::size_t i = 0; i < particles.size(); ++i)
     bullet_->clumps[i]->setWorldTransform(to_bt(Pose{particles.position[i], particles.orientation[i]}));
   for (std::size_t i = 0; i < parts.size(); ++i) bullet_->parts[i].object->setWorldTransform(to_bt(parts[i].pose));
   bullet_->world.updateAabbs();
   bullet_->broadphase.calculateOverlappingPairs(&bullet_->dispatcher);
 
+  near_pairs_.clear();
+  near_walls_.clear();
   btBroadphasePairArray& pairs = bullet_->broadphase.getOverlappingPairCache()->getOverlappingPairArray();
   for (int i = 0; i < pairs.size(); ++i) {
     const auto* o0 = static_cast<const btCollisionObject*>(pairs[i].m_pProxy0->m_clientObject);
     const auto* o1 = static_cast<const btCollisionObject*>(pairs[i].m_pProxy1->m_clientObject);
     if (o0->getUserIndex2() == kKindClump && o1->getUserIndex2() == kKindClump) {
-      clump_clump(o0->getUserIndex(), o1->getUserIndex(), particles, spheres, templates, out);
+      near_clump_clump(o0->getUserIndex(), o1->getUserIndex(), particles, spheres, templates);
     } else if (o0->getUserIndex2() == kKindClump) {
-      clump_part(o0->getUserIndex(), o1->getUserIndex(), spheres, parts[o1->getUserIndex()], out);
+      near_clump_part(o0->getUserIndex(), o1->getUserIndex(), spheres, parts[o1->getUserIndex()]);
     } else if (o1->getUserIndex2() == kKindClump) {
-      clump_part(o1->getUserIndex(), o0->getUserIndex(), spheres, parts[o0->getUserIndex()], out);
+      near_clump_part(o1->getUserIndex(), o0->getUserIndex(), spheres, parts[o0->getUserIndex()]);
     }
   }
-  // A fixed order makes force sums, and so whole runs, independent of Bullet's pair-cache order.
-  std::sort(out.sphere_sphere.begin(), out.sphere_sphere.end(),
-            [](const SphereSphereContact& x, const SphereSphereContact& y) { return x.key() < y.key(); });
-  std::stable_sort(out.sphere_wall.begin(), out.sphere_wall.end(),
-                   [](const SphereWallContact& x, const SphereWallContact& y) { return x.key() < y.key(); });
+  // Sorted once per rebuild, so the contacts of every step come out in key order without a sort, and
+  // force sums, and so whole runs, do not depend on Bullet's pair-cache order.
+  std::sort(near_pairs_.begin(), near_pairs_.end());
+  std::sort(near_walls_.begin(), near_walls_.end());
+  near_walls_.erase(std::unique(near_walls_.begin(), near_walls_.end()), near_walls_.end());
+  reference_centres_ = spheres.centre;
+  reference_part_poses_.clear();
+  for (const PartState& p : parts) reference_part_poses_.push_back(p.pose);
+  lists_valid_ = true;
+  ++rebuilds_;
 }
 
-void CollisionDetection::clump_clump(int a, int b, const ParticleState& particles, const SphereArrays& spheres,
-                                     const std::vector<ClumpTemplate>& templates, ContactList& out) const {
-  const double bound_a = templates[particles.template_id[a]].bounding_radius;
+void CollisionDetection::detect(const ParticleState& particles, const SphereArrays& spheres,
+                                const std::vector<ClumpTemplate>& templates, const std::vector<PartState>& parts,
+                                ContactList& out) {
+  out.clear();
+  if (!lists_still_valid(spheres, parts)) rebuild_lists(particles, spheres, templates, parts);
+  for (const std::uint64_t key : near_pairs_) sphere_sphere(int(key >> 32), int(key & 0xffffffffu), spheres, out);
+  for (const std::uint64_t key : near_walls_) {
+    const int part = int(key & 0xffffffffu);
+    sphere_part(int(key >> 32), part, spheres, parts[part], out);
+  }
+}
+
+// Every pair of spheres of clumps a and b closer than the skin (surface to surface), as sorted keys.
+void CollisionDetection::near_clump_clump(int a, int b, const ParticleState& particles, const SphereArrays& spheres,
+                                          const std::vector<ClumpTemplate>& templates) {
+  const double bound_a = templates[particles.template_id[a]].bounding_radius + skin_;
   const double bound_b = templates[particles.template_id[b]].bounding_radius;
   const Vec3& xa = particles.position[a];
   const Vec3& xb = particles.position[b];
   if ((xa - xb).squaredNorm() >= (bound_a + bound_b) * (bound_a + bound_b)) return;
   for (int i = spheres.first_sphere[a]; i < spheres.first_sphere[a + 1]; ++i) {
-    const double reach = spheres.radius[i] + bound_b;
+    const double reach = spheres.radius[i] + bound_b + skin_;
     if ((spheres.centre[i] - xb).squaredNorm() >= reach * reach) continue;
     for (int j = spheres.first_sphere[b]; j < spheres.first_sphere[b + 1]; ++j) {
-      const double touch = spheres.radius[i] + spheres.radius[j];
-      const Vec3 d = spheres.centre[i] - spheres.centre[j];
-      const double dist2 = d.squaredNorm();
-      if (dist2 >= touch * touch) continue;
-      const int sa = std::min(i, j), sb = std::max(i, j);
-      const double dist = std::sqrt(dist2);
-      SphereSphereContact c;
-      c.sphere_a = sa;
-      c.sphere_b = sb;
-      c.normal = dist > 0.0 ? Vec3((spheres.centre[sa] - spheres.centre[sb]) / dist) : Vec3::UnitZ();
-      c.overlap = touch - dist;
-      c.point = spheres.centre[sb] + c.normal * (spheres.radius[sb] - 0.5 * c.overlap);
-      out.sphere_sphere.push_back(c);
+      const double touch = spheres.radius[i] + spheres.radius[j] + skin_;
+      if ((spheres.centre[i] - spheres.centre[j]).squaredNorm() < touch * touch)
+        near_pairs_.push_back(pair_key(std::min(i, j), std::max(i, j)));
     }
   }
 }
 
-void CollisionDetection::clump_part(int clump, int part, const SphereArrays& spheres, const PartState& part_state,
-                                    ContactList& out) const {
-  const auto& shape = *bullet_->parts[part].shape;
+// Every sphere of the clump closer than the skin to the part's mesh, as (sphere, part) keys.
+void CollisionDetection::near_clump_part(int clump, int part, const SphereArrays& spheres,
+                                         const PartState& part_state) {
+  const PartShape& ps = bullet_->parts[part];
   auto& candidates = bullet_->scratch;
   for (int s = spheres.first_sphere[clump]; s < spheres.first_sphere[clump + 1]; ++s) {
-    const double r = spheres.radius[s];
+    const double reach = spheres.radius[s] + skin_;
     const Vec3 local = part_state.pose.to_local(spheres.centre[s]);
+    if (((local.array() + reach) < ps.local_lo.array()).any() || ((local.array() - reach) > ps.local_hi.array()).any())
+      continue;
     candidates.clear();
-    TriangleCollector collector(local, r, candidates);
-    shape.processAllTriangles(&collector, to_bt(local - Vec3::Constant(r)), to_bt(local + Vec3::Constant(r)));
-    if (candidates.empty()) continue;
-    keep_genuine_contacts(candidates, 1e-9 + 1e-6 * r);
-    for (const TriangleCandidate& c : candidates) {
-      SphereWallContact w;
-      w.sphere = s;
-      w.part = part;
-      w.normal = part_state.pose.orientation * c.normal;
-      w.overlap = r - c.distance;
-      w.point = part_state.pose.to_world(c.surface_point) - w.normal * (0.5 * w.overlap);
-      out.sphere_wall.push_back(w);
-    }
+    TriangleCollector collector(local, reach, candidates);
+    ps.shape->processAllTriangles(&collector, to_bt(local - Vec3::Constant(reach)), to_bt(local + Vec3::Constant(reach)));
+    if (!candidates.empty()) near_walls_.push_back(pair_key(s, part));
+  }
+}
+
+void CollisionDetection::sphere_sphere(int i, int j, const SphereArrays& spheres, ContactList& out) const {
+  const double touch = spheres.radius[i] + spheres.radius[j];
+  const Vec3 d = spheres.centre[i] - spheres.centre[j];
+  const double dist2 = d.squaredNorm();
+  if (dist2 >= touch * touch) return;
+  const double dist = std::sqrt(dist2);
+  SphereSphereContact c;
+  c.sphere_a = i;
+  c.sphere_b = j;
+  c.normal = dist > 0.0 ? Vec3(d / dist) : Vec3::UnitZ();
+  c.overlap = touch - dist;
+  c.point = spheres.centre[j] + c.normal * (spheres.radius[j] - 0.5 * c.overlap);
+  out.sphere_sphere.push_back(c);
+}
+
+void CollisionDetection::sphere_part(int s, int part, const SphereArrays& spheres, const PartState& part_state,
+                                     ContactList& out) const {
+  const PartShape& ps = bullet_->parts[part];
+  auto& candidates = bullet_->scratch;
+  const double r = spheres.radius[s];
+  const Vec3 local = part_state.pose.to_local(spheres.centre[s]);
+  candidates.clear();
+  TriangleCollector collector(local, r, candidates);
+  ps.shape->processAllTriangles(&collector, to_bt(local - Vec3::Constant(r)), to_bt(local + Vec3::Constant(r)));
+  if (candidates.empty()) return;
+  keep_genuine_contacts(candidates, 1e-9 + 1e-6 * r);
+  for (const TriangleCandidate& c : candidates) {
+    SphereWallContact w;
+    w.sphere = s;
+    w.part = part;
+    w.normal = part_state.pose.orientation * c.normal;
+    w.overlap = r - c.distance;
+    w.point = part_state.pose.to_world(c.surface_point) - w.normal * (0.5 * w.overlap);
+    out.sphere_wall.push_back(w);
   }
 }
 

@@ -18,6 +18,24 @@ PairTable make_pair_table(const MaterialTable& materials) {
 
 namespace {
 
+// Inverse inertia of a clump about the unit world axis `axis` (1/(kg m^2)): axis . R I^-1 R^T axis.
+double inverse_inertia_about(const ClumpTemplate& t, const Quat& orientation, const Vec3& axis) {
+  const Vec3 body = orientation.conjugate() * axis;
+  return body.cwiseQuotient(t.principal_inertia).dot(body);
+}
+
+// Eq 6, LIGGGHTS variant: -mu_r F_n^s R* w_hat on body a (and the opposite on b) with w the relative
+// angular velocity. The torque is constant while w != 0, so on a nearly still pair it would flip the
+// relative rotation every step; it is limited per contact to the size that brings w to zero within the
+// step, using the pair's inverse inertia about w (inverse_inertia_sum = 1/I_a + 1/I_b, or 1/I_a at a wall).
+Vec3 relative_rolling_torque(double rolling_friction, double normal_spring, double effective_radius,
+                             const Vec3& relative_omega, double inverse_inertia_sum, double dt) {
+  const Vec3 t = rolling_resistance_torque(rolling_friction, normal_spring, effective_radius, relative_omega);
+  const double size = t.norm();
+  const double stopping = relative_omega.norm() / (inverse_inertia_sum * dt);
+  return size > stopping ? Vec3(t * (stopping / size)) : t;
+}
+
 void reset_accumulators(const ContactForceInputs& in, ParticleState& p, std::vector<PartState>& parts) {
   for (std::size_t i = 0; i < p.size(); ++i) {
     p.force[i] = in.templates[p.template_id[i]].mass * in.gravity;   // Eq 4: + m g
@@ -72,8 +90,13 @@ void sphere_sphere_forces(const ContactForceInputs& in, const ContactList& conta
       p.rolling_resistance[a] += coeff.rolling_friction * f.normal_spring * lever_a.norm();
       p.rolling_resistance[b] += coeff.rolling_friction * f.normal_spring * lever_b.norm();
     } else {
-      const Vec3 t = rolling_resistance_torque(coeff.rolling_friction, f.normal_spring, k.effective_radius,
-                                               p.angular_velocity[a] - p.angular_velocity[b]);
+      const Vec3 w = p.angular_velocity[a] - p.angular_velocity[b];
+      const double w_norm = w.norm();
+      const Vec3 axis = w_norm > 0.0 ? Vec3(w / w_norm) : Vec3::UnitZ();
+      const Vec3 t = relative_rolling_torque(
+          coeff.rolling_friction, f.normal_spring, k.effective_radius, w,
+          inverse_inertia_about(ta, p.orientation[a], axis) + inverse_inertia_about(tb, p.orientation[b], axis),
+          in.dt);
       p.rolling_torque[a] += t;
       p.rolling_torque[b] -= t;
     }
@@ -133,9 +156,12 @@ void sphere_wall_forces(const ContactForceInputs& in, const ContactList& contact
       if (in.options.rolling_model == RollingModel::kEdemOwnAngularVelocity) {
         p.rolling_resistance[body] += coeff.rolling_friction * f.normal_spring * lever.norm();   // Eq 6
       } else {
-        p.rolling_torque[body] += rolling_resistance_torque(coeff.rolling_friction, f.normal_spring,
-                                                            k.effective_radius,
-                                                            p.angular_velocity[body] - ps.twist.angular);
+        const Vec3 w = p.angular_velocity[body] - ps.twist.angular;
+        const double w_norm = w.norm();
+        const Vec3 axis = w_norm > 0.0 ? Vec3(w / w_norm) : Vec3::UnitZ();
+        p.rolling_torque[body] +=
+            relative_rolling_torque(coeff.rolling_friction, f.normal_spring, k.effective_radius, w,
+                                    inverse_inertia_about(t, p.orientation[body], axis), in.dt);
       }
     }
     begin = end;

@@ -12,7 +12,8 @@
 // So the rolling torque is applied here, after the contact torques:
 //  - EDEM variant (default): the summed magnitude M = sum mu_r F_n^s r acts along -omega_trial_hat, where
 //    omega_trial is the angular velocity the contact torques alone would give at the end of the step;
-//  - LIGGGHTS variant: the summed per-contact torques, with the directions of the relative rotations.
+//  - LIGGGHTS variant: the summed per-contact torques, with the directions of the relative rotations,
+//    each already limited in contact_forces.cpp so it cannot reverse its pair's relative rotation.
 // The rolling torque is scaled by s in [0, 1] so that on its own it can at most bring omega_trial to the
 // point of the line omega_trial + s I^-1 tau_r dt nearest zero: it never reverses the rotation within a
 // step, and a body whose driving torque is below the resistance stays exactly at rest. A rolling torque

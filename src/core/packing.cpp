@@ -1,0 +1,175 @@
+#include "core/packing.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace spudsim {
+
+namespace {
+
+// Uniform double in [-1, 1).
+double uniform_pm1(std::mt19937_64& rng) { return 2.0 * uniform01(rng) - 1.0; }
+
+// Bounding spheres in a uniform cell grid (cell edge >= the largest sum of two radii, so only the 3^3
+// cells around a candidate can hold a sphere it overlaps). Cells are singly linked lists of entries.
+class SphereGrid {
+ public:
+  SphereGrid(const Vec3& lo, const Vec3& hi, double cell) : origin_(lo), cell_(cell) {
+    const Vec3 extent = (hi - lo).cwiseMax(0.0);
+    // Keep the grid small even for a huge region: coarser cells only cost more distance tests.
+    constexpr double kMaxCells = 1 << 22;
+    for (;;) {
+      for (int a = 0; a < 3; ++a) dims_[a] = std::max(1, int(std::ceil(extent[a] / cell_)));
+      if (double(dims_[0]) * dims_[1] * dims_[2] <= kMaxCells) break;
+      cell_ *= 2.0;
+    }
+    head_.assign(std::size_t(dims_[0]) * dims_[1] * dims_[2], -1);
+  }
+
+  void insert(const Vec3& centre, double radius) {
+    const int cell = index(clamped_coords(centre));
+    entries_.push_back(Entry{centre, radius, head_[cell]});
+    head_[cell] = int(entries_.size()) - 1;
+  }
+
+  // True when a sphere (centre, radius) overlaps (distance < sum of radii) a stored one whose radius is
+  // at most max_other.
+  bool overlaps(const Vec3& centre, double radius, double max_other) const {
+    const double reach = radius + max_other;
+    int lo[3], hi[3];
+    for (int a = 0; a < 3; ++a) {
+      lo[a] = std::clamp(int(std::floor((centre[a] - reach - origin_[a]) / cell_)), 0, dims_[a] - 1);
+      hi[a] = std::clamp(int(std::floor((centre[a] + reach - origin_[a]) / cell_)), 0, dims_[a] - 1);
+    }
+    for (int k = lo[2]; k <= hi[2]; ++k)
+      for (int j = lo[1]; j <= hi[1]; ++j)
+        for (int i = lo[0]; i <= hi[0]; ++i)
+          for (int e = head_[index({i, j, k})]; e >= 0; e = entries_[e].next) {
+            const double touch = radius + entries_[e].radius;
+            if ((entries_[e].centre - centre).squaredNorm() < touch * touch) return true;
+          }
+    return false;
+  }
+
+ private:
+  struct Entry {
+    Vec3 centre;
+    double radius;
+    int next;
+  };
+  std::array<int, 3> clamped_coords(const Vec3& p) const {
+    std::array<int, 3> c;
+    for (int a = 0; a < 3; ++a) c[a] = std::clamp(int(std::floor((p[a] - origin_[a]) / cell_)), 0, dims_[a] - 1);
+    return c;
+  }
+  int index(const std::array<int, 3>& c) const { return (c[2] * dims_[1] + c[1]) * dims_[0] + c[0]; }
+
+  Vec3 origin_;
+  double cell_;
+  int dims_[3] = {1, 1, 1};
+  std::vector<int> head_;
+  std::vector<Entry> entries_;
+};
+
+}  // namespace
+
+// Marsaglia (1972) for a uniform point on S^3, i.e. a uniform rotation, with the same distribution as
+// Shoemake's method but no sin/cos: only +, *, / and sqrt (all correctly rounded in IEEE 754), so the
+// quaternion is bit-identical on every platform, which libm's trigonometric functions do not promise.
+Quat uniform_random_rotation(std::mt19937_64& rng) {
+  double x1, x2, s1, x3, x4, s2;
+  do {
+    x1 = uniform_pm1(rng);
+    x2 = uniform_pm1(rng);
+    s1 = x1 * x1 + x2 * x2;
+  } while (s1 >= 1.0);
+  do {
+    x3 = uniform_pm1(rng);
+    x4 = uniform_pm1(rng);
+    s2 = x3 * x3 + x4 * x4;
+  } while (s2 >= 1.0 || s2 == 0.0);
+  const double f = std::sqrt((1.0 - s1) / s2);
+  return Quat(/*w=*/x1, /*x=*/x2, /*y=*/x3 * f, /*z=*/x4 * f).normalized();
+}
+
+std::vector<ClumpInit> random_packing(const World& world, const PackingRequest& request, std::mt19937_64& rng) {
+  const std::vector<ClumpTemplate>& templates = world.model().templates;
+  if (request.template_id < 0 || std::size_t(request.template_id) >= templates.size())
+    throw std::out_of_range("random_packing: no template " + std::to_string(request.template_id));
+  std::vector<ClumpInit> out;
+  if (request.count <= 0) return out;
+
+  const ClumpTemplate& shape = templates[request.template_id];
+  const double radius = shape.bounding_radius;
+  // Centres that keep the whole bounding sphere inside the region.
+  const Vec3 centre_lo = request.region_lo + Vec3::Constant(radius);
+  const Vec3 centre_hi = request.region_hi - Vec3::Constant(radius);
+  if ((centre_hi - centre_lo).minCoeff() < 0.0 || !centre_lo.allFinite() || !centre_hi.allFinite()) return out;
+  const Vec3 span = centre_hi - centre_lo;
+  const bool by_spheres = request.overlap_by_spheres;
+
+  // The grid holds bounding spheres, or (by_spheres) the clumps' own spheres, of existing clumps that can
+  // reach the region (those within their bounding radius of it) and of the accepted new ones.
+  const ParticleState& p = world.particles();
+  const auto reaches_region = [&](const Vec3& x, double r) {
+    return ((x - request.region_lo).array() > -r).all() && ((x - request.region_hi).array() < r).all();
+  };
+  double max_entry = by_spheres ? 0.0 : radius;   // largest radius stored in the grid
+  if (by_spheres)
+    for (const Sphere& s : shape.spheres) max_entry = std::max(max_entry, s.radius);
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const ClumpTemplate& t = templates[p.template_id[i]];
+    if (!by_spheres) max_entry = std::max(max_entry, t.bounding_radius);
+    else if (reaches_region(p.position[i], t.bounding_radius))
+      for (const Sphere& s : t.spheres) max_entry = std::max(max_entry, s.radius);
+  }
+  const Vec3 margin = Vec3::Constant(by_spheres ? 2.0 * max_entry : max_entry);
+  SphereGrid grid(request.region_lo - margin, request.region_hi + margin, 2.0 * max_entry);
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const ClumpTemplate& t = templates[p.template_id[i]];
+    if (!reaches_region(p.position[i], t.bounding_radius)) continue;
+    if (!by_spheres) {
+      grid.insert(p.position[i], t.bounding_radius);
+    } else {
+      // From the pose, not World::spheres(), whose centres are those of the start of the last step.
+      const Mat3 R = p.orientation[i].toRotationMatrix();
+      for (const Sphere& s : t.spheres) grid.insert(p.position[i] + R * s.centre, s.radius);
+    }
+  }
+
+  std::vector<Vec3> centres(shape.spheres.size());
+  out.reserve(std::size_t(request.count));
+  for (int attempt = 0; attempt < request.max_attempts && int(out.size()) < request.count; ++attempt) {
+    Vec3 c;
+    for (int a = 0; a < 3; ++a) c[a] = std::min(centre_lo[a] + uniform01(rng) * span[a], centre_hi[a]);
+    Quat q = Quat::Identity();
+    if (by_spheres) {
+      if (request.random_orientation) q = uniform_random_rotation(rng);
+      const Mat3 R = q.toRotationMatrix();
+      bool free = true;
+      for (std::size_t k = 0; k < shape.spheres.size() && free; ++k) {
+        centres[k] = c + R * shape.spheres[k].centre;
+        free = !grid.overlaps(centres[k], shape.spheres[k].radius, max_entry);
+      }
+      if (!free) continue;
+      for (std::size_t k = 0; k < shape.spheres.size(); ++k) grid.insert(centres[k], shape.spheres[k].radius);
+    } else {
+      if (grid.overlaps(c, radius, max_entry)) continue;
+      grid.insert(c, radius);
+      // Bounding spheres do not depend on the orientation: draw it for accepted candidates only.
+      if (request.random_orientation) q = uniform_random_rotation(rng);
+    }
+    ClumpInit init;
+    init.template_id = request.template_id;
+    init.pose.position = c;
+    init.pose.orientation = q;
+    init.velocity = request.velocity;
+    out.push_back(init);
+  }
+  return out;
+}
+
+}  // namespace spudsim

@@ -1,0 +1,46 @@
+#pragma once
+// Random insertion of clumps without overlaps (random sequential addition of bounding spheres), as
+// LIGGGHTS' `fix insert/pack ... overlapcheck yes all_in yes`: for benchmarks, scene fills and the
+// seed-box factory.
+//
+// Reproducible across compilers and standard libraries: the only random source is the raw 64-bit
+// output of std::mt19937_64 (fully specified by the standard); doubles and rotations are derived from it
+// here, never through std::uniform_real_distribution (whose algorithm is implementation-defined).
+#include <cstdint>
+#include <random>
+#include <vector>
+
+#include "core/math_types.h"
+#include "core/world.h"
+
+namespace spudsim {
+
+struct PackingRequest {
+  int template_id = 0;
+  int count = 0;                       // clumps wanted
+  Vec3 region_lo = Vec3::Zero();       // m, axis-aligned box that must contain every bounding sphere
+  Vec3 region_hi = Vec3::Zero();       // m
+  Vec3 velocity = Vec3::Zero();        // m/s, given to every inserted clump
+  bool random_orientation = true;      // uniform random rotation; identity otherwise
+  int max_attempts = 100000;           // candidate positions tried in all, accepted or not
+  // Overlap test on the template's own spheres (each candidate is rotated first) instead of on bounding
+  // spheres, as LIGGGHTS' insert/pack does for multisphere templates: denser fills of elongated clumps
+  // (heap_ms: 116 -> about 190 clumps in the first pass). The bounding sphere must still be inside.
+  bool overlap_by_spheres = false;
+};
+
+// Returns up to `count` clumps whose bounding spheres (template bounding_radius about the centre of
+// mass) lie inside the region and overlap neither each other nor the bounding sphere of any clump
+// already in `world` (with overlap_by_spheres: whose spheres overlap no sphere of another clump, new
+// or existing). Spheres may touch (distance == sum of radii). Stops after `count` clumps or
+// `max_attempts` candidates, whichever comes first. Deterministic for a given rng state. Throws
+// std::out_of_range for an unknown template id.
+std::vector<ClumpInit> random_packing(const World& world, const PackingRequest& request, std::mt19937_64& rng);
+
+// Uniform double in [0, 1) from the top 53 bits of one draw.
+inline double uniform01(std::mt19937_64& rng) { return double(rng() >> 11) * 0x1.0p-53; }
+
+// Uniformly distributed rotation (Shoemake, "Uniform random rotations", Graphics Gems III): three draws.
+Quat uniform_random_rotation(std::mt19937_64& rng);
+
+}  // namespace spudsim
