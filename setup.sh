@@ -12,7 +12,7 @@ PACKAGES=(build-essential cmake pkg-config
           libcli11-dev         # command line
           libhdf5-dev          # results files
           libassimp-dev        # mesh files (STL, OBJ, PLY) for machine parts
-          libgtest-dev)
+          libgtest-dev libgmock-dev)   # GoogleTest and its matchers
 missing=()
 for p in "${PACKAGES[@]}"; do dpkg -s "$p" >/dev/null 2>&1 || missing+=("$p"); done
 if [ ${#missing[@]} -gt 0 ]; then
