@@ -13,19 +13,10 @@
 #include "io/runner.h"
 #include "io/scene.h"
 #include "io/simulation.h"
+#include "test_support.h"
 
 namespace spudsim {
 namespace {
-
-std::filesystem::path temp_dir() {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const auto dir = std::filesystem::temp_directory_path() /
-                   ("spudsim_" + std::string(info->test_suite_name()) + "_" + info->name() + "_" +
-                    std::to_string(getpid()));
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir;
-}
 
 // Six three-sphere clumps thrown into a closed box part, onto the floor and onto each other, spinning.
 // Low restitution lets them come to rest in contact, so from about step 4000 on the World holds lasting

@@ -10,27 +10,12 @@
 
 #include "io/scene.h"
 #include "io/scene_error.h"
+#include "test_support.h"
 
 namespace spudsim {
 namespace {
 
 using ::testing::HasSubstr;
-
-std::filesystem::path temp_dir() {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const auto dir = std::filesystem::temp_directory_path() /
-                   ("spudsim_" + std::string(info->test_suite_name()) + "_" + info->name() + "_" +
-                    std::to_string(getpid()));
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir;
-}
-
-std::string write(const std::filesystem::path& dir, const std::string& name, const std::string& text) {
-  const std::string path = (dir / name).string();
-  std::ofstream(path, std::ios::binary) << text;
-  return path;
-}
 
 // A tetrahedron with corners (0,0,0), (10,0,0), (0,20,0), (0,0,30) mm: 4 faces, 12 corners in the file.
 const char* kTetraStl = R"(solid tetra
@@ -71,7 +56,7 @@ const char* kQuadObj = "v -20 -10 5\nv 20 -10 5\nv 20 10 5\nv -20 10 5\nf 1 2 3 
 void expect_vec(const Vec3& a, const Vec3& b) { EXPECT_NEAR((a - b).norm(), 0.0, 1e-9) << a.transpose(); }
 
 TEST(MeshLoader, AsciiStlInMillimetres) {
-  const LoadedMesh m = load_mesh(write(temp_dir(), "tetra.stl", kTetraStl), 1e-3);
+  const LoadedMesh m = load_mesh(write_file(temp_dir(), "tetra.stl", kTetraStl), 1e-3);
   EXPECT_EQ(m.mesh.triangles.size(), 4u);
   EXPECT_EQ(m.mesh.vertices.size(), 4u);   // corners joined by position, despite per-face normals
   expect_vec(m.bounds.lo, Vec3(0, 0, 0));
@@ -79,7 +64,7 @@ TEST(MeshLoader, AsciiStlInMillimetres) {
 }
 
 TEST(MeshLoader, ObjQuadIsTriangulated) {
-  const LoadedMesh m = load_mesh(write(temp_dir(), "quad.obj", kQuadObj), 1e-3);
+  const LoadedMesh m = load_mesh(write_file(temp_dir(), "quad.obj", kQuadObj), 1e-3);
   EXPECT_EQ(m.mesh.triangles.size(), 2u);
   EXPECT_EQ(m.mesh.vertices.size(), 4u);
   expect_vec(m.bounds.lo, Vec3(-0.020, -0.010, 0.005));
@@ -98,11 +83,11 @@ TEST(MeshLoader, ShippedChuteObj) {
 // are not used here. spudsim's behaviour is the same for them (MeshError), as any assimp failure.
 TEST(MeshLoader, CorruptFilesAreErrors) {
   const auto dir = temp_dir();
-  EXPECT_THROW(load_mesh(write(dir, "garbage.stl", "this is not a mesh at all"), 1.0), MeshError);
-  EXPECT_THROW(load_mesh(write(dir, "bad_index.obj", "v 0 0 0\nv 1 0 0\nf 1 2 7\n"), 1.0), MeshError);
-  EXPECT_THROW(load_mesh(write(dir, "empty.obj", "# nothing here\n"), 1.0), MeshError);
+  EXPECT_THROW(load_mesh(write_file(dir, "garbage.stl", "this is not a mesh at all"), 1.0), MeshError);
+  EXPECT_THROW(load_mesh(write_file(dir, "bad_index.obj", "v 0 0 0\nv 1 0 0\nf 1 2 7\n"), 1.0), MeshError);
+  EXPECT_THROW(load_mesh(write_file(dir, "empty.obj", "# nothing here\n"), 1.0), MeshError);
   try {
-    load_mesh(write(dir, "garbage.ply", "ply\nformat nonsense\n"), 1.0);
+    load_mesh(write_file(dir, "garbage.ply", "ply\nformat nonsense\n"), 1.0);
     FAIL() << "no MeshError";
   } catch (const MeshError& e) {
     EXPECT_THAT(e.what(), HasSubstr("cannot read mesh file " + (dir / "garbage.ply").string()));
@@ -127,8 +112,8 @@ const std::string kSceneTail = "simulation: {dt: 1.0e-5, duration: 0.01, output_
 
 TEST(MeshLoader, SceneAppliesUnitAndScaleAndReportsTheBox) {
   const auto dir = temp_dir();
-  write(dir, "tetra.stl", kTetraStl);
-  const std::string scene = write(dir, "scene.yaml", kSceneHead + "    mesh: {file: tetra.stl, unit: cm, scale: 2}\n" + kSceneTail);
+  write_file(dir, "tetra.stl", kTetraStl);
+  const std::string scene = write_file(dir, "scene.yaml", kSceneHead + "    mesh: {file: tetra.stl, unit: cm, scale: 2}\n" + kSceneTail);
   const Scene s = load_scene(scene);
   ASSERT_EQ(s.meshes.size(), 1u);
   EXPECT_EQ(s.meshes[0].vertices, 4u);
@@ -139,8 +124,8 @@ TEST(MeshLoader, SceneAppliesUnitAndScaleAndReportsTheBox) {
 
 TEST(MeshLoader, CorruptMeshInASceneNamesSceneLineKeyAndMesh) {
   const auto dir = temp_dir();
-  write(dir, "bad.obj", "v 0 0 0\nv 1 0 0\nf 1 2 x\n");
-  const std::string scene = write(dir, "scene.yaml", kSceneHead + "    mesh: {file: bad.obj, unit: mm}\n" + kSceneTail);
+  write_file(dir, "bad.obj", "v 0 0 0\nv 1 0 0\nf 1 2 x\n");
+  const std::string scene = write_file(dir, "scene.yaml", kSceneHead + "    mesh: {file: bad.obj, unit: mm}\n" + kSceneTail);
   try {
     load_scene(scene);
     FAIL() << "no SceneError";

@@ -8,21 +8,12 @@
 
 #include "io/scene.h"
 #include "io/scene_error.h"
+#include "test_support.h"
 
 namespace spudsim {
 namespace {
 
 using ::testing::HasSubstr;
-
-std::filesystem::path temp_dir() {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const auto dir = std::filesystem::temp_directory_path() /
-                   ("spudsim_" + std::string(info->test_suite_name()) + "_" + info->name() + "_" +
-                    std::to_string(getpid()));
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir;
-}
 
 struct Failure {
   std::string file;      // the scene file written

@@ -9,19 +9,10 @@
 #include "core/timestep.h"
 #include "io/scene.h"
 #include "io/simulation.h"
+#include "test_support.h"
 
 namespace spudsim {
 namespace {
-
-std::filesystem::path temp_dir() {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const auto dir = std::filesystem::temp_directory_path() /
-                   ("spudsim_" + std::string(info->test_suite_name()) + "_" + info->name() + "_" +
-                    std::to_string(getpid()));
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir;
-}
 
 Scene load_text(const std::string& text, const std::vector<std::string>& overrides = {}) {
   const std::string path = (temp_dir() / "scene.yaml").string();
