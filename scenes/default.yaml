@@ -9,6 +9,7 @@
 #   parts:         [{name, material, mesh: {file, unit, scale} | {box: {lo, hi}} | {rectangle: {size, cells}},
 #                    pose: {position, rotation_deg: {axis, angle}}, motion: {type: static|linear|rotating, ...}}]
 #   particles:     [{template, position, rotation_deg: {axis, angle}, velocity, angular_velocity}]
+#   fill:          [{template, count, region: {lo, hi}, velocity, every, until, overlap_by_spheres, max_attempts}]
 #   simulation:    {dt, duration, output_interval, checkpoint_interval, gravity, seed, max_rayleigh_fraction,
 #                   broadphase_margin, contact: {coulomb_cap, friction_load, clip_attractive_normal, rolling_model}}
 # Override any value from the command line: spudsim run scenes/default.yaml --set simulation.duration=0.5

@@ -243,9 +243,9 @@ TEST(SceneErrors, PartWithTwoMeshKinds) {
   expect_names(f, 13, "parts[0].mesh", "expected exactly one of file, box or rectangle");
 }
 
-TEST(SceneErrors, RandomFillIsNotImplementedYet) {
+TEST(SceneErrors, FillInsideParticlesPointsToTheFillSection) {
   const Failure f = error_of(kHead + "particles:\n  - fill: {template: round}\n" + kSimulation);
-  expect_names(f, 11, "particles[0].fill", "random fill is not implemented yet");
+  expect_names(f, 11, "particles[0].fill", "belongs in the top-level `fill:` section");
 }
 
 }  // namespace

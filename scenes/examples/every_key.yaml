@@ -1,6 +1,7 @@
 # A small scene that uses every key of the schema (src/io/scene.h), as a reference to copy from.
 # Two potato shapes drop onto a tilted chute (a mesh file), past a rotating paddle and a pushing plate,
-# into a steel tray. SI units unless a `unit` key says otherwise; angles in degrees.
+# into a steel tray; a random fill adds more from above. SI units unless a `unit` key says otherwise;
+# angles in degrees.
 #   spudsim run scenes/examples/every_key.yaml --out out/every_key
 
 materials:
@@ -63,6 +64,16 @@ particles:
     velocity: [0.1, 0, 0]                # m/s
     angular_velocity: [0, 0, 2]          # rad/s
   - {template: potato_round, position: [-0.05, -0.06, 0.26]}
+
+fill:                                    # random insertions during the run, drawn from the run's RNG (seed)
+  - template: potato_small
+    count: 6                             # clumps wanted in total from this entry
+    region: {lo: [-0.12, -0.08, 0.3], hi: [0.0, 0.08, 0.4]}    # m; each clump's bounding sphere stays inside
+    velocity: [0, 0, -0.2]               # m/s (default 0); orientations are uniformly random
+    every: 0.05                          # s: a pass at t = 0 and again every 0.05 s until 6 are in
+    until: 0.15                          # s: no pass after this time
+    overlap_by_spheres: true             # test the clumps' own spheres, not their bounding spheres
+    max_attempts: 200                    # candidates per clump still wanted, in each pass
 
 simulation:
   dt: 2.0e-5                             # s; checked against max_rayleigh_fraction of the Rayleigh time

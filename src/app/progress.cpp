@@ -58,6 +58,12 @@ void ProgressReporter::update(double time, double duration, std::uint64_t step, 
   out_ << line << std::flush;
 }
 
+void ProgressReporter::message(const std::string& line) {
+  if (mode_ == Mode::kBar && drawn_) out_ << "\r\033[K";
+  out_ << line << "\n" << std::flush;
+  drawn_ = false;   // redraw at the next update, whatever the time since the last draw
+}
+
 void ProgressReporter::finish() {
   if (mode_ == Mode::kBar && drawn_) out_ << "\n" << std::flush;
   drawn_ = false;

@@ -2,6 +2,7 @@
 // Progress of a run on stderr: a bar redrawn at most 5 times a second on a terminal, or, when stderr is
 // not a terminal (a log file, CI) or with --quiet, one line at every further 10 % of the run.
 #include <chrono>
+#include <string>
 #include <cstdint>
 #include <ostream>
 
@@ -16,6 +17,8 @@ class ProgressReporter {
   void update(double time, double duration, std::uint64_t step, std::uint64_t total_steps);
   // Ends the bar's line.
   void finish();
+  // A message line (e.g. a fill pass): clears the bar, prints the line; the bar is redrawn at the next update.
+  void message(const std::string& line);
 
  private:
   using Clock = std::chrono::steady_clock;

@@ -30,6 +30,10 @@ int run_command(const RunArguments& args) {
   options.on_step = [&](const RunProgress& p) {
     progress.update(p.world.time(), scene.run.duration, p.world.step_count(), p.total_steps);
   };
+  options.on_message = [&](const std::string& line) {
+    if (args.quiet) return;
+    progress.message(line);
+  };
   install_stop_handlers();
 
   RunSummary summary;

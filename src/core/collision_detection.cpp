@@ -95,7 +95,8 @@ struct CollisionDetection::Bullet {
   btCollisionDispatcher dispatcher{&configuration};
   btDbvtBroadphase broadphase;
   btCollisionWorld world{&dispatcher, &broadphase, &configuration};
-  std::map<int, std::unique_ptr<btSphereShape>> template_shapes;   // bounding sphere + skin/2, per template
+  std::map<int, std::unique_ptr<btCompoundShape>> template_shapes;   // one compound of spheres per template
+  std::vector<std::unique_ptr<btSphereShape>> sphere_shapes;         // the compounds' children
   std::vector<std::unique_ptr<btCollisionObject>> clumps;
   std::vector<PartShape> parts;
   std::vector<TriangleCandidate> scratch;
@@ -127,11 +128,22 @@ CollisionDetection::~CollisionDetection() {
 }
 
 void CollisionDetection::add_clump(const ClumpTemplate& shape, int template_id) {
-  // The broadphase shape is the template's bounding sphere grown by half the skin: Bullet's narrowphase
-  // never runs, so only the AABB matters, and a sphere's AABB is rotation-invariant and tighter than the
-  // AABB of a rotated compound. Two clumps whose bounding spheres are within the skin always overlap.
+  // A potato is, to Bullet, a btCompoundShape of btSphereShape children (shared by all clumps of a
+  // template). Only its broadphase box is used: Bullet's box of the rotated compound, grown by half the
+  // skin (the compound's margin), contains every sphere grown by skin / 2, so two clumps with spheres
+  // within the skin of each other always make a broadphase pair.
   auto& bound = bullet_->template_shapes[template_id];
-  if (!bound) bound = std::make_unique<btSphereShape>(shape.bounding_radius + 0.5 * skin_);
+  if (!bound) {
+    bound = std::make_unique<btCompoundShape>(/*enableDynamicAabbTree=*/false, int(shape.spheres.size()));
+    for (const Sphere& s : shape.spheres) {
+      bullet_->sphere_shapes.push_back(std::make_unique<btSphereShape>(s.radius));
+      btTransform local;
+      local.setIdentity();
+      local.setOrigin(to_bt(s.centre));
+      bound->addChildShape(local, bullet_->sphere_shapes.back().get());
+    }
+    bound->setMargin(0.5 * skin_);
+  }
   auto object = std::make_unique<btCollisionObject>();
   object->setCollisionShape(bound.get());
   object->setActivationState(DISABLE_DEACTIVATION);   // a DEM bed never sleeps

@@ -1,8 +1,8 @@
 #pragma once
 // Collision detection stage: Bullet finds candidate pairs, spudsim finds the exact sphere contacts.
 //
-// Every clump is a btCollisionObject whose shape is its template's bounding sphere grown by half the
-// skin (only the broadphase box matters); every part is a btBvhTriangleMeshShape. Bullet's own
+// Every clump is a btCollisionObject whose shape is a btCompoundShape of btSphereShape children (one per
+// template, shared), with half the skin as its margin; every part is a btBvhTriangleMeshShape. Bullet's own
 // narrowphase is never run: its generic compound-compound algorithm cost 5-6 ms per step on a 310-potato
 // bed, and its sphere-sphere manifolds are cleared every step, so they cannot carry the tangential
 // history.

@@ -1,8 +1,11 @@
 #include "io/runner.h"
 
+#include <unistd.h>
+
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <iostream>
 
 #include "io/results_writer.h"
 #include "io/simulation.h"
@@ -13,6 +16,15 @@ namespace {
 
 std::uint64_t steps_for(double seconds, double dt) {
   return std::max<std::uint64_t>(1, std::uint64_t(std::llround(seconds / dt)));
+}
+
+void print_message(const RunOptions& options, const std::string& line) {
+  if (options.on_message) {
+    options.on_message(line);
+    return;
+  }
+  static const bool terminal = isatty(STDOUT_FILENO) != 0;
+  std::cout << (terminal ? "\r\033[K" : "") << line << std::endl;
 }
 
 }  // namespace
@@ -35,7 +47,9 @@ RunSummary run_scene(const Scene& scene, const RunOptions& options) {
   summary.total_steps = schedule.total_steps;
 
   const bool restart = !options.restart.empty();
-  Simulation sim = restart ? Simulation::from_checkpoint(scene, options.restart) : Simulation::from_scene(scene);
+  const FillLog log = [&options](const FillEvent& e) { print_message(options, fill_line(e)); };
+  Simulation sim = restart ? Simulation::from_checkpoint(scene, options.restart, log)
+                           : Simulation::from_scene(scene, log);
   World& world = sim.world();
   summary.first_step = world.step_count();
   // A restart appends to this folder's results if they exist (dropping frames past the checkpoint, which
@@ -51,7 +65,7 @@ RunSummary run_scene(const Scene& scene, const RunOptions& options) {
       summary.interrupted = true;
       break;
     }
-    world.step();
+    sim.step();   // World::step(), then the fill passes due
     const std::uint64_t step = world.step_count();
     if (step % schedule.steps_per_output == 0 || step == schedule.total_steps) results.write_frame(world);
     if (schedule.steps_per_checkpoint != 0 && step % schedule.steps_per_checkpoint == 0 &&

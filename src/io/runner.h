@@ -1,7 +1,7 @@
 #pragma once
-// The run loop behind `spudsim run`: steps a Simulation to the scene's duration, writing a results frame
-// every output_interval, a checkpoint every checkpoint_interval and at the end, and stopping cleanly
-// (whole frames, a final checkpoint) when asked to by a signal flag.
+// The run loop behind `spudsim run`: steps a Simulation to the scene's duration (with its `fill:` passes
+// between steps), writing a results frame every output_interval, a checkpoint every checkpoint_interval
+// and at the end, and stopping cleanly (whole frames, a final checkpoint) when asked to by a signal flag.
 #include <csignal>
 #include <cstdint>
 #include <functional>
@@ -32,6 +32,11 @@ struct RunOptions {
   // Polled after every step: non-zero means stop (set by a SIGINT/SIGTERM handler).
   const volatile std::sig_atomic_t* stop = nullptr;
   std::function<void(const RunProgress&)> on_step;   // after every step, e.g. for a progress bar
+  // A line for the user, without newline: each `fill:` pass ("fill[0] potato: +198 at t = 0.000 s
+  // (198/310)"). Unset: written to stdout (starting with a clear-line escape when stdout is a terminal,
+  // so it does not run into a progress bar drawn there). A caller with a progress bar should set this
+  // to print between bar redraws.
+  std::function<void(const std::string&)> on_message;
 };
 
 struct RunSummary {

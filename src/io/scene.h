@@ -1,5 +1,6 @@
 #pragma once
-// Scene files: YAML -> a Model, the clumps present at t = 0, and the run settings.
+// Scene files: YAML -> a Model, the clumps present at t = 0, the random fills done during the run, and
+// the run settings.
 //
 // ---- Schema (every key; scenes/examples/every_key.yaml uses them all). SI units unless a `unit` says. ----
 //   materials:                      map name -> material, or the word `paper_table4`
@@ -24,8 +25,21 @@
 //   particles:                      list of clumps present at t = 0
 //     - {template: NAME, position: [x, y, z], rotation_deg: {axis, angle}, velocity: m/s, angular_velocity: rad/s}
 //       position and rotation place the frame the template's spheres were written in (not the principal
-//       frame); only `template` and `position` are required. (A random `fill:` entry, via
-//       src/core/packing.h, is the planned extension: see read_particles in scene_particles.cpp.)
+//       frame); only `template` and `position` are required.
+//   fill:                           list of random insertions (src/core/packing.h), in the run loop between steps
+//     - template: NAME
+//       count: N                    clumps wanted in total from this entry (whole number >= 1)
+//       region: {lo: [x, y, z], hi: [x, y, z]}   m, box that must contain each clump's bounding sphere (so at
+//                                   least the bounding diameter in every direction); candidates are tested
+//                                   against clumps only, not parts: keep the region clear of meshes
+//       velocity: [vx, vy, vz]      optional, m/s (default 0); orientations are uniformly random
+//       every: s                    optional: insert again at this interval until `count` are in (LIGGGHTS
+//                                   insert/pack insert_every); without it, one pass at t = 0
+//       until: s                    optional: no pass after this time (default: none)
+//       overlap_by_spheres: false   optional: test the clumps' own spheres, not their bounding spheres
+//       max_attempts: 500           optional: candidates per clump still wanted, per pass (LIGGGHTS maxattempt)
+//     Passes run at t = 0 and every `every` (rounded to whole steps) while the entry has fewer than `count`
+//     in and t <= until; entries in file order, after the `particles:`, drawing from the run's RNG.
 //   simulation:
 //     dt: s (required; <= max_rayleigh_fraction * Rayleigh time)     duration: s (required)
 //     output_interval: s (required)   checkpoint_interval: s (optional; default only at the end)
@@ -34,8 +48,10 @@
 //     contact: {coulomb_cap: tangential_spring|total_tangential, friction_load: compressive_only|absolute_normal,
 //               clip_attractive_normal: false, rolling_model: edem|liggghts}   (each optional; defaults first)
 // Every error (unknown key, wrong type, missing key, missing mesh, value out of range, dt past the Rayleigh
-// limit) throws SceneError naming the file, line, key path and expectation.
+// limit, a fill region too small for one clump) throws SceneError naming the file, line, key path and
+// expectation. A fill whose first pass places nothing (region taken) throws FillError (simulation.h).
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -60,6 +76,20 @@ struct MeshReport {
   Vec3 lo = Vec3::Zero(), hi = Vec3::Zero();   // m, bounding box in the part's own frame
 };
 
+// One `fill:` entry: clumps of one template placed at random in a box by random_packing, at t = 0 and
+// then every `every` seconds while fewer than `count` are in and t <= until (Simulation does the passes).
+struct FillSpec {
+  int template_id = 0;                    // index into Model::templates
+  int count = 0;                          // clumps wanted in total from this entry, >= 1
+  Vec3 region_lo = Vec3::Zero();          // m
+  Vec3 region_hi = Vec3::Zero();          // m, > region_lo by at least the bounding diameter
+  Vec3 velocity = Vec3::Zero();           // m/s, of every inserted clump
+  std::optional<double> every;            // s, > 0; unset: one pass at t = 0
+  double until = std::numeric_limits<double>::infinity();   // s, last time a pass may run
+  bool overlap_by_spheres = false;        // PackingRequest::overlap_by_spheres
+  int max_attempts = 500;                 // candidates per clump still wanted, in each pass
+};
+
 struct Scene {
   std::string file;                      // the scene file's path as given
   std::string name;                      // file name without extension: default output folder out/<name>/
@@ -67,6 +97,7 @@ struct Scene {
   std::vector<std::string> overrides;    // the --set overrides applied, as typed
   Model model;
   std::vector<ClumpInit> particles;      // clumps at t = 0, in the order they are added to the World
+  std::vector<FillSpec> fills;           // random insertions, in file order (after `particles`)
   RunSettings run;
   std::vector<MeshReport> meshes;        // one per part, in Model::parts order
   // FNV-1a of everything that determines the dynamics: the scene after overrides (without duration,

@@ -3,8 +3,6 @@
 
 namespace spudsim {
 
-namespace {
-
 int read_template_name(const Field& name, const Model& model) {
   const std::string s = name.text();
   std::vector<std::string> known;
@@ -14,6 +12,8 @@ int read_template_name(const Field& name, const Model& model) {
   }
   name.fail("unknown template '" + s + "'; expected " + (known.empty() ? "a template defined in templates:" : list_choices(known)));
 }
+
+namespace {
 
 // One explicitly placed clump. position and rotation_deg place the frame the template's spheres were
 // written in; the World wants the pose of the centre of mass and principal frame, hence input_from_body.
@@ -35,11 +35,9 @@ ClumpInit read_clump(const Field& f, const Model& model) {
 std::vector<ClumpInit> read_particles(const Field& particles, const Model& model) {
   std::vector<ClumpInit> out;
   for (const Field& entry : particles.items()) {
-    // Extension point: a `fill:` entry (random packing of a region) is to be read here into a
-    // PackingRequest (src/core/packing.h) kept on the Scene (e.g. Scene::fills), which
-    // Simulation::from_scene expands with random_packing(world, request, rng) after the explicit clumps,
-    // so the draws come from the run's checkpointed std::mt19937_64 and a restart repeats them.
-    if (entry.has("fill")) entry.at("fill").fail("random fill is not implemented yet; place clumps explicitly");
+    // Random insertions are a section of their own (scene_fill.cpp): they happen during the run.
+    if (entry.has("fill"))
+      entry.at("fill").fail("a random fill belongs in the top-level `fill:` section, not in particles:");
     out.push_back(read_clump(entry, model));
   }
   return out;

@@ -55,17 +55,19 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& overri
   } catch (const YAML::ParserException& e) {
     throw SceneError(path, e.mark.line + 1, "", "YAML syntax error: " + e.msg);
   }
-  if (!root.IsMap()) throw SceneError(path, root.Mark().is_null() ? 0 : root.Mark().line + 1, "",
-                                      "expected a map of sections (materials, templates, parts, particles, simulation)");
+  if (!root.IsMap())
+    throw SceneError(path, root.Mark().is_null() ? 0 : root.Mark().line + 1, "",
+                     "expected a map of sections (materials, templates, parts, particles, fill, simulation)");
   apply_overrides(root, overrides, source);
 
   const Field top(root, "", source);
-  top.allow_only({"materials", "interactions", "templates", "parts", "particles", "simulation"});
+  top.allow_only({"materials", "interactions", "templates", "parts", "particles", "fill", "simulation"});
   const std::string scene_dir = std::filesystem::path(path).parent_path().string();
   scene.model.materials = read_materials(top);
   if (const auto t = top.get("templates")) read_templates(*t, scene.model);
   if (const auto p = top.get("parts")) read_parts(*p, scene_dir, scene.model, scene.meshes);
   if (const auto p = top.get("particles")) scene.particles = read_particles(*p, scene.model);
+  if (const auto f = top.get("fill")) scene.fills = read_fills(*f, scene.model);
   read_simulation(top.at("simulation"), scene.model, scene.run);
   scene.hash = scene_hash(root, scene.model);
   return scene;

@@ -18,6 +18,8 @@ void read_templates(const Field& templates, Model& model);
 void read_parts(const Field& parts, const std::string& scene_dir, Model& model, std::vector<MeshReport>& meshes);
 // `particles:`, the clumps present at t = 0.
 std::vector<ClumpInit> read_particles(const Field& particles, const Model& model);
+// `fill:`, the random insertions done during the run (needs the templates).
+std::vector<FillSpec> read_fills(const Field& fill, const Model& model);
 // `simulation:`, into the model (dt, gravity, contact options...) and the run settings.
 void read_simulation(const Field& simulation, Model& model, RunSettings& run);
 
@@ -26,6 +28,8 @@ void read_simulation(const Field& simulation, Model& model, RunSettings& run);
 double read_length_unit(const Field& unit);
 // {axis: [x, y, z], angle: deg} -> unit quaternion.
 Quat read_rotation_deg(const Field& rotation);
+// The template named by a scalar field (its index), or a failure listing the known names.
+int read_template_name(const Field& name, const Model& model);
 // The material named by a scalar field, or a failure listing the known names.
 int read_material_name(const Field& name, const MaterialTable& materials);
 // Fails at `where` unless every pair (material, m) for m in `others` has an interaction: an undefined pair

@@ -1,22 +1,124 @@
 #include "io/simulation.h"
 
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+#include "core/packing.h"
+
 namespace spudsim {
 
-Simulation::Simulation(const Scene& scene)
-    : scene_(&scene), world_(std::make_unique<World>(scene.model)), rng_(scene.run.seed) {}
+namespace {
 
-Simulation Simulation::from_scene(const Scene& scene) {
-  Simulation s(scene);
-  for (const ClumpInit& c : scene.particles) s.world_->add_clump(c);
-  // Scene `fill:` requests go here: random_packing(*s.world_, request, s.rng_) (src/core/packing.h), each
-  // result added with add_clump, after the explicit clumps (see read_particles).
+std::string vec_text(const Vec3& v) {
+  char s[96];
+  std::snprintf(s, sizeof s, "[%.4g, %.4g, %.4g]", v.x(), v.y(), v.z());
   return s;
 }
 
-Simulation Simulation::from_checkpoint(const Scene& scene, const std::string& checkpoint_path) {
-  Simulation s(scene);
-  restore_checkpoint(read_checkpoint(checkpoint_path), scene.hash, *s.world_, s.rng_, checkpoint_path);
+}  // namespace
+
+std::string fill_line(const FillEvent& e) {
+  char line[256];
+  std::snprintf(line, sizeof line, "fill[%zu] %s: +%d at t = %.3f s (%d/%d)", e.entry, e.template_name.c_str(),
+                e.added, e.time, e.total, e.count);
+  std::string s = line;
+  if (e.last && e.total < e.count) s += "; no further pass: " + std::to_string(e.count - e.total) + " not placed";
   return s;
+}
+
+Simulation::Simulation(const Scene& scene, FillLog log)
+    : scene_(&scene), world_(std::make_unique<World>(scene.model)), rng_(scene.run.seed), log_(std::move(log)) {
+  // Ids: the scene's particles take 0 .. P-1 (from_scene adds them first), then each fill entry its block.
+  std::uint64_t id = scene.particles.size();
+  for (const FillSpec& f : scene.fills) {
+    filled_.push_back(0);
+    fill_first_id_.push_back(id);
+    id += std::uint64_t(f.count);
+    fill_period_.push_back(f.every ? std::max<std::uint64_t>(1, std::uint64_t(std::llround(*f.every / scene.model.dt)))
+                                   : 0);
+  }
+  fill_ids_end_ = id;
+}
+
+Simulation Simulation::from_scene(const Scene& scene, FillLog log) {
+  Simulation s(scene, std::move(log));
+  for (const ClumpInit& c : scene.particles) s.world_->add_clump(c);
+  if (!scene.fills.empty()) s.world_->set_next_id(std::max(s.world_->next_id(), s.fill_ids_end_));
+  s.insert_due_fills();   // the passes at t = 0
+  return s;
+}
+
+Simulation Simulation::from_checkpoint(const Scene& scene, const std::string& checkpoint_path, FillLog log) {
+  Simulation s(scene, std::move(log));
+  restore_checkpoint(read_checkpoint(checkpoint_path), scene.hash, *s.world_, s.rng_, checkpoint_path);
+  if (!scene.fills.empty() && s.world_->next_id() < s.fill_ids_end_)
+    throw CheckpointError(checkpoint_path + ": its next clump id " + std::to_string(s.world_->next_id()) +
+                          " is below the ids reserved for the scene's fill: entries (up to " +
+                          std::to_string(s.fill_ids_end_) + "); it is not from a run of this scene");
+  // Each entry's count from the ids of its block (see the class comment).
+  for (const std::uint64_t id : s.world_->particles().id)
+    for (std::size_t e = 0; e < scene.fills.size(); ++e)
+      if (id >= s.fill_first_id_[e] && id < s.fill_first_id_[e] + std::uint64_t(scene.fills[e].count)) ++s.filled_[e];
+  return s;
+}
+
+void Simulation::step() {
+  world_->step();
+  insert_due_fills();
+}
+
+void Simulation::insert_due_fills() {
+  const std::uint64_t step = world_->step_count();
+  for (std::size_t e = 0; e < scene_->fills.size(); ++e) {
+    const FillSpec& f = scene_->fills[e];
+    const bool pass_step = step == 0 || (fill_period_[e] != 0 && step % fill_period_[e] == 0);
+    if (pass_step && filled_[e] < f.count && world_->time() <= f.until) insert(e);
+  }
+}
+
+void Simulation::insert(std::size_t entry) {
+  const FillSpec& f = scene_->fills[entry];
+  PackingRequest request;
+  request.template_id = f.template_id;
+  request.count = f.count - filled_[entry];
+  request.region_lo = f.region_lo;
+  request.region_hi = f.region_hi;
+  request.velocity = f.velocity;
+  request.random_orientation = true;
+  request.overlap_by_spheres = f.overlap_by_spheres;
+  request.max_attempts =
+      int(std::min<long long>(std::numeric_limits<int>::max(), (long long)f.max_attempts * request.count));
+  const std::vector<ClumpInit> fresh = random_packing(*world_, request, rng_);
+
+  const std::string& name = world_->model().templates[std::size_t(f.template_id)].name;
+  char time[32];
+  std::snprintf(time, sizeof time, "%.3f", world_->time());
+  if (fresh.empty() && filled_[entry] == 0)
+    throw FillError("fill[" + std::to_string(entry) + "] " + name + ": 0 of " + std::to_string(f.count) +
+                    " clumps placed at t = " + time + " s: the region " + vec_text(f.region_lo) + " .. " +
+                    vec_text(f.region_hi) + " m cannot hold even one (" + std::to_string(request.max_attempts) +
+                    " candidates tried: it is full of other clumps, or max_attempts is too low)");
+
+  // The entry's block of ids (see the class comment), then back to where the World's ids were.
+  const std::uint64_t next_id = world_->next_id();
+  world_->set_next_id(fill_first_id_[entry] + std::uint64_t(filled_[entry]));
+  for (const ClumpInit& c : fresh) world_->add_clump(c);
+  world_->set_next_id(next_id);
+  filled_[entry] += int(fresh.size());
+
+  if (!log_) return;
+  FillEvent event;
+  event.entry = entry;
+  event.template_name = name;
+  event.added = int(fresh.size());
+  event.total = filled_[entry];
+  event.count = f.count;
+  event.time = world_->time();
+  const std::uint64_t period = fill_period_[entry];
+  event.last = period == 0 || double(world_->step_count() + period) * world_->model().dt > f.until;
+  log_(event);
 }
 
 }  // namespace spudsim

@@ -1,9 +1,14 @@
 #pragma once
-// A run's live state: the World built from a scene and the run's random stream. Construction either
-// places the scene's initial clumps or restores a checkpoint, the two ways a run can begin.
+// A run's live state: the World built from a scene, the run's random stream and the scene's `fill:`
+// insertions. Construction either places the scene's initial clumps or restores a checkpoint, the two
+// ways a run can begin; step() advances it, inserting between steps.
+#include <cstdint>
+#include <functional>
 #include <memory>
 #include <random>
+#include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "core/world.h"
 #include "io/checkpoint.h"
@@ -11,29 +16,75 @@
 
 namespace spudsim {
 
+// What one pass of one `fill:` entry inserted, for the run log.
+struct FillEvent {
+  std::size_t entry = 0;       // index into Scene::fills
+  std::string template_name;
+  int added = 0;               // clumps placed by this pass
+  int total = 0;               // clumps placed by this entry so far, this pass included
+  int count = 0;               // clumps the entry wants in total (FillSpec::count)
+  double time = 0.0;           // s
+  bool last = false;           // no further pass will run (no `every`, or the next is past `until`)
+};
+// "fill[0] potato: +198 at t = 0.000 s (198/310)", plus "; no further pass: 112 not placed" when a last
+// pass leaves the entry short.
+std::string fill_line(const FillEvent& e);
+using FillLog = std::function<void(const FillEvent&)>;
+
+// A fill entry whose first pass placed no clump at all: its region is full of other clumps, or
+// max_attempts too low. (A region too small for one bounding sphere is a SceneError already.)
+class FillError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 // Keeps a pointer to the Scene: the Scene must outlive the Simulation.
+//
+// Fill state and restarts: entry e's clumps get the persistent ids [first_e, first_e + count_e), after
+// the ids of the scene's `particles:` and those of the entries before it (World::next_id is moved past
+// all of them, so clumps added otherwise get later ids). The checkpoint's clump ids therefore say how
+// many each entry has inserted, and the next pass is a function of the step count (every `every`
+// rounded to whole steps), so a checkpoint needs nothing more to continue the fill bit for bit.
+// (This relies on clumps never being removed; a sink would need the counters in the checkpoint.)
 class Simulation {
  public:
-  // A new run: the scene's clumps at t = 0, the RNG seeded from simulation.seed.
-  static Simulation from_scene(const Scene& scene);
-  // A restart: the checkpoint's state in a World of the same scene (checked by hash).
-  static Simulation from_checkpoint(const Scene& scene, const std::string& checkpoint_path);
+  // A new run: the scene's clumps at t = 0, the RNG seeded from simulation.seed, then the fill passes
+  // due at t = 0 (reported to `log`). Throws FillError.
+  static Simulation from_scene(const Scene& scene, FillLog log = {});
+  // A restart: the checkpoint's state in a World of the same scene (checked by hash); fill counters
+  // from the clump ids. Throws CheckpointError.
+  static Simulation from_checkpoint(const Scene& scene, const std::string& checkpoint_path, FillLog log = {});
+
+  // One step: World::step(), then the fill passes due at the new time (between steps, never inside
+  // World::step). Scenes with `fill:` must be advanced with this, not world().step(). Throws FillError.
+  void step();
 
   World& world() { return *world_; }
   const World& world() const { return *world_; }
-  // The run's random stream: everything random in a run (a future `fill:`) must draw from it, so that
+  // The run's random stream: everything random in a run (the `fill:` passes) draws from it, so that
   // checkpoints carry it and restarts repeat the draws.
   std::mt19937_64& rng() { return rng_; }
   const Scene& scene() const { return *scene_; }
+  // Clumps inserted so far by each Scene::fills entry.
+  const std::vector<int>& filled() const { return filled_; }
 
   Checkpoint checkpoint() const { return capture_checkpoint(*world_, rng_, scene_->hash); }
   void write_checkpoint(const std::string& path) const { spudsim::write_checkpoint(path, checkpoint()); }
 
  private:
-  explicit Simulation(const Scene& scene);
+  Simulation(const Scene& scene, FillLog log);
+  // Runs every fill pass due at the World's current step.
+  void insert_due_fills();
+  void insert(std::size_t entry);
+
   const Scene* scene_;
   std::unique_ptr<World> world_;   // World is neither copyable nor movable (it owns Bullet objects)
   std::mt19937_64 rng_;
+  FillLog log_;
+  std::vector<int> filled_;                  // per fill entry: clumps inserted
+  std::vector<std::uint64_t> fill_first_id_; // per fill entry: persistent id of its first clump
+  std::vector<std::uint64_t> fill_period_;   // per fill entry: steps between passes; 0: t = 0 only
+  std::uint64_t fill_ids_end_ = 0;           // one past the last id reserved for fills
 };
 
 }  // namespace spudsim
