@@ -4,15 +4,12 @@
 #include <gtest/gtest.h>
 
 #include "verify/clump_cases.h"
+#include "test_support.h"
 
 namespace spudsim {
 namespace {
 
-TEST(ClumpTemplate, MassPropertiesMatchExactAndReferenceValues) {
-  for (const CaseResult& r : clump_mass_cases())
-    EXPECT_TRUE(r.passed()) << r.name << ": " << r.quantity << " measured " << r.measured << " expected "
-                            << r.expected << " error " << r.error();
-}
+TEST(ClumpTemplate, MassPropertiesMatchExactAndReferenceValues) { expect_all_pass(clump_mass_cases()); }
 
 TEST(ClumpTemplate, BodyFrameIsCentredAndPrincipal) {
   // Three overlapping spheres in a tilted line: the body frame must put the centre of mass at the origin

@@ -2,16 +2,10 @@
 #include <gtest/gtest.h>
 
 #include "verify/friction_cases.h"
+#include "test_support.h"
 
 namespace spudsim {
 namespace {
-
-void expect_all_pass(const CaseResults& results) {
-  ASSERT_FALSE(results.empty());
-  for (const CaseResult& r : results)
-    EXPECT_TRUE(r.passed()) << r.name << ": " << r.quantity << " measured " << r.measured << " expected "
-                            << r.expected << " error " << r.error() << " > " << r.tolerance;
-}
 
 TEST(FrictionVerification, TripodRestsBelowFrictionAngleAndSlidesAbove) { expect_all_pass(static_friction_cases()); }
 TEST(FrictionVerification, RollingResistanceDeceleratesHoldsAndReleases) { expect_all_pass(rolling_resistance_cases()); }

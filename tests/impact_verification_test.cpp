@@ -3,17 +3,10 @@
 #include <gtest/gtest.h>
 
 #include "verify/impact_cases.h"
+#include "test_support.h"
 
 namespace spudsim {
 namespace {
-
-void expect_all_pass(const CaseResults& results) {
-  ASSERT_FALSE(results.empty());
-  for (const CaseResult& r : results)
-    EXPECT_TRUE(r.passed()) << r.name << ": " << r.quantity << " measured " << r.measured << " expected "
-                            << r.expected << " error " << r.error() << " > " << r.tolerance << " ("
-                            << r.convention << ")";
-}
 
 TEST(ImpactVerification, NormalImpactMatchesHertzWithin1Percent) { expect_all_pass(normal_impact_cases()); }
 TEST(ImpactVerification, RestitutionEqualsInputWithin1Percent) { expect_all_pass(restitution_cases()); }

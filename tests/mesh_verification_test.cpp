@@ -4,15 +4,12 @@
 
 #include "verify/mesh_cases.h"
 #include "verify/test_worlds.h"
+#include "test_support.h"
 
 namespace spudsim {
 namespace {
 
-TEST(MeshVerification, AllCasesPass) {
-  for (const CaseResult& r : mesh_contact_cases())
-    EXPECT_TRUE(r.passed()) << r.name << ": " << r.quantity << " measured " << r.measured << " expected "
-                            << r.expected << " error " << r.error() << " > " << r.tolerance;
-}
+TEST(MeshVerification, AllCasesPass) { expect_all_pass(mesh_contact_cases()); }
 
 TEST(MeshVerification, FinerCupMeshKeepsExactlyTheFourGenuineContacts) {
   for (int n : {1, 3, 10}) {

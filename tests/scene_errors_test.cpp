@@ -15,24 +15,6 @@ namespace {
 
 using ::testing::HasSubstr;
 
-struct Failure {
-  std::string file;      // the scene file written
-  std::string message;   // SceneError::what()
-};
-
-// Writes `text` as a scene file and returns the SceneError it raises (fails the test if none).
-Failure error_of(const std::string& text) {
-  const std::string path = (temp_dir() / "scene.yaml").string();
-  std::ofstream(path) << text;
-  try {
-    load_scene(path);
-  } catch (const SceneError& e) {
-    return {path, e.what()};
-  }
-  ADD_FAILURE() << "no SceneError for:\n" << text;
-  return {path, ""};
-}
-
 // Lines 1-9 of every scene below; errors are placed after them.
 const std::string kHead =
     "materials:\n"                      // 1
@@ -51,13 +33,6 @@ const std::string kSimulation =
     "  duration: 0.01\n"
     "  output_interval: 0.005\n";
 
-void expect_names(const Failure& f, int line, const std::string& key, const std::string& expectation) {
-  EXPECT_THAT(f.message, HasSubstr(f.file));
-  EXPECT_THAT(f.message, HasSubstr("line " + std::to_string(line) + ":"));
-  EXPECT_THAT(f.message, HasSubstr(": " + key + ":"));
-  EXPECT_THAT(f.message, HasSubstr(expectation));
-}
-
 TEST(SceneErrors, ValidBaseSceneLoads) {
   const std::string path = (temp_dir() / "scene.yaml").string();
   std::ofstream(path) << kHead + kSimulation;
@@ -65,33 +40,33 @@ TEST(SceneErrors, ValidBaseSceneLoads) {
 }
 
 TEST(SceneErrors, UnknownKeyNamesKeyLineAndAllowedKeys) {
-  const Failure f = error_of(kHead + kSimulation + "  dtt: 1.0e-5\n");   // line 14
+  const SceneFailure f = scene_error_of(kHead + kSimulation + "  dtt: 1.0e-5\n");   // line 14
   expect_names(f, 14, "simulation.dtt", "unknown key 'dtt'");
   EXPECT_THAT(f.message, HasSubstr("dt, duration"));
 }
 
 TEST(SceneErrors, UnknownTopLevelSection) {
-  const Failure f = error_of(kHead + kSimulation + "partz: []\n");   // line 14
+  const SceneFailure f = scene_error_of(kHead + kSimulation + "partz: []\n");   // line 14
   expect_names(f, 14, "partz", "unknown key 'partz'");
 }
 
 TEST(SceneErrors, WrongTypeNamesTheValue) {
-  const Failure f = error_of(kHead + "simulation:\n  dt: 1.0e-5\n  duration: soon\n  output_interval: 0.005\n");
+  const SceneFailure f = scene_error_of(kHead + "simulation:\n  dt: 1.0e-5\n  duration: soon\n  output_interval: 0.005\n");
   expect_names(f, 12, "simulation.duration", "expected a finite number, got 'soon'");
 }
 
 TEST(SceneErrors, SequenceWhereANumberBelongs) {
-  const Failure f = error_of(kHead + "simulation:\n  dt: [1, 2]\n  duration: 1\n  output_interval: 0.005\n");
+  const SceneFailure f = scene_error_of(kHead + "simulation:\n  dt: [1, 2]\n  duration: 1\n  output_interval: 0.005\n");
   expect_names(f, 11, "simulation.dt", "expected a number, got a sequence");
 }
 
 TEST(SceneErrors, MissingKeyNamesTheMap) {
-  const Failure f = error_of(kHead + "simulation:\n  duration: 0.01\n  output_interval: 0.005\n");
+  const SceneFailure f = scene_error_of(kHead + "simulation:\n  duration: 0.01\n  output_interval: 0.005\n");
   expect_names(f, 11, "simulation.dt", "missing required key 'dt'");
 }
 
 TEST(SceneErrors, MissingMeshFileNamesTheResolvedPath) {
-  const Failure f = error_of(kHead +
+  const SceneFailure f = scene_error_of(kHead +
                              "parts:\n"                               // 10
                              "  - name: hopper\n"                     // 11
                              "    material: steel\n"                  // 12
@@ -102,7 +77,7 @@ TEST(SceneErrors, MissingMeshFileNamesTheResolvedPath) {
 }
 
 TEST(SceneErrors, NegativeRadiusNamesTheSphere) {
-  const Failure f = error_of(
+  const SceneFailure f = scene_error_of(
       "materials: paper_table4\n"
       "templates:\n"
       "  round:\n"
@@ -116,13 +91,13 @@ TEST(SceneErrors, NegativeRadiusNamesTheSphere) {
 }
 
 TEST(SceneErrors, SphereWithThreeValues) {
-  const Failure f = error_of("materials: paper_table4\ntemplates:\n  round:\n    material: potato\n"
+  const SceneFailure f = scene_error_of("materials: paper_table4\ntemplates:\n  round:\n    material: potato\n"
                              "    spheres: [[0, 0, 0]]\n" + kSimulation);
   expect_names(f, 5, "templates.round.spheres[0]", "expected a list of 4 numbers, got 3 values");
 }
 
 TEST(SceneErrors, DensityMustBePositive) {
-  const Failure f = error_of("materials:\n"
+  const SceneFailure f = scene_error_of("materials:\n"
                              "  rubber:\n"
                              "    density: 0\n"   // line 3
                              "    youngs_modulus: 5.0e6\n"
@@ -131,7 +106,7 @@ TEST(SceneErrors, DensityMustBePositive) {
 }
 
 TEST(SceneErrors, TemplateDensityMustBePositive) {
-  const Failure f = error_of("materials: paper_table4\ntemplates:\n  round:\n    material: potato\n"
+  const SceneFailure f = scene_error_of("materials: paper_table4\ntemplates:\n  round:\n    material: potato\n"
                              "    density: -5\n    spheres: [[0, 0, 0, 0.01]]\n" + kSimulation);
   expect_names(f, 5, "templates.round.density", "expected a number > 0, got -5");
 }
@@ -143,37 +118,37 @@ const std::string kInteractionHead =
     "  - pair: [potato, steel]\n";   // line 4
 
 TEST(SceneErrors, RestitutionAboveOne) {
-  const Failure f = error_of(kInteractionHead + "    restitution: 1.5\n    static_friction: 0.4\n"
+  const SceneFailure f = scene_error_of(kInteractionHead + "    restitution: 1.5\n    static_friction: 0.4\n"
                              "    rolling_friction: 0.1\n" + kSimulation);
   expect_names(f, 5, "interactions[0].restitution", "expected a coefficient of restitution in (0, 1], got 1.5");
 }
 
 TEST(SceneErrors, RestitutionZero) {
-  const Failure f = error_of(kInteractionHead + "    restitution: 0\n    static_friction: 0.4\n"
+  const SceneFailure f = scene_error_of(kInteractionHead + "    restitution: 0\n    static_friction: 0.4\n"
                              "    rolling_friction: 0.1\n" + kSimulation);
   expect_names(f, 5, "interactions[0].restitution", "in (0, 1], got 0");
 }
 
 TEST(SceneErrors, NegativeFriction) {
-  const Failure f = error_of(kInteractionHead + "    restitution: 0.5\n    static_friction: -0.1\n"
+  const SceneFailure f = scene_error_of(kInteractionHead + "    restitution: 0.5\n    static_friction: -0.1\n"
                              "    rolling_friction: 0.1\n" + kSimulation);
   expect_names(f, 6, "interactions[0].static_friction", "expected a number >= 0, got -0.1");
 }
 
 TEST(SceneErrors, NegativeRollingFriction) {
-  const Failure f = error_of(kInteractionHead + "    restitution: 0.5\n    static_friction: 0.1\n"
+  const SceneFailure f = scene_error_of(kInteractionHead + "    restitution: 0.5\n    static_friction: 0.1\n"
                              "    rolling_friction: -1\n" + kSimulation);
   expect_names(f, 7, "interactions[0].rolling_friction", "expected a number >= 0, got -1");
 }
 
 TEST(SceneErrors, NonPositiveDt) {
-  const Failure f = error_of(kHead + "simulation:\n  dt: 0\n  duration: 0.01\n  output_interval: 0.005\n");
+  const SceneFailure f = scene_error_of(kHead + "simulation:\n  dt: 0\n  duration: 0.01\n  output_interval: 0.005\n");
   expect_names(f, 11, "simulation.dt", "expected a number > 0, got 0");
 }
 
 TEST(SceneErrors, DtPastTheRayleighLimit) {
   // Rayleigh time of a 10 mm potato sphere: about 9.1e-4 s; 40 % of it is 3.6e-4 s.
-  const Failure f = error_of(kHead + "simulation:\n  dt: 5.0e-4\n  duration: 0.01\n  output_interval: 0.005\n");
+  const SceneFailure f = scene_error_of(kHead + "simulation:\n  dt: 5.0e-4\n  duration: 0.01\n  output_interval: 0.005\n");
   expect_names(f, 11, "simulation.dt", "expected dt <= 0.000363");
   EXPECT_THAT(f.message, HasSubstr("Rayleigh time 0.000907"));
 }
@@ -186,30 +161,30 @@ TEST(SceneErrors, RaisedRayleighFractionAcceptsLargerDt) {
 }
 
 TEST(SceneErrors, UnknownMaterialListsTheKnownOnes) {
-  const Failure f = error_of("materials: paper_table4\ntemplates:\n  round:\n    material: rubber\n"
+  const SceneFailure f = scene_error_of("materials: paper_table4\ntemplates:\n  round:\n    material: rubber\n"
                              "    spheres: [[0, 0, 0, 0.01]]\n" + kSimulation);
   expect_names(f, 4, "templates.round.material", "unknown material 'rubber'; expected potato, steel or plastic");
 }
 
 TEST(SceneErrors, MissingInteractionPair) {
-  const Failure f = error_of("materials:\n  rubber: {density: 1100, youngs_modulus: 5.0e6, poisson_ratio: 0.45}\n"
+  const SceneFailure f = scene_error_of("materials:\n  rubber: {density: 1100, youngs_modulus: 5.0e6, poisson_ratio: 0.45}\n"
                              "templates:\n  ball:\n    material: rubber\n    spheres: [[0, 0, 0, 0.01]]\n" +
                              kSimulation);
   expect_names(f, 5, "templates.ball.material", "no interaction between materials 'rubber' and 'rubber'");
 }
 
 TEST(SceneErrors, UnknownChoice) {
-  const Failure f = error_of(kHead + kSimulation + "  contact:\n    rolling_model: edm\n");
+  const SceneFailure f = scene_error_of(kHead + kSimulation + "  contact:\n    rolling_model: edm\n");
   expect_names(f, 15, "simulation.contact.rolling_model", "expected edem or liggghts, got 'edm'");
 }
 
 TEST(SceneErrors, DuplicateKey) {
-  const Failure f = error_of(kHead + kSimulation + "  dt: 2.0e-5\n");
+  const SceneFailure f = scene_error_of(kHead + kSimulation + "  dt: 2.0e-5\n");
   expect_names(f, 14, "simulation.dt", "duplicate key 'dt'");
 }
 
 TEST(SceneErrors, YamlSyntaxErrorHasALine) {
-  const Failure f = error_of(kHead + "simulation: {dt: 1.0e-5, duration: [0.01\n");
+  const SceneFailure f = scene_error_of(kHead + "simulation: {dt: 1.0e-5, duration: [0.01\n");
   EXPECT_THAT(f.message, HasSubstr(f.file));
   EXPECT_THAT(f.message, HasSubstr("line "));
   EXPECT_THAT(f.message, HasSubstr("YAML syntax error"));
@@ -238,13 +213,13 @@ TEST(SceneErrors, ExposesFileLineAndKey) {
 }
 
 TEST(SceneErrors, PartWithTwoMeshKinds) {
-  const Failure f = error_of(kHead + "parts:\n  - name: a\n    material: steel\n"
+  const SceneFailure f = scene_error_of(kHead + "parts:\n  - name: a\n    material: steel\n"
                              "    mesh: {box: {lo: [0, 0, 0], hi: [1, 1, 1]}, rectangle: {size: [1, 1]}}\n" + kSimulation);
   expect_names(f, 13, "parts[0].mesh", "expected exactly one of file, box or rectangle");
 }
 
 TEST(SceneErrors, FillInsideParticlesPointsToTheFillSection) {
-  const Failure f = error_of(kHead + "particles:\n  - fill: {template: round}\n" + kSimulation);
+  const SceneFailure f = scene_error_of(kHead + "particles:\n  - fill: {template: round}\n" + kSimulation);
   expect_names(f, 11, "particles[0].fill", "belongs in the top-level `fill:` section");
 }
 

@@ -305,28 +305,6 @@ TEST(SceneFill, StoppedAndRestartedRunEndsWithTheSameCheckpointBytes) {
 
 // ---- bad inputs ----
 
-struct Failure {
-  std::string file, message;
-};
-
-Failure error_of(const std::string& text) {
-  const std::string path = write_file(temp_dir(), "scene.yaml", text);
-  try {
-    load_scene(path);
-  } catch (const SceneError& e) {
-    return {path, e.what()};
-  }
-  ADD_FAILURE() << "no SceneError for:\n" << text;
-  return {path, ""};
-}
-
-void expect_names(const Failure& f, int line, const std::string& key, const std::string& expectation) {
-  EXPECT_THAT(f.message, HasSubstr(f.file));
-  EXPECT_THAT(f.message, HasSubstr("line " + std::to_string(line) + ":"));
-  EXPECT_THAT(f.message, HasSubstr(": " + key + ":"));
-  EXPECT_THAT(f.message, HasSubstr(expectation));
-}
-
 // Entry lines: 16 template, 17 count, 18 region, then the extra keys from line 19.
 std::string entry(const std::string& count, const std::string& region, const std::string& extra = "",
                   const std::string& name = "tri") {
@@ -335,51 +313,51 @@ std::string entry(const std::string& count, const std::string& region, const std
 const std::string kRegion = "{lo: [-0.035, -0.035, 0.0], hi: [0.035, 0.035, 0.3]}";
 
 TEST(SceneFillErrors, UnknownKey) {
-  expect_names(error_of(entry("5", kRegion, "    evry: 0.1\n")), 19, "fill[0].evry",
+  expect_names(scene_error_of(entry("5", kRegion, "    evry: 0.1\n")), 19, "fill[0].evry",
                "unknown key 'evry'; expected template, count, region, velocity, every, until, overlap_by_spheres or "
                "max_attempts");
 }
 
 TEST(SceneFillErrors, CountBelowOne) {
-  expect_names(error_of(entry("0", kRegion)), 17, "fill[0].count", "expected a whole number in [1, 100000000], got 0");
-  expect_names(error_of(entry("2.5", kRegion)), 17, "fill[0].count", "2.5");
+  expect_names(scene_error_of(entry("0", kRegion)), 17, "fill[0].count", "expected a whole number in [1, 100000000], got 0");
+  expect_names(scene_error_of(entry("2.5", kRegion)), 17, "fill[0].count", "2.5");
 }
 
 TEST(SceneFillErrors, RegionLoNotBelowHi) {
-  expect_names(error_of(entry("5", "{lo: [0, 0, 0.3], hi: [0.035, 0.035, 0.0]}")), 18, "fill[0].region",
+  expect_names(scene_error_of(entry("5", "{lo: [0, 0, 0.3], hi: [0.035, 0.035, 0.0]}")), 18, "fill[0].region",
                "expected lo < hi in every coordinate");
 }
 
 TEST(SceneFillErrors, RegionTooSmallForOneClump) {
-  const Failure f = error_of(entry("5", "{lo: [0, 0, 0], hi: [0.02, 0.2, 0.2]}"));
+  const SceneFailure f = scene_error_of(entry("5", "{lo: [0, 0, 0], hi: [0.02, 0.2, 0.2]}"));
   expect_names(f, 18, "fill[0].region", "a region of 0.02 x 0.2 x 0.2 m cannot hold one 'tri' clump");
   EXPECT_THAT(f.message, HasSubstr("needs 0.0"));
 }
 
 TEST(SceneFillErrors, UnknownTemplate) {
-  expect_names(error_of(entry("5", kRegion, "", "tater")), 16, "fill[0].template",
+  expect_names(scene_error_of(entry("5", kRegion, "", "tater")), 16, "fill[0].template",
                "unknown template 'tater'; expected tri");
 }
 
 TEST(SceneFillErrors, EveryMustBePositive) {
-  expect_names(error_of(entry("5", kRegion, "    every: 0\n")), 19, "fill[0].every", "expected a number > 0, got 0");
-  expect_names(error_of(entry("5", kRegion, "    every: -0.1\n")), 19, "fill[0].every", "expected a number > 0");
+  expect_names(scene_error_of(entry("5", kRegion, "    every: 0\n")), 19, "fill[0].every", "expected a number > 0, got 0");
+  expect_names(scene_error_of(entry("5", kRegion, "    every: -0.1\n")), 19, "fill[0].every", "expected a number > 0");
 }
 
 TEST(SceneFillErrors, OtherValues) {
-  expect_names(error_of(entry("5", kRegion, "    until: -1\n")), 19, "fill[0].until", "expected a number >= 0");
-  expect_names(error_of(entry("5", kRegion, "    max_attempts: 0\n")), 19, "fill[0].max_attempts",
+  expect_names(scene_error_of(entry("5", kRegion, "    until: -1\n")), 19, "fill[0].until", "expected a number >= 0");
+  expect_names(scene_error_of(entry("5", kRegion, "    max_attempts: 0\n")), 19, "fill[0].max_attempts",
                "expected a whole number in [1, 1000000], got 0");
-  expect_names(error_of(entry("5", kRegion, "    velocity: [0, 0]\n")), 19, "fill[0].velocity", "3 numbers");
-  expect_names(error_of(entry("5", kRegion, "    overlap_by_spheres: maybe\n")), 19, "fill[0].overlap_by_spheres",
+  expect_names(scene_error_of(entry("5", kRegion, "    velocity: [0, 0]\n")), 19, "fill[0].velocity", "3 numbers");
+  expect_names(scene_error_of(entry("5", kRegion, "    overlap_by_spheres: maybe\n")), 19, "fill[0].overlap_by_spheres",
                "maybe");
-  expect_names(error_of(kHead + "  - {template: tri, count: 5}\n"), 16, "fill[0].region",
+  expect_names(scene_error_of(kHead + "  - {template: tri, count: 5}\n"), 16, "fill[0].region",
                "missing required key 'region'");
-  expect_names(error_of(kHead + "  template: tri\n"), 16, "fill", "sequence");
+  expect_names(scene_error_of(kHead + "  template: tri\n"), 16, "fill", "sequence");
 }
 
 TEST(SceneFillErrors, FillInsideParticlesPointsToTheSection) {
-  expect_names(error_of(kHead + "  - {template: tri, count: 1, region: " + kRegion + "}\n" +
+  expect_names(scene_error_of(kHead + "  - {template: tri, count: 1, region: " + kRegion + "}\n" +
                         "particles:\n  - fill: {template: tri}\n"),   // line 18
                18, "particles[0].fill", "belongs in the top-level `fill:` section");
 }
