@@ -130,7 +130,7 @@ TEST(CheckpointFormat, RestoreChecksTemplatesAndDt) {
     bad.clumps[0].template_id = 7;
     World world(scene.model);
     try {
-      restore_checkpoint(bad, scene.hash, world, rng, "ck.bin");
+      restore_checkpoint(bad, scene.state_hash, world, rng, "ck.bin");
       FAIL() << "no CheckpointError";
     } catch (const CheckpointError& e) {
       EXPECT_THAT(e.what(), HasSubstr("ck.bin: clump 0 has template id 7, the scene has 1 templates"));
@@ -140,7 +140,7 @@ TEST(CheckpointFormat, RestoreChecksTemplatesAndDt) {
     Checkpoint bad = c;
     bad.dt = 2e-5;
     World world(scene.model);
-    EXPECT_THROW(restore_checkpoint(bad, scene.hash, world, rng, "ck.bin"), CheckpointError);
+    EXPECT_THROW(restore_checkpoint(bad, scene.state_hash, world, rng, "ck.bin"), CheckpointError);
   }
 }
 

@@ -157,8 +157,7 @@ TEST(CheckpointRestart, CheckpointOfADifferentSceneIsRefused) {
   run(sim, 10);
   const std::string path = (dir / "checkpoint.bin").string();
   sim.write_checkpoint(path);
-  const Scene other = load_scene(scene_file(dir), {"interactions=[{pair: [potato, potato], restitution: 0.5, "
-                                                   "static_friction: 0.5, rolling_friction: 0.0}]"});
+  const Scene other = load_scene(scene_file(dir), {"simulation.gravity=[0, 0, -5]"});
   try {
     Simulation::from_checkpoint(other, path);
     FAIL() << "no CheckpointError";
@@ -167,6 +166,25 @@ TEST(CheckpointRestart, CheckpointOfADifferentSceneIsRefused) {
   }
   // A longer duration is the same scene: a run may be extended.
   EXPECT_NO_THROW(Simulation::from_checkpoint(load_scene(scene_file(dir), {"simulation.duration=1"}), path));
+}
+
+// One filled checkpoint serves every run of a sweep: contact parameters may change, and the continued
+// run then feels them.
+TEST(CheckpointRestart, CheckpointServesASweepOfContactParameters) {
+  const auto dir = temp_dir();
+  const Scene scene = load_scene(scene_file(dir));
+  Simulation sim = Simulation::from_scene(scene);
+  run(sim, 10);
+  const std::string path = (dir / "checkpoint.bin").string();
+  sim.write_checkpoint(path);
+  const Scene sweep = load_scene(scene_file(dir), {"interactions=[{pair: [potato, potato], restitution: 0.5, "
+                                                   "static_friction: 0.1, rolling_friction: 0.0}]",
+                                                   "simulation.contact.coulomb_cap=total_tangential"});
+  EXPECT_NE(sweep.hash, scene.hash);
+  EXPECT_EQ(sweep.state_hash, scene.state_hash);
+  Simulation continued = Simulation::from_checkpoint(sweep, path);
+  EXPECT_EQ(continued.world().model().materials.interaction(0, 0).static_friction, 0.1);
+  EXPECT_EQ(continued.world().particles().position, sim.world().particles().position);
 }
 
 // The whole `spudsim run` loop: stopped by the signal flag part way, then restarted from its checkpoint,

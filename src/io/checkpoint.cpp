@@ -171,7 +171,8 @@ void restore_checkpoint(const Checkpoint& c, std::uint64_t scene_hash, World& wo
                         const std::string& source) {
   if (c.scene_hash != scene_hash)
     throw CheckpointError(source + ": written by a different scene (scene hash " + hex(c.scene_hash) +
-                          ", this scene " + hex(scene_hash) + "); only duration and output settings may change");
+                          ", this scene " + hex(scene_hash) + "); only materials, interactions, contact options, "
+                          "duration and output settings may change");
   if (c.dt != world.model().dt)
     throw CheckpointError(source + ": written with dt = " + std::to_string(c.dt) + " s, the scene has " +
                           std::to_string(world.model().dt) + " s");

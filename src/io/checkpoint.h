@@ -41,7 +41,7 @@ struct ClumpRecord {
 };
 
 struct Checkpoint {
-  std::uint64_t scene_hash = 0;   // Scene::hash of the scene that wrote it
+  std::uint64_t scene_hash = 0;   // Scene::state_hash of the scene that wrote it
   double time = 0.0;              // s
   std::uint64_t step = 0;
   std::uint64_t next_id = 0;      // persistent id the next added clump gets

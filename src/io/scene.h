@@ -104,6 +104,11 @@ struct Scene {
   // output_interval and checkpoint_interval, so a restart may extend a run) and the parts' meshes.
   // A checkpoint is only restored into a scene with the same hash.
   std::uint64_t hash = 0;
+  // The same without `materials`, `interactions` and `simulation.contact`: what a checkpoint's state
+  // depends on (clump shapes, parts and their motion, fills, dt, gravity, seed). A checkpoint is restored
+  // into any scene with the same state hash, so one filled seed box serves every run of a friction or
+  // restitution sweep; results are appended only to a file of the identical scene (`hash`).
+  std::uint64_t state_hash = 0;
 };
 
 // Reads and checks a scene file; `overrides` are "key.path[i].leaf=value" strings applied before parsing.

@@ -24,10 +24,17 @@ std::string read_text(const std::string& path) {
 
 // What determines the dynamics: the effective YAML minus the keys that only say how long to run and how
 // often to write, plus the mesh geometry (a mesh file can change without the scene text changing).
-std::uint64_t scene_hash(const YAML::Node& root, const Model& model) {
+// With `contact_parameters` false, materials, interactions and contact conventions are left out too (the
+// state hash: see Scene::state_hash).
+std::uint64_t scene_hash(const YAML::Node& root, const Model& model, bool contact_parameters) {
   YAML::Node copy = YAML::Clone(root);
   if (copy["simulation"].IsMap())
     for (const char* key : {"duration", "output_interval", "checkpoint_interval"}) copy["simulation"].remove(key);
+  if (!contact_parameters) {
+    copy.remove("materials");
+    copy.remove("interactions");
+    if (copy["simulation"].IsMap()) copy["simulation"].remove("contact");
+  }
   Fnv1a h;
   h.text(YAML::Dump(copy));
   for (const KinematicPart& part : model.parts) {
@@ -69,7 +76,8 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& overri
   if (const auto p = top.get("particles")) scene.particles = read_particles(*p, scene.model);
   if (const auto f = top.get("fill")) scene.fills = read_fills(*f, scene.model);
   read_simulation(top.at("simulation"), scene.model, scene.run);
-  scene.hash = scene_hash(root, scene.model);
+  scene.hash = scene_hash(root, scene.model, true);
+  scene.state_hash = scene_hash(root, scene.model, false);
   return scene;
 }
 

@@ -52,7 +52,7 @@ Simulation Simulation::from_scene(const Scene& scene, FillLog log) {
 
 Simulation Simulation::from_checkpoint(const Scene& scene, const std::string& checkpoint_path, FillLog log) {
   Simulation s(scene, std::move(log));
-  restore_checkpoint(read_checkpoint(checkpoint_path), scene.hash, *s.world_, s.rng_, checkpoint_path);
+  restore_checkpoint(read_checkpoint(checkpoint_path), scene.state_hash, *s.world_, s.rng_, checkpoint_path);
   if (!scene.fills.empty() && s.world_->next_id() < s.fill_ids_end_)
     throw CheckpointError(checkpoint_path + ": its next clump id " + std::to_string(s.world_->next_id()) +
                           " is below the ids reserved for the scene's fill: entries (up to " +

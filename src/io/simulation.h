@@ -68,7 +68,7 @@ class Simulation {
   // Clumps inserted so far by each Scene::fills entry.
   const std::vector<int>& filled() const { return filled_; }
 
-  Checkpoint checkpoint() const { return capture_checkpoint(*world_, rng_, scene_->hash); }
+  Checkpoint checkpoint() const { return capture_checkpoint(*world_, rng_, scene_->state_hash); }
   void write_checkpoint(const std::string& path) const { spudsim::write_checkpoint(path, checkpoint()); }
 
  private:
