@@ -15,6 +15,7 @@
 #include "bench.h"
 #include "core/packing.h"
 #include "core/world.h"
+#include "verify/test_worlds.h"
 
 namespace spudsim::bench {
 
@@ -75,12 +76,7 @@ Model heap_model(const HeapOptions& o) {
   m.materials.set_interaction(steel, steel, Interaction{0.71, 0.445, 0.269});
 
   // heap_ms.in's particletemplate/multisphere: two rows of 5 spheres along x at y = -+5.5 mm.
-  const double xs[5] = {-0.024, -0.012, 0.0, 0.012, 0.024};
-  const double rs[5] = {0.021, 0.028, 0.0315, 0.028, 0.021};
-  std::vector<Sphere> spheres;
-  for (double y : {-0.0055, 0.0055})
-    for (int i = 0; i < 5; ++i) spheres.push_back(Sphere{Vec3(xs[i], y, 0.0), rs[i]});
-  m.templates.push_back(make_clump_template("heap_ms", spheres, 1048.0, potato));
+  m.templates.push_back(make_clump_template("heap_ms", reference_potato_spheres(), 1048.0, potato));
 
   // Steel box: floor z = 0 and four side walls, as flat two-triangle rectangles (LIGGGHTS: primitive planes).
   const Quat about_y(Eigen::AngleAxisd(M_PI / 2, Vec3::UnitY()));    // local z -> world x, local x -> world -z

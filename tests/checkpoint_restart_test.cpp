@@ -59,6 +59,16 @@ void run(Simulation& sim, int steps) {
   for (int i = 0; i < steps; ++i) sim.world().step();
 }
 
+// Runs the scene in `dir` for `steps` steps and writes its checkpoint there; returns the path.
+std::string checkpoint_after(const std::filesystem::path& dir, int steps) {
+  const Scene scene = load_scene(scene_file(dir));   // outlives `sim`, which refers to it
+  Simulation sim = Simulation::from_scene(scene);
+  run(sim, steps);
+  const std::string path = (dir / "checkpoint.bin").string();
+  sim.write_checkpoint(path);
+  return path;
+}
+
 template <typename T>
 bool same_bits(const T& a, const T& b) { return std::memcmp(&a, &b, sizeof(T)) == 0; }
 
@@ -144,7 +154,8 @@ TEST(CheckpointRestart, SameSceneTwiceIsBitIdentical) {
   const auto dir = temp_dir();
   const Scene scene = load_scene(scene_file(dir));
   Simulation a = Simulation::from_scene(scene);
-  Simulation b = Simulation::from_scene(load_scene(scene_file(dir)));
+  const Scene scene_b = load_scene(scene_file(dir));
+  Simulation b = Simulation::from_scene(scene_b);
   run(a, kN + kM);
   run(b, kN + kM);
   expect_identical(a.world(), b.world());
@@ -152,11 +163,7 @@ TEST(CheckpointRestart, SameSceneTwiceIsBitIdentical) {
 
 TEST(CheckpointRestart, CheckpointOfADifferentSceneIsRefused) {
   const auto dir = temp_dir();
-  const Scene scene = load_scene(scene_file(dir));
-  Simulation sim = Simulation::from_scene(scene);
-  run(sim, 10);
-  const std::string path = (dir / "checkpoint.bin").string();
-  sim.write_checkpoint(path);
+  const std::string path = checkpoint_after(dir, 10);
   const Scene other = load_scene(scene_file(dir), {"simulation.gravity=[0, 0, -5]"});
   try {
     Simulation::from_checkpoint(other, path);
@@ -165,26 +172,28 @@ TEST(CheckpointRestart, CheckpointOfADifferentSceneIsRefused) {
     EXPECT_THAT(e.what(), ::testing::HasSubstr(path + ": written by a different scene"));
   }
   // A longer duration is the same scene: a run may be extended.
-  EXPECT_NO_THROW(Simulation::from_checkpoint(load_scene(scene_file(dir), {"simulation.duration=1"}), path));
+  const Scene longer = load_scene(scene_file(dir), {"simulation.duration=1"});
+  EXPECT_NO_THROW(Simulation::from_checkpoint(longer, path));
 }
 
-// One filled checkpoint serves every run of a sweep: contact parameters may change, and the continued
-// run then feels them.
+// One filled checkpoint serves every run of a sweep: contact parameters may change, the state is
+// restored as saved, and the continued run then follows the new parameters.
 TEST(CheckpointRestart, CheckpointServesASweepOfContactParameters) {
   const auto dir = temp_dir();
+  const std::string path = checkpoint_after(dir, 10);
   const Scene scene = load_scene(scene_file(dir));
-  Simulation sim = Simulation::from_scene(scene);
-  run(sim, 10);
-  const std::string path = (dir / "checkpoint.bin").string();
-  sim.write_checkpoint(path);
   const Scene sweep = load_scene(scene_file(dir), {"interactions=[{pair: [potato, potato], restitution: 0.5, "
                                                    "static_friction: 0.1, rolling_friction: 0.0}]",
                                                    "simulation.contact.coulomb_cap=total_tangential"});
   EXPECT_NE(sweep.hash, scene.hash);
   EXPECT_EQ(sweep.state_hash, scene.state_hash);
+  Simulation same = Simulation::from_checkpoint(scene, path);
   Simulation continued = Simulation::from_checkpoint(sweep, path);
   EXPECT_EQ(continued.world().model().materials.interaction(0, 0).static_friction, 0.1);
-  EXPECT_EQ(continued.world().particles().position, sim.world().particles().position);
+  EXPECT_EQ(continued.world().particles().position, same.world().particles().position);
+  run(same, 3000);        // the clumps land on each other within these 0.03 s
+  run(continued, 3000);
+  EXPECT_NE(continued.world().particles().position, same.world().particles().position);
 }
 
 // The whole `spudsim run` loop: stopped by the signal flag part way, then restarted from its checkpoint,

@@ -54,6 +54,9 @@ class Simulation {
   // A restart: the checkpoint's state in a World of the same scene (checked by hash); fill counters
   // from the clump ids. Throws CheckpointError.
   static Simulation from_checkpoint(const Scene& scene, const std::string& checkpoint_path, FillLog log = {});
+  // A Simulation refers to its Scene, so a temporary one would dangle: refuse it at compile time.
+  static Simulation from_scene(Scene&&, FillLog = {}) = delete;
+  static Simulation from_checkpoint(Scene&&, const std::string&, FillLog = {}) = delete;
 
   // One step: World::step(), then the fill passes due at the new time (between steps, never inside
   // World::step). Scenes with `fill:` must be advanced with this, not world().step(). Throws FillError.
