@@ -69,6 +69,15 @@ TEST(DeviceRun, OneSeedPassesEveryStage) {
   // It lands behind the outlet's position in the ground frame, the machine having moved on.
   EXPECT_GT(d.landing_time, d.time);
   EXPECT_GT(d.ground_x, device.forward_speed() * d.time - 0.5);
+  // Its impacts: against the spoons and boxes only (it is alone), none harder than a fall from the top
+  // of the device (sprocket II at 0.86 m, 1 m taken) at the chain speed on top.
+  const std::vector<ImpactTotals> impacts = sim.impacts().totals();
+  ASSERT_EQ(impacts.size(), 1u);
+  EXPECT_GE(impacts[0].part_impacts, 2);
+  EXPECT_EQ(impacts[0].part_impacts, impacts[0].impacts);
+  const double mass = sim.world().model().templates[0].mass;
+  EXPECT_GT(impacts[0].max_energy, 0.0);
+  EXPECT_LT(impacts[0].max_energy, mass * (9.81 * 1.0 + 0.5 * 0.6 * 0.6));
 }
 
 TEST(DeviceRun, SpoonCountThatDoesNotFitTheChainNamesTheKey) {

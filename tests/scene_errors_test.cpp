@@ -45,6 +45,11 @@ TEST(SceneErrors, UnknownKeyNamesKeyLineAndAllowedKeys) {
   EXPECT_THAT(f.message, HasSubstr("dt, duration"));
 }
 
+TEST(SceneErrors, NegativeImpactSpeedFloorNamesTheKey) {
+  const SceneFailure f = scene_error_of(kHead + kSimulation + "  impact_speed_floor: -0.05\n");   // line 14
+  expect_names(f, 14, "simulation.impact_speed_floor", "expected a number >= 0, got -0.05");
+}
+
 TEST(SceneErrors, UnknownTopLevelSection) {
   const SceneFailure f = scene_error_of(kHead + kSimulation + "partz: []\n");   // line 14
   expect_names(f, 14, "partz", "unknown key 'partz'");

@@ -11,6 +11,7 @@
 #include "device/metering_indices.h"
 #include "device/spacing_indices.h"
 #include "io/hdf5_handle.h"
+#include "io/impact_results.h"
 #include "io/version.h"
 
 namespace spudsim {
@@ -129,7 +130,7 @@ void write_device_group(hid_t file, const MeteringSensors& sensors) {
 }
 
 void write_summary_json(const std::string& path, const Scene& scene, const MeteringSensors& sensors,
-                        const RunTotals& totals) {
+                        const RunTotals& totals, const ImpactRecorder* impacts) {
   nlohmann::ordered_json j;
   j["scene"] = scene.file;
   j["seed"] = scene.run.seed;
@@ -171,6 +172,8 @@ void write_summary_json(const std::string& path, const Scene& scene, const Meter
     }
   j["deliveries"] = sensors.deliveries().size();
   j["lost"] = sensors.lost();
+  if (impacts != nullptr)
+    j["impacts"] = impact_summary_json(summarize_impacts(impacts->totals()), impacts->speed_floor());
 
   const std::vector<int> seeds = sensors.delivered_per_passage();
   j["seeds_per_passage"] = seeds;

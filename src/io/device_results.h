@@ -17,6 +17,7 @@
 
 #include <hdf5.h>
 
+#include "core/impact_recorder.h"
 #include "device/metering_sensors.h"
 #include "io/scene.h"
 
@@ -34,9 +35,10 @@ struct RunTotals {
 // summary.json: scene, seed, version, wall time; the stage table's totals; D, M1 and multiple rate of the
 // complete passages (Eqs 20-21) with a block-bootstrap 95 % interval (one run cannot give a replicate
 // interval: `spudsim sweep` runs replicates); mean seeds picked per large spoon; the bed's bulk density
-// at t = 1 s; the ISO 7256-1 spacing indices of the landing positions.
+// at t = 1 s; the ISO 7256-1 spacing indices of the landing positions; with `impacts`, the distribution
+// of the impact energies the potatoes received (impact_results.h).
 void write_summary_json(const std::string& path, const Scene& scene, const MeteringSensors& sensors,
-                        const RunTotals& totals);
+                        const RunTotals& totals, const ImpactRecorder* impacts = nullptr);
 
 // results.xdmf next to results.h5: a temporal collection of the frames' particle positions, with
 // velocity, angular velocity, id and template id as attributes.

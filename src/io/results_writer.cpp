@@ -1,6 +1,7 @@
 #include "io/results_writer.h"
 
 #include "io/device_results.h"
+#include "io/impact_results.h"
 
 #include <cstdio>
 
@@ -182,6 +183,12 @@ void ResultsWriter::write_frame(const World& world) {
 void ResultsWriter::write_device(const MeteringSensors& sensors) {
   if (!file_.valid()) throw Hdf5Error("HDF5: " + path_ + " is closed");
   write_device_group(file_.get(), sensors);
+  H5Fflush(file_.get(), H5F_SCOPE_GLOBAL);
+}
+
+void ResultsWriter::write_impacts(const ImpactRecorder& impacts) {
+  if (!file_.valid()) throw Hdf5Error("HDF5: " + path_ + " is closed");
+  write_impacts_group(file_.get(), impacts);
   H5Fflush(file_.get(), H5F_SCOPE_GLOBAL);
 }
 

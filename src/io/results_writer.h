@@ -16,6 +16,8 @@
 //                          angular_velocity (n x 3) rad/s, and a group parts/ with position (p x 3) m,
 //                          orientation (p x 4), force (p x 3) N and torque (p x 3) N m about the part
 //                          position, both summed over the last step's contacts.
+//   /impacts               every run, at its end: the impacts each clump received (impact_results.h)
+//   /device                metering runs, at their end: sensors and stage table (device_results.h)
 //
 // Why a group per frame rather than extendible datasets: the number of particles will change during a run
 // (fill, sinks), which extendible (frames x n x 3) datasets cannot hold without an offsets index; a group
@@ -27,6 +29,7 @@
 #include <cstdint>
 #include <string>
 
+#include "core/impact_recorder.h"
 #include "core/world.h"
 #include "device/metering_sensors.h"
 #include "io/hdf5_handle.h"
@@ -52,6 +55,8 @@ class ResultsWriter {
   std::size_t frames() const { return frames_; }
   // Writes (or replaces) the /device group of a metering run (device_results.h) and flushes.
   void write_device(const MeteringSensors& sensors);
+  // Writes (or replaces) the /impacts group (impact_results.h) and flushes.
+  void write_impacts(const ImpactRecorder& impacts);
   const std::string& path() const { return path_; }
   // Closes the file; later writes throw. Idempotent.
   void close();

@@ -78,13 +78,15 @@ RunSummary run_scene(const Scene& scene, const RunOptions& options) {
   sim.write_checkpoint(summary.checkpoint_path);   // at the end, or where a stop request left the run
   summary.last_step = world.step_count();
   summary.frames = results.frames();
+  results.write_impacts(sim.impacts());
   if (const MeteringSensors* sensors = sim.sensors()) {
     // The outputs a metering run adds; written also when a stop request ended the run early.
     results.write_device(*sensors);
     summary.summary_path = (std::filesystem::path(options.out_dir) / "summary.json").string();
     write_summary_json(summary.summary_path, scene, *sensors,
                        RunTotals{summary.wall_seconds, world.stage_times(), summary.last_step - summary.first_step,
-                                 summary.interrupted});
+                                 summary.interrupted},
+                       &sim.impacts());
   }
   results.close();
   if (sim.sensors()) {

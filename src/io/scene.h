@@ -88,6 +88,10 @@
 //       every: s                    optional: insert again at this interval until `count` are in (LIGGGHTS
 //                                   insert/pack insert_every); without it, one pass at t = 0
 //       until: s                    optional: no pass after this time (default: none)
+//       top_up: {keep: N, zone: {lo: [x, y, z], hi: [x, y, z]}, every: s, from: s}   optional: from `from`
+//                                   (default 0), every `every`, insert into `region` as many clumps as the
+//                                   zone (m) lacks of `keep` (centres counted, any template): keeps a seed
+//                                   box's fill level in a long run (TopUpSpec)
 //       overlap_by_spheres: false   optional: test the clumps' own spheres, not their bounding spheres
 //       max_attempts: 500           optional: candidates per clump still wanted, per pass (LIGGGHTS maxattempt)
 //     Passes run at t = 0 and every `every` (rounded to whole steps) while the entry has fewer than `count`
@@ -103,6 +107,7 @@
 //     max_rayleigh_fraction: 0.4      broadphase_margin: 0.002 m
 //     restart_jitter: 0 m/s           velocity kick at a restart, seeded by `seed` (replicates from one
 //                                     checkpoint); `seed` and this are not part of the state hash
+//     impact_speed_floor: 0.05 m/s    slower contact onsets are not counted as impacts (an output only)
 //     contact: {coulomb_cap: tangential_spring|total_tangential, friction_load: compressive_only|absolute_normal,
 //               clip_attractive_normal: false, rolling_model: edem|liggghts}   (each optional; defaults first)
 // Every error (unknown key, wrong type, missing key, missing mesh, value out of range, dt past the Rayleigh
@@ -131,6 +136,10 @@ struct RunSettings {
   // drawn from a generator seeded by `seed` (not the checkpoint's stream): replicate runs from one
   // filled checkpoint (--restart ... --set simulation.seed=K). 0: the restart continues bit for bit.
   double restart_jitter = 0.0;
+  // m/s: contacts that begin at a slower normal approach are settling, not impacts (impact_recorder.h).
+  // 0.05 m/s is the approach of a fall of 0.13 mm: far below any bruising drop, well above the rattle of
+  // a settled bed (its mean speeds are ~1e-3 m/s).
+  double impact_speed_floor = 0.05;
 };
 
 // What was read for one part's mesh, for the run report.
@@ -156,6 +165,18 @@ struct TemplateFillReport {
 // One `fill:` entry: clumps of one template (or a mix) placed at random in a box by random_packing, at
 // t = 0 and then every `every` seconds while fewer than `count` are in and t <= until (Simulation does
 // the passes).
+// A factory's top-up (EDEM's "dynamic factory" with a target population): every `every`, from `from`, the
+// clumps whose centres lie in `zone` (any template) are counted, and if fewer than `keep`, the missing
+// ones are inserted into the entry's region, drawn as the entry draws. Top-up clumps take ids after every
+// reserved block (World::next_id) and do not count towards the entry's `count`. The decision is a
+// function of the state at a whole step, so a restart continues it bit for bit.
+struct TopUpSpec {
+  int keep = 0;                           // clumps wanted in the zone, >= 1
+  Vec3 zone_lo = Vec3::Zero(), zone_hi = Vec3::Zero();   // m, world box
+  double every = 0.0;                     // s, > 0 (rounded to whole steps)
+  double from = 0.0;                      // s, first time a top-up may run
+};
+
 struct FillSpec {
   int template_id = 0;                    // index into Model::templates (a mix: its first template)
   // A template mix (`templates:`, or a `template:` with size variants): each clump's template is drawn
@@ -172,6 +193,7 @@ struct FillSpec {
   double until = std::numeric_limits<double>::infinity();   // s, last time a pass may run
   bool overlap_by_spheres = false;        // PackingRequest::overlap_by_spheres
   int max_attempts = 500;                 // candidates per clump still wanted, in each pass
+  std::optional<TopUpSpec> top_up;        // keep a zone's population during long runs
 };
 
 struct Scene {

@@ -74,13 +74,28 @@ void read_fill_templates(const Field& f, const Model& model, FillSpec& s) {
   s.label = label.str();
 }
 
+TopUpSpec read_top_up(const Field& f) {
+  f.allow_only({"keep", "zone", "every", "from"});
+  TopUpSpec t;
+  t.keep = read_count(f.at("keep"), 100000000);
+  const Field zone = f.at("zone");
+  zone.allow_only({"lo", "hi"});
+  t.zone_lo = zone.at("lo").vec3();   // m
+  t.zone_hi = zone.at("hi").vec3();   // m
+  if (!(t.zone_lo.array() < t.zone_hi.array()).all()) zone.fail("expected lo < hi in every coordinate");
+  t.every = f.at("every").positive();                                      // s
+  if (const auto from = f.get("from")) t.from = from->non_negative();      // s
+  return t;
+}
+
 FillSpec read_fill(const Field& f, const Model& model) {
   // A mix entry lists `templates` among its keys; a single-template entry's message stays as it was.
   if (f.has("templates"))
     f.allow_only({"templates", "template", "count", "region", "velocity", "every", "until", "overlap_by_spheres",
-                  "max_attempts"});
+                  "max_attempts", "top_up"});
   else
-    f.allow_only({"template", "count", "region", "velocity", "every", "until", "overlap_by_spheres", "max_attempts"});
+    f.allow_only({"template", "count", "region", "velocity", "every", "until", "overlap_by_spheres", "max_attempts",
+                  "top_up"});
   FillSpec s;
   read_fill_templates(f, model, s);
   // The largest bounding sphere the entry can insert sets the smallest region.
@@ -111,6 +126,7 @@ FillSpec read_fill(const Field& f, const Model& model) {
   if (const auto u = f.get("until")) s.until = u->non_negative();                          // s
   if (const auto o = f.get("overlap_by_spheres")) s.overlap_by_spheres = o->boolean();
   if (const auto a = f.get("max_attempts")) s.max_attempts = read_count(*a, 1000000);
+  if (const auto t = f.get("top_up")) s.top_up = read_top_up(*t);
   return s;
 }
 

@@ -29,7 +29,7 @@ std::string read_text(const std::string& path) {
 std::uint64_t scene_hash(const YAML::Node& root, const Model& model, bool contact_parameters) {
   YAML::Node copy = YAML::Clone(root);
   if (copy["simulation"].IsMap())
-    for (const char* key : {"duration", "output_interval", "checkpoint_interval"}) copy["simulation"].remove(key);
+    for (const char* key : {"duration", "output_interval", "checkpoint_interval", "impact_speed_floor"}) copy["simulation"].remove(key);
   if (!contact_parameters) {
     copy.remove("materials");
     copy.remove("interactions");

@@ -11,6 +11,11 @@ namespace spudsim {
 
 namespace {
 
+// Candidates a pass may try: max_attempts per clump still wanted (LIGGGHTS maxattempt), capped.
+int attempts_for(const FillSpec& f, int count) {
+  return int(std::min<long long>(std::numeric_limits<int>::max(), (long long)f.max_attempts * count));
+}
+
 std::string vec_text(const Vec3& v) {
   char s[96];
   std::snprintf(s, sizeof s, "[%.4g, %.4g, %.4g]", v.x(), v.y(), v.z());
@@ -24,20 +29,31 @@ std::string fill_line(const FillEvent& e) {
   std::snprintf(line, sizeof line, "fill[%zu] %s: +%d at t = %.3f s (%d/%d)", e.entry, e.template_name.c_str(),
                 e.added, e.time, e.total, e.count);
   std::string s = line;
+  if (e.top_up) {
+    std::snprintf(line, sizeof line, "fill[%zu] %s: top-up +%d at t = %.3f s (%d -> %d wanted in the zone)",
+                  e.entry, e.template_name.c_str(), e.added, e.time, e.in_zone, e.count);
+    return line;
+  }
   if (e.last && e.total < e.count) s += "; no further pass: " + std::to_string(e.count - e.total) + " not placed";
   return s;
 }
 
 Simulation::Simulation(const Scene& scene, FillLog log)
-    : scene_(&scene), world_(std::make_unique<World>(scene.model)), rng_(scene.run.seed), log_(std::move(log)) {
+    : scene_(&scene), world_(std::make_unique<World>(scene.model)), rng_(scene.run.seed), log_(std::move(log)),
+      impacts_(scene.run.impact_speed_floor) {
   // Ids: the scene's particles take 0 .. P-1 (from_scene adds them first), then each fill entry its block.
   std::uint64_t id = scene.particles.size();
   for (const FillSpec& f : scene.fills) {
     filled_.push_back(0);
     fill_first_id_.push_back(id);
     id += std::uint64_t(f.count);
-    fill_period_.push_back(f.every ? std::max<std::uint64_t>(1, std::uint64_t(std::llround(*f.every / scene.model.dt)))
-                                   : 0);
+    const auto steps = [&](double seconds) {
+      return std::max<std::uint64_t>(1, std::uint64_t(std::llround(seconds / scene.model.dt)));
+    };
+    fill_period_.push_back(f.every ? steps(*f.every) : 0);
+    top_up_period_.push_back(f.top_up ? steps(f.top_up->every) : 0);
+    top_up_first_.push_back(f.top_up ? std::uint64_t(std::llround(f.top_up->from / scene.model.dt)) : 0);
+    topped_up_.push_back(0);
   }
   fill_ids_end_ = id;
 }
@@ -101,7 +117,9 @@ void Simulation::start_sensors() {
 }
 
 void Simulation::step() {
+  impacts_.before_step(*world_);
   world_->step();
+  impacts_.observe(*world_);   // before the sink: the step's contacts index the clumps as they were
   if (sensors_) world_->remove_clumps(sensors_->observe(*world_));   // the outlet is a sink
   insert_due_fills();
 }
@@ -112,14 +130,14 @@ void Simulation::insert_due_fills() {
     const FillSpec& f = scene_->fills[e];
     const bool pass_step = step == 0 || (fill_period_[e] != 0 && step % fill_period_[e] == 0);
     if (pass_step && filled_[e] < f.count && world_->time() <= f.until) insert(e);
+    if (top_up_period_[e] != 0 && step >= top_up_first_[e] && step % top_up_period_[e] == 0) top_up(e);
   }
 }
 
-void Simulation::insert(std::size_t entry) {
-  const FillSpec& f = scene_->fills[entry];
+std::vector<ClumpInit> Simulation::pack(const FillSpec& f, int count) {
   PackingRequest request;
   request.template_id = f.template_id;
-  request.count = f.count - filled_[entry];
+  request.count = count;
   request.region_lo = f.region_lo;
   request.region_hi = f.region_hi;
   request.velocity = f.velocity;
@@ -127,9 +145,38 @@ void Simulation::insert(std::size_t entry) {
   request.overlap_by_spheres = f.overlap_by_spheres;
   request.mix_templates = f.mix_templates;   // empty for a single template: no template draws
   request.mix_weights = f.mix_weights;
-  request.max_attempts =
-      int(std::min<long long>(std::numeric_limits<int>::max(), (long long)f.max_attempts * request.count));
-  const std::vector<ClumpInit> fresh = random_packing(*world_, request, rng_);
+  request.max_attempts = attempts_for(f, count);
+  return random_packing(*world_, request, rng_);
+}
+
+void Simulation::top_up(std::size_t entry) {
+  const FillSpec& f = scene_->fills[entry];
+  const TopUpSpec& t = *f.top_up;
+  int in_zone = 0;
+  for (const Vec3& x : world_->particles().position)
+    if ((x.array() >= t.zone_lo.array()).all() && (x.array() <= t.zone_hi.array()).all()) ++in_zone;
+  if (in_zone >= t.keep) return;
+  // Ids after every reserved block: the World's own counter, which the checkpoint carries.
+  const std::vector<ClumpInit> fresh = pack(f, t.keep - in_zone);
+  for (const ClumpInit& c : fresh) world_->add_clump(c);
+  topped_up_[entry] += int(fresh.size());
+  if (!log_) return;
+  FillEvent event;
+  event.entry = entry;
+  event.template_name = f.label.empty() ? world_->model().templates[std::size_t(f.template_id)].name : f.label;
+  event.added = int(fresh.size());
+  event.count = t.keep;
+  event.total = in_zone + int(fresh.size());
+  event.time = world_->time();
+  event.top_up = true;
+  event.in_zone = in_zone;
+  log_(event);
+}
+
+void Simulation::insert(std::size_t entry) {
+  const FillSpec& f = scene_->fills[entry];
+  const int wanted = f.count - filled_[entry];
+  const std::vector<ClumpInit> fresh = pack(f, wanted);
 
   const std::string& name = f.label.empty() ? world_->model().templates[std::size_t(f.template_id)].name : f.label;
   char time[32];
@@ -137,7 +184,8 @@ void Simulation::insert(std::size_t entry) {
   if (fresh.empty() && filled_[entry] == 0)
     throw FillError("fill[" + std::to_string(entry) + "] " + name + ": 0 of " + std::to_string(f.count) +
                     " clumps placed at t = " + time + " s: the region " + vec_text(f.region_lo) + " .. " +
-                    vec_text(f.region_hi) + " m cannot hold even one (" + std::to_string(request.max_attempts) +
+                    vec_text(f.region_hi) + " m cannot hold even one (" +
+                    std::to_string(attempts_for(f, wanted)) +
                     " candidates tried: it is full of other clumps, or max_attempts is too low)");
 
   // The entry's block of ids (see the class comment), then back to where the World's ids were.

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "core/impact_recorder.h"
 #include "core/world.h"
 #include "device/metering_sensors.h"
 #include "io/checkpoint.h"
@@ -26,9 +27,12 @@ struct FillEvent {
   int count = 0;               // clumps the entry wants in total (FillSpec::count)
   double time = 0.0;           // s
   bool last = false;           // no further pass will run (no `every`, or the next is past `until`)
+  bool top_up = false;         // a top-up (TopUpSpec): `added` were wanted to bring the zone to `count`
+  int in_zone = 0;             // a top-up: clumps in the zone before it
 };
 // "fill[0] potato: +198 at t = 0.000 s (198/310)", plus "; no further pass: 112 not placed" when a last
-// pass leaves the entry short.
+// pass leaves the entry short; a top-up: "fill[0] potato: top-up +12 at t = 5.000 s (268 -> 280 wanted in
+// the zone)".
 std::string fill_line(const FillEvent& e);
 using FillLog = std::function<void(const FillEvent&)>;
 
@@ -58,7 +62,7 @@ class Simulation {
   static Simulation from_scene(Scene&&, FillLog = {}) = delete;
   static Simulation from_checkpoint(Scene&&, const std::string&, FillLog = {}) = delete;
 
-  // One step: World::step(), then the device's sensors read the new state and the seeds that left
+  // One step: World::step(), the impact recorder, then the device's sensors read the new state and the seeds that left
   // through the outlet are removed (a sink), then the fill passes due at the new time (between steps,
   // never inside World::step). Scenes with `fill:` or `device:` must be advanced with this, not
   // world().step(). Throws FillError.
@@ -66,6 +70,8 @@ class Simulation {
   // The device's sensors (null without a `device:` section). They start empty at a restart: a restarted
   // run records the passages that begin after it.
   const MeteringSensors* sensors() const { return sensors_.get(); }
+  // The impacts every clump has received in this run segment (from the start, or from a restart).
+  const ImpactRecorder& impacts() const { return impacts_; }
 
   World& world() { return *world_; }
   const World& world() const { return *world_; }
@@ -73,8 +79,10 @@ class Simulation {
   // checkpoints carry it and restarts repeat the draws.
   std::mt19937_64& rng() { return rng_; }
   const Scene& scene() const { return *scene_; }
-  // Clumps inserted so far by each Scene::fills entry.
+  // Clumps inserted so far by each Scene::fills entry (top-ups not included).
   const std::vector<int>& filled() const { return filled_; }
+  // Clumps inserted by each entry's top-ups in this run segment.
+  const std::vector<int>& topped_up() const { return topped_up_; }
 
   Checkpoint checkpoint() const;   // the World, the RNG and the fill counters
   void write_checkpoint(const std::string& path) const { spudsim::write_checkpoint(path, checkpoint()); }
@@ -84,6 +92,8 @@ class Simulation {
   // Runs every fill pass due at the World's current step.
   void insert_due_fills();
   void insert(std::size_t entry);
+  void top_up(std::size_t entry);
+  std::vector<ClumpInit> pack(const FillSpec& f, int count);
 
   const Scene* scene_;
   std::unique_ptr<World> world_;   // World is neither copyable nor movable (it owns Bullet objects)
@@ -92,8 +102,12 @@ class Simulation {
   std::vector<int> filled_;                  // per fill entry: clumps inserted
   std::vector<std::uint64_t> fill_first_id_; // per fill entry: persistent id of its first clump
   std::vector<std::uint64_t> fill_period_;   // per fill entry: steps between passes; 0: t = 0 only
+  std::vector<std::uint64_t> top_up_period_; // per fill entry: steps between top-ups; 0: no top-up
+  std::vector<std::uint64_t> top_up_first_;  // per fill entry: first step a top-up may run
+  std::vector<int> topped_up_;               // per fill entry: clumps its top-ups inserted
   std::uint64_t fill_ids_end_ = 0;           // one past the last id reserved for fills
   std::unique_ptr<MeteringSensors> sensors_; // with a `device:` section
+  ImpactRecorder impacts_;
   void start_sensors();
   void apply_restart_jitter();   // simulation.restart_jitter
 };
