@@ -5,6 +5,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
@@ -13,6 +14,8 @@
 #include <vector>
 
 #include "io/hdf5_handle.h"
+#include "io/impact_results.h"
+#include "verify/test_worlds.h"
 #include "test_support.h"
 
 namespace spudsim {
@@ -128,6 +131,42 @@ TEST(CsvExportTest, EverySeriesExactly) {
             "\"box, left_tx_N_m\",\"box, left_ty_N_m\",\"box, left_tz_N_m\"\n"
             "0.2,1.5,0.25,1,2,3,0.5,0,0,4,5,6,0,0,-0.5\n");
   EXPECT_EQ(read_text(results), before);   // opened read-only, never changed
+}
+
+// /impacts as the real writer makes it (io/impact_results.h), from a head-on pair of spheres.
+TEST(CsvExportTest, ImpactsWhenTheResultsHaveThem) {
+  const fs::path dir = temp_dir();
+  const std::string results = write_results(dir, true);
+  TestMaterial m;
+  Model model = single_material_model(m, 1e-5);
+  add_sphere_template(model, 0.02);
+  World world(std::move(model));
+  ClumpInit a, b;
+  a.pose.position = Vec3(-0.03, 0, 0);
+  a.velocity = Vec3(1, 0, 0);
+  b.pose.position = Vec3(0.03, 0, 0);
+  b.velocity = Vec3(-1, 0, 0);
+  world.add_clump(a);
+  world.add_clump(b);
+  ImpactRecorder recorder(0.0);
+  for (int i = 0; i < 2000; ++i) {
+    recorder.before_step(world);
+    world.step();
+    recorder.observe(world);
+  }
+  {
+    const H5Id file(H5Fopen(results.c_str(), H5F_ACC_RDWR, H5P_DEFAULT), H5Fclose, "open " + results);
+    write_impacts_group(file.get(), recorder);
+  }
+  const std::vector<std::string> paths = export_device_csv(results, dir.string());
+  ASSERT_EQ(paths.size(), 6u);
+  const std::string text = read_text(dir / "impacts.csv");
+  EXPECT_EQ(text.substr(0, text.find('\n')),
+            "id,impacts,part_impacts,max_energy_J,total_energy_J,part_energy_J,max_speed_m_s");
+  EXPECT_THAT(text, ::testing::HasSubstr("\n0,1,0,"));
+  EXPECT_THAT(text, ::testing::HasSubstr("\n1,1,0,"));
+  EXPECT_THAT(text, ::testing::HasSubstr(",0,2\n"));   // no part energy, approach 2 m/s
+  EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 3);
 }
 
 TEST(CsvExportTest, NoLoadSamplesStillNamesTheParts) {

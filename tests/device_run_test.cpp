@@ -6,6 +6,11 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
+#include "io/device_results.h"
 #include "io/scene.h"
 #include "io/scene_error.h"
 #include "io/simulation.h"
@@ -78,6 +83,20 @@ TEST(DeviceRun, OneSeedPassesEveryStage) {
   const double mass = sim.world().model().templates[0].mass;
   EXPECT_GT(impacts[0].max_energy, 0.0);
   EXPECT_LT(impacts[0].max_energy, mass * (9.81 * 1.0 + 0.5 * 0.6 * 0.6));
+
+  // summary.json carries the same: one seed picked, every other counted spoon empty.
+  const std::string summary = (temp_dir() / "summary.json").string();
+  write_summary_json(summary, scene, sensors, RunTotals{}, &sim.impacts());
+  std::ifstream in(summary);
+  const nlohmann::json j = nlohmann::json::parse(in);
+  const int collected = j["stage_totals"]["collecting"]["passages"].get<int>();
+  ASSERT_GT(collected, 1);
+  EXPECT_EQ(j["stage_totals"]["collecting"]["seeds"].get<double>(), 1.0);
+  EXPECT_DOUBLE_EQ(j["missing_per_32_after_collecting"].get<double>(), 32.0 * (collected - 1) / collected);
+  EXPECT_EQ(j["deliveries"].get<int>(), 1);
+  EXPECT_EQ(j["impacts"]["potatoes_hit"].get<int>(), 1);
+  EXPECT_DOUBLE_EQ(j["impacts"]["max_energy_J"].get<double>(), impacts[0].max_energy);
+  EXPECT_DOUBLE_EQ(j["impacts"]["part_energy_share"].get<double>(), 1.0);
 }
 
 TEST(DeviceRun, SpoonCountThatDoesNotFitTheChainNamesTheKey) {

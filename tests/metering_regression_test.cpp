@@ -1,10 +1,14 @@
 // Regression tests on seed counts of the full paper device (scenes/paper/baseline.yaml), CI-sized: each run
-// restarts from the committed filled-box checkpoint tests/data/baseline_filled_1s.bin (310 potatoes at
-// t = 1 s; regenerate it with
+// restarts from a committed checkpoint of the baseline and runs 2.5 s more, about 9 spoon passages:
+//   tests/data/baseline_filled_1s.bin   the filled, settled box (310 potatoes at t = 1 s)
+//   tests/data/baseline_8s.bin          the box after 7 s of metering, its bed stirred by the chain
+// Regenerate both whenever the scene's clumps, parts, fill or dt change (the state hash check then fails
+// loudly), with
 //   spudsim run scenes/paper/baseline.yaml --set simulation.duration=1.0 --out /tmp/fill
 //   cp /tmp/fill/checkpoint.bin tests/data/baseline_filled_1s.bin
-// whenever the scene's clumps, parts, fill or dt change: the state hash check then fails loudly) and runs
-// 2.5 s more, about 9 spoon passages. Replicates are restarts with simulation.restart_jitter = 0.01 m/s
+//   spudsim run scenes/paper/baseline.yaml --set simulation.duration=8.0 --out /tmp/fill8
+//   cp /tmp/fill8/checkpoint.bin tests/data/baseline_8s.bin
+// and measure the bands below again. Replicates are restarts with simulation.restart_jitter = 0.01 m/s
 // and their own seed. These tests take minutes under the sanitizers, so run_tests.sh runs them in the
 // optimised build only (their names contain "Regression").
 #include <array>
@@ -22,6 +26,7 @@ namespace {
 
 const std::string kScene = std::string(SPUDSIM_SOURCE_DIR) + "/scenes/paper/baseline.yaml";
 const std::string kFilled = std::string(SPUDSIM_SOURCE_DIR) + "/tests/data/baseline_filled_1s.bin";
+const std::string kStirred = std::string(SPUDSIM_SOURCE_DIR) + "/tests/data/baseline_8s.bin";
 
 struct Counts {
   std::vector<std::array<int, 4>> held;   // per passage, stages I-IV
@@ -30,12 +35,13 @@ struct Counts {
   std::vector<Vec3> positions;
 };
 
-Counts run_from_filled(double seconds, const std::vector<std::string>& overrides) {
+Counts run_from(const std::string& checkpoint, double start, double seconds,
+               const std::vector<std::string>& overrides) {
   std::vector<std::string> all = overrides;
-  all.push_back("simulation.duration=" + std::to_string(1.0 + seconds));
+  all.push_back("simulation.duration=" + std::to_string(start + seconds));
   const Scene scene = load_scene(kScene, all);
-  Simulation sim = Simulation::from_checkpoint(scene, kFilled);
-  const std::uint64_t end = std::uint64_t(std::llround((1.0 + seconds) / scene.model.dt));
+  Simulation sim = Simulation::from_checkpoint(scene, checkpoint);
+  const std::uint64_t end = std::uint64_t(std::llround((start + seconds) / scene.model.dt));
   while (sim.world().step_count() < end) sim.step();
   Counts c;
   for (const PassageRecord& r : sim.sensors()->passages()) {
@@ -47,6 +53,10 @@ Counts run_from_filled(double seconds, const std::vector<std::string>& overrides
   }
   c.positions = sim.world().particles().position;
   return c;
+}
+
+Counts run_from_filled(double seconds, const std::vector<std::string>& overrides) {
+  return run_from(kFilled, 1.0, seconds, overrides);
 }
 
 std::vector<std::string> replicate(int seed, double rolling_friction) {
@@ -64,12 +74,12 @@ TEST(MeteringRegression, SameBinarySameCountsTwice) {
 }
 
 // The band: 6 replicate restarts (seeds 1-6, rolling friction 0.01 between potatoes, 2.5 s) picked
-// 36, 42, 41, 49, 44 and 58 seeds in all (measured 2026-12-14, docs/device.md): mean 45.0, sd 7.64. The
+// 44, 39, 41, 49, 55 and 49 seeds in all (measured 2026-12-16, docs/device.md): mean 46.17, sd 5.95. The
 // 99 % prediction interval for one more replicate, mean +- t(0.995, 5) sd sqrt(1 + 1/6) with t = 4.032,
-// [11.7, 78.3], is the band: a correct model fails it with probability 0.01 if the totals are normal.
+// [20.3, 72.1], is the band: a correct model fails it with probability 0.01 if the totals are normal.
 // It is wide because 2.5 s holds only 9 passages; it catches a device that stops picking or floods.
-constexpr double kBandMean = 45.0;
-constexpr double kBandSd = 7.64;
+constexpr double kBandMean = 46.17;
+constexpr double kBandSd = 5.95;
 
 TEST(MeteringRegression, FixedSeedPicksStayInTheReplicateBand) {
   const Counts c = run_from_filled(2.5, replicate(1, 0.01));
@@ -77,6 +87,44 @@ TEST(MeteringRegression, FixedSeedPicksStayInTheReplicateBand) {
   EXPECT_GE(c.passages, 8);
   EXPECT_GE(c.picked, kBandMean - half_width);
   EXPECT_LE(c.picked, kBandMean + half_width);
+}
+
+// The RF trend of the paper (more rolling friction between potatoes, fewer seeds picked: 2.47 / 1.75 /
+// 1.41 per spoon for RF 0.01 / 0.06 / 0.12). From the freshly settled box it is weak over 2.5 s (46.2 vs
+// 37.0 picks for RF 0.01 vs 0.12; 37.2 for 0.3), since a bed at rest hardly rolls; once the chain has
+// stirred the bed (the 8 s checkpoint) it is strong. Measured 2026-12-16, 6 replicates each from
+// baseline_8s.bin: RF 0.01 picked 41, 41, 35, 37, 35, 32 (mean 36.8, sd 3.6); RF 0.3 picked 9, 17, 14,
+// 15, 21, 19 (mean 15.8, sd 4.2). The test runs 3 replicates of each (seeds 1-3) and asserts that the
+// mean difference exceeds half the measured one, 10.5: with the pooled sd 3.9, a difference of 3
+// replicates each has a standard error of 3.2, so the threshold is 3.3 standard errors from both the
+// measured effect and from no effect. If the totals are normal with that sd, a correct model fails with
+// probability 5e-4 and a model that has lost the trend passes with probability 5e-4 (the sd is itself
+// from 6 runs: read both as below 1 %).
+TEST(MeteringRegression, MoreRollingFrictionPicksFewerSeeds) {
+  double low = 0.0, high = 0.0;
+  for (int seed = 1; seed <= 3; ++seed) {
+    low += run_from(kStirred, 8.0, 2.5, replicate(seed, 0.01)).picked / 3.0;
+    high += run_from(kStirred, 8.0, 2.5, replicate(seed, 0.3)).picked / 3.0;
+  }
+  EXPECT_GT(low - high, 10.5) << "mean picks: RF 0.01 " << low << ", RF 0.3 " << high;
+}
+
+// The factory must not create a potato inside a part (the spoons sweep the fill region's corner near
+// sprocket I): such a clump is shot out at tens of m/s (27 m/s before fills were checked against parts).
+// No potato may move faster than a fall from the top of the fill region (1.40 m, thrown down at 1.5 m/s:
+// 5.46 m/s) plus the chain speed, over the fill and the settling after it.
+TEST(MeteringRegression, TheFillShootsNoPotato) {
+  const Scene scene = load_scene(kScene, {"simulation.duration=0.5"});
+  Simulation sim = Simulation::from_scene(scene);
+  const double bound = std::sqrt(1.5 * 1.5 + 2.0 * 9.81 * 1.40) + 0.6;
+  double fastest = 0.0;
+  while (sim.world().time() < 0.5) {
+    sim.step();
+    for (const Vec3& v : sim.world().particles().velocity) fastest = std::max(fastest, v.norm());
+  }
+  EXPECT_EQ(sim.filled()[0], 310);
+  EXPECT_LT(fastest, bound);
+  for (const ImpactTotals& t : sim.impacts().totals()) EXPECT_LT(t.max_speed, 2.0 * bound) << "id " << t.id;
 }
 
 }  // namespace

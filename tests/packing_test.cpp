@@ -1,5 +1,6 @@
 // Random packing of clumps (core/packing.h): no overlaps, inside the region, reproducible, bounded.
 #include "core/packing.h"
+#include "core/part_clearance.h"
 
 #include <gtest/gtest.h>
 
@@ -233,6 +234,71 @@ TEST(RandomPacking, UnknownTemplateThrows) {
 
 // Uniform rotations: unit quaternions whose rotated axes average to zero and whose rotated x-axis has
 // <x_z^2> = 1/3, as for isotropic directions.
+// A plate across the region (z = 0.2, tilted 30 degrees about x), a part the fill must avoid.
+Model model_with_plate() {
+  Model m = test_model();
+  KinematicPart plate;
+  plate.name = "plate";
+  plate.mesh = make_rectangle_mesh(0.8, 0.8, 6, 6);
+  plate.material = 0;
+  Pose pose;
+  pose.position = Vec3(0, 0, 0.2);
+  pose.orientation = Quat(Eigen::AngleAxisd(M_PI / 6, Vec3::UnitX()));
+  plate.motion = std::make_shared<StaticMotion>(pose);
+  m.parts.push_back(std::move(plate));
+  return m;
+}
+
+// Distance of a point from the plate's plane.
+double plate_distance(const Vec3& x) {
+  const Vec3 normal = Quat(Eigen::AngleAxisd(M_PI / 6, Vec3::UnitX())) * Vec3::UnitZ();
+  return std::abs((x - Vec3(0, 0, 0.2)).dot(normal));
+}
+
+TEST(RandomPacking, ClearOfPartsKeepsEverySphereOffTheirSurfaces) {
+  World world(model_with_plate());
+  for (const bool by_spheres : {false, true}) {
+    PackingRequest r = box_request(800);
+    r.overlap_by_spheres = by_spheres;
+    std::mt19937_64 rng(11);
+    const auto loose = random_packing(world, r, rng);
+    r.clear_of_parts = true;
+    const auto clear = random_packing(world, r, rng);
+    ASSERT_GT(clear.size(), 600u);
+    const ClumpTemplate& t = world.model().templates[0];
+    int loose_hits = 0;
+    for (const ClumpInit& c : loose) loose_hits += plate_distance(c.pose.position) < t.bounding_radius;
+    EXPECT_GT(loose_hits, 5) << "without the check, some clumps cut the plate";
+    for (const ClumpInit& c : clear) {
+      if (!by_spheres) {
+        EXPECT_GE(plate_distance(c.pose.position), t.bounding_radius * (1.0 - 1e-12));
+        continue;
+      }
+      for (const Sphere& s : t.spheres)
+        EXPECT_GE(plate_distance(c.pose.to_world(s.centre)), s.radius * (1.0 - 1e-12));
+    }
+  }
+}
+
+TEST(PartClearance, SphereAgainstOneTriangleByFeature) {
+  Model m = test_model();
+  KinematicPart tri;
+  tri.name = "triangle";
+  tri.mesh.vertices = {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0)};
+  tri.mesh.triangles = {{0, 1, 2}};
+  tri.motion = std::make_shared<StaticMotion>(Pose{});
+  m.parts.push_back(std::move(tri));
+  World world(std::move(m));
+  const PartClearance c(world, Vec3(-1, -1, -1), Vec3(2, 2, 1), 0.1);
+  EXPECT_EQ(c.triangles(), 1u);
+  EXPECT_TRUE(c.overlaps(Vec3(0.2, 0.2, 0.05), 0.06));    // over the face
+  EXPECT_FALSE(c.overlaps(Vec3(0.2, 0.2, 0.05), 0.05));   // touching is clear
+  EXPECT_TRUE(c.overlaps(Vec3(0.5, -0.03, 0.0), 0.04));   // beyond an edge
+  EXPECT_FALSE(c.overlaps(Vec3(-0.03, -0.04, 0.0), 0.049));   // a vertex 0.05 away
+  EXPECT_TRUE(c.overlaps(Vec3(-0.03, -0.04, 0.0), 0.051));
+  EXPECT_FALSE(c.overlaps(Vec3(0.6, 0.6, 0.0), 0.1));     // past the hypotenuse by 0.2 / sqrt(2)
+}
+
 TEST(UniformRandomRotation, IsotropicAndUnit) {
   std::mt19937_64 rng(9);
   const int n = 200000;

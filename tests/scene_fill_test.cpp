@@ -315,7 +315,7 @@ const std::string kRegion = "{lo: [-0.035, -0.035, 0.0], hi: [0.035, 0.035, 0.3]
 TEST(SceneFillErrors, UnknownKey) {
   expect_names(scene_error_of(entry("5", kRegion, "    evry: 0.1\n")), 19, "fill[0].evry",
                "unknown key 'evry'; expected template, count, region, velocity, every, until, overlap_by_spheres, "
-               "max_attempts or top_up");
+               "max_attempts, top_up or clear_of_parts");
 }
 
 TEST(SceneFillErrors, CountBelowOne) {

@@ -2,9 +2,12 @@
 
 #include <algorithm>
 #include <array>
+#include <optional>
 #include <cmath>
 #include <stdexcept>
 #include <string>
+
+#include "core/part_clearance.h"
 
 namespace spudsim {
 
@@ -163,6 +166,10 @@ std::vector<ClumpInit> random_packing(const World& world, const PackingRequest& 
     }
   }
 
+  // Candidates' spheres all lie inside the region, so only triangles reaching into it matter.
+  std::optional<PartClearance> walls;
+  if (request.clear_of_parts) walls.emplace(world, request.region_lo, request.region_hi, 2.0 * max_entry);
+
   // The template of the clump being placed (a mix: drawn before its first candidate, -1 until then).
   int current = mixed ? -1 : request.template_id;
   const auto draw_template = [&]() {
@@ -193,12 +200,13 @@ std::vector<ClumpInit> random_packing(const World& world, const PackingRequest& 
       bool free = true;
       for (std::size_t k = 0; k < shape.spheres.size() && free; ++k) {
         centres[k] = c + R * shape.spheres[k].centre;
-        free = !grid.overlaps(centres[k], shape.spheres[k].radius, max_entry);
+        free = !grid.overlaps(centres[k], shape.spheres[k].radius, max_entry) &&
+               !(walls && walls->overlaps(centres[k], shape.spheres[k].radius));
       }
       if (!free) continue;
       for (std::size_t k = 0; k < shape.spheres.size(); ++k) grid.insert(centres[k], shape.spheres[k].radius);
     } else {
-      if (grid.overlaps(c, radius, max_entry)) continue;
+      if (grid.overlaps(c, radius, max_entry) || (walls && walls->overlaps(c, radius))) continue;
       grid.insert(c, radius);
       // Bounding spheres do not depend on the orientation: draw it for accepted candidates only.
       if (request.random_orientation) q = uniform_random_rotation(rng);

@@ -27,6 +27,11 @@ struct PackingRequest {
   // spheres, as LIGGGHTS' insert/pack does for multisphere templates: denser fills of elongated clumps
   // (heap_ms: 116 -> about 190 clumps in the first pass). The bounding sphere must still be inside.
   bool overlap_by_spheres = false;
+  // Also reject candidates that overlap a part's surface, at the parts' poses in `world` (EDEM's factories
+  // do; LIGGGHTS' insert/pack leaves it to the user). A clump created inside a wall or a moving spoon is
+  // pushed out in a few steps at tens of m/s: an explosion the fill must not cause. The test uses what
+  // the overlap test uses: the clump's own spheres with overlap_by_spheres, else its bounding sphere.
+  bool clear_of_parts = false;
   // A template mix: when non-empty, template_id is not used and each clump's template is drawn from these
   // indices with these weights (> 0, finite, one each). Draw order: before the first candidate of each
   // clump still wanted, one uniform01 draw u; the template is the first k with u x (w_0 + ... + w_n-1) <
@@ -40,7 +45,7 @@ struct PackingRequest {
 // Returns up to `count` clumps whose bounding spheres (their template's bounding_radius about the centre of
 // mass) lie inside the region and overlap neither each other nor the bounding sphere of any clump
 // already in `world` (with overlap_by_spheres: whose spheres overlap no sphere of another clump, new
-// or existing). Spheres may touch (distance == sum of radii). Stops after `count` clumps or
+// or existing), nor (clear_of_parts) any part's triangles. Spheres may touch (distance == sum of radii). Stops after `count` clumps or
 // `max_attempts` candidates, whichever comes first (a mix template that cannot fit the region costs an
 // attempt and is drawn again). Deterministic for a given rng state. Throws std::out_of_range for an
 // unknown template id and std::invalid_argument for a mix whose weights are not one positive finite

@@ -183,6 +183,23 @@ CsvFile loads_csv(hid_t file, hid_t device) {
   return {"loads.csv", t.str()};
 }
 
+CsvFile impacts_csv(hid_t file) {
+  const Series s(file, "impacts");
+  const auto impacts = s.doubles("impacts");
+  const std::size_t n = impacts.size();
+  const auto id = s.uint64s("id", n);
+  const auto part_impacts = s.doubles("part_impacts", 1, n);
+  const auto max_energy = s.doubles("max_energy", 1, n);
+  const auto total_energy = s.doubles("total_energy", 1, n);
+  const auto part_energy = s.doubles("part_energy", 1, n);
+  const auto max_speed = s.doubles("max_speed", 1, n);
+  Table t({"id", "impacts", "part_impacts", "max_energy_J", "total_energy_J", "part_energy_J", "max_speed_m_s"});
+  for (std::size_t i = 0; i < n; ++i)
+    t.row({std::to_string(id[i]), integer(impacts[i]), integer(part_impacts[i]), number(max_energy[i]),
+           number(total_energy[i]), number(part_energy[i]), number(max_speed[i])});
+  return {"impacts.csv", t.str()};
+}
+
 }  // namespace
 
 std::vector<std::string> export_device_csv(const std::string& results_path, const std::string& out_dir) {
@@ -204,6 +221,7 @@ std::vector<std::string> export_device_csv(const std::string& results_path, cons
     files.push_back(passages_csv(device.get()));
     files.push_back(deliveries_csv(device.get()));
     files.push_back(loads_csv(file.get(), device.get()));
+    if (link_exists(file.get(), "impacts")) files.push_back(impacts_csv(file.get()));
   } catch (const Hdf5Error& e) {
     throw ExportError(results_path + ": " + e.what());
   }

@@ -10,6 +10,8 @@
 //   loads.csv       time_s,drive_torque_N_m,drive_power_W, then per part (Model::parts order, named by the
 //                   /parts/<k> "name" attribute, "part<k>" if absent) <name>_fx_N,<name>_fy_N,<name>_fz_N,
 //                   <name>_tx_N_m,<name>_ty_N_m,<name>_tz_N_m
+//   impacts.csv     id,impacts,part_impacts,max_energy_J,total_energy_J,part_energy_J,max_speed_m_s
+//                   (from /impacts, io/impact_results.h; written when the results file has that group)
 // One row per sample, a header row first, "\n" line ends. Numbers in shortest round-trip form (integers
 // without a decimal point); a cell with a comma, quote or newline (a part name) is quoted (RFC 4180).
 #include <stdexcept>
@@ -26,7 +28,8 @@ class ExportError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// Reads every series of results_path first, then writes the five files into out_dir (created if missing).
+// Reads every series of results_path first, then writes the five files (six with /impacts) into out_dir
+// (created if missing).
 // Returns their paths in the order above. Throws ExportError.
 std::vector<std::string> export_device_csv(const std::string& results_path, const std::string& out_dir);
 

@@ -144,6 +144,7 @@ void write_summary_json(const std::string& path, const Scene& scene, const Meter
   j["forward_speed"] = sensors.device().forward_speed();
 
   int counted[4] = {0, 0, 0, 0};
+  int empty[4] = {0, 0, 0, 0};
   double sums[4] = {0, 0, 0, 0};
   int complete = 0;
   for (const PassageRecord& r : sensors.passages()) {
@@ -152,6 +153,7 @@ void write_summary_json(const std::string& path, const Scene& scene, const Meter
       if (r.held[s] >= 0 && (s < 3 || r.complete)) {
         ++counted[s];
         sums[s] += r.held[s];
+        if (r.held[s] == 0) ++empty[s];
       }
   }
   const char* names[4] = {"collecting", "bridging", "carrying", "throwing"};
@@ -163,6 +165,10 @@ void write_summary_json(const std::string& path, const Scene& scene, const Meter
   j["complete_passages"] = complete;
   j["stage_totals"] = stages;
   j["mean_picked_per_large_spoon"] = counted[0] > 0 ? sums[0] / counted[0] : 0.0;
+  // The paper's "misses among 32 sampling points" (Figs 13, 15, 17, 18): empty spoons after collecting
+  // (picks) and after bridging and clearing, scaled to 32 passages.
+  if (counted[0] > 0) j["missing_per_32_after_collecting"] = 32.0 * empty[0] / counted[0];
+  if (counted[1] > 0) j["missing_per_32_after_bridging"] = 32.0 * empty[1] / counted[1];
   // Bulk density of the bed: the first sample at or after t = 1 s (settled; the paper fills within 1 s).
   for (const ActivitySample& a : sensors.activity())
     if (a.time >= 1.0 - 1e-9) {

@@ -34,7 +34,8 @@ struct RunTotals {
 
 // summary.json: scene, seed, version, wall time; the stage table's totals; D, M1 and multiple rate of the
 // complete passages (Eqs 20-21) with a block-bootstrap 95 % interval (one run cannot give a replicate
-// interval: `spudsim sweep` runs replicates); mean seeds picked per large spoon; the bed's bulk density
+// interval: `spudsim sweep` runs replicates); mean seeds picked per large spoon; empty spoons after
+// collecting and after bridging per 32 passages (the paper's misses among 32); the bed's bulk density
 // at t = 1 s; the ISO 7256-1 spacing indices of the landing positions; with `impacts`, the distribution
 // of the impact energies the potatoes received (impact_results.h).
 void write_summary_json(const std::string& path, const Scene& scene, const MeteringSensors& sensors,

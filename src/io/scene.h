@@ -82,8 +82,7 @@
 //                                   `template: NAME` then draws uniformly among them).
 //       count: N                    clumps wanted in total from this entry (whole number >= 1)
 //       region: {lo: [x, y, z], hi: [x, y, z]}   m, box that must contain each clump's bounding sphere (so at
-//                                   least the largest bounding diameter in every direction); candidates are
-//                                   tested against clumps only, not parts: keep the region clear of meshes
+//                                   least the largest bounding diameter in every direction)
 //       velocity: [vx, vy, vz]      optional, m/s (default 0); orientations are uniformly random
 //       every: s                    optional: insert again at this interval until `count` are in (LIGGGHTS
 //                                   insert/pack insert_every); without it, one pass at t = 0
@@ -94,6 +93,9 @@
 //                                   box's fill level in a long run (TopUpSpec)
 //       overlap_by_spheres: false   optional: test the clumps' own spheres, not their bounding spheres
 //       max_attempts: 500           optional: candidates per clump still wanted, per pass (LIGGGHTS maxattempt)
+//       clear_of_parts: true        optional: candidates overlapping a part's surface (at the pass's time)
+//                                   are rejected too, as EDEM's factories do; false: clumps only (LIGGGHTS
+//                                   insert/pack), and a clump made inside a wall is shot out of it
 //     Passes run at t = 0 and every `every` (rounded to whole steps) while the entry has fewer than `count`
 //     in and t <= until; entries in file order, after the `particles:`, drawing from the run's RNG.
 //     Template draws (mixes and variants only; a single template draws none, as before): for each clump
@@ -192,6 +194,7 @@ struct FillSpec {
   std::optional<double> every;            // s, > 0; unset: one pass at t = 0
   double until = std::numeric_limits<double>::infinity();   // s, last time a pass may run
   bool overlap_by_spheres = false;        // PackingRequest::overlap_by_spheres
+  bool clear_of_parts = true;             // PackingRequest::clear_of_parts
   int max_attempts = 500;                 // candidates per clump still wanted, in each pass
   std::optional<TopUpSpec> top_up;        // keep a zone's population during long runs
 };

@@ -143,6 +143,7 @@ std::vector<ClumpInit> Simulation::pack(const FillSpec& f, int count) {
   request.velocity = f.velocity;
   request.random_orientation = true;
   request.overlap_by_spheres = f.overlap_by_spheres;
+  request.clear_of_parts = f.clear_of_parts;
   request.mix_templates = f.mix_templates;   // empty for a single template: no template draws
   request.mix_weights = f.mix_weights;
   request.max_attempts = attempts_for(f, count);
