@@ -56,9 +56,19 @@ target_link_libraries(spudsim_lib PUBLIC nlohmann_json::nlohmann_json)
 
 target_compile_definitions(spudsim_lib PUBLIC SPUDSIM_VERSION="${PROJECT_VERSION}")
 
+# ---- render/: PNG frames drawn off-screen from results files (the rendering issue). A library of its
+# own on top of spudsim_lib, at the top level: it reads results.h5 only and never reaches into the step,
+# so nothing in src/ may depend on it. OSMesa (Mesa's software OpenGL: no display, no GPU) and libpng. ----
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+find_package(PNG REQUIRED)
+file(GLOB SPUDSIM_RENDER_SOURCES CONFIGURE_DEPENDS render/*.cpp)
+add_library(spudsim_render STATIC ${SPUDSIM_RENDER_SOURCES})
+target_include_directories(spudsim_render PUBLIC ${PROJECT_SOURCE_DIR})   # #include "render/xxx.h"
+target_link_libraries(spudsim_render PUBLIC spudsim_lib PkgConfig::OSMESA PNG::PNG)
+
 file(GLOB SPUDSIM_APP_SOURCES CONFIGURE_DEPENDS src/app/*.cpp)
 add_executable(spudsim ${SPUDSIM_APP_SOURCES})
-target_link_libraries(spudsim PRIVATE spudsim_lib)
+target_link_libraries(spudsim PRIVATE spudsim_lib spudsim_render)
 
 file(GLOB SPUDSIM_BENCH_SOURCES CONFIGURE_DEPENDS bench/*.cpp)
 if(SPUDSIM_BENCH_SOURCES)
@@ -71,7 +81,7 @@ if(SPUDSIM_BUILD_TESTS AND CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
   find_package(GTest REQUIRED)
   file(GLOB SPUDSIM_TEST_SOURCES CONFIGURE_DEPENDS tests/*.cpp)
   add_executable(spudsim_tests ${SPUDSIM_TEST_SOURCES})
-  target_link_libraries(spudsim_tests PRIVATE spudsim_lib GTest::gmock GTest::gtest GTest::gtest_main)
+  target_link_libraries(spudsim_tests PRIVATE spudsim_lib spudsim_render GTest::gmock GTest::gtest GTest::gtest_main)
   target_compile_definitions(spudsim_tests PRIVATE SPUDSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   # The sweep test runs the real executable as its child processes.
   target_compile_definitions(spudsim_tests PRIVATE SPUDSIM_EXECUTABLE="$<TARGET_FILE:spudsim>")

@@ -13,6 +13,8 @@ PACKAGES=(build-essential cmake pkg-config
           libhdf5-dev          # results files
           libassimp-dev        # mesh files (STL, OBJ, PLY) for machine parts
           nlohmann-json3-dev   # JSON: run summaries and sweep tables (header-only)
+          libosmesa6-dev       # off-screen software OpenGL for spudsim render (no display, no GPU)
+          libpng-dev           # PNG frames written by spudsim render
           libgtest-dev libgmock-dev)   # GoogleTest and its matchers
 missing=()
 for p in "${PACKAGES[@]}"; do dpkg -s "$p" >/dev/null 2>&1 || missing+=("$p"); done

@@ -4,6 +4,10 @@
 #include <string>
 #include <vector>
 
+namespace CLI {
+class App;
+}
+
 namespace spudsim {
 
 struct RunArguments {
@@ -47,6 +51,23 @@ struct ZoneArguments {
 };
 // 0 when the CSV is written; 1 for a bad file or box (the message names it).
 int zone_command(const ZoneArguments& args);
+struct RenderArguments {
+  std::string results;                  // RESULTS.h5 (any run), opened read-only
+  std::string out;                      // --out DIR: frame_tSS.SSSs.png files (created)
+  std::vector<double> times;            // --times 1,3,6 (s); empty: every saved frame
+  std::string preset;                   // --preset fig9: 1, 3, 6, 9, 12, 15 s
+  std::string view = "main";            // --view main|side|left
+  std::string camera;                   // --camera "eye=x,y,z;target=x,y,z;fov=30"
+  bool orthographic = false;            // --ortho
+  std::string colour = "speed";         // --color speed|shape|id
+  std::vector<double> speed_range = {0.0, 2.0};   // --speed-range lo,hi (m/s)
+  double part_opacity = 0.35;           // --part-opacity 0..1
+  std::string size = "1280x720";        // --size WxH (pixels)
+};
+// Adds `render` and its options (render_command.cpp) to the command line, filling `args`.
+CLI::App* add_render_subcommand(CLI::App& app, RenderArguments& args);
+// PNG frames of a results file (render/); 0 on success, 1 for bad input (the message names it).
+int render_command(const RenderArguments& args);
 // Writes the default device meshes into FOLDER/device and the potato shapes into FOLDER/potatoes; 0 on success.
 int generate_models_command(const std::string& folder);
 

@@ -59,12 +59,16 @@ int main(int argc, char** argv) {
   zone->add_option("--hi", zone_args.hi, "box corner x,y,z (m)")->required()->delimiter(',');
   zone->add_option("--out", zone_args.out, "CSV file to write")->required();
 
+  spudsim::RenderArguments render_args;
+  CLI::App* render = spudsim::add_render_subcommand(app, render_args);
+
   CLI11_PARSE(app, argc, argv);
   if (generate->parsed()) return spudsim::generate_models_command(models_out);
   if (run->parsed()) return spudsim::run_command(run_args);
   if (sweep->parsed()) return spudsim::sweep_command(sweep_args);
   if (export_->parsed()) return spudsim::export_command(export_args);
   if (zone->parsed()) return spudsim::zone_command(zone_args);
+  if (render->parsed()) return spudsim::render_command(render_args);
   if (verify->parsed()) return spudsim::verify_command();
   return 1;
 }

@@ -1,0 +1,44 @@
+#pragma once
+// One frame of a results file to a picture: colours for the potatoes (by speed, shape or seed id), the
+// 3-D pass (SceneDrawer) in an off-screen context, then the time label and colour bar or legend
+// (text_overlay.h). The context and display lists are made once and serve every frame.
+#include <Eigen/Geometry>
+
+#include <vector>
+
+#include "render/camera.h"
+#include "render/colour_map.h"
+#include "render/image.h"
+#include "render/osmesa_context.h"
+#include "render/results_frames.h"
+#include "render/scene_drawer.h"
+
+namespace spudsim {
+
+struct RenderStyle {
+  ColourBy colour_by = ColourBy::kSpeed;
+  double speed_lo = 0.0, speed_hi = 2.0;   // m/s, the ends of the speed map (hi > lo)
+  DrawStyle draw;
+  bool overlay = true;                     // time label and colour bar / legend
+};
+
+// Colour of each clump of `frame` under `style` (one per clump, in frame order).
+std::vector<Rgb> clump_colours(const FrameState& frame, const RenderStyle& style);
+
+class FrameRenderer {
+ public:
+  // Throws RenderError when the off-screen context cannot be made. `geometry` must outlive the renderer.
+  FrameRenderer(int width, int height, const ResultsGeometry& geometry);
+
+  // `frame` seen by `camera`; depth is clipped to `bounds` (all that is drawn, e.g. frame_bounds of the
+  // frames of a sequence, so the clip range is the same in each).
+  Image render(const FrameState& frame, const Camera& camera, const Eigen::AlignedBox3d& bounds,
+               const RenderStyle& style) const;
+
+ private:
+  OsmesaContext context_;   // first: the drawer's display lists live in it
+  const ResultsGeometry& geometry_;
+  SceneDrawer drawer_;
+};
+
+}  // namespace spudsim

@@ -1,0 +1,52 @@
+#pragma once
+// Draws one frame's 3-D scene with legacy fixed-function OpenGL into the current context.
+// - Each potato as its template's spheres: a display list of a unit sphere, scaled and moved per sphere,
+//   Gouraud shaded from per-vertex normals; of 80, 320 or 1280 triangles by the sphere's size on screen,
+//   so an outline is never off by more than 0.8 pixel and the device's 3100 spheres cost no more than
+//   that needs.
+// - Each part mesh at its pose: flat shaded grey, see-through by default so the potatoes inside the seed
+//   box show, with its feature edges drawn as dark lines so sheet-metal parts read at any opacity;
+//   moving parts (the spoons) darker and nearly opaque.
+// - Two directional lights fixed to the camera (a key light from the upper left, a weaker fill from the
+//   lower right), so every view is lit alike.
+#include <vector>
+
+#include "render/camera.h"
+#include "render/colour_map.h"
+#include "render/results_frames.h"
+
+namespace spudsim {
+
+struct DrawStyle {
+  Rgb background{1.0, 1.0, 1.0};
+  Rgb part_colour{0.70, 0.72, 0.76};
+  Rgb edge_colour{0.25, 0.27, 0.30};
+  double part_opacity = 0.35;   // 1: opaque parts; below 1 blended over the potatoes; 0: edges only
+  // Moving parts (the spoons) are small and carry the seeds: drawn darker and nearly opaque so they read
+  // against the see-through boxes behind them.
+  Rgb moving_part_colour{0.45, 0.50, 0.62};
+  double moving_part_opacity = 0.85;
+  double edge_width = 1.0;      // pixels
+};
+
+class SceneDrawer {
+ public:
+  // Builds the display lists (the unit sphere, each part's faces and feature edges) in the current
+  // context, which must outlive this drawer.
+  explicit SceneDrawer(const ResultsGeometry& geometry);
+  ~SceneDrawer();
+  SceneDrawer(const SceneDrawer&) = delete;
+  SceneDrawer& operator=(const SceneDrawer&) = delete;
+
+  // Clears the buffers and draws `frame`, clump i in colours[i], seen by `camera` with `clip`, into the
+  // whole width x height buffer.
+  void draw(const FrameState& frame, const std::vector<Rgb>& colours, const Camera& camera, const ClipRange& clip,
+            int width, int height, const DrawStyle& style) const;
+
+ private:
+  const ResultsGeometry& geometry_;
+  std::vector<unsigned> sphere_lists_;              // unit spheres of subdivision 1, 2, 3
+  std::vector<unsigned> face_lists_, edge_lists_;   // one per part
+};
+
+}  // namespace spudsim
