@@ -15,6 +15,8 @@ PACKAGES=(build-essential cmake pkg-config
           nlohmann-json3-dev   # JSON: run summaries and sweep tables (header-only)
           libosmesa6-dev       # off-screen software OpenGL for spudsim render (no display, no GPU)
           libpng-dev           # PNG frames written by spudsim render
+          ffmpeg               # spudsim render --video: H.264 MP4 from piped frames (and ffprobe for the tests)
+          gnuplot-nox          # spudsim plot: PNG plots of the sensor series (pngcairo terminal, no X11)
           libgtest-dev libgmock-dev)   # GoogleTest and its matchers
 missing=()
 for p in "${PACKAGES[@]}"; do dpkg -s "$p" >/dev/null 2>&1 || missing+=("$p"); done

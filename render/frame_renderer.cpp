@@ -1,7 +1,5 @@
 #include "render/frame_renderer.h"
 
-#include "render/text_overlay.h"
-
 namespace spudsim {
 
 std::vector<Rgb> clump_colours(const FrameState& frame, const RenderStyle& style) {
@@ -22,6 +20,7 @@ namespace {
 Overlay overlay_for(const ResultsGeometry& geometry, const FrameState& frame, const RenderStyle& style) {
   Overlay o;
   o.time = frame.time;
+  o.label = style.label;
   switch (style.colour_by) {
     case ColourBy::kSpeed:
       o.colour_bar = true;
@@ -34,6 +33,7 @@ Overlay overlay_for(const ResultsGeometry& geometry, const FrameState& frame, co
       break;
     case ColourBy::kId: o.caption = "colour: seed id"; break;
   }
+  o.legend.insert(o.legend.end(), style.legend.begin(), style.legend.end());
   return o;
 }
 
@@ -43,9 +43,9 @@ FrameRenderer::FrameRenderer(int width, int height, const ResultsGeometry& geome
     : context_(width, height), geometry_(geometry), drawer_(geometry) {}
 
 Image FrameRenderer::render(const FrameState& frame, const Camera& camera, const Eigen::AlignedBox3d& bounds,
-                            const RenderStyle& style) const {
+                            const RenderStyle& style, const std::vector<Polyline>& lines) const {
   drawer_.draw(frame, clump_colours(frame, style), camera, clip_range(camera, bounds), context_.width(),
-               context_.height(), style.draw);
+               context_.height(), style.draw, lines);
   Image image = context_.read_image();
   if (style.overlay) draw_overlay(image, overlay_for(geometry_, frame, style));
   return image;

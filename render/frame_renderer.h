@@ -4,6 +4,7 @@
 // (text_overlay.h). The context and display lists are made once and serve every frame.
 #include <Eigen/Geometry>
 
+#include <string>
 #include <vector>
 
 #include "render/camera.h"
@@ -12,6 +13,7 @@
 #include "render/osmesa_context.h"
 #include "render/results_frames.h"
 #include "render/scene_drawer.h"
+#include "render/text_overlay.h"
 
 namespace spudsim {
 
@@ -20,6 +22,8 @@ struct RenderStyle {
   double speed_lo = 0.0, speed_hi = 2.0;   // m/s, the ends of the speed map (hi > lo)
   DrawStyle draw;
   bool overlay = true;                     // time label and colour bar / legend
+  std::string label;                       // replaces the time label when not empty
+  std::vector<LegendEntry> legend;         // further legend rows, after the templates' (--color shape)
 };
 
 // Colour of each clump of `frame` under `style` (one per clump, in frame order).
@@ -30,10 +34,10 @@ class FrameRenderer {
   // Throws RenderError when the off-screen context cannot be made. `geometry` must outlive the renderer.
   FrameRenderer(int width, int height, const ResultsGeometry& geometry);
 
-  // `frame` seen by `camera`; depth is clipped to `bounds` (all that is drawn, e.g. frame_bounds of the
-  // frames of a sequence, so the clip range is the same in each).
+  // `frame` and `lines` seen by `camera`; depth is clipped to `bounds` (all that is drawn, e.g.
+  // frame_bounds of the frames of a sequence, so the clip range is the same in each).
   Image render(const FrameState& frame, const Camera& camera, const Eigen::AlignedBox3d& bounds,
-               const RenderStyle& style) const;
+               const RenderStyle& style, const std::vector<Polyline>& lines = {}) const;
 
  private:
   OsmesaContext context_;   // first: the drawer's display lists live in it

@@ -1,17 +1,14 @@
 #include "render/render_job.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <iomanip>
 #include <sstream>
 
-#include "render/camera.h"
-#include "render/frame_renderer.h"
-#include "render/frame_selection.h"
 #include "render/png_writer.h"
 #include "render/render_error.h"
-#include "render/results_frames.h"
 
 namespace spudsim {
 
@@ -34,10 +31,7 @@ std::string frame_file_name(double time) {
   return name;
 }
 
-std::vector<RenderedFrame> render_frames(const RenderRequest& request,
-                                         const std::function<void(const std::string&)>& on_message) {
-  // Every input is checked before a file is written or a context made.
-  const ResultsFrames results(request.results);
+RenderStyle request_style(const RenderRequest& request) {
   if (!(request.speed_hi > request.speed_lo))
     throw RenderError("--speed-range: expected lo,hi with hi > lo (m/s)");
   RenderStyle style;
@@ -47,26 +41,48 @@ std::vector<RenderedFrame> render_frames(const RenderRequest& request,
   if (!(request.part_opacity >= 0.0 && request.part_opacity <= 1.0))
     throw RenderError("--part-opacity: expected a number from 0 (edges only) to 1 (opaque)");
   style.draw.part_opacity = request.part_opacity;
-  const View view = parse_view(request.view);
+  style.draw.line_width = std::max(1, request.height / 360);   // 2 pixels at 720 rows: trajectories read
+  return style;
+}
+
+Camera request_camera(const RenderRequest& request, const Eigen::AlignedBox3d& bounds) {
+  const View view = parse_view(request.view);   // checked even with a free camera: a typo is still an error
+  const double aspect = double(request.width) / request.height;
+  return request.camera.empty() ? framed_camera(view, bounds, aspect, request.orthographic)
+                                : parse_camera(request.camera);
+}
+
+void make_output_folder(const std::string& dir) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec || !fs::is_directory(dir))
+    throw RenderError("cannot create the output folder " + dir + ": " +
+                      (ec ? ec.message() : std::string("a file of that name is in the way")));
+}
+
+ChosenFrames read_chosen_frames(const ResultsFrames& results, const std::vector<FrameChoice>& choices) {
+  ChosenFrames out;
+  for (const FrameChoice& c : choices) {
+    out.frames.push_back(results.frame(c.index));
+    out.bounds.extend(frame_bounds(results.geometry(), out.frames.back()));
+  }
+  if (out.bounds.isEmpty()) throw RenderError(results.path() + ": the chosen frames hold no parts and no potatoes");
+  return out;
+}
+
+std::vector<RenderedFrame> render_frames(const RenderRequest& request,
+                                         const std::function<void(const std::string&)>& on_message) {
+  // Every input is checked before a file is written or a context made.
+  const ResultsFrames results(request.results);
+  const RenderStyle style = request_style(request);
+  parse_view(request.view);
   const std::vector<FrameChoice> choices =
       choose_frames(results.times(), results.output_interval(), request.times);
-
-  std::vector<FrameState> frames;
-  Eigen::AlignedBox3d bounds;   // of every frame drawn: one camera and clip range for the whole sequence
-  for (const FrameChoice& c : choices) {
-    frames.push_back(results.frame(c.index));
-    bounds.extend(frame_bounds(results.geometry(), frames.back()));
-  }
-  if (bounds.isEmpty()) throw RenderError(request.results + ": the chosen frames hold no parts and no potatoes");
-  const double aspect = double(request.width) / request.height;
-  const Camera camera =
-      request.camera.empty() ? framed_camera(view, bounds, aspect, request.orthographic) : parse_camera(request.camera);
-
-  std::error_code ec;
-  fs::create_directories(request.out_dir, ec);
-  if (ec || !fs::is_directory(request.out_dir))
-    throw RenderError("cannot create the output folder " + request.out_dir + ": " +
-                      (ec ? ec.message() : std::string("a file of that name is in the way")));
+  const ChosenFrames chosen = read_chosen_frames(results, choices);
+  const std::vector<FrameState>& frames = chosen.frames;
+  const Eigen::AlignedBox3d& bounds = chosen.bounds;
+  const Camera camera = request_camera(request, bounds);
+  make_output_folder(request.out_dir);
 
   const FrameRenderer renderer(request.width, request.height, results.geometry());
   std::vector<RenderedFrame> out;
@@ -86,7 +102,7 @@ std::vector<RenderedFrame> render_frames(const RenderRequest& request,
     r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::ostringstream m;
     m << std::fixed << std::setprecision(3) << "t = " << c.requested << " s (frame at " << c.time << " s) -> " << r.path
-      << std::setprecision(2) << " (" << r.seconds << " s)";
+      << " (" << r.seconds << " s)";
     on_message(m.str());
     out.push_back(r);
   }

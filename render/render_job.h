@@ -1,10 +1,19 @@
 #pragma once
 // `spudsim render`'s work, apart from its command line: choose the frames, frame one camera for all of
 // them (so a sequence does not jump), render each and write DIR/frame_tSS.SSSs.png. In render/ so the
-// tests can drive it whole.
+// tests can drive it whole. The checks and set-up here (style, camera, folder, the chosen frames read
+// once) serve the stream display, the video and the preview too (stream_display.h, video_job.h,
+// scene_preview.h), so every picture of a run takes the same options the same way.
+#include <Eigen/Geometry>
+
 #include <functional>
 #include <string>
 #include <vector>
+
+#include "render/camera.h"
+#include "render/frame_renderer.h"
+#include "render/frame_selection.h"
+#include "render/results_frames.h"
 
 namespace spudsim {
 
@@ -30,6 +39,23 @@ struct RenderedFrame {
 
 // "1280x720" -> width, height; RenderError naming the text otherwise.
 void parse_size(const std::string& text, int& width, int& height);
+
+// The request's colouring, speed range and part opacity as a style (line width by image height).
+// Throws RenderError naming the bad option.
+RenderStyle request_style(const RenderRequest& request);
+// The request's free camera, or its preset view framed to `bounds` (non-empty). Throws RenderError for
+// a bad --view or --camera.
+Camera request_camera(const RenderRequest& request, const Eigen::AlignedBox3d& bounds);
+// Creates `dir` (and its parents) if missing. Throws RenderError naming it when it cannot be made.
+void make_output_folder(const std::string& dir);
+
+// The chosen frames read once, with the box around everything in them (parts and potatoes), so one
+// camera and clip range serve the whole sequence. Throws RenderError when that box is empty.
+struct ChosenFrames {
+  std::vector<FrameState> frames;   // one per choice, in order
+  Eigen::AlignedBox3d bounds;
+};
+ChosenFrames read_chosen_frames(const ResultsFrames& results, const std::vector<FrameChoice>& choices);
 
 // The file name of the frame at `time` (s): "frame_t03.000s.png"; times from 100 s on take more digits.
 std::string frame_file_name(double time);

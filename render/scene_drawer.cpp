@@ -120,7 +120,8 @@ SceneDrawer::~SceneDrawer() {
 }
 
 void SceneDrawer::draw(const FrameState& frame, const std::vector<Rgb>& colours, const Camera& camera,
-                       const ClipRange& clip, int width, int height, const DrawStyle& style) const {
+                       const ClipRange& clip, int width, int height, const DrawStyle& style,
+                       const std::vector<Polyline>& lines) const {
   const double aspect = double(width) / height;
   glClearColor(GLfloat(style.background.r), GLfloat(style.background.g), GLfloat(style.background.b), 1.0f);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
@@ -204,6 +205,18 @@ void SceneDrawer::draw(const FrameState& frame, const std::vector<Rgb>& colours,
     glDepthMask(GL_TRUE);
     glDisable(GL_BLEND);
     glDisable(GL_POLYGON_OFFSET_FILL);
+  }
+
+  // Polylines last, unlit, at full colour: the static walls wrote no depth, so lines behind them show.
+  glDisable(GL_LIGHTING);
+  glLineWidth(GLfloat(style.line_width));
+  for (const Polyline& l : lines) {
+    glBegin(GL_LINE_STRIP);
+    for (std::size_t i = 0; i < l.points.size() && i < l.colours.size(); ++i) {
+      glColor4d(l.colours[i].r, l.colours[i].g, l.colours[i].b, 1.0);
+      glVertex3dv(l.points[i].data());
+    }
+    glEnd();
   }
 }
 

@@ -9,6 +9,9 @@
 //   moving parts (the spoons) darker and nearly opaque.
 // - Two directional lights fixed to the camera (a key light from the upper left, a weaker fill from the
 //   lower right), so every view is lit alike.
+// - Polylines in world space (stream-display trajectories, sensor-zone boxes), unlit, after the parts:
+//   depth-tested against the potatoes and the moving parts, which hide them, but not against the
+//   see-through static walls, which they show through in full colour.
 #include <vector>
 
 #include "render/camera.h"
@@ -27,6 +30,14 @@ struct DrawStyle {
   Rgb moving_part_colour{0.45, 0.50, 0.62};
   double moving_part_opacity = 0.85;
   double edge_width = 1.0;      // pixels
+  double line_width = 2.0;      // pixels, of the polylines
+};
+
+// A line through `points` (m, world), coloured colours[i] at points[i] and blended linearly between
+// (colours.size() == points.size()); a single point draws nothing.
+struct Polyline {
+  std::vector<Vec3> points;
+  std::vector<Rgb> colours;
 };
 
 class SceneDrawer {
@@ -38,10 +49,10 @@ class SceneDrawer {
   SceneDrawer(const SceneDrawer&) = delete;
   SceneDrawer& operator=(const SceneDrawer&) = delete;
 
-  // Clears the buffers and draws `frame`, clump i in colours[i], seen by `camera` with `clip`, into the
-  // whole width x height buffer.
+  // Clears the buffers and draws `frame`, clump i in colours[i], and then `lines`, seen by `camera` with
+  // `clip`, into the whole width x height buffer.
   void draw(const FrameState& frame, const std::vector<Rgb>& colours, const Camera& camera, const ClipRange& clip,
-            int width, int height, const DrawStyle& style) const;
+            int width, int height, const DrawStyle& style, const std::vector<Polyline>& lines = {}) const;
 
  private:
   const ResultsGeometry& geometry_;

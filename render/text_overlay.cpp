@@ -66,7 +66,7 @@ void draw_overlay(Image& image, const Overlay& overlay) {
   const int pad = 3 * s, line = (kGlyphHeight + 4) * s, margin = 4 * s;
 
   // Top left: the time.
-  const std::string t = time_label(overlay.time);
+  const std::string t = overlay.label.empty() ? time_label(overlay.time) : overlay.label;
   fill_rect(image, margin, margin, margin + text_width(t, s) + 2 * pad, margin + kGlyphHeight * s + 2 * pad, kPanel,
             kPanelOpacity);
   draw_text(image, margin + pad, margin + pad, t, kInk, s);

@@ -19,6 +19,7 @@ struct LegendEntry {
 
 struct Overlay {
   double time = 0.0;                 // s, of the frame shown
+  std::string label;                 // shown instead of the time when not empty (a stream's window)
   bool colour_bar = false;           // the speed map from lo (bottom) to hi (top)
   double lo = 0.0, hi = 1.0;         // in `unit`
   std::string quantity = "speed";

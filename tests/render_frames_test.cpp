@@ -7,18 +7,15 @@
 
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
-#include <iterator>
 
 #include "io/hdf5_handle.h"
-#include "io/runner.h"
 #include "render/camera.h"
 #include "render/frame_renderer.h"
 #include "render/png_reader.h"
 #include "render/render_error.h"
 #include "render/render_job.h"
 #include "render/results_frames.h"
-#include "test_support.h"
+#include "render_test_support.h"
 
 namespace spudsim {
 namespace {
@@ -42,26 +39,8 @@ particles:
 simulation: {dt: 1.0e-4, duration: 0.01, output_interval: 0.005, gravity: [0, 0, 0]}
 )";
 
-std::string two_ball_results(const std::filesystem::path& dir) {
-  const Scene scene = load_scene(write_file(dir, "two_balls.yaml", kTwoBalls));
-  RunOptions options;
-  options.out_dir = (dir / "run").string();
-  options.on_message = [](const std::string&) {};
-  return run_scene(scene, options).results_path;
-}
+std::string two_ball_results(const std::filesystem::path& dir) { return run_inline_scene(dir, "two_balls", kTwoBalls); }
 
-std::string file_bytes(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
-
-struct Pixel {
-  int r, g, b;
-};
-Pixel pixel(const Image& image, int x, int y) {
-  const std::uint8_t* p = &image.rgba[image.at(x, y)];
-  return {p[0], p[1], p[2]};
-}
 Pixel pixel(const Image& image, const Eigen::Vector2d& at) { return pixel(image, int(at.x()), int(at.y())); }
 
 TEST(RenderPixels, SpheresWhereTheCameraSeesThemInTheirSpeedColours) {
@@ -176,12 +155,7 @@ TEST(RenderJob, PngOfTheRequestedSizeAndIdenticalBytesTwice) {
 TEST(RenderJob, ErrorsNameTheFileTheTimeAndTheFolder) {
   const std::filesystem::path dir = temp_dir();
   const auto message = [](const RenderRequest& r) {
-    try {
-      render_frames(r, [](const std::string&) {});
-    } catch (const RenderError& e) {
-      return std::string(e.what());
-    }
-    return std::string("no error");
+    return render_error_of([&] { render_frames(r, [](const std::string&) {}); });
   };
   RenderRequest r;
   r.width = 64;

@@ -52,8 +52,8 @@ struct ZoneArguments {
 // 0 when the CSV is written; 1 for a bad file or box (the message names it).
 int zone_command(const ZoneArguments& args);
 struct RenderArguments {
-  std::string results;                  // RESULTS.h5 (any run), opened read-only
-  std::string out;                      // --out DIR: frame_tSS.SSSs.png files (created)
+  std::string results;                  // RESULTS.h5 (any run), opened read-only; not with --preview
+  std::string out;                      // --out DIR: frame_tSS.SSSs.png, stream_t..png, preview.png (created)
   std::vector<double> times;            // --times 1,3,6 (s); empty: every saved frame
   std::string preset;                   // --preset fig9: 1, 3, 6, 9, 12, 15 s
   std::string view = "main";            // --view main|side|left
@@ -63,11 +63,27 @@ struct RenderArguments {
   std::vector<double> speed_range = {0.0, 2.0};   // --speed-range lo,hi (m/s)
   double part_opacity = 0.35;           // --part-opacity 0..1
   std::string size = "1280x720";        // --size WxH (pixels)
+  std::vector<double> stream;           // --stream T0,T1 (s): a stream display of that window
+  std::vector<double> stream_zone;      // --stream-zone x,y,z,x,y,z (m): only the potatoes in this box at T0
+  std::string video;                    // --video FILE.mp4
+  double fps = 25.0;                    // --fps (frames/s of the video)
+  int step = 1;                         // --step N: every N-th saved frame into the video
+  std::string preview;                  // --preview SCENE.yaml: the scene at t = 0, no results file
 };
 // Adds `render` and its options (render_command.cpp) to the command line, filling `args`.
 CLI::App* add_render_subcommand(CLI::App& app, RenderArguments& args);
 // PNG frames of a results file (render/); 0 on success, 1 for bad input (the message names it).
 int render_command(const RenderArguments& args);
+struct PlotArguments {
+  std::vector<std::string> inputs;      // RESULTS.h5 files of metering runs, or one sweep folder
+  std::string out;                      // --out DIR: the PNG figures, plots.gp and data/ (created)
+  std::string labels;                   // --labels "RF 0.01,RF 0.06": one per file (or sweep level)
+  std::string size = "900x560";         // --size WxH (pixels)
+};
+// Adds `plot` and its options (plot_command.cpp) to the command line, filling `args`.
+CLI::App* add_plot_subcommand(CLI::App& app, PlotArguments& args);
+// The paper's time series as PNG figures through gnuplot (render/plots.h); 0 on success, 1 on any error.
+int plot_command(const PlotArguments& args);
 // Writes the default device meshes into FOLDER/device and the potato shapes into FOLDER/potatoes; 0 on success.
 int generate_models_command(const std::string& folder);
 

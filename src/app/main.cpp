@@ -61,6 +61,8 @@ int main(int argc, char** argv) {
 
   spudsim::RenderArguments render_args;
   CLI::App* render = spudsim::add_render_subcommand(app, render_args);
+  spudsim::PlotArguments plot_args;
+  CLI::App* plot = spudsim::add_plot_subcommand(app, plot_args);
 
   CLI11_PARSE(app, argc, argv);
   if (generate->parsed()) return spudsim::generate_models_command(models_out);
@@ -69,6 +71,7 @@ int main(int argc, char** argv) {
   if (export_->parsed()) return spudsim::export_command(export_args);
   if (zone->parsed()) return spudsim::zone_command(zone_args);
   if (render->parsed()) return spudsim::render_command(render_args);
+  if (plot->parsed()) return spudsim::plot_command(plot_args);
   if (verify->parsed()) return spudsim::verify_command();
   return 1;
 }
