@@ -51,6 +51,7 @@ TEST(ReposeAngle, AnExactConeReadsItsAngleBothWays) {
     }
     EXPECT_NEAR(m.paper_mean_deg, deg, 0.5);
     EXPECT_NEAR(m.envelope_mean_deg, deg, 0.5);
+    EXPECT_NEAR(m.envelope_all_deg, deg, 0.5);
   }
 }
 
@@ -80,6 +81,17 @@ TEST(ReposeAngle, ThePapersBaseAndHeight) {
     EXPECT_NEAR(p.paper_deg, std::atan(99.0 / 218.0) * 180.0 / M_PI, 1e-9);
     EXPECT_TRUE(std::isnan(p.envelope_deg)) << "two spheres per side are no surface to fit";
   }
+}
+
+TEST(ReposeAngle, SpheresAboveTheCeilingAreNotHeap) {
+  auto heap = cone(25.0, 0.2, 0.005, 0.0, 100);
+  heap.push_back({Vec3(0.01, 0.0, 0.6), 0.03});   // a potato wedged in the lifted drum
+  ReposeSettings s;
+  EXPECT_GT(measure_repose(heap, s).paper_mean_deg, 50.0);
+  s.ceiling_z = 0.3;
+  const ReposeMeasurement m = measure_repose(heap, s);
+  EXPECT_EQ(m.excluded, 1);
+  EXPECT_NEAR(m.paper_mean_deg, 25.0, 0.5);
 }
 
 TEST(ReposeAngle, BadInputIsNamed) {

@@ -220,7 +220,7 @@ TEST(SceneErrors, ExposesFileLineAndKey) {
 TEST(SceneErrors, PartWithTwoMeshKinds) {
   const SceneFailure f = scene_error_of(kHead + "parts:\n  - name: a\n    material: steel\n"
                              "    mesh: {box: {lo: [0, 0, 0], hi: [1, 1, 1]}, rectangle: {size: [1, 1]}}\n" + kSimulation);
-  expect_names(f, 13, "parts[0].mesh", "expected exactly one of file, box or rectangle");
+  expect_names(f, 13, "parts[0].mesh", "expected exactly one of file, box, rectangle or tube");
 }
 
 TEST(SceneErrors, FillInsideParticlesPointsToTheFillSection) {

@@ -80,6 +80,25 @@ struct PlotArguments {
   std::string labels;                   // --labels "RF 0.01,RF 0.06": one per file (or sweep level)
   std::string size = "900x560";         // --size WxH (pixels)
 };
+struct CalibrateArguments {
+  std::string scene;                    // drum scene
+  std::string parameter = "interactions[0].rolling_friction";
+  std::vector<std::string> values = {"0.01", "0.04", "0.07", "0.10", "0.13"};
+  int replicates = 2;
+  std::uint64_t first_seed = 1;
+  double measured_angle = 24.72;        // deg (the paper's bench)
+  int measured_count = 4;               // angles averaged into it
+  std::vector<double> axis = {0.0, 0.0};   // m
+  double floor_z = 0.0;                 // m
+  double ceiling_z = 0.3;               // m: the drum's height; potatoes above it are still in the drum
+  std::vector<std::string> overrides;
+  int jobs = 0;
+  std::string out;                      // empty: out/<scene name>_repose_calibration/
+};
+// Adds `calibrate repose` (calibrate_command.cpp) to the command line, filling `args`.
+CLI::App* add_calibrate_subcommand(CLI::App& app, CalibrateArguments& args);
+// 0 when the report is written; 2 for bad input (named), 1 when the runs could not be made.
+int calibrate_command(const CalibrateArguments& args);
 // Adds `plot` and its options (plot_command.cpp) to the command line, filling `args`.
 CLI::App* add_plot_subcommand(CLI::App& app, PlotArguments& args);
 // The paper's time series as PNG figures through gnuplot (render/plots.h); 0 on success, 1 on any error.

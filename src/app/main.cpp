@@ -64,6 +64,9 @@ int main(int argc, char** argv) {
   spudsim::PlotArguments plot_args;
   CLI::App* plot = spudsim::add_plot_subcommand(app, plot_args);
 
+  spudsim::CalibrateArguments calibrate_args;
+  CLI::App* calibrate = spudsim::add_calibrate_subcommand(app, calibrate_args);
+
   CLI11_PARSE(app, argc, argv);
   if (generate->parsed()) return spudsim::generate_models_command(models_out);
   if (run->parsed()) return spudsim::run_command(run_args);
@@ -72,6 +75,7 @@ int main(int argc, char** argv) {
   if (zone->parsed()) return spudsim::zone_command(zone_args);
   if (render->parsed()) return spudsim::render_command(render_args);
   if (plot->parsed()) return spudsim::plot_command(plot_args);
+  if (calibrate->parsed()) return spudsim::calibrate_command(calibrate_args);
   if (verify->parsed()) return spudsim::verify_command();
   return 1;
 }

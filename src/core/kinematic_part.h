@@ -3,6 +3,7 @@
 // PartMotion a device defines), never integrated. Potatoes push on them; the force and torque they
 // receive are recorded (e.g. for the chain's drive torque), but do not move them.
 #include <array>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -33,15 +34,19 @@ class StaticMotion final : public PartMotion {
   Pose pose_;
 };
 
-// Translation at constant velocity from `start` (the pose at t = 0).
+// Translation at constant velocity from `start` (the pose at t = 0), while from <= t <= until: at rest at
+// `start` before, at rest where it got to after (a drum lifted off a heap once the heap has settled).
 class LinearMotion final : public PartMotion {
  public:
-  LinearMotion(Pose start, Vec3 velocity) : start_(start), velocity_(velocity) {}
+  LinearMotion(Pose start, Vec3 velocity, double from = 0.0,
+               double until = std::numeric_limits<double>::infinity());
   Pose pose_at(double t) const override;
   Twist twist_at(double t) const override;
  private:
+  double moving_time(double t) const;   // s spent moving by time t
   Pose start_;
   Vec3 velocity_;   // m/s
+  double from_, until_;   // s
 };
 
 // Rotation at constant rate about a fixed world axis through `pivot`, from `start` at t = 0.
@@ -76,5 +81,9 @@ struct PartState {
 // split into 2 * nx * ny triangles: building blocks for tests, benchmarks and simple scenes.
 TriangleMesh make_box_mesh(const Vec3& lo, const Vec3& hi);
 TriangleMesh make_rectangle_mesh(double size_x, double size_y, int nx, int ny);
+// An open tube (no end caps) about the z axis from z = 0 to `height`, radius `radius` (m), with
+// `segments` flat sides (>= 3): the drum of a repose-angle test. Its sides are chords, so the inscribed
+// radius is radius cos(pi / segments).
+TriangleMesh make_tube_mesh(double radius, double height, int segments);
 
 }  // namespace spudsim

@@ -44,9 +44,11 @@
 //       mesh: {file: PATH, unit: m|mm|cm, scale: 1.0}   PATH relative to the scene file; STL, OBJ or PLY
 //          or {box: {lo: [x, y, z], hi: [x, y, z]}}     m, in the part frame
 //          or {rectangle: {size: [sx, sy], cells: [nx, ny]}}   m, in the part frame's z = 0 plane
+//          or {tube: {radius: m, height: m, segments: 64}}   open tube about the part frame's z axis, z = 0..height
 //       pose: {position: [x, y, z], rotation_deg: {axis: [x, y, z], angle: deg}}     optional: identity
 //       motion: {type: static}                           optional: static
-//            or {type: linear, velocity: [vx, vy, vz]}   m/s
+//            or {type: linear, velocity: [vx, vy, vz], from: s, until: s}   m/s, moving only while
+//               from <= t <= until (defaults 0 and forever)
 //            or {type: rotating, pivot: [x, y, z], axis: [x, y, z], rate: rad/s}   about a fixed world axis
 //   device:                         optional: the cross-bridge metering device (src/device/); its spoon
 //                                   assemblies are appended to the parts as spoon_00, spoon_01, ...

@@ -1,6 +1,7 @@
 // `parts:` section: kinematic machine parts, their meshes, initial poses and prescribed motions.
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <memory>
 #include <set>
 
@@ -23,6 +24,19 @@ namespace {
 TriangleMesh read_box(const Field& box) {
   const Box3 b = read_box3(box);
   return make_box_mesh(b.lo, b.hi);
+}
+
+TriangleMesh read_tube(const Field& tube) {
+  tube.allow_only({"radius", "height", "segments"});
+  const double radius = tube.at("radius").positive();   // m
+  const double height = tube.at("height").positive();   // m
+  int segments = 64;
+  if (const auto s = tube.get("segments")) {
+    const double n = s->number();
+    if (!(n >= 3 && n <= 4096 && n == std::floor(n))) s->fail("expected a whole number in [3, 4096], got " + s->text());
+    segments = int(n);
+  }
+  return make_tube_mesh(radius, height, segments);
 }
 
 TriangleMesh read_rectangle(const Field& rectangle) {
@@ -57,8 +71,16 @@ std::shared_ptr<const PartMotion> read_motion(const Field& motion, const Pose& s
       motion.allow_only({"type"});
       return std::make_shared<StaticMotion>(start);
     case 1:
-      motion.allow_only({"type", "velocity"});
-      return std::make_shared<LinearMotion>(start, motion.at("velocity").vec3());
+    {
+      motion.allow_only({"type", "velocity", "from", "until"});
+      const double from = motion.has("from") ? motion.at("from").non_negative() : 0.0;   // s
+      double until = std::numeric_limits<double>::infinity();
+      if (const auto u = motion.get("until")) {
+        until = u->non_negative();   // s
+        if (until < from) u->fail("expected until >= from (" + std::to_string(from) + " s)");
+      }
+      return std::make_shared<LinearMotion>(start, motion.at("velocity").vec3(), from, until);
+    }
     default: {
       motion.allow_only({"type", "pivot", "axis", "rate"});
       const Field axis = motion.at("axis");
@@ -72,14 +94,18 @@ std::shared_ptr<const PartMotion> read_motion(const Field& motion, const Pose& s
 }  // namespace
 
 TriangleMesh read_mesh_field(const Field& mesh, const std::string& scene_dir, MeshReport& report) {
-  mesh.allow_only({"file", "unit", "scale", "box", "rectangle"});
-  const int kinds = int(mesh.has("file")) + int(mesh.has("box")) + int(mesh.has("rectangle"));
-  if (kinds != 1) mesh.fail("expected exactly one of file, box or rectangle");
+  mesh.allow_only({"file", "unit", "scale", "box", "rectangle", "tube"});
+  const int kinds = int(mesh.has("file")) + int(mesh.has("box")) + int(mesh.has("rectangle")) + int(mesh.has("tube"));
+  if (kinds != 1) mesh.fail("expected exactly one of file, box, rectangle or tube");
   if (!mesh.has("file") && (mesh.has("unit") || mesh.has("scale")))
-    mesh.fail("unit and scale apply to a mesh file only (box and rectangle are in m)");
+    mesh.fail("unit and scale apply to a mesh file only (box, rectangle and tube are in m)");
   if (const auto box = mesh.get("box")) {
     report.source = "box";
     return read_box(*box);
+  }
+  if (const auto tube = mesh.get("tube")) {
+    report.source = "tube";
+    return read_tube(*tube);
   }
   if (const auto rectangle = mesh.get("rectangle")) {
     report.source = "rectangle";

@@ -36,13 +36,42 @@ double mean_of_finite(const std::array<ProfileAngle, 4>& p, double ProfileAngle:
   return n > 0 ? sum / n : kNaN;
 }
 
+struct Point { double s, top; };   // s: horizontal distance from the axis
+
+// The envelope line's angle (degrees) through the highest point per bin of s, each at its own s (not the
+// bin's centre, which would add a saw-tooth of up to a bin width), over [fit_from, fit_to] x half_base.
+double envelope_angle(const std::vector<Point>& points, double half_base, const ReposeSettings& settings, int* bins_used) {
+  const int bins = std::max(1, int(std::ceil(half_base / settings.bin_width)));
+  std::vector<int> highest(std::size_t(bins), -1);
+  for (std::size_t k = 0; k < points.size(); ++k) {
+    const std::size_t b = std::size_t(std::min(bins - 1, int(points[k].s / settings.bin_width)));
+    if (highest[b] < 0 || points[k].top > points[std::size_t(highest[b])].top) highest[b] = int(k);
+  }
+  std::vector<double> x, y;
+  for (const int k : highest) {
+    if (k < 0) continue;
+    const Point& q = points[std::size_t(k)];
+    if (q.s < settings.fit_from * half_base || q.s > settings.fit_to * half_base) continue;
+    x.push_back(q.s);
+    y.push_back(q.top);
+  }
+  *bins_used = int(x.size());
+  return x.size() >= 3 ? degrees(std::atan(-fit_line(x, y).slope)) : kNaN;
+}
+
 }  // namespace
 
 ReposeMeasurement measure_repose(const std::vector<HeapSphere>& spheres, const ReposeSettings& settings) {
   check(spheres, settings);
   ReposeMeasurement m;
+  std::vector<HeapSphere> heap;
+  for (const HeapSphere& s : spheres) {
+    if (s.centre.z() > settings.ceiling_z) ++m.excluded;
+    else heap.push_back(s);
+  }
+  if (heap.empty()) throw std::invalid_argument("repose angle: every sphere lies above the ceiling");
   m.height = -std::numeric_limits<double>::infinity();
-  for (const HeapSphere& s : spheres) m.height = std::max(m.height, s.centre.z() + s.radius - settings.floor_z);
+  for (const HeapSphere& s : heap) m.height = std::max(m.height, s.centre.z() + s.radius - settings.floor_z);
   if (!(m.height > 0.0)) throw std::invalid_argument("repose angle: no sphere reaches above the floor");
 
   const std::array<const char*, 4> names = {"+x", "-x", "+y", "-y"};
@@ -52,9 +81,8 @@ ReposeMeasurement measure_repose(const std::vector<HeapSphere>& spheres, const R
     ProfileAngle& p = m.profiles[std::size_t(d)];
     p.direction = names[std::size_t(d)];
     const Vec3 across = Vec3::UnitZ().cross(along[std::size_t(d)]);
-    struct Point { double s, top; };   // s: horizontal distance from the axis
     std::vector<Point> slab;
-    for (const HeapSphere& sphere : spheres) {
+    for (const HeapSphere& sphere : heap) {
       const Vec3 r = sphere.centre - axis;
       const double s = r.dot(along[std::size_t(d)]);
       if (s < 0.0 || std::abs(r.dot(across)) > settings.slab_half_width) continue;
@@ -67,26 +95,23 @@ ReposeMeasurement measure_repose(const std::vector<HeapSphere>& spheres, const R
     p.paper_deg = p.spheres > 0 && p.half_base > 0.0 ? degrees(std::atan(m.height / p.half_base)) : kNaN;
     p.envelope_deg = kNaN;
     if (slab.empty()) continue;
-
-    // The highest sphere top per bin of s, each at its own s (not the bin's centre, which would add a
-    // saw-tooth of up to a bin width to the profile), over the fitted range of the half base.
-    const int bins = std::max(1, int(std::ceil(p.half_base / settings.bin_width)));
-    std::vector<int> highest(std::size_t(bins), -1);
-    for (std::size_t k = 0; k < slab.size(); ++k) {
-      const std::size_t b = std::size_t(std::min(bins - 1, int(slab[k].s / settings.bin_width)));
-      if (highest[b] < 0 || slab[k].top > slab[std::size_t(highest[b])].top) highest[b] = int(k);
-    }
-    std::vector<double> x, y;
-    for (const int k : highest) {
-      if (k < 0) continue;
-      const Point& q = slab[std::size_t(k)];
-      if (q.s < settings.fit_from * p.half_base || q.s > settings.fit_to * p.half_base) continue;
-      x.push_back(q.s);
-      y.push_back(q.top);
-    }
-    p.envelope_bins = int(x.size());
-    if (x.size() >= 3) p.envelope_deg = degrees(std::atan(-fit_line(x, y).slope));
+    p.envelope_deg = envelope_angle(slab, p.half_base, settings, &p.envelope_bins);
   }
+  // Every azimuth at once, out to the mean half base.
+  std::vector<Point> all;
+  double half_base = 0.0;
+  int sides = 0;
+  for (const HeapSphere& sphere : heap) {
+    const Vec3 r = sphere.centre - axis;
+    all.push_back({std::hypot(r.x(), r.y()), sphere.centre.z() + sphere.radius - settings.floor_z});
+  }
+  for (const ProfileAngle& p : m.profiles)
+    if (p.spheres > 0) {
+      half_base += p.half_base;
+      ++sides;
+    }
+  int bins = 0;
+  m.envelope_all_deg = sides > 0 ? envelope_angle(all, half_base / sides, settings, &bins) : kNaN;
   m.paper_mean_deg = mean_of_finite(m.profiles, &ProfileAngle::paper_deg);
   m.envelope_mean_deg = mean_of_finite(m.profiles, &ProfileAngle::envelope_deg);
   return m;

@@ -1,0 +1,99 @@
+// `spudsim calibrate repose SCENE ...`: the repose-angle calibration of rolling friction (the calibration
+// lab, experiments/calibration/): the RF sweep of a drum scene in parallel, each heap measured, the Eq 19
+// line fitted and inverted for the measured angle, and a report.
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+
+#include "app/commands.h"
+#include "app/stop_signal.h"
+#include "experiments/calibration/repose_calibration.h"
+#include "io/scene_error.h"
+
+namespace spudsim {
+
+CLI::App* add_calibrate_subcommand(CLI::App& app, CalibrateArguments& args) {
+  CLI::App* calibrate = app.add_subcommand("calibrate", "the paper's calibration experiments as virtual devices");
+  calibrate->require_subcommand(1);
+  CLI::App* repose = calibrate->add_subcommand(
+      "repose", "repose angle of a drum heap over rolling friction values: fit angle = a + b RF, invert it");
+  repose->add_option("scene", args.scene, "drum scene, e.g. scenes/calibration/repose_drum.yaml")->required();
+  repose->add_option("--param", args.parameter, "the --set key path swept")->capture_default_str();
+  repose->add_option("--values", args.values, "its values, comma-separated")->delimiter(',')->capture_default_str();
+  repose->add_option("--replicates", args.replicates, "runs per value (seeds first-seed, +1, ...)")->capture_default_str();
+  repose->add_option("--first-seed", args.first_seed, "simulation.seed of the first replicate")->capture_default_str();
+  repose->add_option("--measured", args.measured_angle, "angle to invert, degrees (paper bench: 24.72)")->capture_default_str();
+  repose->add_option("--measured-count", args.measured_count, "angles averaged into --measured (0: exact)")
+      ->capture_default_str();
+  repose->add_option("--axis", args.axis, "the heap's vertical axis x,y (m)")->delimiter(',')->capture_default_str();
+  repose->add_option("--floor", args.floor_z, "floor height z (m)")->capture_default_str();
+  repose->add_option("--ceiling", args.ceiling_z, "spheres above this z (m) are not heap: still in the lifted drum")
+      ->capture_default_str();
+  repose->add_option("--set", args.overrides, "override a scene value in every run");
+  repose->add_option("--jobs", args.jobs, "runs at a time (0: all cores)")->capture_default_str();
+  repose->add_option("--out", args.out, "folder (default out/<scene name>_repose_calibration/)");
+  return calibrate;
+}
+
+int calibrate_command(const CalibrateArguments& args) {
+  const std::string out = !args.out.empty() ? args.out
+                                            : "out/" + std::filesystem::path(args.scene).stem().string() +
+                                                  "_repose_calibration";
+  ReposeCalibrationSpec spec = default_repose_spec(args.scene, out);
+  spec.sweep.parameter = args.parameter;
+  spec.sweep.values = args.values;
+  spec.sweep.replicates = args.replicates;
+  spec.sweep.first_seed = args.first_seed;
+  spec.sweep.extra_overrides = args.overrides;
+  spec.sweep.jobs = args.jobs;
+  spec.measured_angle = args.measured_angle;
+  spec.measured_count = args.measured_count;
+  if (args.axis.size() != 2 || !std::isfinite(args.axis[0]) || !std::isfinite(args.axis[1])) {
+    std::cerr << "error: --axis expects two numbers x,y (m)\n";
+    return 2;
+  }
+  spec.settings.axis_x = args.axis[0];
+  spec.settings.axis_y = args.axis[1];
+  spec.settings.floor_z = args.floor_z;
+  spec.settings.ceiling_z = args.ceiling_z;
+  try {
+    validate_sweep(spec.sweep);
+  } catch (const std::exception& e) {   // SceneError names the file and key; invalid_argument the input
+    std::cerr << "error: " << e.what() << "\n";
+    return 2;
+  }
+  std::cout << "calibrate repose: " << spec.sweep.values.size() * std::size_t(spec.sweep.replicates) << " runs of "
+            << spec.sweep.scene << " over " << spec.sweep.parameter << ", " << effective_jobs(spec.sweep.jobs)
+            << " at a time, into " << out << "/" << std::endl;
+  SweepRunOptions options;
+  options.stop = &g_stop_signal;
+  options.on_end = [](const SweepJob& job, const JobResult& r, std::size_t ended, std::size_t all) {
+    std::cout << "[" << ended << "/" << all << "] " << job.value << " seed " << job.seed << ": " << to_string(r.status)
+              << " in " << r.wall_seconds << " s" << std::endl;
+  };
+  install_stop_handlers();
+  try {
+    const ReposeCalibration c = calibrate_repose(spec, options);
+    for (const ReposeRun& r : c.runs)
+      if (!r.measured) std::cerr << "warning: " << r.value << " seed " << r.seed << ": " << r.error << "\n";
+    for (const std::string& path : write_repose_report(spec, c)) std::cout << "report " << path << "\n";
+    for (const auto* f : {&c.paper, &c.envelope}) {
+      const char* name = f == &c.paper ? "paper method" : "envelope";
+      if (!f->fitted) {
+        std::cout << name << ": no fit: " << f->error << "\n";
+        continue;
+      }
+      std::cout << name << ": angle = " << f->line.slope << " RF + " << f->line.intercept << " (p " << f->line.slope_p
+                << "); " << args.measured_angle << " deg -> RF " << f->inverse.x
+                << (f->inverse.bounded ? "" : " (unbounded: the slope is not significant)") << "\n";
+    }
+    return c.stopped ? 130 : 0;
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 1;
+  }
+}
+
+}  // namespace spudsim
