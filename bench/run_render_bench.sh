@@ -2,7 +2,9 @@
 # Rendering speed on the paper's baseline device (310 potatoes, 12 spoons) at 1280 x 720, on one core
 # as the run benchmark (bench/run_device_bench.sh) is, so the share is like for like:
 #   - frames: REPEATS sets of PNG frames (`spudsim render --times`), the median time per frame, drawing
-#     and PNG writing both, and its inverse, frames per second;
+#     (the chain included) and PNG writing both, and its inverse, frames per second; the same with
+#     `--potatoes mesh`; and the fixed cost of a command (opening the file, reading the frames, rebuilding
+#     the run's scene for the chain and the surfaces, the OpenGL context): its wall time less its frames';
 #   - video: every saved frame of the results piped to ffmpeg (`spudsim render --video`), per frame,
 #     and scaled to a 20 s run at the 0.1 s output interval (201 frames);
 #   - share: that 20 s video's time against RUN_SECONDS, the 20 s baseline run on one core.
@@ -33,26 +35,37 @@ if [ -z "$RESULTS" ]; then
   RESULTS=$WORK/run/results.h5
 fi
 LOAD_BEFORE=$(cut -d' ' -f1-3 /proc/loadavg)
+now() { date +%s.%N; }
 for i in $(seq 1 "$REPEATS"); do
-  $SPUDSIM render "$RESULTS" --out "$WORK/frames$i" --times "$TIMES" --size 1280x720 > "$WORK/frames$i.log"
+  for look in spheres mesh; do
+    start=$(now)
+    $SPUDSIM render "$RESULTS" --out "$WORK/$look$i" --times "$TIMES" --size 1280x720 --potatoes $look > "$WORK/$look$i.log"
+    echo "$start $(now)" > "$WORK/$look$i.wall"
+  done
 done
 $SPUDSIM render "$RESULTS" --video "$WORK/video.mp4" --fps 10 --size 1280x720 > "$WORK/video.log" 2>/dev/null
 python3 - "$WORK" "$REPEATS" "$RUN_SECONDS" "$LOAD_BEFORE" "$(cut -d' ' -f1-3 /proc/loadavg)" <<'PY'
 import re, statistics, sys
 work, repeats, run_s, load0, load1 = sys.argv[1], int(sys.argv[2]), float(sys.argv[3]), sys.argv[4], sys.argv[5]
 # "t = 1.000 s (frame at 1.000 s) -> .../frame_t01.000s.png (0.17 s)": one per frame.
-sets = [[float(x) for x in re.findall(r"\(([0-9.]+) s\)$", open(f"{work}/frames{i}.log").read(), re.M)]
-        for i in range(1, repeats + 1)]
-per_frame = [t for s in sets for t in s]
-med = statistics.median(per_frame)
-set_medians = ", ".join(f"{statistics.median(s):.3f}" for s in sets)
+def frames(look):
+    sets = [[float(x) for x in re.findall(r"\(([0-9.]+) s\)$", open(f"{work}/{look}{i}.log").read(), re.M)]
+            for i in range(1, repeats + 1)]
+    walls = [float(b) - float(a) for a, b in (open(f"{work}/{look}{i}.wall").read().split() for i in range(1, repeats + 1))]
+    fixed = statistics.median(w - sum(s) for w, s in zip(walls, sets))
+    per_frame = [t for s in sets for t in s]
+    return statistics.median(per_frame), len(per_frame), ", ".join(f"{statistics.median(s):.3f}" for s in sets), fixed
+med, count, set_medians, fixed = frames("spheres")
+mesh_med, mesh_count, mesh_sets, mesh_fixed = frames("mesh")
 # "151 frames at 10 frames/s -> FILE (17.9 s, 16.7 s drawing)"
 n, total, drawing = re.search(r"^(\d+) frames at .*\(([0-9.]+) s, ([0-9.]+) s drawing\)", open(f"{work}/video.log").read(), re.M).groups()
 n, total, drawing = int(n), float(total), float(drawing)
 video20 = 201 * total / n
 print("| rendering, 310-potato baseline, 1280 x 720, one core | value |")
 print("|---|---|")
-print(f"| PNG frame, median of {len(per_frame)} ({repeats} sets; set medians {set_medians}) | {med:.3f} s = {1 / med:.1f} frames/s |")
+print(f"| PNG frame, median of {count} ({repeats} sets; set medians {set_medians}) | {med:.3f} s = {1 / med:.1f} frames/s |")
+print(f"| PNG frame, --potatoes mesh, median of {mesh_count} (set medians {mesh_sets}) | {mesh_med:.3f} s = {1 / mesh_med:.1f} frames/s |")
+print(f"| fixed cost of a command (median over sets): spheres, mesh | {fixed:.2f} s, {mesh_fixed:.2f} s |")
 print(f"| video, {n} frames | {total:.1f} s ({total / n:.3f} s a frame, of which drawing {drawing / n:.3f} s) |")
 print(f"| 20 s video at the 0.1 s interval (201 frames, scaled) | {video20:.1f} s |")
 print(f"| share against the {run_s:g} s run | adds {100 * video20 / run_s:.0f} % ({100 * video20 / (run_s + video20):.0f} % of run + video) |")

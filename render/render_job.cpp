@@ -60,11 +60,12 @@ void make_output_folder(const std::string& dir) {
                       (ec ? ec.message() : std::string("a file of that name is in the way")));
 }
 
-ChosenFrames read_chosen_frames(const ResultsFrames& results, const std::vector<FrameChoice>& choices) {
+ChosenFrames read_chosen_frames(const ResultsFrames& results, const ResultsGeometry& geometry,
+                                const std::vector<FrameChoice>& choices) {
   ChosenFrames out;
   for (const FrameChoice& c : choices) {
     out.frames.push_back(results.frame(c.index));
-    out.bounds.extend(frame_bounds(results.geometry(), out.frames.back()));
+    out.bounds.extend(frame_bounds(geometry, out.frames.back()));
   }
   if (out.bounds.isEmpty()) throw RenderError(results.path() + ": the chosen frames hold no parts and no potatoes");
   return out;
@@ -76,15 +77,17 @@ std::vector<RenderedFrame> render_frames(const RenderRequest& request,
   const ResultsFrames results(request.results);
   const RenderStyle style = request_style(request);
   parse_view(request.view);
+  const PotatoLook look = parse_potato_look(request.potatoes);
   const std::vector<FrameChoice> choices =
       choose_frames(results.times(), results.output_interval(), request.times);
-  const ChosenFrames chosen = read_chosen_frames(results, choices);
+  const SceneExtras extras = scene_extras(results, look, on_message);
+  const ChosenFrames chosen = read_chosen_frames(results, extras.geometry, choices);
   const std::vector<FrameState>& frames = chosen.frames;
   const Eigen::AlignedBox3d& bounds = chosen.bounds;
   const Camera camera = request_camera(request, bounds);
   make_output_folder(request.out_dir);
 
-  const FrameRenderer renderer(request.width, request.height, results.geometry());
+  const FrameRenderer renderer(request.width, request.height, extras.geometry);
   std::vector<RenderedFrame> out;
   for (std::size_t k = 0; k < choices.size(); ++k) {
     const FrameChoice& c = choices[k];
@@ -98,7 +101,7 @@ std::vector<RenderedFrame> render_frames(const RenderRequest& request,
     // Named by the time asked for (frame times are whole steps, e.g. 6.0007 s for 6 s), so a script asking
     // for 6 s finds frame_t06.000s.png; the picture is labelled with its frame's own time.
     RenderedFrame r{c.requested, c.time, (fs::path(request.out_dir) / frame_file_name(c.requested)).string(), 0.0};
-    write_png(r.path, renderer.render(frames[k], camera, bounds, style));
+    write_png(r.path, renderer.render(frames[k], camera, bounds, style, extras.chain_at(frames[k].time, style.draw)));
     r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::ostringstream m;
     m << std::fixed << std::setprecision(3) << "t = " << c.requested << " s (frame at " << c.time << " s) -> " << r.path

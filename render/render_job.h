@@ -14,6 +14,7 @@
 #include "render/frame_renderer.h"
 #include "render/frame_selection.h"
 #include "render/results_frames.h"
+#include "render/scene_extras.h"
 
 namespace spudsim {
 
@@ -28,6 +29,7 @@ struct RenderRequest {
   double speed_lo = 0.0, speed_hi = 2.0;   // m/s
   double part_opacity = 0.35;          // 0 (edges only) to 1 (opaque)
   int width = 1280, height = 720;      // pixels
+  std::string potatoes = "spheres";    // spheres, or mesh: each potato as its surface (scene_extras.h)
 };
 
 struct RenderedFrame {
@@ -49,20 +51,24 @@ Camera request_camera(const RenderRequest& request, const Eigen::AlignedBox3d& b
 // Creates `dir` (and its parents) if missing. Throws RenderError naming it when it cannot be made.
 void make_output_folder(const std::string& dir);
 
-// The chosen frames read once, with the box around everything in them (parts and potatoes), so one
-// camera and clip range serve the whole sequence. Throws RenderError when that box is empty.
+// The chosen frames read once, with the box around everything in them (parts and potatoes, as drawn with
+// `geometry`: the file's, or with surfaces), so one camera and clip range serve the whole sequence.
+// Throws RenderError when that box is empty.
 struct ChosenFrames {
   std::vector<FrameState> frames;   // one per choice, in order
   Eigen::AlignedBox3d bounds;
 };
-ChosenFrames read_chosen_frames(const ResultsFrames& results, const std::vector<FrameChoice>& choices);
+ChosenFrames read_chosen_frames(const ResultsFrames& results, const ResultsGeometry& geometry,
+                                const std::vector<FrameChoice>& choices);
 
 // The file name of the frame at `time` (s): "frame_t03.000s.png"; times from 100 s on take more digits.
 std::string frame_file_name(double time);
 
 // Renders the nearest saved frame of every requested time into DIR/frame_file_name(requested time) (every
-// frame, named by its own time, when no times are given). `on_message` gets one line per file written
-// and one per requested time whose nearest frame is more than half an output interval away. Throws RenderError
+// frame, named by its own time, when no times are given), with the chain of a metering run and, with
+// potatoes = "mesh", the potatoes' surfaces (scene_extras.h). `on_message` gets one line per file
+// written, one per requested time whose nearest frame is more than half an output interval away, and
+// scene_extras' warnings. Throws RenderError
 // for bad input (the message names the file, the time and the run's range, or the path) before anything
 // is written; a write that fails later names its path.
 std::vector<RenderedFrame> render_frames(const RenderRequest& request,

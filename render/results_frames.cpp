@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <sstream>
 
 #include "render/render_error.h"
 
@@ -79,6 +80,18 @@ std::vector<PartShape> read_parts(hid_t file) {
   return out;
 }
 
+// The root attributes scene_file, scene_text and overrides ("" each where a file lacks one).
+StoredScene read_stored_scene(hid_t file) {
+  const auto text = [&](const char* name) {
+    return H5Aexists(file, name) > 0 ? read_string_attribute(file, name) : std::string();
+  };
+  StoredScene s{text("scene_file"), text("scene_text"), {}};
+  std::istringstream lines(text("overrides"));   // one override a line, as results_writer.cpp joins them
+  for (std::string line; std::getline(lines, line);)
+    if (!line.empty()) s.overrides.push_back(line);
+  return s;
+}
+
 double median_spacing(const std::vector<double>& times) {
   if (times.size() < 2) return 0.0;
   std::vector<double> d;
@@ -108,6 +121,7 @@ ResultsFrames::ResultsFrames(const std::string& path) : path_(path) {
     if (names_.empty()) throw RenderError(path + ": no frames saved");
     geometry_.templates = read_templates(file_.get());
     geometry_.parts = read_parts(file_.get());
+    scene_ = read_stored_scene(file_.get());
     const FrameState first = frame(0), last = frame(names_.size() - 1);
     for (std::size_t k = 0; k < geometry_.parts.size(); ++k)
       geometry_.parts[k].moves = !(first.parts[k].position == last.parts[k].position &&
@@ -159,7 +173,9 @@ Eigen::AlignedBox3d frame_bounds(const ResultsGeometry& geometry, const FrameSta
     for (const Vec3& v : geometry.parts[k].mesh.vertices) box.extend(frame.parts[k].to_world(v));
   for (std::size_t i = 0; i < frame.position.size(); ++i) {
     const Pose pose{frame.position[i], frame.orientation[i]};
-    for (const Sphere& s : geometry.templates[std::size_t(frame.template_id[i])].spheres) {
+    const TemplateShape& shape = geometry.templates[std::size_t(frame.template_id[i])];
+    for (const Vec3& v : shape.surface.vertices) box.extend(pose.to_world(v));
+    for (const Sphere& s : shape.spheres) {
       const Vec3 c = pose.to_world(s.centre);
       box.extend(c - Vec3::Constant(s.radius));
       box.extend(c + Vec3::Constant(s.radius));

@@ -18,12 +18,23 @@ namespace spudsim {
 struct TemplateShape {
   std::string name;              // the scene's template name
   std::vector<Sphere> spheres;   // centres (m) in the principal body frame, radii (m)
+  // m, the potato's surface in the same body frame (template_surfaces.h), drawn instead of the spheres
+  // when not empty (--potatoes mesh); the file holds none, so it is empty as read.
+  TriangleMesh surface;
 };
 
 struct PartShape {
   std::string name;     // the scene's part name
   TriangleMesh mesh;    // m, in the part's own frame
   bool moves = false;   // its pose differs between the first and the last frame (the spoons)
+};
+
+// The scene the run was made from, as the file's root attributes keep it (results_writer.cpp): what
+// results_scene.h rebuilds the chain and the potatoes' surfaces from. Empty text: a file without them.
+struct StoredScene {
+  std::string file;                     // scene_file: the path as the run was given it (from where it ran)
+  std::string text;                     // scene_text: the file's text, unmodified
+  std::vector<std::string> overrides;   // the run's --set overrides, in order
 };
 
 // What stays fixed through a run: /templates/<k> and /parts/<k>, indexed by k.
@@ -53,6 +64,7 @@ class ResultsFrames {
 
   const std::string& path() const { return path_; }
   const ResultsGeometry& geometry() const { return geometry_; }
+  const StoredScene& scene() const { return scene_; }
   const std::vector<double>& times() const { return times_; }   // s, one per frame, in frame order
   // s: the file's output_interval attribute; without it, the median spacing of the frame times (0 with
   // a single frame).
@@ -68,10 +80,11 @@ class ResultsFrames {
   std::vector<double> times_;
   double interval_ = 0.0;
   ResultsGeometry geometry_;
+  StoredScene scene_;
 };
 
 // World-space box around everything drawn in `frame`: every part's vertices at its pose and every
-// clump sphere. Empty (isEmpty()) for a frame with neither.
+// clump sphere (or surface vertex, where a template has a surface). Empty (isEmpty()) for a frame with neither.
 Eigen::AlignedBox3d frame_bounds(const ResultsGeometry& geometry, const FrameState& frame);
 
 }  // namespace spudsim

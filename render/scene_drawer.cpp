@@ -56,6 +56,27 @@ unsigned compile_faces(const TriangleMesh& m) {
   return list;
 }
 
+// Smooth: each vertex's normal the area-weighted mean of its faces' (the cross products, unnormalised).
+unsigned compile_surface(const TriangleMesh& m) {
+  std::vector<Vec3> normals(m.vertices.size(), Vec3::Zero());
+  for (const auto& t : m.triangles) {
+    const Vec3& a = m.vertices[std::size_t(t[0])];
+    const Vec3 n = (m.vertices[std::size_t(t[1])] - a).cross(m.vertices[std::size_t(t[2])] - a);
+    for (const int i : t) normals[std::size_t(i)] += n;
+  }
+  const unsigned list = glGenLists(1);
+  glNewList(list, GL_COMPILE);
+  glBegin(GL_TRIANGLES);
+  for (const auto& t : m.triangles)
+    for (const int i : t) {
+      glNormal3dv(normals[std::size_t(i)].data());   // GL_NORMALIZE makes it unit
+      glVertex3dv(m.vertices[std::size_t(i)].data());
+    }
+  glEnd();
+  glEndList();
+  return list;
+}
+
 // Boundary edges and edges between faces meeting at a crease: the outline a drawing of the part shows.
 unsigned compile_edges(const TriangleMesh& m) {
   std::map<std::pair<int, int>, std::vector<Vec3>> faces_of_edge;   // std::map: a fixed drawing order
@@ -76,6 +97,15 @@ unsigned compile_edges(const TriangleMesh& m) {
   glEnd();
   glEndList();
   return list;
+}
+
+// Draws display list `list`, made in a body's own frame, at the body's pose.
+void call_at_pose(unsigned list, const Pose& pose) {
+  const Eigen::Affine3d m = Eigen::Translation3d(pose.position) * pose.orientation;
+  glPushMatrix();
+  glMultMatrixd(m.matrix().data());
+  glCallList(list);
+  glPopMatrix();
 }
 
 void set_lights() {
@@ -107,6 +137,8 @@ void set_lights() {
 
 SceneDrawer::SceneDrawer(const ResultsGeometry& geometry) : geometry_(geometry) {
   for (const int level : {1, 2, 3}) sphere_lists_.push_back(compile_sphere(level));
+  for (const TemplateShape& t : geometry.templates)
+    surface_lists_.push_back(t.surface.triangles.empty() ? 0u : compile_surface(t.surface));
   for (const PartShape& p : geometry.parts) {
     face_lists_.push_back(compile_faces(p.mesh));
     edge_lists_.push_back(compile_edges(p.mesh));
@@ -115,6 +147,8 @@ SceneDrawer::SceneDrawer(const ResultsGeometry& geometry) : geometry_(geometry) 
 
 SceneDrawer::~SceneDrawer() {
   for (const unsigned l : sphere_lists_) glDeleteLists(l, 1);
+  for (const unsigned l : surface_lists_)
+    if (l != 0) glDeleteLists(l, 1);
   for (const unsigned l : face_lists_) glDeleteLists(l, 1);
   for (const unsigned l : edge_lists_) glDeleteLists(l, 1);
 }
@@ -157,7 +191,12 @@ void SceneDrawer::draw(const FrameState& frame, const std::vector<Rgb>& colours,
     const Rgb& c = colours[i];
     glColor4d(c.r, c.g, c.b, 1.0);
     const Pose pose{frame.position[i], frame.orientation[i]};
-    for (const Sphere& s : geometry_.templates[std::size_t(frame.template_id[i])].spheres) {
+    const std::size_t k = std::size_t(frame.template_id[i]);
+    if (surface_lists_[k] != 0) {
+      call_at_pose(surface_lists_[k], pose);
+      continue;
+    }
+    for (const Sphere& s : geometry_.templates[k].spheres) {
       const Vec3 centre = pose.to_world(s.centre);
       glPushMatrix();
       glTranslated(centre.x(), centre.y(), centre.z());
@@ -177,12 +216,7 @@ void SceneDrawer::draw(const FrameState& frame, const std::vector<Rgb>& colours,
     for (std::size_t k = 0; k < lists.size() && k < frame.parts.size(); ++k) {
       const bool moves = geometry_.parts[k].moves;
       if ((which == kMoving && !moves) || (which == kStatic && moves)) continue;
-      const Pose& p = frame.parts[k];
-      Eigen::Affine3d m = Eigen::Translation3d(p.position) * p.orientation;
-      glPushMatrix();
-      glMultMatrixd(m.matrix().data());
-      glCallList(lists[k]);
-      glPopMatrix();
+      call_at_pose(lists[k], frame.parts[k]);
     }
   };
   glDisable(GL_LIGHTING);
@@ -217,6 +251,15 @@ void SceneDrawer::draw(const FrameState& frame, const std::vector<Rgb>& colours,
       glVertex3dv(l.points[i].data());
     }
     glEnd();
+    if (l.dot_size > 0.0) {
+      glPointSize(GLfloat(l.dot_size));
+      glBegin(GL_POINTS);
+      for (std::size_t i = 0; i < l.points.size() && i < l.colours.size(); ++i) {
+        glColor4d(l.colours[i].r, l.colours[i].g, l.colours[i].b, 1.0);
+        glVertex3dv(l.points[i].data());
+      }
+      glEnd();
+    }
   }
 }
 

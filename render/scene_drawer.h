@@ -3,7 +3,9 @@
 // - Each potato as its template's spheres: a display list of a unit sphere, scaled and moved per sphere,
 //   Gouraud shaded from per-vertex normals; of 80, 320 or 1280 triangles by the sphere's size on screen,
 //   so an outline is never off by more than 0.8 pixel and the device's 3100 spheres cost no more than
-//   that needs.
+//   that needs. Or, where its template has a surface (--potatoes mesh), as that mesh, one display list per
+//   template, Gouraud shaded from area-weighted vertex normals (a potato is smooth: flat facets would
+//   show its tessellation), at the clump's pose.
 // - Each part mesh at its pose: flat shaded grey, see-through by default so the potatoes inside the seed
 //   box show, with its feature edges drawn as dark lines so sheet-metal parts read at any opacity;
 //   moving parts (the spoons) darker and nearly opaque.
@@ -11,7 +13,8 @@
 //   lower right), so every view is lit alike.
 // - Polylines in world space (stream-display trajectories, sensor-zone boxes), unlit, after the parts:
 //   depth-tested against the potatoes and the moving parts, which hide them, but not against the
-//   see-through static walls, which they show through in full colour.
+//   see-through static walls, which they show through in full colour; square dots at their points where
+//   asked (the chain's joints).
 #include <vector>
 
 #include "render/camera.h"
@@ -38,12 +41,13 @@ struct DrawStyle {
 struct Polyline {
   std::vector<Vec3> points;
   std::vector<Rgb> colours;
+  double dot_size = 0.0;   // pixels: > 0 draws a square dot of this side at every point, in its colour
 };
 
 class SceneDrawer {
  public:
-  // Builds the display lists (the unit sphere, each part's faces and feature edges) in the current
-  // context, which must outlive this drawer.
+  // Builds the display lists (the unit sphere, each template's surface, each part's faces and feature
+  // edges) in the current context, which must outlive this drawer.
   explicit SceneDrawer(const ResultsGeometry& geometry);
   ~SceneDrawer();
   SceneDrawer(const SceneDrawer&) = delete;
@@ -57,6 +61,7 @@ class SceneDrawer {
  private:
   const ResultsGeometry& geometry_;
   std::vector<unsigned> sphere_lists_;              // unit spheres of subdivision 1, 2, 3
+  std::vector<unsigned> surface_lists_;             // one per template; 0 where it has no surface
   std::vector<unsigned> face_lists_, edge_lists_;   // one per part
 };
 

@@ -47,6 +47,7 @@ PreviewResult render_preview(const std::string& scene_path, const RenderRequest&
   look.colour = "shape";   // at t = 0 nearly everything is at rest: the templates tell more than speeds
   RenderStyle style = request_style(look);
   parse_view(request.view);
+  const PotatoLook potatoes = parse_potato_look(request.potatoes);
   // Every failure of loading or starting the scene as a RenderError naming the file (SceneError's
   // message names it already; FillError's and the World's time-step check do not).
   const auto named = [&](const std::exception& e) {
@@ -68,13 +69,15 @@ PreviewResult render_preview(const std::string& scene_path, const RenderRequest&
     }
   }();
 
-  const ResultsGeometry geometry = world_geometry(sim.world().model());
+  const SceneExtras extras = scene_extras(scene, world_geometry(sim.world().model()),
+                                          potatoes, on_message);
+  const ResultsGeometry& geometry = extras.geometry;
   const FrameState frame = world_frame(sim.world());
   PreviewResult out;
   out.parts = geometry.parts.size();
   out.clumps = frame.position.size();
   if (sim.sensors() != nullptr) out.zones = sensor_zones(sim.sensors()->spec());
-  std::vector<Polyline> lines;
+  std::vector<Polyline> lines = extras.chain_at(frame.time, style.draw);   // first: the zones' wires are drawn over it
   Eigen::AlignedBox3d bounds = frame_bounds(geometry, frame);
   for (const ZoneBox& z : out.zones) {
     const std::vector<Polyline> edges = box_edges(z.box, z.colour);

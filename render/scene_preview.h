@@ -2,8 +2,8 @@
 // `spudsim render --preview SCENE.yaml`: a scene drawn as it stands at t = 0, before anything runs, so a
 // user checks a set-up in seconds: the parts (the device's spoons at their t = 0 places), the clumps the
 // scene places and its t = 0 fill pass inserts (Simulation::from_scene, never stepped), coloured by
-// template with a legend, and a metering scene's sensor zones (activity, clearing, bulk density) as
-// coloured wireframe boxes named in the legend.
+// template with a legend (as their surfaces with --potatoes mesh), and a metering scene's chain at t = 0
+// and sensor zones (activity, clearing, bulk density) as coloured wireframe boxes named in the legend.
 #include <Eigen/Geometry>
 
 #include <functional>

@@ -86,6 +86,7 @@ StreamResult render_stream(const RenderRequest& request, const StreamWindow& win
   speed.colour = "speed";
   RenderStyle style = request_style(speed);
   parse_view(request.view);
+  parse_potato_look(request.potatoes);   // checked, though the potatoes are not drawn: a typo is still an error
   const std::vector<std::size_t> frames = window_frames(results.times(), results.output_interval(), window);
   const std::vector<Trajectory> paths = collect_trajectories(results, frames, window.zone);
   if (window.zone && paths.empty()) {
@@ -112,10 +113,15 @@ StreamResult render_stream(const RenderRequest& request, const StreamWindow& win
   char label[96];
   std::snprintf(label, sizeof label, "t = %.2f - %.2f s", results.times()[frames.front()], results.times()[frames.back()]);
   style.label = label;
-  const FrameRenderer renderer(request.width, request.height, results.geometry());
+  // The potatoes are not drawn, so their look does not matter: spheres (no scene rebuilt for surfaces).
+  const SceneExtras extras = scene_extras(results, PotatoLook::kSpheres, on_message);
+  std::vector<Polyline> lines = extras.chain_at(device.time, style.draw);   // first: the paths are drawn over it
+  const std::vector<Polyline> trajectories = speed_polylines(paths, style.speed_lo, style.speed_hi);
+  lines.insert(lines.end(), trajectories.begin(), trajectories.end());
+  const FrameRenderer renderer(request.width, request.height, extras.geometry);
   StreamResult r;
   r.path = (std::filesystem::path(request.out_dir) / stream_file_name(window.t0, window.t1)).string();
-  write_png(r.path, renderer.render(device, camera, bounds, style, speed_polylines(paths, style.speed_lo, style.speed_hi)));
+  write_png(r.path, renderer.render(device, camera, bounds, style, lines));
   r.frames = frames.size();
   r.trajectories = paths.size();
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -2,7 +2,8 @@
 // The stream display of the paper's Figs 12 and 14: the path of every potato over a time window, as a
 // line through its centre at each saved frame in the window, coloured by its speed there (the frames'
 // EDEM-like map and colour bar, blended along each segment), drawn over the device parts as they stand
-// at the window's last frame (no potatoes), from the request's view.
+// at the window's last frame (no potatoes; the chain of a metering run as it stands then), from the
+// request's view.
 //
 // The lines join the saved positions straight: with frames every 0.1 s a seed falling at 2 m/s moves
 // 0.2 m between them, so fast paths are polygons, honest about what was saved (a curve through them

@@ -28,8 +28,10 @@ struct VideoResult {
 using VideoProgress = std::function<void(std::size_t done, std::size_t total, double time, double end_time)>;
 
 // Renders request.results's frames (request.times, or every video.step-th frame; request.out_dir is not
-// used) into video.path. Throws RenderError for bad input before ffmpeg starts, and for ffmpeg's
-// failures (its exit status and last messages). The results file is only read.
-VideoResult render_video(const RenderRequest& request, const VideoOptions& video, const VideoProgress& on_progress);
+// used), with the chain and request.potatoes as render_frames draws them, into video.path; scene_extras'
+// warnings go to `on_message` (none when it is empty). Throws RenderError for bad input before ffmpeg
+// starts, and for ffmpeg's failures (its exit status and last messages). The results file is only read.
+VideoResult render_video(const RenderRequest& request, const VideoOptions& video, const VideoProgress& on_progress,
+                         const MessageSink& on_message = {});
 
 }  // namespace spudsim

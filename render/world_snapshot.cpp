@@ -4,7 +4,8 @@ namespace spudsim {
 
 ResultsGeometry world_geometry(const Model& model) {
   ResultsGeometry g;
-  for (const ClumpTemplate& t : model.templates) g.templates.push_back({t.name, t.spheres});
+  // No surfaces: scene_extras.h adds them for --potatoes mesh.
+  for (const ClumpTemplate& t : model.templates) g.templates.push_back({t.name, t.spheres, {}});
   for (const KinematicPart& p : model.parts)
     g.parts.push_back({p.name, p.mesh, dynamic_cast<const StaticMotion*>(p.motion.get()) == nullptr});
   return g;

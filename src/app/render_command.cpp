@@ -1,7 +1,8 @@
 // `spudsim render RESULTS.h5 --out DIR [--times 1,3,6 | --preset fig9] [--view main|side|left]
 // [--camera "eye=..;target=..;fov=.."] [--ortho] [--color speed|shape|id] [--speed-range 0,2]
-// [--part-opacity 0.35] [--size 1280x720]`: PNG frames of a finished (or running) run, drawn off-screen
-// from results.h5 alone (render/). The same look options serve three other pictures:
+// [--part-opacity 0.35] [--size 1280x720] [--potatoes spheres|mesh]`: PNG frames of a finished (or
+// running) run, drawn off-screen from results.h5 (render/), with the scene it keeps rebuilt for the
+// chain and the potatoes' surfaces. The same look options serve three other pictures:
 //   --stream T0,T1 [--stream-zone lo,hi]   DIR/stream_tT0-T1s.png, the stream display (Figs 12, 14)
 //   --video FILE.mp4 [--fps 25] [--step N] an MP4 through ffmpeg, with a progress bar
 //   --preview SCENE.yaml                   DIR/preview.png, the scene at t = 0 (no results file)
@@ -19,6 +20,17 @@
 #include "render/video_job.h"
 
 namespace spudsim {
+
+namespace {
+
+// --potatoes: kept here because RenderArguments (app/commands.h) is outside the rendering slice's files;
+// it belongs there, beside the other options. One command line per process, so one value suffices.
+std::string& potatoes_option() {
+  static std::string potatoes = "spheres";
+  return potatoes;
+}
+
+}  // namespace
 
 CLI::App* add_render_subcommand(CLI::App& app, RenderArguments& args) {
   CLI::App* render = app.add_subcommand("render", "draw PNG frames, a stream display, an MP4 or a scene preview off-screen");
@@ -41,6 +53,9 @@ CLI::App* add_render_subcommand(CLI::App& app, RenderArguments& args) {
       ->capture_default_str();
   render->add_option("--part-opacity", args.part_opacity, "parts from 0 (edges only) to 1 (opaque)")->capture_default_str();
   render->add_option("--size", args.size, "image size WIDTHxHEIGHT (pixels)")->capture_default_str();
+  render->add_option("--potatoes", potatoes_option(),
+                     "spheres (each potato as its template's spheres) or mesh (as its surface, from the run's scene)")
+      ->capture_default_str();
 
   CLI::Option* stream = render->add_option("--stream", args.stream,
                                            "stream display of the window T0,T1 (s): every potato's path, coloured by speed")
@@ -87,6 +102,7 @@ RenderRequest request_of(const RenderArguments& args) {
   r.speed_lo = args.speed_range[0];
   r.speed_hi = args.speed_range[1];
   r.part_opacity = args.part_opacity;
+  r.potatoes = potatoes_option();
   parse_size(args.size, r.width, r.height);
   if (args.preview.empty() && r.results.empty())
     throw RenderError("spudsim render: give a results file (or --preview SCENE.yaml)");
@@ -116,9 +132,10 @@ int video_command(const RenderArguments& args, const RenderRequest& r) {
   v.step = args.step;
   // A bar on a terminal, a line per 10 % in a log; its "steps" are the video's frames.
   ProgressReporter progress(std::cerr, progress_mode(false));
-  const VideoResult out = render_video(r, v, [&](std::size_t done, std::size_t total, double time, double end) {
-    progress.update(time, end, done, total);
-  });
+  const VideoResult out = render_video(
+      r, v,
+      [&](std::size_t done, std::size_t total, double time, double end) { progress.update(time, end, done, total); },
+      [](const std::string& line) { std::cerr << line << "\n"; });   // before the bar starts: scene_extras' warnings
   progress.finish();
   std::cout << out.frames << " frames at " << v.fps << " frames/s -> " << out.path << " (" << out.seconds << " s, "
             << out.render_seconds << " s drawing)\n";
