@@ -137,17 +137,8 @@ TEST(CsvExportTest, EverySeriesExactly) {
 TEST(CsvExportTest, ImpactsWhenTheResultsHaveThem) {
   const fs::path dir = temp_dir();
   const std::string results = write_results(dir, true);
-  TestMaterial m;
-  Model model = single_material_model(m, 1e-5);
-  add_sphere_template(model, 0.02);
-  World world(std::move(model));
-  ClumpInit a, b;
-  a.pose.position = Vec3(-0.03, 0, 0);
-  a.velocity = Vec3(1, 0, 0);
-  b.pose.position = Vec3(0.03, 0, 0);
-  b.velocity = Vec3(-1, 0, 0);
-  world.add_clump(a);
-  world.add_clump(b);
+  const auto pair = make_head_on_pair(1.0);
+  World& world = *pair;
   ImpactRecorder recorder(0.0);
   for (int i = 0; i < 2000; ++i) {
     recorder.before_step(world);

@@ -71,18 +71,9 @@ TEST(ImpactRecorder, ReboundsAreNewImpactsAndRestingIsNot) {
 }
 
 TEST(ImpactRecorder, HeadOnClumpsShareTheReducedMassEnergy) {
-  TestMaterial m;
-  Model model = single_material_model(m, kDt);
-  add_sphere_template(model, kRadius);
-  World world(std::move(model));
   const double v = 1.5;   // m/s each, towards each other
-  ClumpInit a, b;
-  a.pose.position = Vec3(-0.03, 0, 0);
-  a.velocity = Vec3(v, 0, 0);
-  b.pose.position = Vec3(0.03, 0, 0);
-  b.velocity = Vec3(-v, 0, 0);
-  world.add_clump(a);
-  world.add_clump(b);
+  const auto pair = make_head_on_pair(v);
+  World& world = *pair;
   ImpactRecorder recorder(0.0);
   for (int i = 0; i < 2000; ++i) {
     recorder.before_step(world);

@@ -9,6 +9,32 @@ namespace spudsim {
 
 namespace {
 
+// Sorts the (key, contact) entries, sphere-sphere ones in [0, pairs) and sphere-wall ones after, as one
+// std::sort would, but in linear time in the usual case: the contact lists come sorted by sphere index,
+// a clump's spheres are contiguous and clumps are in index order, so when ids increase with the index
+// (as they do unless fill entries interleave their id blocks) each list is already sorted by its key's
+// high half, and only the short runs of one clump need sorting, and then the two lists merging. The
+// result is the same sequence either way (the entries' contact positions are distinct).
+void sort_keys(std::vector<std::pair<std::uint64_t, std::uint32_t>>& seen, std::size_t pairs,
+               const std::vector<std::uint64_t>& ids) {
+  if (!std::is_sorted(ids.begin(), ids.end())) {
+    std::sort(seen.begin(), seen.end());
+    return;
+  }
+  const auto sort_runs = [](auto first, auto last) {
+    while (first != last) {
+      auto run_end = first + 1;
+      while (run_end != last && (run_end->first >> 32) == (first->first >> 32)) ++run_end;
+      if (run_end - first > 1) std::sort(first, run_end);
+      first = run_end;
+    }
+  };
+  const auto middle = seen.begin() + std::ptrdiff_t(pairs);
+  sort_runs(seen.begin(), middle);
+  sort_runs(middle, seen.end());
+  std::inplace_merge(seen.begin(), middle, seen.end());
+}
+
 }  // namespace
 
 void ImpactRecorder::before_step(const World& world) {
@@ -70,8 +96,8 @@ void ImpactRecorder::observe(const World& world) {
   // Each touching pair's key with its first contact (sphere-sphere contacts first, each list in its key
   // order, so the choice is reproducible): the contact's position in that order, walls after spheres.
   const std::size_t pairs = contacts.sphere_sphere.size();
-  std::vector<std::pair<std::uint64_t, std::uint32_t>> seen;
-  seen.reserve(pairs + contacts.sphere_wall.size());
+  std::vector<std::pair<std::uint64_t, std::uint32_t>>& seen = seen_;   // a member: no allocation per step
+  seen.clear();
   const auto id_of_sphere = [&](int sphere) { return p.id[std::size_t(s.body[std::size_t(sphere)])]; };
   for (std::size_t k = 0; k < pairs; ++k) {
     const SphereSphereContact& c = contacts.sphere_sphere[k];
@@ -83,14 +109,16 @@ void ImpactRecorder::observe(const World& world) {
     seen.emplace_back((id_of_sphere(c.sphere) << 32) | (0xffffffffull - std::uint64_t(c.part)),
                       std::uint32_t(pairs + k));
   }
-  std::sort(seen.begin(), seen.end());
+  sort_keys(seen, pairs, p.id);
 
-  std::vector<std::uint64_t> now;
-  now.reserve(seen.size());
+  std::vector<std::uint64_t>& now = now_;
+  now.clear();
+  std::size_t before_at = 0;   // merge walk through the previous step's (sorted) keys
   for (const auto& [key, index] : seen) {
     if (!now.empty() && now.back() == key) continue;   // a later sphere pair of the same bodies
     now.push_back(key);
-    if (std::binary_search(touching_.begin(), touching_.end(), key)) continue;   // not new
+    while (before_at < touching_.size() && touching_[before_at] < key) ++before_at;
+    if (before_at < touching_.size() && touching_[before_at] == key) continue;   // not new
 
     if (index >= pairs) {
       const SphereWallContact& c = contacts.sphere_wall[index - pairs];
@@ -112,7 +140,7 @@ void ImpactRecorder::observe(const World& world) {
       credit(key & 0xffffffffull, energy, approach, false);
     }
   }
-  touching_ = std::move(now);
+  touching_.swap(now);
 }
 
 std::vector<ImpactTotals> ImpactRecorder::totals() const { return by_id_; }

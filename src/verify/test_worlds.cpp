@@ -54,6 +54,20 @@ int add_plate(Model& model, double size, int cells, const Pose& pose, std::share
   return int(model.parts.size()) - 1;
 }
 
+std::unique_ptr<World> make_head_on_pair(double speed) {
+  Model model = single_material_model(TestMaterial{}, 1e-5);
+  add_sphere_template(model, 0.02);
+  auto world = std::make_unique<World>(std::move(model));
+  ClumpInit a, b;
+  a.pose.position = Vec3(-0.03, 0, 0);
+  a.velocity = Vec3(speed, 0, 0);
+  b.pose.position = Vec3(0.03, 0, 0);
+  b.velocity = Vec3(-speed, 0, 0);
+  world->add_clump(a);
+  world->add_clump(b);
+  return world;
+}
+
 std::unique_ptr<World> make_tripod_pile(int clumps, int stray) {
   TestMaterial m;
   m.pair = Interaction{0.5, 0.5, 0.05};

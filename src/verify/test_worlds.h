@@ -33,6 +33,10 @@ std::vector<Sphere> reference_potato_spheres();   // in its input frame, m
 int add_plate(Model& model, double size, int cells, const Pose& pose = {},
               std::shared_ptr<const PartMotion> motion = nullptr);
 
+// Two spheres of radius 20 mm, 60 mm apart on the x axis, approaching each other at `speed` (m/s) each,
+// in a model with no gravity and dt 1e-5 s: a head-on impact of reduced mass m/2 at approach 2 speed.
+std::unique_ptr<World> make_head_on_pair(double speed);
+
 // `clumps` tripods (r = 10 mm, overlapping spheres) dropped into an open 0.1 x 0.1 x 0.5 m box, stacked
 // 30 mm apart with varied tilts and spins; clump `stray` (if >= 0) is put far outside the box instead,
 // touching nothing. For determinism and sink tests.
