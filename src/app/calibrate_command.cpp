@@ -9,12 +9,13 @@
 
 #include "app/commands.h"
 #include "app/stop_signal.h"
+#include "experiments/calibration/incline_calibration.h"
 #include "experiments/calibration/repose_calibration.h"
 #include "io/scene_error.h"
 
 namespace spudsim {
 
-CLI::App* add_calibrate_subcommand(CLI::App& app, CalibrateArguments& args) {
+CLI::App* add_calibrate_subcommand(CLI::App& app, CalibrateArguments& args, InclineArguments& incline_args) {
   CLI::App* calibrate = app.add_subcommand("calibrate", "the paper's calibration experiments as virtual devices");
   calibrate->require_subcommand(1);
   CLI::App* repose = calibrate->add_subcommand(
@@ -34,10 +35,79 @@ CLI::App* add_calibrate_subcommand(CLI::App& app, CalibrateArguments& args) {
   repose->add_option("--set", args.overrides, "override a scene value in every run");
   repose->add_option("--jobs", args.jobs, "runs at a time (0: all cores)")->capture_default_str();
   repose->add_option("--out", args.out, "folder (default out/<scene name>_repose_calibration/)");
+
+  CLI::App* incline = calibrate->add_subcommand(
+      "incline", "onset of rolling on a tilting plate, with the pair's rolling friction and without it");
+  incline->add_option("scene", incline_args.scene, "plate scene, e.g. scenes/calibration/incline_steel.yaml")->required();
+  incline->add_option("--param", incline_args.parameter, "the --set key path swept")->capture_default_str();
+  incline->add_option("--values", incline_args.values, "its values, comma-separated")->delimiter(',')->capture_default_str();
+  incline->add_option("--replicates", incline_args.replicates, "potatoes per value (one per seed)")->capture_default_str();
+  incline->add_option("--first-seed", incline_args.first_seed, "simulation.seed of the first")->capture_default_str();
+  incline->add_option("--threshold", incline_args.threshold, "travel on the plate (m) that counts as the onset")
+      ->capture_default_str();
+  incline->add_option("--settle", incline_args.settle, "time (s) by which the dropped potato has settled")
+      ->capture_default_str();
+  incline->add_option("--set", incline_args.overrides, "override a scene value in every run");
+  incline->add_option("--jobs", incline_args.jobs, "runs at a time (0: all cores)")->capture_default_str();
+  incline->add_option("--out", incline_args.out, "folder (default out/<scene name>_incline_calibration/)");
   return calibrate;
 }
 
-int calibrate_command(const CalibrateArguments& args) {
+namespace {
+
+SweepRunOptions progress_options() {
+  SweepRunOptions options;
+  options.stop = &g_stop_signal;
+  options.on_end = [](const SweepJob& job, const JobResult& r, std::size_t ended, std::size_t all) {
+    std::cout << "[" << ended << "/" << all << "] " << job.value << " seed " << job.seed << ": " << to_string(r.status)
+              << " in " << r.wall_seconds << " s" << std::endl;
+  };
+  install_stop_handlers();
+  return options;
+}
+
+int incline_command(const InclineArguments& args) {
+  const std::string out = !args.out.empty() ? args.out
+                                            : "out/" + std::filesystem::path(args.scene).stem().string() +
+                                                  "_incline_calibration";
+  InclineCalibrationSpec spec = default_incline_spec(args.scene, out);
+  spec.sweep.parameter = args.parameter;
+  spec.sweep.values = args.values;
+  spec.sweep.replicates = args.replicates;
+  spec.sweep.first_seed = args.first_seed;
+  spec.sweep.extra_overrides = args.overrides;
+  spec.sweep.jobs = args.jobs;
+  spec.settings.threshold = args.threshold;
+  spec.settings.settle_time = args.settle;
+  if (!(args.threshold > 0.0)) {
+    std::cerr << "error: --threshold must be a distance > 0 m\n";
+    return 2;
+  }
+  try {
+    validate_sweep(spec.sweep);
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 2;
+  }
+  try {
+    const InclineCalibration c = calibrate_incline(spec, progress_options());
+    for (const InclineRun& r : c.runs)
+      if (!r.measured) std::cerr << "warning: " << r.value << " seed " << r.seed << ": " << r.error << "\n";
+    for (const std::string& path : write_incline_report(spec, c)) std::cout << "report " << path << "\n";
+    for (const InclineLevel& l : c.levels)
+      std::cout << spec.sweep.parameter << " = " << l.value << ": " << l.moved << " of " << l.runs
+                << " moved, mean onset " << l.mean_deg << " deg (tan " << l.rf_of_mean << ")\n";
+    return c.stopped ? 130 : 0;
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 1;
+  }
+}
+
+}  // namespace
+
+int calibrate_command(const CalibrateArguments& args, const InclineArguments& incline, bool incline_chosen) {
+  if (incline_chosen) return incline_command(incline);
   const std::string out = !args.out.empty() ? args.out
                                             : "out/" + std::filesystem::path(args.scene).stem().string() +
                                                   "_repose_calibration";
@@ -67,15 +137,8 @@ int calibrate_command(const CalibrateArguments& args) {
   std::cout << "calibrate repose: " << spec.sweep.values.size() * std::size_t(spec.sweep.replicates) << " runs of "
             << spec.sweep.scene << " over " << spec.sweep.parameter << ", " << effective_jobs(spec.sweep.jobs)
             << " at a time, into " << out << "/" << std::endl;
-  SweepRunOptions options;
-  options.stop = &g_stop_signal;
-  options.on_end = [](const SweepJob& job, const JobResult& r, std::size_t ended, std::size_t all) {
-    std::cout << "[" << ended << "/" << all << "] " << job.value << " seed " << job.seed << ": " << to_string(r.status)
-              << " in " << r.wall_seconds << " s" << std::endl;
-  };
-  install_stop_handlers();
   try {
-    const ReposeCalibration c = calibrate_repose(spec, options);
+    const ReposeCalibration c = calibrate_repose(spec, progress_options());
     for (const ReposeRun& r : c.runs)
       if (!r.measured) std::cerr << "warning: " << r.value << " seed " << r.seed << ": " << r.error << "\n";
     for (const std::string& path : write_repose_report(spec, c)) std::cout << "report " << path << "\n";

@@ -95,10 +95,22 @@ struct CalibrateArguments {
   int jobs = 0;
   std::string out;                      // empty: out/<scene name>_repose_calibration/
 };
+struct InclineArguments {
+  std::string scene;                    // tilting-plate scene
+  std::string parameter = "interactions[0].rolling_friction";
+  std::vector<std::string> values = {"0.269", "0"};   // Table 4's potato-steel RF, and none
+  int replicates = 8;
+  std::uint64_t first_seed = 1;
+  double threshold = 0.01;              // m of travel that counts as the onset
+  double settle = 0.5;                  // s: the potato has landed and settled by then
+  std::vector<std::string> overrides;
+  int jobs = 0;
+  std::string out;                      // empty: out/<scene name>_incline_calibration/
+};
 // Adds `calibrate repose` (calibrate_command.cpp) to the command line, filling `args`.
-CLI::App* add_calibrate_subcommand(CLI::App& app, CalibrateArguments& args);
+CLI::App* add_calibrate_subcommand(CLI::App& app, CalibrateArguments& args, InclineArguments& incline);
 // 0 when the report is written; 2 for bad input (named), 1 when the runs could not be made.
-int calibrate_command(const CalibrateArguments& args);
+int calibrate_command(const CalibrateArguments& args, const InclineArguments& incline, bool incline_chosen);
 // Adds `plot` and its options (plot_command.cpp) to the command line, filling `args`.
 CLI::App* add_plot_subcommand(CLI::App& app, PlotArguments& args);
 // The paper's time series as PNG figures through gnuplot (render/plots.h); 0 on success, 1 on any error.

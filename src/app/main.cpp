@@ -65,7 +65,8 @@ int main(int argc, char** argv) {
   CLI::App* plot = spudsim::add_plot_subcommand(app, plot_args);
 
   spudsim::CalibrateArguments calibrate_args;
-  CLI::App* calibrate = spudsim::add_calibrate_subcommand(app, calibrate_args);
+  spudsim::InclineArguments incline_args;
+  CLI::App* calibrate = spudsim::add_calibrate_subcommand(app, calibrate_args, incline_args);
 
   CLI11_PARSE(app, argc, argv);
   if (generate->parsed()) return spudsim::generate_models_command(models_out);
@@ -75,7 +76,8 @@ int main(int argc, char** argv) {
   if (zone->parsed()) return spudsim::zone_command(zone_args);
   if (render->parsed()) return spudsim::render_command(render_args);
   if (plot->parsed()) return spudsim::plot_command(plot_args);
-  if (calibrate->parsed()) return spudsim::calibrate_command(calibrate_args);
+  if (calibrate->parsed())
+    return spudsim::calibrate_command(calibrate_args, incline_args, calibrate->got_subcommand("incline"));
   if (verify->parsed()) return spudsim::verify_command();
   return 1;
 }

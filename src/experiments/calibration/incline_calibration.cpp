@@ -1,0 +1,153 @@
+#include "experiments/calibration/incline_calibration.h"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "core/statistics.h"
+
+namespace spudsim {
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string number(double v, int digits = 4) {
+  if (!std::isfinite(v)) return "-";
+  std::ostringstream s;
+  s << std::setprecision(digits) << v;
+  return s.str();
+}
+
+void write_text(const std::string& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary);
+  out << text;
+  out.close();
+  if (!out) throw std::runtime_error(path + ": cannot write");
+}
+
+}  // namespace
+
+InclineCalibrationSpec default_incline_spec(const std::string& scene, const std::string& out_dir) {
+  InclineCalibrationSpec s;
+  s.sweep.scene = scene;
+  s.sweep.parameter = "interactions[0].rolling_friction";
+  s.sweep.values = {"0.269", "0"};   // Table 4's potato-steel RF, and none: the shape's share
+  s.sweep.replicates = 8;
+  s.sweep.out_dir = out_dir;
+  return s;
+}
+
+InclineCalibration measure_incline(const InclineCalibrationSpec& spec, const std::vector<SweepRecord>& records) {
+  InclineCalibration c;
+  for (const SweepRecord& rec : records) {
+    InclineRun r;
+    r.value = rec.value;
+    r.seed = rec.seed;
+    if (rec.result.status != JobStatus::kOk) {
+      r.error = std::string("run ") + to_string(rec.result.status) + " (see " + rec.log_path + ")";
+    } else {
+      try {
+        r.onset = incline_onset((fs::path(rec.out_dir) / "results.h5").string(), spec.settings);
+        r.measured = true;
+      } catch (const std::exception& e) {
+        r.error = e.what();
+      }
+    }
+    c.runs.push_back(r);
+  }
+  for (const std::string& value : spec.sweep.values) {
+    InclineLevel level;
+    level.value = value;
+    std::vector<double> angles;
+    for (const InclineRun& r : c.runs)
+      if (r.value == value && r.measured) {
+        ++level.runs;
+        if (r.onset.moved) angles.push_back(r.onset.angle_deg);
+      }
+    level.moved = int(angles.size());
+    level.mean_deg = level.sd_deg = level.rf_of_mean = std::numeric_limits<double>::quiet_NaN();
+    level.mean_ci = {level.mean_deg, level.mean_deg};
+    if (!angles.empty()) {
+      double sum = 0.0;
+      for (const double a : angles) sum += a;
+      level.mean_deg = sum / double(angles.size());
+      level.rf_of_mean = std::tan(level.mean_deg * M_PI / 180.0);
+    }
+    if (angles.size() >= 2) {
+      double ss = 0.0;
+      for (const double a : angles) ss += (a - level.mean_deg) * (a - level.mean_deg);
+      level.sd_deg = std::sqrt(ss / double(angles.size() - 1));
+      const double t = student_t_quantile(0.5 + spec.level / 2.0, double(angles.size() - 1));
+      const double half = t * level.sd_deg / std::sqrt(double(angles.size()));
+      level.mean_ci = {level.mean_deg - half, level.mean_deg + half};
+    }
+    c.levels.push_back(level);
+  }
+  return c;
+}
+
+InclineCalibration calibrate_incline(const InclineCalibrationSpec& spec, const SweepRunOptions& options) {
+  const SweepOutcome outcome = run_sweep(spec.sweep, options);
+  InclineCalibration c = measure_incline(spec, outcome.records);
+  c.stopped = outcome.stopped;
+  return c;
+}
+
+std::vector<std::string> write_incline_report(const InclineCalibrationSpec& spec, const InclineCalibration& c) {
+  fs::create_directories(spec.sweep.out_dir);
+  const std::string csv = (fs::path(spec.sweep.out_dir) / "incline.csv").string();
+  const std::string md = (fs::path(spec.sweep.out_dir) / "incline.md").string();
+  const std::string json = (fs::path(spec.sweep.out_dir) / "incline.json").string();
+  std::ostringstream t;
+  t << "value,seed,measured,moved,onset_angle_deg,onset_time_s,final_tilt_deg,error\n";
+  nlohmann::json runs = nlohmann::json::array();
+  for (const InclineRun& r : c.runs) {
+    t << r.value << "," << r.seed << "," << int(r.measured) << "," << int(r.onset.moved) << ","
+      << number(r.onset.angle_deg, 6) << "," << number(r.onset.time, 6) << "," << number(r.onset.final_tilt_deg, 6)
+      << ",\"" << r.error << "\"\n";
+    nlohmann::json j = {{"value", r.value}, {"seed", r.seed}, {"measured", r.measured}, {"moved", r.onset.moved}};
+    if (r.onset.moved) j["onset_angle_deg"] = r.onset.angle_deg;
+    if (!r.error.empty()) j["error"] = r.error;
+    runs.push_back(j);
+  }
+  write_text(csv, t.str());
+  const int pct = int(std::lround(100 * spec.level));
+  std::ostringstream m;
+  m << "# Inclined plane: onset of rolling\n\nScene " << spec.sweep.scene << "; " << spec.sweep.parameter
+    << " at each value below, " << spec.sweep.replicates << " potatoes per value (one per seed, in a random "
+    << "orientation); onset: " << 1000 * spec.settings.threshold << " mm of travel on the plate after "
+    << spec.settings.settle_time << " s. The paper's Table 3 (potato-steel, with soil): RF " << spec.paper_rf
+    << " (SD " << spec.paper_rf_sd << "), an angle of " << number(std::atan(spec.paper_rf) * 180.0 / M_PI, 3)
+    << " degrees.\n\n| " << spec.sweep.parameter << " | runs | moved | onset angle (deg), mean [" << pct
+    << " % interval] | SD (deg) | tan(mean angle) |\n|---|---|---|---|---|---|\n";
+  nlohmann::json levels = nlohmann::json::array();
+  for (const InclineLevel& l : c.levels) {
+    m << "| " << l.value << " | " << l.runs << " | " << l.moved << " | " << number(l.mean_deg, 3) << " ["
+      << number(l.mean_ci.lower, 3) << ", " << number(l.mean_ci.upper, 3) << "] | " << number(l.sd_deg, 3) << " | "
+      << number(l.rf_of_mean, 3) << " |\n";
+    nlohmann::json j = {{"value", l.value}, {"runs", l.runs}, {"moved", l.moved}};
+    if (l.moved > 0) {
+      j["mean_deg"] = l.mean_deg;
+      j["rf_of_mean"] = l.rf_of_mean;
+    }
+    if (l.moved > 1) {
+      j["mean_interval_deg"] = {l.mean_ci.lower, l.mean_ci.upper};
+      j["sd_deg"] = l.sd_deg;
+    }
+    levels.push_back(j);
+  }
+  m << "\nA run at rolling friction 0 shows what the potato's shape alone holds; the difference to the run at "
+       "the scene's value is the contact law's share. A potato that never moved held to the end of the tilt.\n";
+  if (c.stopped) m << "\nStopped before every run finished.\n";
+  write_text(md, m.str());
+  const nlohmann::json j = {{"scene", spec.sweep.scene}, {"parameter", spec.sweep.parameter}, {"levels", levels},
+                            {"runs", runs}, {"stopped", c.stopped}};
+  write_text(json, j.dump(2) + "\n");
+  return {csv, md, json};
+}
+
+}  // namespace spudsim

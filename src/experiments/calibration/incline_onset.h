@@ -1,0 +1,31 @@
+#pragma once
+// The plate angle at which a potato starts to move on a slowly tilting plate (paper Fig 6, Table 3), read
+// from a results file: the first clump's position in the plate's own frame, frame by frame; the onset is
+// the first frame after `settle_time` where it has moved more than `threshold` from where it was then. The
+// plate's tilt is the angle between its normal and the vertical. For the inclined-plane method, tan of
+// the onset angle is the rolling friction coefficient it reports (a ball rolls once m g sin(theta) R
+// exceeds mu_r m g cos(theta) R); a non-spherical potato's shape holds it too, which the caller separates
+// by running with mu_r = 0.
+#include <string>
+
+namespace spudsim {
+
+struct InclineSettings {
+  int plate = 0;              // part index of the plate
+  double settle_time = 0.5;   // s: the potato has landed and settled by then
+  double threshold = 0.01;    // m of travel in the plate frame that counts as starting to move
+};
+
+struct InclineOnset {
+  bool moved = false;         // the potato moved before the run ended
+  double angle_deg = 0.0;     // plate tilt at the onset frame (NaN if it never moved)
+  double time = 0.0;          // s
+  double final_tilt_deg = 0.0;   // the plate's tilt at the last frame
+  double travel = 0.0;        // m, at the onset frame (or the last)
+};
+
+// Throws std::runtime_error naming the file: missing, not a results file, no clump, no part `plate`,
+// or no frame after settle_time.
+InclineOnset incline_onset(const std::string& results_path, const InclineSettings& settings);
+
+}  // namespace spudsim
