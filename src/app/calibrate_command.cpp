@@ -43,7 +43,7 @@ CLI::App* add_calibrate_subcommand(CLI::App& app, CalibrateArguments& args, Incl
   incline->add_option("--values", incline_args.values, "its values, comma-separated")->delimiter(',')->capture_default_str();
   incline->add_option("--replicates", incline_args.replicates, "potatoes per value (one per seed)")->capture_default_str();
   incline->add_option("--first-seed", incline_args.first_seed, "simulation.seed of the first")->capture_default_str();
-  incline->add_option("--threshold", incline_args.threshold, "travel on the plate (m) that counts as the onset")
+  incline->add_option("--speed-threshold", incline_args.speed_threshold, "speed over the plate (m/s) that counts as the onset")
       ->capture_default_str();
   incline->add_option("--settle", incline_args.settle, "time (s) by which the dropped potato has settled")
       ->capture_default_str();
@@ -77,10 +77,10 @@ int incline_command(const InclineArguments& args) {
   spec.sweep.first_seed = args.first_seed;
   spec.sweep.extra_overrides = args.overrides;
   spec.sweep.jobs = args.jobs;
-  spec.settings.threshold = args.threshold;
+  spec.settings.speed_threshold = args.speed_threshold;
   spec.settings.settle_time = args.settle;
-  if (!(args.threshold > 0.0)) {
-    std::cerr << "error: --threshold must be a distance > 0 m\n";
+  if (!(args.speed_threshold > 0.0)) {
+    std::cerr << "error: --speed-threshold must be a speed > 0 m/s\n";
     return 2;
   }
   try {

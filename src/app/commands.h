@@ -63,6 +63,7 @@ struct RenderArguments {
   std::vector<double> speed_range = {0.0, 2.0};   // --speed-range lo,hi (m/s)
   double part_opacity = 0.35;           // --part-opacity 0..1
   std::string size = "1280x720";        // --size WxH (pixels)
+  std::string potatoes = "spheres";     // --potatoes spheres|mesh
   std::vector<double> stream;           // --stream T0,T1 (s): a stream display of that window
   std::vector<double> stream_zone;      // --stream-zone x,y,z,x,y,z (m): only the potatoes in this box at T0
   std::string video;                    // --video FILE.mp4
@@ -101,7 +102,7 @@ struct InclineArguments {
   std::vector<std::string> values = {"0.269", "0"};   // Table 4's potato-steel RF, and none
   int replicates = 8;
   std::uint64_t first_seed = 1;
-  double threshold = 0.01;              // m of travel that counts as the onset
+  double speed_threshold = 0.01;        // m/s over the plate that counts as the onset
   double settle = 0.5;                  // s: the potato has landed and settled by then
   std::vector<std::string> overrides;
   int jobs = 0;

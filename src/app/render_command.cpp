@@ -21,17 +21,6 @@
 
 namespace spudsim {
 
-namespace {
-
-// --potatoes: kept here because RenderArguments (app/commands.h) is outside the rendering slice's files;
-// it belongs there, beside the other options. One command line per process, so one value suffices.
-std::string& potatoes_option() {
-  static std::string potatoes = "spheres";
-  return potatoes;
-}
-
-}  // namespace
-
 CLI::App* add_render_subcommand(CLI::App& app, RenderArguments& args) {
   CLI::App* render = app.add_subcommand("render", "draw PNG frames, a stream display, an MP4 or a scene preview off-screen");
   CLI::Option* results = render->add_option("results", args.results, "results.h5 of any run (read only)");
@@ -53,7 +42,7 @@ CLI::App* add_render_subcommand(CLI::App& app, RenderArguments& args) {
       ->capture_default_str();
   render->add_option("--part-opacity", args.part_opacity, "parts from 0 (edges only) to 1 (opaque)")->capture_default_str();
   render->add_option("--size", args.size, "image size WIDTHxHEIGHT (pixels)")->capture_default_str();
-  render->add_option("--potatoes", potatoes_option(),
+  render->add_option("--potatoes", args.potatoes,
                      "spheres (each potato as its template's spheres) or mesh (as its surface, from the run's scene)")
       ->capture_default_str();
 
@@ -102,7 +91,7 @@ RenderRequest request_of(const RenderArguments& args) {
   r.speed_lo = args.speed_range[0];
   r.speed_hi = args.speed_range[1];
   r.part_opacity = args.part_opacity;
-  r.potatoes = potatoes_option();
+  r.potatoes = args.potatoes;
   parse_size(args.size, r.width, r.height);
   if (args.preview.empty() && r.results.empty())
     throw RenderError("spudsim render: give a results file (or --preview SCENE.yaml)");

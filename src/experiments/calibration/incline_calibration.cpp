@@ -119,7 +119,7 @@ std::vector<std::string> write_incline_report(const InclineCalibrationSpec& spec
   std::ostringstream m;
   m << "# Inclined plane: onset of rolling\n\nScene " << spec.sweep.scene << "; " << spec.sweep.parameter
     << " at each value below, " << spec.sweep.replicates << " potatoes per value (one per seed, in a random "
-    << "orientation); onset: " << 1000 * spec.settings.threshold << " mm of travel on the plate after "
+    << "orientation); onset: a speed over the plate above " << spec.settings.speed_threshold << " m/s after "
     << spec.settings.settle_time << " s. The paper's Table 3 (potato-steel, with soil): RF " << spec.paper_rf
     << " (SD " << spec.paper_rf_sd << "), an angle of " << number(std::atan(spec.paper_rf) * 180.0 / M_PI, 3)
     << " degrees.\n\n| " << spec.sweep.parameter << " | runs | moved | onset angle (deg), mean [" << pct

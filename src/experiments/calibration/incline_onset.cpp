@@ -1,5 +1,6 @@
 #include "experiments/calibration/incline_onset.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <limits>
@@ -22,7 +23,10 @@ InclineOnset incline_onset(const std::string& results_path, const InclineSetting
     if (!link_exists(file.get(), "frames")) throw std::runtime_error(results_path + ": no /frames");
     const H5Id frames = open_group(file.get(), "frames");
     bool have_reference = false;
-    Vec3 reference = Vec3::Zero();
+    Vec3 reference = Vec3::Zero(), previous = Vec3::Zero();
+    double previous_time = 0.0;
+    int above = 0;                     // frames in a row above the speed threshold
+    double first_tilt = 0.0, first_time = 0.0;
     for (const std::string& name : member_names(frames.get())) {
       const H5Id frame = open_group(frames.get(), name);
       const double time = read_doubles(frame.get(), "time").at(0);
@@ -41,15 +45,27 @@ InclineOnset incline_onset(const std::string& results_path, const InclineSetting
       onset.final_tilt_deg = tilt;
       if (time < settings.settle_time) continue;
       if (!have_reference) {
-        reference = local;
+        reference = previous = local;
+        previous_time = time;
         have_reference = true;
         continue;
       }
       onset.travel = (local - reference).norm();
-      if (!onset.moved && onset.travel > settings.threshold) {
+      const double speed = (local - previous).norm() / std::max(time - previous_time, 1e-12);
+      previous = local;
+      previous_time = time;
+      if (speed <= settings.speed_threshold) {
+        above = 0;
+        continue;
+      }
+      if (above++ == 0) {
+        first_tilt = tilt;
+        first_time = time;
+      }
+      if (above >= std::max(1, settings.sustain_frames)) {
         onset.moved = true;
-        onset.angle_deg = tilt;
-        onset.time = time;
+        onset.angle_deg = first_tilt;
+        onset.time = first_time;
         return onset;
       }
     }
