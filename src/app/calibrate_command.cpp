@@ -66,33 +66,51 @@ SweepRunOptions progress_options() {
   return options;
 }
 
+// The sweep options both devices share (CalibrateArguments, InclineArguments), into `sweep`; the folder
+// defaults to out/<scene name>_<device>_calibration/.
+template <typename Arguments>
+void set_sweep(SweepSpec& sweep, const Arguments& args, const std::string& device) {
+  sweep.parameter = args.parameter;
+  sweep.values = args.values;
+  sweep.replicates = args.replicates;
+  sweep.first_seed = args.first_seed;
+  sweep.extra_overrides = args.overrides;
+  sweep.jobs = args.jobs;
+  sweep.out_dir = !args.out.empty() ? args.out
+                                    : "out/" + std::filesystem::path(args.scene).stem().string() + "_" + device +
+                                          "_calibration";
+}
+
+// Every input error before a run starts: SceneError names the file and key, invalid_argument the input.
+bool sweep_is_valid(const SweepSpec& sweep) {
+  try {
+    validate_sweep(sweep);
+    return true;
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return false;
+  }
+}
+
+template <typename Runs>
+void warn_unmeasured(const Runs& runs) {
+  for (const auto& r : runs)
+    if (!r.measured) std::cerr << "warning: " << r.value << " seed " << r.seed << ": " << r.error << "\n";
+}
+
 int incline_command(const InclineArguments& args) {
-  const std::string out = !args.out.empty() ? args.out
-                                            : "out/" + std::filesystem::path(args.scene).stem().string() +
-                                                  "_incline_calibration";
-  InclineCalibrationSpec spec = default_incline_spec(args.scene, out);
-  spec.sweep.parameter = args.parameter;
-  spec.sweep.values = args.values;
-  spec.sweep.replicates = args.replicates;
-  spec.sweep.first_seed = args.first_seed;
-  spec.sweep.extra_overrides = args.overrides;
-  spec.sweep.jobs = args.jobs;
+  InclineCalibrationSpec spec = default_incline_spec(args.scene, "");
+  set_sweep(spec.sweep, args, "incline");
   spec.settings.speed_threshold = args.speed_threshold;
   spec.settings.settle_time = args.settle;
   if (!(args.speed_threshold > 0.0)) {
     std::cerr << "error: --speed-threshold must be a speed > 0 m/s\n";
     return 2;
   }
-  try {
-    validate_sweep(spec.sweep);
-  } catch (const std::exception& e) {
-    std::cerr << "error: " << e.what() << "\n";
-    return 2;
-  }
+  if (!sweep_is_valid(spec.sweep)) return 2;
   try {
     const InclineCalibration c = calibrate_incline(spec, progress_options());
-    for (const InclineRun& r : c.runs)
-      if (!r.measured) std::cerr << "warning: " << r.value << " seed " << r.seed << ": " << r.error << "\n";
+    warn_unmeasured(c.runs);
     for (const std::string& path : write_incline_report(spec, c)) std::cout << "report " << path << "\n";
     for (const InclineLevel& l : c.levels)
       std::cout << spec.sweep.parameter << " = " << l.value << ": " << l.moved << " of " << l.runs
@@ -108,16 +126,8 @@ int incline_command(const InclineArguments& args) {
 
 int calibrate_command(const CalibrateArguments& args, const InclineArguments& incline, bool incline_chosen) {
   if (incline_chosen) return incline_command(incline);
-  const std::string out = !args.out.empty() ? args.out
-                                            : "out/" + std::filesystem::path(args.scene).stem().string() +
-                                                  "_repose_calibration";
-  ReposeCalibrationSpec spec = default_repose_spec(args.scene, out);
-  spec.sweep.parameter = args.parameter;
-  spec.sweep.values = args.values;
-  spec.sweep.replicates = args.replicates;
-  spec.sweep.first_seed = args.first_seed;
-  spec.sweep.extra_overrides = args.overrides;
-  spec.sweep.jobs = args.jobs;
+  ReposeCalibrationSpec spec = default_repose_spec(args.scene, "");
+  set_sweep(spec.sweep, args, "repose");
   spec.measured_angle = args.measured_angle;
   spec.measured_count = args.measured_count;
   if (args.axis.size() != 2 || !std::isfinite(args.axis[0]) || !std::isfinite(args.axis[1])) {
@@ -128,19 +138,13 @@ int calibrate_command(const CalibrateArguments& args, const InclineArguments& in
   spec.settings.axis_y = args.axis[1];
   spec.settings.floor_z = args.floor_z;
   spec.settings.ceiling_z = args.ceiling_z;
-  try {
-    validate_sweep(spec.sweep);
-  } catch (const std::exception& e) {   // SceneError names the file and key; invalid_argument the input
-    std::cerr << "error: " << e.what() << "\n";
-    return 2;
-  }
+  if (!sweep_is_valid(spec.sweep)) return 2;
   std::cout << "calibrate repose: " << spec.sweep.values.size() * std::size_t(spec.sweep.replicates) << " runs of "
             << spec.sweep.scene << " over " << spec.sweep.parameter << ", " << effective_jobs(spec.sweep.jobs)
-            << " at a time, into " << out << "/" << std::endl;
+            << " at a time, into " << spec.sweep.out_dir << "/" << std::endl;
   try {
     const ReposeCalibration c = calibrate_repose(spec, progress_options());
-    for (const ReposeRun& r : c.runs)
-      if (!r.measured) std::cerr << "warning: " << r.value << " seed " << r.seed << ": " << r.error << "\n";
+    warn_unmeasured(c.runs);
     for (const std::string& path : write_repose_report(spec, c)) std::cout << "report " << path << "\n";
     for (const auto* f : {&c.paper, &c.envelope}) {
       const char* name = f == &c.paper ? "paper method" : "envelope";

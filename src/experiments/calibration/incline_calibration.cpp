@@ -9,25 +9,14 @@
 #include <nlohmann/json.hpp>
 
 #include "core/statistics.h"
+#include "experiments/calibration/report_files.h"
 
 namespace spudsim {
 namespace fs = std::filesystem;
 
 namespace {
 
-std::string number(double v, int digits = 4) {
-  if (!std::isfinite(v)) return "-";
-  std::ostringstream s;
-  s << std::setprecision(digits) << v;
-  return s.str();
-}
-
-void write_text(const std::string& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-  out.close();
-  if (!out) throw std::runtime_error(path + ": cannot write");
-}
+std::string number(double v, int digits = 4) { return report_number(v, digits); }
 
 }  // namespace
 
@@ -47,11 +36,10 @@ InclineCalibration measure_incline(const InclineCalibrationSpec& spec, const std
     InclineRun r;
     r.value = rec.value;
     r.seed = rec.seed;
-    if (rec.result.status != JobStatus::kOk) {
-      r.error = std::string("run ") + to_string(rec.result.status) + " (see " + rec.log_path + ")";
-    } else {
+    const std::string results = finished_results(rec, r.error);
+    if (!results.empty()) {
       try {
-        r.onset = incline_onset((fs::path(rec.out_dir) / "results.h5").string(), spec.settings);
+        r.onset = incline_onset(results, spec.settings);
         r.measured = true;
       } catch (const std::exception& e) {
         r.error = e.what();
@@ -98,10 +86,7 @@ InclineCalibration calibrate_incline(const InclineCalibrationSpec& spec, const S
 }
 
 std::vector<std::string> write_incline_report(const InclineCalibrationSpec& spec, const InclineCalibration& c) {
-  fs::create_directories(spec.sweep.out_dir);
-  const std::string csv = (fs::path(spec.sweep.out_dir) / "incline.csv").string();
-  const std::string md = (fs::path(spec.sweep.out_dir) / "incline.md").string();
-  const std::string json = (fs::path(spec.sweep.out_dir) / "incline.json").string();
+  const ReportFiles files = report_files(spec.sweep.out_dir, "incline");
   std::ostringstream t;
   t << "value,seed,measured,moved,onset_angle_deg,onset_time_s,final_tilt_deg,error\n";
   nlohmann::json runs = nlohmann::json::array();
@@ -114,7 +99,7 @@ std::vector<std::string> write_incline_report(const InclineCalibrationSpec& spec
     if (!r.error.empty()) j["error"] = r.error;
     runs.push_back(j);
   }
-  write_text(csv, t.str());
+  write_report_text(files.csv, t.str());
   const int pct = int(std::lround(100 * spec.level));
   std::ostringstream m;
   m << "# Inclined plane: onset of rolling\n\nScene " << spec.sweep.scene << "; " << spec.sweep.parameter
@@ -143,11 +128,11 @@ std::vector<std::string> write_incline_report(const InclineCalibrationSpec& spec
   m << "\nA run at rolling friction 0 shows what the potato's shape alone holds; the difference to the run at "
        "the scene's value is the contact law's share. A potato that never moved held to the end of the tilt.\n";
   if (c.stopped) m << "\nStopped before every run finished.\n";
-  write_text(md, m.str());
+  write_report_text(files.md, m.str());
   const nlohmann::json j = {{"scene", spec.sweep.scene}, {"parameter", spec.sweep.parameter}, {"levels", levels},
                             {"runs", runs}, {"stopped", c.stopped}};
-  write_text(json, j.dump(2) + "\n");
-  return {csv, md, json};
+  write_report_text(files.json, j.dump(2) + "\n");
+  return {files.csv, files.md, files.json};
 }
 
 }  // namespace spudsim

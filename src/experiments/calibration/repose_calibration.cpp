@@ -9,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "experiments/calibration/report_files.h"
 #include "io/frame_spheres.h"
 
 namespace spudsim {
@@ -36,12 +37,7 @@ ReposeFit fit(const std::vector<ReposeRun>& runs, double ReposeMeasurement::*mea
   return f;
 }
 
-std::string number(double v, int digits = 4) {
-  if (!std::isfinite(v)) return "-";
-  std::ostringstream s;
-  s << std::setprecision(digits) << v;
-  return s.str();
-}
+std::string number(double v, int digits = 4) { return report_number(v, digits); }
 
 std::string describe(const ReposeFit& f, const ReposeCalibrationSpec& spec, const std::string& method) {
   std::ostringstream m;
@@ -89,13 +85,6 @@ nlohmann::json fit_json(const ReposeFit& f) {
   return j;
 }
 
-void write_text(const std::string& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-  out.close();
-  if (!out) throw std::runtime_error(path + ": cannot write");
-}
-
 }  // namespace
 
 ReposeCalibrationSpec default_repose_spec(const std::string& scene, const std::string& out_dir) {
@@ -121,13 +110,13 @@ ReposeCalibration measure_and_fit(const ReposeCalibrationSpec& spec, const std::
       c.runs.push_back(r);
       continue;
     }
-    if (rec.result.status != JobStatus::kOk) {
-      r.error = std::string("run ") + to_string(rec.result.status) + " (see " + rec.log_path + ")";
+    const std::string results = finished_results(rec, r.error);
+    if (results.empty()) {
       c.runs.push_back(r);
       continue;
     }
     try {
-      const FrameSpheres frame = read_frame_spheres((fs::path(rec.out_dir) / "results.h5").string());
+      const FrameSpheres frame = read_frame_spheres(results);
       std::vector<HeapSphere> heap;
       for (const WorldSphere& s : frame.spheres) heap.push_back({s.centre, s.radius});
       r.time = frame.time;
@@ -151,10 +140,7 @@ ReposeCalibration calibrate_repose(const ReposeCalibrationSpec& spec, const Swee
 }
 
 std::vector<std::string> write_repose_report(const ReposeCalibrationSpec& spec, const ReposeCalibration& c) {
-  fs::create_directories(spec.sweep.out_dir);
-  const std::string csv = (fs::path(spec.sweep.out_dir) / "repose.csv").string();
-  const std::string md = (fs::path(spec.sweep.out_dir) / "repose.md").string();
-  const std::string json = (fs::path(spec.sweep.out_dir) / "repose.json").string();
+  const ReportFiles files = report_files(spec.sweep.out_dir, "repose");
 
   std::ostringstream t;
   t << "value,seed,measured,time_s,height_m";
@@ -196,7 +182,7 @@ std::vector<std::string> write_repose_report(const ReposeCalibrationSpec& spec, 
     }
     runs.push_back(j);
   }
-  write_text(csv, t.str());
+  write_report_text(files.csv, t.str());
 
   std::ostringstream m;
   m << "# Repose-angle calibration of " << spec.sweep.parameter << "\n\n"
@@ -210,15 +196,15 @@ std::vector<std::string> write_repose_report(const ReposeCalibrationSpec& spec, 
     << table.str() << "\n## Fits (runs as units)\n\n"
     << describe(c.paper, spec, "Paper method") << describe(c.envelope, spec, "Surface envelope (all azimuths)");
   if (c.stopped) m << "Stopped before every run finished: the fits use the runs that did.\n";
-  write_text(md, m.str());
+  write_report_text(files.md, m.str());
 
   const nlohmann::json j = {{"scene", spec.sweep.scene},       {"parameter", spec.sweep.parameter},
                             {"measured_angle_deg", spec.measured_angle}, {"measured_count", spec.measured_count},
                             {"level", spec.level},              {"runs", runs},
                             {"paper_method", fit_json(c.paper)}, {"envelope_method", fit_json(c.envelope)},
                             {"stopped", c.stopped}};
-  write_text(json, j.dump(2) + "\n");
-  return {csv, md, json};
+  write_report_text(files.json, j.dump(2) + "\n");
+  return {files.csv, files.md, files.json};
 }
 
 }  // namespace spudsim
