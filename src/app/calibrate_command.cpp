@@ -9,13 +9,15 @@
 
 #include "app/commands.h"
 #include "app/stop_signal.h"
+#include "experiments/calibration/drop_calibration.h"
 #include "experiments/calibration/incline_calibration.h"
 #include "experiments/calibration/repose_calibration.h"
 #include "io/scene_error.h"
 
 namespace spudsim {
 
-CLI::App* add_calibrate_subcommand(CLI::App& app, CalibrateArguments& args, InclineArguments& incline_args) {
+CLI::App* add_calibrate_subcommand(CLI::App& app, CalibrateArguments& args, InclineArguments& incline_args,
+                                   DropArguments& drop_args) {
   CLI::App* calibrate = app.add_subcommand("calibrate", "the paper's calibration experiments as virtual devices");
   calibrate->require_subcommand(1);
   CLI::App* repose = calibrate->add_subcommand(
@@ -50,6 +52,17 @@ CLI::App* add_calibrate_subcommand(CLI::App& app, CalibrateArguments& args, Incl
   incline->add_option("--set", incline_args.overrides, "override a scene value in every run");
   incline->add_option("--jobs", incline_args.jobs, "runs at a time (0: all cores)")->capture_default_str();
   incline->add_option("--out", incline_args.out, "folder (default out/<scene name>_incline_calibration/)");
+
+  CLI::App* drop = calibrate->add_subcommand(
+      "drop", "rebound of a potato dropped onto a plate, for values of the pair restitution given");
+  drop->add_option("scene", drop_args.scene, "drop scene, e.g. scenes/calibration/drop_steel.yaml")->required();
+  drop->add_option("--param", drop_args.parameter, "the --set key path swept")->capture_default_str();
+  drop->add_option("--values", drop_args.values, "its values, comma-separated")->delimiter(',')->capture_default_str();
+  drop->add_option("--replicates", drop_args.replicates, "potatoes per value (one per seed)")->capture_default_str();
+  drop->add_option("--first-seed", drop_args.first_seed, "simulation.seed of the first")->capture_default_str();
+  drop->add_option("--set", drop_args.overrides, "override a scene value in every run");
+  drop->add_option("--jobs", drop_args.jobs, "runs at a time (0: all cores)")->capture_default_str();
+  drop->add_option("--out", drop_args.out, "folder (default out/<scene name>_drop_calibration/)");
   return calibrate;
 }
 
@@ -122,10 +135,30 @@ int incline_command(const InclineArguments& args) {
   }
 }
 
+int drop_command(const DropArguments& args) {
+  DropCalibrationSpec spec = default_drop_spec(args.scene, "");
+  set_sweep(spec.sweep, args, "drop");
+  if (!sweep_is_valid(spec.sweep)) return 2;
+  try {
+    const DropCalibration c = calibrate_drop(spec, progress_options());
+    warn_unmeasured(c.runs);
+    for (const std::string& path : write_drop_report(spec, c)) std::cout << "report " << path << "\n";
+    for (const DropLevel& l : c.levels)
+      std::cout << spec.sweep.parameter << " = " << l.value << ": measured e " << l.e.mean << " over " << l.runs
+                << " potatoes\n";
+    return c.stopped ? 130 : 0;
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 1;
+  }
+}
+
 }  // namespace
 
-int calibrate_command(const CalibrateArguments& args, const InclineArguments& incline, bool incline_chosen) {
-  if (incline_chosen) return incline_command(incline);
+int calibrate_command(const CalibrateArguments& args, const InclineArguments& incline, const DropArguments& drop,
+                      const std::string& device) {
+  if (device == "incline") return incline_command(incline);
+  if (device == "drop") return drop_command(drop);
   ReposeCalibrationSpec spec = default_repose_spec(args.scene, "");
   set_sweep(spec.sweep, args, "repose");
   spec.measured_angle = args.measured_angle;

@@ -108,10 +108,23 @@ struct InclineArguments {
   int jobs = 0;
   std::string out;                      // empty: out/<scene name>_incline_calibration/
 };
+struct DropArguments {
+  std::string scene;                    // drop scene
+  std::string parameter = "interactions[0].restitution";
+  std::vector<std::string> values = {"0.5", "0.71", "0.9"};
+  int replicates = 6;
+  std::uint64_t first_seed = 1;
+  std::vector<std::string> overrides;
+  int jobs = 0;
+  std::string out;                      // empty: out/<scene name>_drop_calibration/
+};
 // Adds `calibrate repose` (calibrate_command.cpp) to the command line, filling `args`.
-CLI::App* add_calibrate_subcommand(CLI::App& app, CalibrateArguments& args, InclineArguments& incline);
+CLI::App* add_calibrate_subcommand(CLI::App& app, CalibrateArguments& args, InclineArguments& incline,
+                                   DropArguments& drop);
 // 0 when the report is written; 2 for bad input (named), 1 when the runs could not be made.
-int calibrate_command(const CalibrateArguments& args, const InclineArguments& incline, bool incline_chosen);
+// `device`: the subcommand chosen (repose, incline or drop).
+int calibrate_command(const CalibrateArguments& args, const InclineArguments& incline, const DropArguments& drop,
+                      const std::string& device);
 // Adds `plot` and its options (plot_command.cpp) to the command line, filling `args`.
 CLI::App* add_plot_subcommand(CLI::App& app, PlotArguments& args);
 // The paper's time series as PNG figures through gnuplot (render/plots.h); 0 on success, 1 on any error.

@@ -8,7 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/statistics.h"
+#include "experiments/calibration/level_stats.h"
 #include "experiments/calibration/report_files.h"
 
 namespace spudsim {
@@ -57,22 +57,11 @@ InclineCalibration measure_incline(const InclineCalibrationSpec& spec, const std
         if (r.onset.moved) angles.push_back(r.onset.angle_deg);
       }
     level.moved = int(angles.size());
-    level.mean_deg = level.sd_deg = level.rf_of_mean = std::numeric_limits<double>::quiet_NaN();
-    level.mean_ci = {level.mean_deg, level.mean_deg};
-    if (!angles.empty()) {
-      double sum = 0.0;
-      for (const double a : angles) sum += a;
-      level.mean_deg = sum / double(angles.size());
-      level.rf_of_mean = std::tan(level.mean_deg * M_PI / 180.0);
-    }
-    if (angles.size() >= 2) {
-      double ss = 0.0;
-      for (const double a : angles) ss += (a - level.mean_deg) * (a - level.mean_deg);
-      level.sd_deg = std::sqrt(ss / double(angles.size() - 1));
-      const double t = student_t_quantile(0.5 + spec.level / 2.0, double(angles.size() - 1));
-      const double half = t * level.sd_deg / std::sqrt(double(angles.size()));
-      level.mean_ci = {level.mean_deg - half, level.mean_deg + half};
-    }
+    const LevelStats stats = level_stats(angles, spec.level);
+    level.mean_deg = stats.mean;
+    level.sd_deg = stats.sd;
+    level.mean_ci = stats.ci;
+    level.rf_of_mean = std::tan(level.mean_deg * M_PI / 180.0);
     c.levels.push_back(level);
   }
   return c;
