@@ -16,17 +16,33 @@
 
 namespace spudsim {
 
+namespace {
+
+// The sweep options every device takes (the fields of CalibrateArguments, InclineArguments and
+// DropArguments that set_sweep reads), on its subcommand.
+template <typename Arguments>
+CLI::App* add_device(CLI::App* calibrate, const std::string& device, const std::string& what, Arguments& args) {
+  CLI::App* sub = calibrate->add_subcommand(device, what);
+  sub->add_option("scene", args.scene, "scene file (scenes/calibration/ holds one per device)")->required();
+  sub->add_option("--param", args.parameter, "the --set key path swept")->capture_default_str();
+  sub->add_option("--values", args.values, "its values, comma-separated")->delimiter(',')->capture_default_str();
+  sub->add_option("--replicates", args.replicates, "runs per value (seeds first-seed, +1, ...)")->capture_default_str();
+  sub->add_option("--first-seed", args.first_seed, "simulation.seed of the first replicate")->capture_default_str();
+  sub->add_option("--set", args.overrides, "override a scene value in every run");
+  sub->add_option("--jobs", args.jobs, "runs at a time (0: all cores)")->capture_default_str();
+  sub->add_option("--out", args.out, "folder (default out/<scene name>_" + device + "_calibration/)");
+  return sub;
+}
+
+}  // namespace
+
 CLI::App* add_calibrate_subcommand(CLI::App& app, CalibrateArguments& args, InclineArguments& incline_args,
                                    DropArguments& drop_args) {
   CLI::App* calibrate = app.add_subcommand("calibrate", "the paper's calibration experiments as virtual devices");
   calibrate->require_subcommand(1);
-  CLI::App* repose = calibrate->add_subcommand(
-      "repose", "repose angle of a drum heap over rolling friction values: fit angle = a + b RF, invert it");
-  repose->add_option("scene", args.scene, "drum scene, e.g. scenes/calibration/repose_drum.yaml")->required();
-  repose->add_option("--param", args.parameter, "the --set key path swept")->capture_default_str();
-  repose->add_option("--values", args.values, "its values, comma-separated")->delimiter(',')->capture_default_str();
-  repose->add_option("--replicates", args.replicates, "runs per value (seeds first-seed, +1, ...)")->capture_default_str();
-  repose->add_option("--first-seed", args.first_seed, "simulation.seed of the first replicate")->capture_default_str();
+  CLI::App* repose = add_device(
+      calibrate, "repose", "repose angle of a drum heap over rolling friction values: fit angle = a + b RF, invert it",
+      args);
   repose->add_option("--measured", args.measured_angle, "angle to invert, degrees (paper bench: 24.72)")->capture_default_str();
   repose->add_option("--measured-count", args.measured_count, "angles averaged into --measured (0: exact)")
       ->capture_default_str();
@@ -34,35 +50,17 @@ CLI::App* add_calibrate_subcommand(CLI::App& app, CalibrateArguments& args, Incl
   repose->add_option("--floor", args.floor_z, "floor height z (m)")->capture_default_str();
   repose->add_option("--ceiling", args.ceiling_z, "spheres above this z (m) are not heap: still in the lifted drum")
       ->capture_default_str();
-  repose->add_option("--set", args.overrides, "override a scene value in every run");
-  repose->add_option("--jobs", args.jobs, "runs at a time (0: all cores)")->capture_default_str();
-  repose->add_option("--out", args.out, "folder (default out/<scene name>_repose_calibration/)");
 
-  CLI::App* incline = calibrate->add_subcommand(
-      "incline", "onset of rolling on a tilting plate, with the pair's rolling friction and without it");
-  incline->add_option("scene", incline_args.scene, "plate scene, e.g. scenes/calibration/incline_steel.yaml")->required();
-  incline->add_option("--param", incline_args.parameter, "the --set key path swept")->capture_default_str();
-  incline->add_option("--values", incline_args.values, "its values, comma-separated")->delimiter(',')->capture_default_str();
-  incline->add_option("--replicates", incline_args.replicates, "potatoes per value (one per seed)")->capture_default_str();
-  incline->add_option("--first-seed", incline_args.first_seed, "simulation.seed of the first")->capture_default_str();
+  CLI::App* incline = add_device(
+      calibrate, "incline", "onset of rolling on a tilting plate, with the pair's rolling friction and without it",
+      incline_args);
   incline->add_option("--speed-threshold", incline_args.speed_threshold, "speed over the plate (m/s) that counts as the onset")
       ->capture_default_str();
   incline->add_option("--settle", incline_args.settle, "time (s) by which the dropped potato has settled")
       ->capture_default_str();
-  incline->add_option("--set", incline_args.overrides, "override a scene value in every run");
-  incline->add_option("--jobs", incline_args.jobs, "runs at a time (0: all cores)")->capture_default_str();
-  incline->add_option("--out", incline_args.out, "folder (default out/<scene name>_incline_calibration/)");
 
-  CLI::App* drop = calibrate->add_subcommand(
-      "drop", "rebound of a potato dropped onto a plate, for values of the pair restitution given");
-  drop->add_option("scene", drop_args.scene, "drop scene, e.g. scenes/calibration/drop_steel.yaml")->required();
-  drop->add_option("--param", drop_args.parameter, "the --set key path swept")->capture_default_str();
-  drop->add_option("--values", drop_args.values, "its values, comma-separated")->delimiter(',')->capture_default_str();
-  drop->add_option("--replicates", drop_args.replicates, "potatoes per value (one per seed)")->capture_default_str();
-  drop->add_option("--first-seed", drop_args.first_seed, "simulation.seed of the first")->capture_default_str();
-  drop->add_option("--set", drop_args.overrides, "override a scene value in every run");
-  drop->add_option("--jobs", drop_args.jobs, "runs at a time (0: all cores)")->capture_default_str();
-  drop->add_option("--out", drop_args.out, "folder (default out/<scene name>_drop_calibration/)");
+  add_device(calibrate, "drop", "rebound of a potato dropped onto a plate, for values of the pair restitution given",
+             drop_args);
   return calibrate;
 }
 
