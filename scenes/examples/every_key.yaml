@@ -95,6 +95,15 @@ fill:                                    # random insertions during the run, dra
     count: 4                             # template drawn with these weights (potato_cad: 1/2 to each variant)
     region: {lo: [0.05, -0.08, 0.3], hi: [0.17, 0.08, 0.4]}   # m
 
+loads:                                   # prescribed forces on single clumps (the sliding-friction device's pull)
+  - clump: 1                             # persistent id: particles in file order, then each fill's block
+    direction: [1, 0, 0]                 # world frame (normalised)
+    rate: 0.5                            # N/s: the force grows linearly...
+    from: 0.05                           # s: ...from this time (0 before)
+    initial: 0.0                         # N at `from`
+    max: 0.04                            # N: and stops growing here
+    at: [0, 0, 0.01]                     # m, body frame (from the centre of mass): gives a lever torque
+
 simulation:
   dt: 2.0e-5                             # s; checked against max_rayleigh_fraction of the Rayleigh time
   duration: 0.2                          # s

@@ -1,6 +1,7 @@
-// `spudsim calibrate repose SCENE ...`: the repose-angle calibration of rolling friction (the calibration
-// lab, experiments/calibration/): the RF sweep of a drum scene in parallel, each heap measured, the Eq 19
-// line fitted and inverted for the measured angle, and a report.
+// `spudsim calibrate repose|incline|drop|slide SCENE ...` and `spudsim calibrate all`: the calibration lab
+// (experiments/calibration/). Each device is a sweep of one pair coefficient in parallel, each run
+// measured, and a report; `all` runs every device on every plate the paper measured and writes one table
+// against the bench (and a plot of it).
 #include <cmath>
 #include <filesystem>
 #include <iostream>
@@ -9,17 +10,20 @@
 
 #include "app/commands.h"
 #include "app/stop_signal.h"
+#include "experiments/calibration/calibration_suite.h"
 #include "experiments/calibration/drop_calibration.h"
 #include "experiments/calibration/incline_calibration.h"
 #include "experiments/calibration/repose_calibration.h"
+#include "experiments/calibration/slide_calibration.h"
+#include "render/calibration_plot.h"
 #include "io/scene_error.h"
 
 namespace spudsim {
 
 namespace {
 
-// The sweep options every device takes (the fields of CalibrateArguments, InclineArguments and
-// DropArguments that set_sweep reads), on its subcommand.
+// The sweep options every device takes (the fields of its Arguments that set_sweep reads), on its
+// subcommand.
 template <typename Arguments>
 CLI::App* add_device(CLI::App* calibrate, const std::string& device, const std::string& what, Arguments& args) {
   CLI::App* sub = calibrate->add_subcommand(device, what);
@@ -36,8 +40,9 @@ CLI::App* add_device(CLI::App* calibrate, const std::string& device, const std::
 
 }  // namespace
 
-CLI::App* add_calibrate_subcommand(CLI::App& app, CalibrateArguments& args, InclineArguments& incline_args,
-                                   DropArguments& drop_args) {
+CLI::App* add_calibrate_subcommand(CLI::App& app, CalibrateArgumentSet& set) {
+  ReposeArguments& args = set.repose;
+  InclineArguments& incline_args = set.incline;
   CLI::App* calibrate = app.add_subcommand("calibrate", "the paper's calibration experiments as virtual devices");
   calibrate->require_subcommand(1);
   CLI::App* repose = add_device(
@@ -60,7 +65,27 @@ CLI::App* add_calibrate_subcommand(CLI::App& app, CalibrateArguments& args, Incl
       ->capture_default_str();
 
   add_device(calibrate, "drop", "rebound of a potato dropped onto a plate, for values of the pair restitution given",
-             drop_args);
+             set.drop);
+
+  SlideArguments& slide = set.slide;
+  CLI::App* slide_cmd = add_device(
+      calibrate, "slide", "force at which a pulled potato slides (Eq 17), for values of the pair static friction given",
+      slide);
+  slide_cmd->add_option("--bench", slide.bench, "bench SF to invert (Table 1; steel washed 0.455)")->capture_default_str();
+  slide_cmd->add_option("--bench-count", slide.bench_count, "measurements averaged into --bench")->capture_default_str();
+  slide_cmd->add_option("--threshold-mm", slide.threshold_mm, "travel along the pull (mm) that marks the onset")
+      ->capture_default_str();
+  slide_cmd->add_option("--rolled-share", slide.rolled_share,
+                        "share of the travel explained by rotation beyond which the potato rolled, not slid")
+      ->capture_default_str();
+
+  CalibrateAllArguments& all = set.all;
+  CLI::App* all_cmd = calibrate->add_subcommand(
+      "all", "every device on every plate of the paper (Tables 1-3, Fig 8): one table and plot against the bench");
+  all_cmd->add_option("--scenes", all.scenes, "folder of the device scenes")->capture_default_str();
+  all_cmd->add_option("--scale", all.scale, "replicates x this (at least 2 per value)")->capture_default_str();
+  all_cmd->add_option("--jobs", all.jobs, "runs at a time (0: all cores)")->capture_default_str();
+  all_cmd->add_option("--out", all.out, "folder of the table, the plot and each device's report")->capture_default_str();
   return calibrate;
 }
 
@@ -77,7 +102,7 @@ SweepRunOptions progress_options() {
   return options;
 }
 
-// The sweep options both devices share (CalibrateArguments, InclineArguments), into `sweep`; the folder
+// The sweep options every device shares, into `sweep`; the folder
 // defaults to out/<scene name>_<device>_calibration/.
 template <typename Arguments>
 void set_sweep(SweepSpec& sweep, const Arguments& args, const std::string& device) {
@@ -151,12 +176,71 @@ int drop_command(const DropArguments& args) {
   }
 }
 
+int slide_command(const SlideArguments& args) {
+  SlideCalibrationSpec spec = default_slide_spec(args.scene, "");
+  set_sweep(spec.sweep, args, "slide");
+  spec.bench_value = args.bench;
+  spec.bench_count = args.bench_count;
+  spec.displacement_threshold = args.threshold_mm / 1000.0;
+  spec.rolled_share = args.rolled_share;
+  if (!(args.threshold_mm > 0.0) || !(args.rolled_share > 0.0) || args.bench_count < 0) {
+    std::cerr << "error: --threshold-mm and --rolled-share must be > 0, --bench-count >= 0\n";
+    return 2;
+  }
+  if (!sweep_is_valid(spec.sweep)) return 2;
+  try {
+    const SlideCalibration c = calibrate_slide(spec, progress_options());
+    warn_unmeasured(c.runs);
+    for (const std::string& path : write_slide_report(spec, c)) std::cout << "report " << path << "\n";
+    for (const SlideLevel& l : c.levels)
+      std::cout << spec.sweep.parameter << " = " << l.value << ": measured SF " << l.friction.mean << " over " << l.slid
+                << " potatoes that slid (" << l.rolled << " rolled)\n";
+    return c.stopped ? 130 : 0;
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 1;
+  }
+}
+
+int all_command(const CalibrateAllArguments& args) {
+  SuiteSpec spec;
+  spec.scene_dir = args.scenes;
+  spec.out_dir = args.out;
+  spec.replicate_scale = args.scale;
+  spec.jobs = args.jobs;
+  if (!(args.scale > 0.0)) {
+    std::cerr << "error: --scale must be > 0\n";
+    return 2;
+  }
+  try {
+    validate_calibration_suite(spec);
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 2;
+  }
+  try {
+    const SuiteResult r = run_calibration_suite(spec, progress_options());
+    for (const std::string& path : write_suite_report(spec, r)) std::cout << "report " << path << "\n";
+    try {
+      std::cout << "plot " << plot_calibration_summary(spec.out_dir + "/calibration.csv", spec.out_dir) << "\n";
+    } catch (const std::exception& e) {
+      std::cerr << "warning: no plot: " << e.what() << "\n";
+    }
+    return r.stopped ? 130 : 0;
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 1;
+  }
+}
+
 }  // namespace
 
-int calibrate_command(const CalibrateArguments& args, const InclineArguments& incline, const DropArguments& drop,
-                      const std::string& device) {
-  if (device == "incline") return incline_command(incline);
-  if (device == "drop") return drop_command(drop);
+int calibrate_command(const CalibrateArgumentSet& set, const std::string& device) {
+  if (device == "incline") return incline_command(set.incline);
+  if (device == "drop") return drop_command(set.drop);
+  if (device == "slide") return slide_command(set.slide);
+  if (device == "all") return all_command(set.all);
+  const ReposeArguments& args = set.repose;
   ReposeCalibrationSpec spec = default_repose_spec(args.scene, "");
   set_sweep(spec.sweep, args, "repose");
   spec.measured_angle = args.measured_angle;

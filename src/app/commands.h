@@ -81,7 +81,7 @@ struct PlotArguments {
   std::string labels;                   // --labels "RF 0.01,RF 0.06": one per file (or sweep level)
   std::string size = "900x560";         // --size WxH (pixels)
 };
-struct CalibrateArguments {
+struct ReposeArguments {
   std::string scene;                    // drum scene
   std::string parameter = "interactions[0].rolling_friction";
   std::vector<std::string> values = {"0.01", "0.04", "0.07", "0.10", "0.13"};
@@ -118,13 +118,39 @@ struct DropArguments {
   int jobs = 0;
   std::string out;                      // empty: out/<scene name>_drop_calibration/
 };
-// Adds `calibrate repose` (calibrate_command.cpp) to the command line, filling `args`.
-CLI::App* add_calibrate_subcommand(CLI::App& app, CalibrateArguments& args, InclineArguments& incline,
-                                   DropArguments& drop);
+struct SlideArguments {
+  std::string scene;                    // pulled-potato scene (with a loads: entry)
+  std::string parameter = "interactions[0].static_friction";
+  std::vector<std::string> values = {"0.3", "0.45", "0.6"};
+  int replicates = 6;
+  std::uint64_t first_seed = 1;
+  double bench = 0.455;                 // Table 1 value to invert (potato-steel, washed)
+  int bench_count = 3;                  // measurements averaged into it
+  double threshold_mm = 1.0;            // travel along the pull that marks the onset
+  double rolled_share = 0.5;            // share of the travel rotation explains that marks rolling
+  std::vector<std::string> overrides;
+  int jobs = 0;
+  std::string out;                      // empty: out/<scene name>_slide_calibration/
+};
+struct CalibrateAllArguments {
+  std::string scenes = "scenes/calibration";   // folder of the device scenes
+  double scale = 1.0;                   // replicates x scale (at least 2 per value)
+  int jobs = 0;
+  std::string out = "out/calibration";
+};
+// Every device's arguments: `calibrate repose|incline|drop|slide|all`.
+struct CalibrateArgumentSet {
+  ReposeArguments repose;
+  InclineArguments incline;
+  DropArguments drop;
+  SlideArguments slide;
+  CalibrateAllArguments all;
+};
+// Adds `calibrate` and its devices (calibrate_command.cpp) to the command line, filling `args`.
+CLI::App* add_calibrate_subcommand(CLI::App& app, CalibrateArgumentSet& args);
 // 0 when the report is written; 2 for bad input (named), 1 when the runs could not be made.
-// `device`: the subcommand chosen (repose, incline or drop).
-int calibrate_command(const CalibrateArguments& args, const InclineArguments& incline, const DropArguments& drop,
-                      const std::string& device);
+// `device`: the subcommand chosen (repose, incline, drop, slide or all).
+int calibrate_command(const CalibrateArgumentSet& args, const std::string& device);
 // Adds `plot` and its options (plot_command.cpp) to the command line, filling `args`.
 CLI::App* add_plot_subcommand(CLI::App& app, PlotArguments& args);
 // The paper's time series as PNG figures through gnuplot (render/plots.h); 0 on success, 1 on any error.

@@ -64,10 +64,8 @@ int main(int argc, char** argv) {
   spudsim::PlotArguments plot_args;
   CLI::App* plot = spudsim::add_plot_subcommand(app, plot_args);
 
-  spudsim::CalibrateArguments calibrate_args;
-  spudsim::InclineArguments incline_args;
-  spudsim::DropArguments drop_args;
-  CLI::App* calibrate = spudsim::add_calibrate_subcommand(app, calibrate_args, incline_args, drop_args);
+  spudsim::CalibrateArgumentSet calibrate_args;
+  CLI::App* calibrate = spudsim::add_calibrate_subcommand(app, calibrate_args);
 
   CLI11_PARSE(app, argc, argv);
   if (generate->parsed()) return spudsim::generate_models_command(models_out);
@@ -78,7 +76,7 @@ int main(int argc, char** argv) {
   if (render->parsed()) return spudsim::render_command(render_args);
   if (plot->parsed()) return spudsim::plot_command(plot_args);
   if (calibrate->parsed())
-    return spudsim::calibrate_command(calibrate_args, incline_args, drop_args, calibrate->get_subcommands().at(0)->get_name());
+    return spudsim::calibrate_command(calibrate_args, calibrate->get_subcommands().at(0)->get_name());
   if (verify->parsed()) return spudsim::verify_command();
   return 1;
 }

@@ -5,6 +5,7 @@
 
 #include "core/clump_template.h"
 #include "core/contact_law.h"
+#include "core/external_load.h"
 #include "core/kinematic_part.h"
 #include "core/material.h"
 
@@ -14,6 +15,7 @@ struct Model {
   MaterialTable materials;
   std::vector<ClumpTemplate> templates;
   std::vector<KinematicPart> parts;
+  std::vector<ExternalLoad> loads;        // prescribed forces on single clumps (calibration devices)
   Vec3 gravity = Vec3(0.0, 0.0, -9.81);   // m/s^2
   double dt = 1.0e-5;                     // s
   ContactLawOptions contact;

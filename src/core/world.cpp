@@ -138,6 +138,7 @@ void World::step() {
   const auto t2 = Clock::now();
   compute_contact_forces({model_.templates, model_.parts, pair_table_, model_.contact, model_.gravity, model_.dt},
                          contacts_, spheres_, particles_, part_states_, history_);    // Eqs 1-15
+  apply_external_loads(model_.loads, time_, particles_);                               // pulls on clumps
   const auto t3 = Clock::now();
   integrate_clumps(model_.templates, model_.dt, particles_);                          // Eqs 8-9
   ++step_count_;

@@ -104,6 +104,13 @@
 //     still wanted in a pass, one draw u in [0, 1) before its first candidate picks the first template
 //     whose cumulative weight (in the order written, variants in index order) exceeds u x the total; the
 //     clump keeps it over its candidates until one is accepted (PackingRequest::mix_templates).
+//   loads:                          optional list of forces on single clumps (core/external_load.h; LIGGGHTS
+//                                   fix addforce): the sliding-friction device's pull
+//     - {clump: ID, direction: [x, y, z], rate: N/s, from: s (0), initial: N (0), max: N (none),
+//        at: [x, y, z] m (body frame: from the centre of mass along the principal axes; default 0)
+//        or at_height: z m (world: on the vertical through the centre of mass at this height)}
+//       ID: persistent id, 0.. for particles: in file order, then each fill: entry's block of `count`.
+//       The force is 0 before `from`, then min(initial + rate (t - from), max) along `direction`.
 //   simulation:
 //     dt: s (required; <= max_rayleigh_fraction * Rayleigh time)     duration: s (required)
 //     output_interval: s (required)   checkpoint_interval: s (optional; default only at the end)

@@ -75,7 +75,8 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& overri
   apply_overrides(root, overrides, source);
 
   const Field top(root, "", source);
-  top.allow_only({"materials", "interactions", "templates", "parts", "device", "particles", "fill", "simulation"});
+  top.allow_only({"materials", "interactions", "templates", "parts", "device", "particles", "fill", "loads",
+                  "simulation"});
   const std::string scene_dir = std::filesystem::path(path).parent_path().string();
   scene.model.materials = read_materials(top);
   if (const auto t = top.get("templates")) read_templates(*t, top, scene.model, scene.template_fills);
@@ -83,6 +84,11 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& overri
   if (const auto d = top.get("device")) read_device(*d, scene_dir, scene.model, scene.meshes, scene);
   if (const auto p = top.get("particles")) scene.particles = read_particles(*p, scene.model);
   if (const auto f = top.get("fill")) scene.fills = read_fills(*f, scene.model);
+  if (const auto l = top.get("loads")) {
+    std::uint64_t reserved = scene.particles.size();
+    for (const FillSpec& fill : scene.fills) reserved += std::uint64_t(fill.count);
+    scene.model.loads = read_loads(*l, reserved);
+  }
   read_simulation(top.at("simulation"), scene.model, scene.run);
   scene.hash = scene_hash(root, scene.model, true);
   scene.state_hash = scene_hash(root, scene.model, false);

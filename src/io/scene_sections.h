@@ -26,6 +26,8 @@ void read_device(const Field& device, const std::string& scene_dir, Model& model
 std::vector<ClumpInit> read_particles(const Field& particles, const Model& model);
 // `fill:`, the random insertions done during the run (needs the templates).
 std::vector<FillSpec> read_fills(const Field& fill, const Model& model);
+// `loads:` (after particles and fill): forces on clumps by persistent id, each below `reserved_ids`.
+std::vector<ExternalLoad> read_loads(const Field& loads, std::uint64_t reserved_ids);
 // `simulation:`, into the model (dt, gravity, contact options...) and the run settings.
 void read_simulation(const Field& simulation, Model& model, RunSettings& run);
 
