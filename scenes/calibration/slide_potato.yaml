@@ -37,10 +37,10 @@ fill:
 
 loads:
   # The wire's pull on clump 0 (the one potato): +x, 0 until 0.8 s, then 0.25 N/s, 3 mm above the plate.
-  - {clump: 0, direction: [1, 0, 0], rate: 0.25, from: 0.8, at_height: 0.003}
+  - {clump: 0, direction: [1, 0, 0], rate: 0.25, from: 2.5, at_height: 0.003}
 
 simulation:
   dt: 1.11e-4
-  duration: 7.5
+  duration: 9.5
   output_interval: 0.01        # the pull grows 2.5 mN between frames: 0.1 % of the weight
   seed: 1

@@ -55,7 +55,7 @@ std::vector<SuiteEntry> paper_calibration_suite() {
   return {
       entry(D::slide, "steel", "SF (Eq 17)", sf, {"0.3", "0.445", "0.6"}, 6, 0.455, 0.041, 0.420, 3, 0.445),
       entry(D::slide, "plastic", "SF (Eq 17)", sf, {"0.35", "0.517", "0.7"}, 6, 0.526, 0.027, 0.496, 3, 0.517),
-      entry(D::slide, "potato", "SF (Eq 17)", sf, {"0.3", "0.483", "0.65"}, 6, 0.483, 0.027, 0.442, 3, none),
+      entry(D::slide, "potato", "SF (Eq 17)", sf, {"0.3", "0.483", "0.65"}, 10, 0.483, 0.027, 0.442, 3, none),
       entry(D::drop, "steel", "e (Eq 18)", e, {"0.5", "0.71", "0.9"}, 6, 0.44, 0.07, none, 3, 0.71),
       entry(D::drop, "plastic", "e (Eq 18)", e, {"0.45", "0.66", "0.85"}, 6, 0.49, 0.02, none, 3, 0.66),
       entry(D::drop, "soil", "e (Eq 18)", e, {"0.1", "0.3", "0.5"}, 6, 0.15, 0.04, none, 3, none),
@@ -108,7 +108,7 @@ bool run_entry(const SuiteSpec& spec, SuiteRow& row, const SweepRunOptions& opti
       s.bench_count = e.bench_count;
       const SlideCalibration c = calibrate_slide(s, options);
       for (const SlideRun& r : c.runs)
-        if (r.measured && !r.onset.rolled) {
+        if (r.measured && !r.onset.rolled && r.onset.at_rest) {
           row.given.push_back(std::stod(r.value));
           row.measured.push_back(r.onset.friction);
         }

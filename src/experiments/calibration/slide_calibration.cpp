@@ -54,7 +54,7 @@ SlideCalibration measure_slide(const SlideCalibrationSpec& spec, const SlideSett
         r.error = e.what();
       }
     }
-    if (r.measured && !r.onset.rolled) {
+    if (r.measured && !r.onset.rolled && r.onset.at_rest) {
       given.push_back(std::stod(r.value));
       measured.push_back(r.onset.friction);
     }
@@ -67,7 +67,9 @@ SlideCalibration measure_slide(const SlideCalibrationSpec& spec, const SlideSett
     for (const SlideRun& r : c.runs) {
       if (r.value != value || !r.measured) continue;
       ++level.runs;
-      if (r.onset.rolled) {
+      if (!r.onset.at_rest) {
+        ++level.moving;
+      } else if (r.onset.rolled) {
         ++level.rolled;
       } else {
         mu.push_back(r.onset.friction);
@@ -98,18 +100,20 @@ SlideCalibration calibrate_slide(const SlideCalibrationSpec& spec, const SweepRu
 std::vector<std::string> write_slide_report(const SlideCalibrationSpec& spec, const SlideCalibration& c) {
   const ReportFiles files = report_files(spec.sweep.out_dir, "slide");
   std::ostringstream t;
-  t << "value,seed,measured,onset_time_s,pull_N,weight_N,friction,rotation_deg,rolled,error\n";
+  t << "value,seed,measured,onset_time_s,pull_N,weight_N,friction,rotation_deg,rolled,start_speed_m_s,at_rest,error\n";
   nlohmann::json runs = nlohmann::json::array();
   for (const SlideRun& r : c.runs) {
     t << r.value << "," << r.seed << "," << int(r.measured) << "," << report_number(r.onset.time, 6) << ","
       << report_number(r.onset.force, 6) << "," << report_number(r.onset.weight, 6) << ","
       << report_number(r.onset.friction, 6) << "," << report_number(r.onset.rotation_deg, 4) << ","
-      << int(r.onset.rolled) << ",\"" << r.error << "\"\n";
+      << int(r.onset.rolled) << "," << report_number(r.onset.start_speed, 4) << "," << int(r.onset.at_rest) << ",\""
+      << r.error << "\"\n";
     nlohmann::json j = {{"value", r.value}, {"seed", r.seed}, {"measured", r.measured}};
     if (r.measured) {
       j["friction"] = r.onset.friction;
       j["rotation_deg"] = r.onset.rotation_deg;
       j["rolled"] = r.onset.rolled;
+      j["at_rest"] = r.onset.at_rest;
     }
     if (!r.error.empty()) j["error"] = r.error;
     runs.push_back(j);
@@ -122,14 +126,17 @@ std::vector<std::string> write_slide_report(const SlideCalibrationSpec& spec, co
     << " potatoes per value (one per seed, in a random orientation), pulled by the scene's load; the onset is "
     << spec.displacement_threshold * 1000 << " mm of travel along the pull, SF = F / G there (Eq 17). A run in which "
     << "rotation about the contact explains more than " << spec.rolled_share * 100 << " % of that travel rolled or "
-    << "tipped and is left out of the SF.\n\n| " << spec.sweep.parameter << " (given) | runs | slid | rolled | measured SF, mean ["
-    << pct << " % interval] | SD |\n|---|---|---|---|---|---|\n";
+    << "tipped and is left out of the SF, as is one whose potato was still moving (faster than "
+    << 1000 * SlideSettings{}.rest_speed << " mm/s) when the pull began.\n\n| " << spec.sweep.parameter
+    << " (given) | runs | slid | rolled | moving at the start | measured SF, mean [" << pct
+    << " % interval] | SD |\n|---|---|---|---|---|---|---|\n";
   nlohmann::json levels = nlohmann::json::array();
   for (const SlideLevel& l : c.levels) {
-    m << "| " << l.value << " | " << l.runs << " | " << l.slid << " | " << l.rolled << " | "
+    m << "| " << l.value << " | " << l.runs << " | " << l.slid << " | " << l.rolled << " | " << l.moving << " | "
       << report_number(l.friction.mean, 3) << " [" << report_number(l.friction.ci.lower, 3) << ", "
       << report_number(l.friction.ci.upper, 3) << "] | " << report_number(l.friction.sd, 3) << " |\n";
-    nlohmann::json j = {{"value", l.value}, {"runs", l.runs}, {"slid", l.slid}, {"rolled", l.rolled}};
+    nlohmann::json j = {{"value", l.value}, {"runs", l.runs}, {"slid", l.slid}, {"rolled", l.rolled},
+                        {"moving_at_start", l.moving}};
     if (l.slid > 0) j["mean_friction"] = l.friction.mean;
     if (l.slid > 1) {
       j["mean_friction_interval"] = {l.friction.ci.lower, l.friction.ci.upper};

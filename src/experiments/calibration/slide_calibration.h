@@ -34,7 +34,8 @@ struct SlideRun {
 
 struct SlideLevel {
   std::string value;
-  int runs = 0, slid = 0, rolled = 0;   // measured runs; of them, those that slid and those that rolled
+  // Measured runs; of them, those that slid, those that rolled or tipped, those not at rest at the start.
+  int runs = 0, slid = 0, rolled = 0, moving = 0;
   LevelStats friction;                   // Eq 17 over the runs that slid
 };
 

@@ -36,23 +36,33 @@ SlideOnset slide_onset(const std::string& results_path, const SlideSettings& set
     bool started = false;
     Vec3 start = Vec3::Zero();
     Quat start_orientation = Quat::Identity();
+    bool have_before = false;
+    Vec3 before = Vec3::Zero();     // the clump's centre in the last frame before the pull
+    double before_time = 0.0;
     for (const std::string& name : member_names(frames.get())) {
       const H5Id frame = open_group(frames.get(), name);
       const double time = read_doubles(frame.get(), "time").at(0);
-      if (time < settings.load.from) continue;
       const std::vector<std::uint64_t> ids = read_uint64s(frame.get(), "id");
       const auto it = std::find(ids.begin(), ids.end(), settings.load.clump_id);
       if (it == ids.end()) continue;
       const std::size_t i = std::size_t(it - ids.begin());
       const std::vector<double> x = read_doubles(frame.get(), "position");
-      const std::vector<double> q = read_doubles(frame.get(), "orientation");
       const Vec3 position(x[3 * i], x[3 * i + 1], x[3 * i + 2]);
+      if (time < settings.load.from) {
+        before = position;
+        before_time = time;
+        have_before = true;
+        continue;
+      }
+      const std::vector<double> q = read_doubles(frame.get(), "orientation");
       const Quat orientation(q[4 * i], q[4 * i + 1], q[4 * i + 2], q[4 * i + 3]);
       if (!started) {
         const std::vector<std::uint64_t> template_ids = read_uint64s(frame.get(), "template_id");
         onset.weight = template_mass(file.get(), template_ids.at(i)) * settings.gravity;
         start = position;
         onset.lever = position.z() - settings.plate_z;
+        if (have_before && time > before_time) onset.start_speed = (position - before).norm() / (time - before_time);
+        onset.at_rest = onset.start_speed <= settings.rest_speed;
         start_orientation = orientation;
         started = true;
       }

@@ -12,7 +12,8 @@
 // than `rolled_share` of the travel: theta h > rolled_share x travel, h the centre of mass's height above
 // the plate at the pull's start (pure rolling gives travel = theta h, pure sliding theta = 0). Such a run
 // measures the rolling or tipping resistance, not the static friction, and the calibration leaves it
-// out of the SF it reports.
+// out of the SF it reports. So is a run whose potato was still moving when the pull began (`at_rest`
+// false): a potato on a plate of low rolling friction can rock for seconds after it is dropped.
 #include <string>
 
 #include "core/external_load.h"
@@ -25,6 +26,7 @@ struct SlideSettings {
   double displacement_threshold = 0.001;   // m along the pull
   double plate_z = 0.0;                 // m, the plate's height
   double rolled_share = 0.5;            // share of the travel explained by rotation that marks rolling
+  double rest_speed = 0.005;            // m/s: a potato faster than this when the pull begins is not at rest
 };
 
 struct SlideOnset {
@@ -36,6 +38,8 @@ struct SlideOnset {
   double rotation_deg = 0.0;   // body rotation from the pull's start to the onset (or the last frame)
   double lever = 0.0;          // m, h: the centre of mass above the plate at the pull's start
   bool rolled = false;         // rotation explains more than rolled_share of the travel
+  double start_speed = 0.0;    // m/s, of the centre between the last frame before the pull and the first
+  bool at_rest = true;         // start_speed <= rest_speed: otherwise the run measures no friction
 };
 
 // Throws std::runtime_error naming the file: missing, not a results file, no frame with the loaded
