@@ -1,0 +1,176 @@
+#include "experiments/diagnosis/quasi_multinomial.h"
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "core/statistics.h"
+
+namespace spudsim {
+
+DispersionEstimate between_run_dispersion(const std::vector<CountTable>& runs) {
+  DispersionEstimate d;
+  if (runs.empty()) return d;
+  CountTable pooled(runs[0].rows, runs[0].cols);
+  for (const CountTable& t : runs) pooled += t;
+  for (int r = 0; r < pooled.rows; ++r) {
+    const double total = pooled.row_total(r);
+    if (!(total > 0.0)) continue;
+    int seen = 0;
+    for (int c = 0; c < pooled.cols; ++c) seen += pooled(r, c) > 0.0;
+    int runs_with = 0;
+    for (const CountTable& t : runs) {
+      const double nr = t.row_total(r);
+      if (!(nr > 0.0)) continue;
+      ++runs_with;
+      for (int c = 0; c < pooled.cols; ++c) {
+        const double p = pooled(r, c) / total;
+        if (p > 0.0) {
+          const double e = nr * p;
+          d.pearson += (t(r, c) - e) * (t(r, c) - e) / e;
+        }
+      }
+    }
+    if (runs_with > 1 && seen > 1) d.df += (runs_with - 1) * (seen - 1);
+  }
+  return d;
+}
+
+GroupDeviance two_group_deviance(const CountTable& a, const CountTable& b) {
+  if (a.rows != b.rows || a.cols != b.cols) throw std::invalid_argument("two_group_deviance: tables differ in shape");
+  GroupDeviance g;
+  for (int r = 0; r < a.rows; ++r) {
+    const double na = a.row_total(r), nb = b.row_total(r);
+    if (!(na > 0.0) || !(nb > 0.0)) continue;
+    int seen = 0;
+    for (int c = 0; c < a.cols; ++c) {
+      const double pooled = (a(r, c) + b(r, c)) / (na + nb);
+      if (!(pooled > 0.0)) continue;
+      ++seen;
+      if (a(r, c) > 0.0) g.g2 += 2.0 * a(r, c) * std::log(a(r, c) / (na * pooled));
+      if (b(r, c) > 0.0) g.g2 += 2.0 * b(r, c) * std::log(b(r, c) / (nb * pooled));
+    }
+    if (seen > 1) g.df += seen - 1;
+  }
+  g.g2 = std::max(0.0, g.g2);
+  return g;
+}
+
+QuasiTest quasi_test(double deviance, int df1, double phi, int df2) {
+  QuasiTest t;
+  t.df1 = df1;
+  t.df2 = df2;
+  if (df1 <= 0) return t;
+  if (!(phi > 0.0)) phi = std::numeric_limits<double>::min();
+  if (df2 > 0) {
+    t.statistic = deviance / df1 / phi;
+    t.p_value = f_survival(t.statistic, df1, df2);
+  } else {
+    t.statistic = deviance / phi;
+    t.p_value = chi_square_survival(t.statistic, df1);
+  }
+  return t;
+}
+
+namespace {
+
+// Regularized upper incomplete gamma Q(a, x).
+double gamma_q(double a, double x) {
+  if (x <= 0.0) return 1.0;
+  const double gln = std::lgamma(a);
+  if (x < a + 1.0) {   // series for P
+    double ap = a, sum = 1.0 / a, del = sum;
+    for (int n = 0; n < 100000; ++n) {
+      ap += 1.0;
+      del *= x / ap;
+      sum += del;
+      if (std::abs(del) < std::abs(sum) * 1e-16) break;
+    }
+    return 1.0 - sum * std::exp(-x + a * std::log(x) - gln);
+  }
+  const double tiny = 1e-300;   // continued fraction for Q (modified Lentz)
+  double b = x + 1.0 - a, c = 1.0 / tiny, d = 1.0 / b, h = d;
+  for (int i = 1; i < 100000; ++i) {
+    const double an = -i * (i - a);
+    b += 2.0;
+    d = an * d + b;
+    if (std::abs(d) < tiny) d = tiny;
+    c = b + an / c;
+    if (std::abs(c) < tiny) c = tiny;
+    d = 1.0 / d;
+    const double del = d * c;
+    h *= del;
+    if (std::abs(del - 1.0) < 1e-16) break;
+  }
+  return std::exp(-x + a * std::log(x) - gln) * h;
+}
+
+}  // namespace
+
+double chi_square_survival(double x, double df) {
+  if (!(df > 0.0)) throw std::invalid_argument("chi-square with df <= 0");
+  return gamma_q(df / 2.0, x / 2.0);
+}
+
+double noncentral_chi_square_survival(double x, double df, double lambda) {
+  if (!(lambda > 0.0)) return chi_square_survival(x, df);
+  const double mu = lambda / 2.0;
+  // Sum from the Poisson mode outwards so large lambda keeps its digits.
+  const int mode = int(std::floor(mu));
+  auto weight = [&](int j) { return std::exp(-mu + j * std::log(mu) - std::lgamma(j + 1.0)); };
+  double sum = 0.0, mass = 0.0;
+  for (int j = mode; j >= 0; --j) {
+    const double w = weight(j);
+    sum += w * chi_square_survival(x, df + 2.0 * j);
+    mass += w;
+    if (w < 1e-16 && j < mode) break;
+  }
+  for (int j = mode + 1; mass < 1.0 - 1e-14 && j < mode + 100000; ++j) {
+    const double w = weight(j);
+    sum += w * chi_square_survival(x, df + 2.0 * j);
+    mass += w;
+    if (w < 1e-17) break;
+  }
+  return sum;
+}
+
+double noncentral_f_survival(double x, double d1, double d2, double lambda) {
+  if (!(d1 > 0.0 && d2 > 0.0)) throw std::invalid_argument("noncentral F with df <= 0");
+  if (x <= 0.0) return 1.0;
+  const double y = d2 / (d2 + d1 * x);
+  const double mu = lambda / 2.0;
+  if (!(mu > 0.0)) return regularized_incomplete_beta(d2 / 2.0, d1 / 2.0, y);
+  const int mode = int(std::floor(mu));
+  auto weight = [&](int j) { return std::exp(-mu + j * std::log(mu) - std::lgamma(j + 1.0)); };
+  double sum = 0.0, mass = 0.0;
+  for (int j = mode; j >= 0; --j) {
+    const double w = weight(j);
+    sum += w * regularized_incomplete_beta(d2 / 2.0, d1 / 2.0 + j, y);
+    mass += w;
+    if (w < 1e-16 && j < mode) break;
+  }
+  for (int j = mode + 1; mass < 1.0 - 1e-14 && j < mode + 100000; ++j) {
+    const double w = weight(j);
+    sum += w * regularized_incomplete_beta(d2 / 2.0, d1 / 2.0 + j, y);
+    mass += w;
+    if (w < 1e-17) break;
+  }
+  return sum;
+}
+
+double noncentrality_for_power(double critical, double df1, double power, double df2) {
+  if (!(power > 0.0 && power < 1.0)) throw std::invalid_argument("power must lie in (0, 1)");
+  auto power_at = [&](double lambda) {
+    return df2 > 0.0 ? noncentral_f_survival(critical, df1, df2, lambda)
+                     : noncentral_chi_square_survival(critical, df1, lambda);
+  };
+  double lo = 0.0, hi = 1.0;
+  while (power_at(hi) < power && hi < 1e9) hi *= 2.0;
+  for (int i = 0; i < 80; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (power_at(mid) < power ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
+}  // namespace spudsim
