@@ -37,7 +37,9 @@ TEST(CalibrationSuite, EveryDeviceAndPlateOfThePaperHasAScene) {
     drops += e.device == CalibrationDevice::drop;
     inclines += e.device == CalibrationDevice::incline;
     ASSERT_GE(e.values.size(), 2u) << e.scene;
-    if (std::isfinite(e.table4)) EXPECT_EQ(std::stod(e.values[1]), e.table4) << e.scene;   // the middle value
+    if (std::isfinite(e.table4)) {
+      EXPECT_EQ(std::stod(e.values[1]), e.table4) << e.scene;   // the middle value
+    }
     // Each scene loads with its middle value (validate_calibration_suite loads every value: 3 times as long).
     EXPECT_NO_THROW(load_scene(spec.scene_dir + "/" + e.scene, {e.parameter + "=" + e.values[1]})) << e.scene;
   }

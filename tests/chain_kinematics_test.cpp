@@ -209,3 +209,42 @@ TEST(ChainLinkMotion, TwelveAssembliesEverySixLinksAreEvenlySpacedAlongTheChain)
 
 }  // namespace
 }  // namespace spudsim
+
+namespace spudsim {
+namespace {
+
+TEST(ChainLinkMotion, VibrationDisplacesALinkAlongItsNormalAndItsTwistFollows) {
+  auto path = std::make_shared<const ChainPath>(
+      std::vector<Sprocket>{{"I", Vec2(-0.05, 0.62), 12}, {"II", Vec2(0.10, 0.64), 10}, {"III", Vec2(0.0, 0.0), 14}}, kPitch);
+  auto drive = std::make_shared<const ChainDrive>(0.6, ChainSpeedModel::kChordal, kPitch, 12, 0.25);
+  for (const double wavelength : {0.0, 0.4}) {
+    const ChainVibration shake{0.003, 25.0, wavelength};
+    for (ChainPathModel model : {ChainPathModel::kLinkPolygon, ChainPathModel::kSmoothArc}) {
+      const ChainLinkMotion still(path, drive, 0.37, model, Vec3::Zero());
+      const ChainLinkMotion shaken(path, drive, 0.37, model, Vec3::Zero(), shake);
+      int kinks = 0;
+      for (int k = 0; k < 200; ++k) {
+        const double t = 0.0157 * k, h = 1e-7;
+        // The offset is A sin(2 pi f t + 2 pi c / wavelength) along the outward normal, orientation unchanged.
+        const Pose p = shaken.pose_at(t), q = still.pose_at(t);
+        const double c = still.trailing_joint_at(t);
+        const double a = 0.003 * std::sin(2 * kPi * 25.0 * t + (wavelength > 0 ? 2 * kPi * c / wavelength : 0.0));
+        EXPECT_NEAR((p.position - q.position - a * (q.orientation * Vec3::UnitZ())).norm(), 0.0, 1e-12);
+        EXPECT_NEAR(p.orientation.angularDistance(q.orientation), 0.0, 1e-12);
+        // Twist against the finite difference, as for the still chain (segment ends skipped).
+        const Vec3 numeric_v = (shaken.pose_at(t + h).position - shaken.pose_at(t - h).position) / (2 * h);
+        const Twist tw = shaken.twist_at(t);
+        if ((numeric_v - tw.velocity_at(p.position)).norm() > 1e-4) {
+          const Vec3 coarse = (shaken.pose_at(t + 1e-5).position - shaken.pose_at(t - 1e-5).position) / 2e-5;
+          if ((coarse - numeric_v).norm() > 1e-3) { ++kinks; continue; }
+        }
+        EXPECT_NEAR((numeric_v - tw.velocity_at(p.position)).norm(), 0.0, 2e-5) << "t = " << t;
+        EXPECT_NEAR((tw.angular - still.twist_at(t).angular).norm(), 0.0, 1e-12);
+      }
+      EXPECT_LT(kinks, 10);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace spudsim

@@ -117,6 +117,22 @@ TEST(DeviceRun, UnknownDeviceKeyAndBadChainAreNamed) {
   EXPECT_THAT(stages.message, testing::HasSubstr("collect < bridge < carry < complete"));
 }
 
+TEST(DeviceRun, ChainVibrationIsReadAndChecked) {
+  const Scene shaken = load_scene(write_file(temp_dir(), "device.yaml",
+                                             device_scene("  chain: {vibration: {amplitude: 0.002, frequency: 30}}\n")));
+  ASSERT_TRUE(shaken.device.has_value());
+  const Scene still = load_scene(write_file(temp_dir(), "still.yaml", device_scene()));
+  // At t = 1/120 s the phase is pi/2: every spoon stands 2 mm out along its normal.
+  const double t = 1.0 / 120.0;
+  const Pose a = shaken.device->spoon_motions[3]->pose_at(t), b = still.device->spoon_motions[3]->pose_at(t);
+  EXPECT_NEAR((a.position - b.position - 0.002 * (b.orientation * Vec3::UnitZ())).norm(), 0.0, 1e-12);
+  const SceneFailure big = scene_error_of(device_scene("  chain: {vibration: {amplitude: 0.02, frequency: 30}}\n"));
+  EXPECT_THAT(big.message, testing::HasSubstr("device.chain.vibration.amplitude"));
+  EXPECT_THAT(big.message, testing::HasSubstr("expected an amplitude in [0, 0.01] m"));
+  const SceneFailure missing = scene_error_of(device_scene("  chain: {vibration: {amplitude: 0.002}}\n"));
+  EXPECT_THAT(missing.message, testing::HasSubstr("missing required key 'frequency'"));
+}
+
 TEST(DeviceRun, MissingSpoonMeshIsNamed) {
   std::string text = device_scene();
   const std::string from = "spoon_assembly.obj";

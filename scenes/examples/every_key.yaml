@@ -113,6 +113,7 @@ simulation:
   seed: 7                                # the run's random stream (std::mt19937_64)
   max_rayleigh_fraction: 0.4
   broadphase_margin: 0.002               # m
+  friction_variability: {static_cv: 0.06, rolling_cv: 0.2}   # per-potato factors 1 + cv z (off by default)
   contact:
     coulomb_cap: tangential_spring       # or total_tangential
     friction_load: compressive_only      # or absolute_normal

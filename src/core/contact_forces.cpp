@@ -55,8 +55,16 @@ Vec3 take_pair_history(const std::vector<PairHistory>& old, std::size_t& cursor,
   return (cursor < old.size() && old[cursor].key == key) ? old[cursor].displacement : Vec3::Zero();
 }
 
+// The pair's coefficients with the friction factors of the clumps in contact (b < 0: a wall).
+PairCoefficients varied(const PairCoefficients& pair, const FrictionFactors& f, int a, int b) {
+  PairCoefficients c = pair;
+  c.static_friction *= b < 0 ? f.static_factor[a] : 0.5 * (f.static_factor[a] + f.static_factor[b]);
+  c.rolling_friction *= b < 0 ? f.rolling_factor[a] : 0.5 * (f.rolling_factor[a] + f.rolling_factor[b]);
+  return c;
+}
+
 void sphere_sphere_forces(const ContactForceInputs& in, const ContactList& contacts, const SphereArrays& spheres,
-                          ParticleState& p, ContactHistory& history) {
+                          const FrictionFactors* factors, ParticleState& p, ContactHistory& history) {
   std::vector<PairHistory> next;
   next.reserve(contacts.sphere_sphere.size());
   std::size_t cursor = 0;
@@ -74,7 +82,8 @@ void sphere_sphere_forces(const ContactForceInputs& in, const ContactList& conta
     const double ra = spheres.radius[c.sphere_a], rb = spheres.radius[c.sphere_b];
     k.effective_radius = ra * rb / (ra + rb);                    // Eq 5
     k.effective_mass = ta.mass * tb.mass / (ta.mass + tb.mass);  // Eq 15
-    const PairCoefficients& coeff = in.pairs.at(ta.material, tb.material);
+    const PairCoefficients coeff =
+        factors ? varied(in.pairs.at(ta.material, tb.material), *factors, a, b) : in.pairs.at(ta.material, tb.material);
 
     Vec3 xi = take_pair_history(history.pairs, cursor, c.key());
     const ContactForce f = hertz_mindlin(k, coeff, in.options, in.dt, xi);
@@ -105,7 +114,8 @@ void sphere_sphere_forces(const ContactForceInputs& in, const ContactList& conta
 }
 
 void sphere_wall_forces(const ContactForceInputs& in, const ContactList& contacts, const SphereArrays& spheres,
-                        ParticleState& p, std::vector<PartState>& parts, ContactHistory& history) {
+                        const FrictionFactors* factors, ParticleState& p, std::vector<PartState>& parts,
+                        ContactHistory& history) {
   std::vector<WallHistory> next;
   next.reserve(contacts.sphere_wall.size());
   const std::vector<WallHistory>& old = history.walls;
@@ -145,7 +155,8 @@ void sphere_wall_forces(const ContactForceInputs& in, const ContactList& contact
           p.velocity[body] + p.angular_velocity[body].cross(lever) - ps.twist.velocity_at(c.point);
       k.effective_radius = spheres.radius[c.sphere];   // wall: infinite radius
       k.effective_mass = t.mass;                        // kinematic wall: infinite mass
-      const PairCoefficients& coeff = in.pairs.at(t.material, part.material);
+      const PairCoefficients coeff =
+          factors ? varied(in.pairs.at(t.material, part.material), *factors, body, -1) : in.pairs.at(t.material, part.material);
       const ContactForce f = hertz_mindlin(k, coeff, in.options, in.dt, xi);
       next.push_back(WallHistory{key, c.normal, xi});
 
@@ -174,8 +185,11 @@ void sphere_wall_forces(const ContactForceInputs& in, const ContactList& contact
 void compute_contact_forces(const ContactForceInputs& in, const ContactList& contacts, const SphereArrays& spheres,
                             ParticleState& particles, std::vector<PartState>& part_states, ContactHistory& history) {
   reset_accumulators(in, particles, part_states);
-  sphere_sphere_forces(in, contacts, spheres, particles, history);
-  sphere_wall_forces(in, contacts, spheres, particles, part_states, history);
+  // Off by default: then no factors are drawn and every contact uses its pair's coefficients as they are.
+  const FrictionFactors factors = in.variability.enabled() ? friction_factors(in.variability, particles.id) : FrictionFactors{};
+  const FrictionFactors* f = in.variability.enabled() ? &factors : nullptr;
+  sphere_sphere_forces(in, contacts, spheres, f, particles, history);
+  sphere_wall_forces(in, contacts, spheres, f, particles, part_states, history);
 }
 
 }  // namespace spudsim

@@ -8,6 +8,7 @@
 #include "core/contact_history.h"
 #include "core/contact_law.h"
 #include "core/contact_list.h"
+#include "core/friction_variability.h"
 #include "core/kinematic_part.h"
 #include "core/particle_state.h"
 
@@ -28,6 +29,7 @@ struct ContactForceInputs {
   const ContactLawOptions& options;
   Vec3 gravity;      // m/s^2
   double dt;         // s
+  const FrictionVariability& variability;   // per-clump factors on the pairs' friction (off by default)
 };
 
 // Zeroes the accumulators, then adds gravity and every contact's force and torques. `history` is

@@ -21,6 +21,7 @@ PairCoefficients PairCoefficients::from(const Material& a, const Material& b, co
   p.damping_ratio = log_e / std::sqrt(log_e * log_e + M_PI * M_PI);                            // Eq 15
   p.static_friction = pair.static_friction;
   p.rolling_friction = pair.rolling_friction;
+  p.cohesion_energy_density = pair.cohesion_energy_density;
   return p;
 }
 
@@ -81,6 +82,8 @@ ContactForce hertz_mindlin(const ContactKinematics& c, const PairCoefficients& p
   }
 
   out.force_on_a = normal_total * n + tangential;
+  if (p.cohesion_energy_density > 0.0)
+    out.force_on_a -= p.cohesion_energy_density * (2.0 * M_PI * c.effective_radius * c.overlap) * n;   // SJKR
   out.normal_spring = normal_spring;
   out.normal_total = normal_total;
   return out;

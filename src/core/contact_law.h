@@ -44,6 +44,7 @@ struct PairCoefficients {
   double damping_ratio = 0.0;      // -, beta = ln e / sqrt(ln^2 e + pi^2) (Eq 15, <= 0)
   double static_friction = 0.0;    // -, mu_s
   double rolling_friction = 0.0;   // -, mu_r
+  double cohesion_energy_density = 0.0;   // J/m^3, k (Interaction); 0: no cohesion
 
   static PairCoefficients from(const Material& a, const Material& b, const Interaction& pair);
 };
@@ -58,12 +59,18 @@ struct ContactKinematics {
 };
 
 struct ContactForce {
-  Vec3 force_on_a = Vec3::Zero();  // N, normal + tangential; b receives the opposite
+  Vec3 force_on_a = Vec3::Zero();  // N, normal + tangential + cohesion; b receives the opposite
   double normal_spring = 0.0;      // N, F_n^s >= 0 (Eq 10), the load of the rolling torque (Eq 6)
   double normal_total = 0.0;       // N, F_n^s + F_n^d, signed (negative = attractive)
   bool sliding = false;            // the Coulomb limit was reached this step
 };
 
+// Evaluates Eqs 1-3, 10-15 for one contact, plus the cohesion -k A n when the pair has one: the simplified
+// JKR model (LIGGGHTS `cohesion sjkr`) with A the area of the overlap's circle to first order in the
+// overlap, A = 2 pi R* delta_n (exact for a sphere on a wall up to the delta^2 term). The cohesion is an
+// extra attraction along the normal only: it loads neither the Coulomb limit nor the rolling torque
+// (LIGGGHTS' tangential_reduce on), so friction stays that of the pair as calibrated. It acts only while
+// the bodies overlap: no pull-off range.
 // Evaluates Eqs 1-3, 10-15 for one contact and advances the tangential displacement history `xi` (m) by
 // one step of length dt (s). `xi` is the history of this contact: zero when the contact is new.
 // Every step it is first rotated into the current tangent plane (magnitude kept), then incremented by

@@ -23,6 +23,9 @@ struct Interaction {
   double restitution = 0.5;      // -, e in (0, 1]
   double static_friction = 0.5;  // -, mu_s (Eq 3)
   double rolling_friction = 0.0; // -, mu_r (Eq 6)
+  // J/m^3, k of the simplified JKR cohesion (LIGGGHTS `cohesion sjkr`), F = k A while in contact: soil
+  // adhesion between tubers, an effect of the gap diagnosis' library (issue #6); 0 (off) by default.
+  double cohesion_energy_density = 0.0;
 };
 
 // Materials by index and the symmetric interaction table between them.

@@ -6,6 +6,7 @@
 #include "core/clump_template.h"
 #include "core/contact_law.h"
 #include "core/external_load.h"
+#include "core/friction_variability.h"
 #include "core/kinematic_part.h"
 #include "core/material.h"
 
@@ -19,6 +20,7 @@ struct Model {
   Vec3 gravity = Vec3(0.0, 0.0, -9.81);   // m/s^2
   double dt = 1.0e-5;                     // s
   ContactLawOptions contact;
+  FrictionVariability friction_variability;   // per-potato friction factors (off by default)
   // Fattening of Bullet's broadphase boxes (m): larger means fewer tree updates, more candidate pairs.
   double broadphase_margin = 0.002;
   // Largest accepted dt as a fraction of the Rayleigh time (see timestep.h).

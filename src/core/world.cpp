@@ -136,7 +136,8 @@ void World::step() {
   const auto t1 = Clock::now();
   collision_.detect(particles_, spheres_, model_.templates, part_states_, contacts_);   // Bullet + spheres
   const auto t2 = Clock::now();
-  compute_contact_forces({model_.templates, model_.parts, pair_table_, model_.contact, model_.gravity, model_.dt},
+  compute_contact_forces({model_.templates, model_.parts, pair_table_, model_.contact, model_.gravity, model_.dt,
+                          model_.friction_variability},
                          contacts_, spheres_, particles_, part_states_, history_);    // Eqs 1-15
   apply_external_loads(model_.loads, time_, particles_);                               // pulls on clumps
   const auto t3 = Clock::now();

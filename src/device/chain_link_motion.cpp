@@ -22,11 +22,41 @@ Vec2 outward_of(const Vec2& along, bool ccw) {
 }  // namespace
 
 ChainLinkMotion::ChainLinkMotion(std::shared_ptr<const ChainPath> path, std::shared_ptr<const ChainDrive> drive,
-                                 double trailing_joint, ChainPathModel model, Vec3 plane_origin)
+                                 double trailing_joint, ChainPathModel model, Vec3 plane_origin,
+                                 ChainVibration vibration)
     : path_(std::move(path)), drive_(std::move(drive)), trailing_joint_(trailing_joint), model_(model),
-      plane_origin_(plane_origin) {}
+      plane_origin_(plane_origin), vibration_(vibration) {}
+
+double ChainLinkMotion::vibration_phase(double t) const {
+  const double along = vibration_.wavelength > 0.0 ? 2.0 * M_PI * trailing_joint_at(t) / vibration_.wavelength : 0.0;
+  return 2.0 * M_PI * vibration_.frequency * t + along;
+}
 
 Pose ChainLinkMotion::pose_at(double t) const {
+  Pose pose = path_pose_at(t);
+  if (vibration_.enabled())
+    pose.position += vibration_.amplitude * std::sin(vibration_phase(t)) * (pose.orientation * Vec3::UnitZ());
+  return pose;
+}
+
+Twist ChainLinkMotion::twist_at(double t) const {
+  Twist twist = path_twist_at(t);
+  if (!vibration_.enabled()) return twist;
+  // The displaced origin a n moves with the link's rotation (w x a n) and along n at da/dt, which has the
+  // time term and, for a travelling wave, the chain's motion through it.
+  const Pose pose = path_pose_at(t);
+  const Vec3 n = pose.orientation * Vec3::UnitZ();
+  const double phase = vibration_phase(t);
+  const double rate = 2.0 * M_PI * vibration_.frequency +
+                      (vibration_.wavelength > 0.0 ? 2.0 * M_PI * drive_->speed(t) / vibration_.wavelength : 0.0);
+  const Vec3 offset = vibration_.amplitude * std::sin(phase) * n;
+  twist.linear = twist.velocity_at(pose.position) + twist.angular.cross(offset) +
+                 vibration_.amplitude * std::cos(phase) * rate * n;
+  twist.origin = pose.position + offset;
+  return twist;
+}
+
+Pose ChainLinkMotion::path_pose_at(double t) const {
   const double c = trailing_joint_at(t);
   Pose pose;
   if (model_ == ChainPathModel::kLinkPolygon) {
@@ -42,7 +72,7 @@ Pose ChainLinkMotion::pose_at(double t) const {
   return pose;
 }
 
-Twist ChainLinkMotion::twist_at(double t) const {
+Twist ChainLinkMotion::path_twist_at(double t) const {
   const double c = trailing_joint_at(t);
   const double sdot = drive_->speed(t);
   Twist twist;

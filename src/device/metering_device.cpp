@@ -47,7 +47,7 @@ MeteringDevice add_metering_device(const DeviceSpec& spec, Model& model) {
   for (int k = 0; k < spoons.count; ++k) {
     const double joint = (spoons.first_link + k * spoons.every_links) * spec.chain.pitch;
     auto motion = std::make_shared<const ChainLinkMotion>(device.path, device.drive, joint, spec.chain.path_model,
-                                                          spec.chain.plane_origin);
+                                                          spec.chain.plane_origin, spec.chain.vibration);
     KinematicPart part;
     part.name = (k < 10 ? "spoon_0" : "spoon_") + std::to_string(k);
     part.mesh = mesh;

@@ -38,6 +38,7 @@ struct ChainSpec {
   std::optional<std::string> tensioner = std::string("III");
   Vec2 tensioner_direction = Vec2(0.0, -1.0);
   Vec3 plane_origin = Vec3::Zero();   // m: chain coordinates (u, w) are world (x, z) + this
+  ChainVibration vibration;           // off by default (chain_link_motion.h)
 };
 
 struct SpoonSpec {

@@ -8,7 +8,8 @@
 //                                   their six interactions); entries below add materials or replace one
 //     NAME: {density: kg/m3, shear_modulus: Pa, poisson_ratio: -}   or   {density, youngs_modulus: Pa, poisson_ratio}
 //   interactions:                   list; every pair of materials that can touch needs one (or the builtin's)
-//     - {pair: [a, b], restitution: (0, 1], static_friction: >= 0, rolling_friction: >= 0}
+//     - {pair: [a, b], restitution: (0, 1], static_friction: >= 0, rolling_friction: >= 0,
+//        cohesion_energy_density: J/m^3 (optional, 0: off; simplified JKR, F = k 2 pi R* delta: soil adhesion)}
 //   templates:                      map name -> clump template (index = order in the file; no '#' in NAME)
 //     NAME: {material: NAME, density: kg/m3 (optional, default the material's), unit: m|mm|cm (optional, m),
 //            spheres: [[x, y, z, r], ...]}       sphere centres and radii in `unit`, in any frame
@@ -56,7 +57,10 @@
 //             path_model: link_polygon|smooth_arc, drive: I (sprocket name), drive_phase: 0 (teeth),
 //             sprockets: [{name: III, centre: [x, z] m, teeth: 12}, ...] (in the order the chain meets
 //             them, convex), tensioner: {sprocket: III, direction: [0, -1]} or none,
-//             plane_origin: [0, 0, 0] m}     every key optional (defaults: src/device/metering_device.h)
+//             plane_origin: [0, 0, 0] m,
+//             vibration: {amplitude: m (<= 0.01), frequency: Hz, wavelength: m (0: in phase)}}   off by default:
+//                                   links displaced along their outward normal, A sin(2 pi f t + 2 pi c / wavelength)
+//                                   every key optional (defaults: src/device/metering_device.h)
 //     spoons: {count: 12, every_links: 6, first_link: 0, material: NAME (required),
 //              mesh: {file, unit, scale} (optional; default: built from `dimensions`),
 //              dimensions: {small_spoon_diameter, small_spoon_depth, small_spoon_hole, large_spoon_width,
@@ -119,6 +123,9 @@
 //     restart_jitter: 0 m/s           velocity kick at a restart, seeded by `seed` (replicates from one
 //                                     checkpoint); `seed` and this are not part of the state hash
 //     impact_speed_floor: 0.05 m/s    slower contact onsets are not counted as impacts (an output only)
+//     friction_variability: {static_cv: 0, rolling_cv: 0}   per-potato friction factors 1 + cv z (z normal,
+//                                     truncated at +-2, from the clump's id and `seed`; cv <= 0.5):
+//                                     core/friction_variability.h; off by default; not in the state hash
 //     contact: {coulomb_cap: tangential_spring|total_tangential, friction_load: compressive_only|absolute_normal,
 //               clip_attractive_normal: false, rolling_model: edem|liggghts}   (each optional; defaults first)
 // Every error (unknown key, wrong type, missing key, missing mesh, value out of range, dt past the Rayleigh
@@ -223,8 +230,8 @@ struct Scene {
   // output_interval and checkpoint_interval, so a restart may extend a run) and the parts' meshes.
   // A checkpoint is only restored into a scene with the same hash.
   std::uint64_t hash = 0;
-  // The same without `materials`, `interactions`, `simulation.contact`, `simulation.seed` and
-  // `simulation.restart_jitter`: what a checkpoint's state depends on (clump shapes, parts and their
+  // The same without `materials`, `interactions`, `simulation.contact`, `simulation.seed`,
+  // `simulation.restart_jitter` and `simulation.friction_variability`: what a checkpoint's state depends on (clump shapes, parts and their
   // motion, fills, dt, gravity; the RNG's state is in the checkpoint itself). A checkpoint is restored
   // into any scene with the same state hash, so one filled seed box serves every run of a friction or
   // restitution sweep; results are appended only to a file of the identical scene (`hash`).

@@ -28,7 +28,7 @@ int read_count(const Field& f, long long lo, long long hi, const char* what) {
 
 void read_chain(const Field& f, ChainSpec& c) {
   f.allow_only({"pitch", "links", "speed", "speed_model", "path_model", "drive", "drive_phase", "sprockets",
-                "tensioner", "plane_origin"});
+                "tensioner", "plane_origin", "vibration"});
   if (const auto v = f.get("pitch")) c.pitch = v->positive();
   if (const auto v = f.get("links")) c.links = read_count(*v, 3, 100000, "a whole number of links >= 3");
   if (const auto v = f.get("speed")) c.speed = v->positive();
@@ -39,6 +39,15 @@ void read_chain(const Field& f, ChainSpec& c) {
   if (const auto v = f.get("drive")) c.drive = v->text();
   if (const auto v = f.get("drive_phase")) c.drive_phase = v->number();
   if (const auto v = f.get("plane_origin")) c.plane_origin = v->vec3();
+  if (const auto v = f.get("vibration")) {
+    v->allow_only({"amplitude", "frequency", "wavelength"});
+    c.vibration.amplitude = v->at("amplitude").non_negative();   // m
+    c.vibration.frequency = v->at("frequency").non_negative();   // Hz
+    if (const auto w = v->get("wavelength")) c.vibration.wavelength = w->non_negative();   // m
+    // The guard stands spoon_clearance (12 mm by default, device_geometry.h) outside the spoons' sweep: a
+    // shaking near it would drive the spoons into the static parts, so 10 mm is the cap.
+    if (c.vibration.amplitude > 0.01) v->at("amplitude").fail("expected an amplitude in [0, 0.01] m (the spoons' clearance to the guard is 12 mm)");
+  }
   if (const auto list = f.get("sprockets")) {
     c.sprockets.clear();
     for (const Field& s : list->items()) {

@@ -23,7 +23,7 @@ Material read_material(const std::string& name, const Field& f) {
 }
 
 Interaction read_interaction(const Field& f) {
-  f.allow_only({"pair", "restitution", "static_friction", "rolling_friction"});
+  f.allow_only({"pair", "restitution", "static_friction", "rolling_friction", "cohesion_energy_density"});
   Interaction i;
   const Field e = f.at("restitution");
   i.restitution = e.number();
@@ -32,6 +32,7 @@ Interaction read_interaction(const Field& f) {
     e.fail("expected a coefficient of restitution in (0, 1], got " + e.text());
   i.static_friction = f.at("static_friction").non_negative();
   i.rolling_friction = f.at("rolling_friction").non_negative();
+  if (const auto k = f.get("cohesion_energy_density")) i.cohesion_energy_density = k->non_negative();   // J/m^3
   return i;
 }
 

@@ -34,7 +34,7 @@ std::uint64_t scene_hash(const YAML::Node& root, const Model& model, bool contac
     copy.remove("materials");
     copy.remove("interactions");
     if (copy["simulation"].IsMap())
-      for (const char* key : {"contact", "seed", "restart_jitter"}) copy["simulation"].remove(key);
+      for (const char* key : {"contact", "seed", "restart_jitter", "friction_variability"}) copy["simulation"].remove(key);
   }
   Fnv1a h;
   h.text(YAML::Dump(copy));

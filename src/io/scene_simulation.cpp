@@ -39,7 +39,8 @@ void check_rayleigh(const Field& dt_field, const Model& model) {
 
 void read_simulation(const Field& f, Model& model, RunSettings& run) {
   f.allow_only({"dt", "duration", "gravity", "output_interval", "checkpoint_interval", "seed",
-                "restart_jitter", "impact_speed_floor", "max_rayleigh_fraction", "contact", "broadphase_margin"});
+                "restart_jitter", "impact_speed_floor", "max_rayleigh_fraction", "contact", "broadphase_margin",
+                "friction_variability"});
   const Field dt = f.at("dt");
   model.dt = dt.positive();                                          // s
   run.duration = f.at("duration").positive();                        // s
@@ -56,6 +57,17 @@ void read_simulation(const Field& f, Model& model, RunSettings& run) {
   if (const auto i = f.get("impact_speed_floor")) run.impact_speed_floor = i->non_negative();   // m/s
   if (const auto m = f.get("broadphase_margin")) model.broadphase_margin = m->non_negative();   // m
   if (const auto c = f.get("contact")) read_contact(*c, model.contact);
+  if (const auto v = f.get("friction_variability")) {
+    v->allow_only({"static_cv", "rolling_cv"});
+    // A cv of 0.5 already puts 2.3 % of the potatoes at the factor's floor of 0 (z < -2 is cut off, so
+    // only above 0.5): beyond it the distribution is no longer what was asked for.
+    for (const char* key : {"static_cv", "rolling_cv"})
+      if (const auto cv = v->get(key); cv && cv->non_negative() > 0.5)
+        cv->fail("expected a coefficient of variation in [0, 0.5] (the factor 1 + cv z, z in [-2, 2], stays >= 0)");
+    if (const auto cv = v->get("static_cv")) model.friction_variability.static_cv = cv->non_negative();
+    if (const auto cv = v->get("rolling_cv")) model.friction_variability.rolling_cv = cv->non_negative();
+  }
+  model.friction_variability.seed = run.seed;   // the lot of potatoes: each replicate seed draws its own
   if (const auto r = f.get("max_rayleigh_fraction")) {
     model.max_rayleigh_fraction = r->positive();
     if (model.max_rayleigh_fraction > 1.0) r->fail("expected a fraction in (0, 1], got " + r->text());
