@@ -1,0 +1,286 @@
+// Effect ranking and its verdict (experiments/diagnosis/effect_ranking.h) on seeded stand-in data
+// (stand_in_model.h): a withheld soil adhesion is named with an interval about the truth; base-model data
+// give "no significant gap" about 1 - alpha of the time; bounce_out (not in the library) is "unexplained"
+// at stage IV; the naming threshold calibrated on labelled datasets keeps false naming at its target.
+// Every rate is printed as "[ measured ]"; docs/diagnosis.md ("Which: effect ranking") gives the values.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "experiments/diagnosis/effect_ranking.h"
+
+namespace spudsim {
+namespace {
+
+// The candidate library: every stand-in effect but bounce_out, three magnitudes each (quadratic response).
+std::vector<StandInLibraryEffect> library() {
+  return {{StandInEffect::size_variation, {0.0, 0.25, 0.5}},
+          {StandInEffect::friction_variability, {0.0, 0.02, 0.04}},
+          {StandInEffect::soil_adhesion, {0.0, 0.2, 0.4}},
+          {StandInEffect::chain_vibration, {0.0, 0.02, 0.04}}};
+}
+
+// 99 % two-sided normal band of a binomial proportion p over n trials.
+double half_band(double p, int n) { return 2.576 * std::sqrt(p * (1.0 - p) / n); }
+
+void report(const char* what, int hits, int n) {
+  std::printf("[ measured ] %s: %d / %d = %.3f\n", what, hits, n, double(hits) / n);
+}
+
+// Bench 4 runs x 250 spoons, every simulated level 4 x 250 (the sizes of the other diagnosis tests).
+EffectRanking dataset(const std::vector<EffectSetting>& truth, bool stage_counts, std::uint64_t seed) {
+  return rank_stand_in(library(), truth, 4, 4, 250, stage_counts, seed);
+}
+
+const RankedEffect* find(const EffectRanking& r, const std::string& effect) {
+  for (const RankedEffect& e : r.ranking)
+    if (e.effect == effect) return &e;
+  return nullptr;
+}
+
+TEST(DiagnosisEffectRankingTest, LargeSoilAdhesionIsNamedWithItsMagnitude) {
+  // Soil adhesion 0.3 at II (~12 % multiples against ~2 %), bench with outlet counts only.
+  const double truth = 0.3;
+  const int n = 60;
+  int named = 0, named_or_ambiguous = 0, covered = 0, both = 0;
+  double mean = 0.0;
+  for (int i = 0; i < n; ++i) {
+    const EffectRanking r = dataset({{StandInEffect::soil_adhesion, truth}}, false, 1000 + i);
+    const bool is_named = r.kind == VerdictKind::named && r.named == "soil_adhesion";
+    const bool among = is_named || (r.kind == VerdictKind::ambiguous &&
+                                    (r.named == "soil_adhesion" || r.alternative == "soil_adhesion"));
+    const MagnitudeEstimate& m = find(r, "soil_adhesion")->estimate;
+    const bool in = m.lower <= truth && truth <= m.upper;
+    named += is_named;
+    named_or_ambiguous += among;
+    covered += in;
+    both += among && in;
+    mean += m.magnitude / n;
+  }
+  report("soil adhesion 0.3, outlet counts: named", named, n);
+  report("soil adhesion 0.3, outlet counts: named or ambiguous with it", named_or_ambiguous, n);
+  report("soil adhesion 0.3, outlet counts: 95 % interval contains 0.3", covered, n);
+  report("soil adhesion 0.3, outlet counts: named or ambiguous with it AND interval contains 0.3", both, n);
+  std::printf("[ measured ] soil adhesion 0.3: mean estimate %.4f\n", mean);
+  // The global test misses a 10-point rise in multiples essentially never, and no other library effect makes
+  // multiples, so "named or ambiguous with it" should fail only by the residual test's false alarm (~alpha):
+  // at least 54 of 60 (0.90; the 99 % binomial band about 0.95 for 60 datasets reaches 0.878).
+  EXPECT_GE(named_or_ambiguous, n - 6);
+  // Coverage: the outlet-only interval is known to cover ~0.86 rather than 0.95 (docs, "How large"); 0.75 is
+  // the lower end of the 99 % binomial band about 0.86 for 60 datasets (0.86 - 2.576 sqrt(0.86 0.14 / 60)).
+  EXPECT_GE(double(covered) / n, 0.86 - half_band(0.86, n));
+  EXPECT_GE(double(both) / n, 0.86 - half_band(0.86, n) - 0.1);
+  EXPECT_NEAR(mean, truth, 0.03);
+}
+
+TEST(DiagnosisEffectRankingTest, LargeSoilAdhesionIsNamedFromStageCounts) {
+  const double truth = 0.3;
+  const int n = 20;
+  int among = 0, covered = 0;
+  for (int i = 0; i < n; ++i) {
+    const EffectRanking r = dataset({{StandInEffect::soil_adhesion, truth}}, true, 2000 + i);
+    among += (r.kind == VerdictKind::named && r.named == "soil_adhesion") ||
+             (r.kind == VerdictKind::ambiguous && (r.named == "soil_adhesion" || r.alternative == "soil_adhesion"));
+    const MagnitudeEstimate& m = find(r, "soil_adhesion")->estimate;
+    covered += m.lower <= truth && truth <= m.upper;
+  }
+  report("soil adhesion 0.3, stage counts: named or ambiguous with it", among, n);
+  report("soil adhesion 0.3, stage counts: interval contains 0.3", covered, n);
+  // With stage counts the residual is tested on four spans; the stage I span alone alarms ~0.10 of the
+  // time at 0.05 (docs, "Known limits"), so "unexplained at I" takes ~10 %: at least 14 of 20 (0.70; the
+  // 99 % binomial band about 0.9 for 20 datasets reaches 0.73, less one dataset for the coarse count).
+  EXPECT_GE(among, 14);
+  // Coverage with stage counts at 0.3 (design 0/0.2/0.4) measures 15/20 here, below the 0.92 of the
+  // response-fit test at 0.15: the common dispersion is dominated by the less dispersed later spans. Bound:
+  // the lower end of the 99 % band about 0.86 (the outlet-only coverage) for 20 datasets, 0.66 -> 13.
+  EXPECT_GE(covered, 13);
+}
+
+TEST(DiagnosisEffectRankingTest, BaseModelDataGiveNoSignificantGap) {
+  const int n = 200;
+  int none = 0, named = 0;
+  for (int i = 0; i < n; ++i) {
+    const EffectRanking r = dataset({}, false, 3000 + i);
+    none += r.kind == VerdictKind::no_significant_gap;
+    named += r.kind == VerdictKind::named;
+  }
+  report("base model: no significant gap", none, n);
+  report("base model: an effect named", named, n);
+  // 1 - alpha = 0.95; 99 % binomial band over 200 datasets: 0.910-0.990.
+  EXPECT_GE(double(none) / n, 0.95 - half_band(0.95, n));
+  EXPECT_LE(double(none) / n, 0.95 + half_band(0.95, n));
+  EXPECT_LE(double(named) / n, 0.05 + half_band(0.05, n));
+}
+
+TEST(DiagnosisEffectRankingTest, BounceOutIsUnexplainedAtStageIV) {
+  // bounce_out 0.05 (5 % of seeds lost at the outlet), not in the library; the bench has stage counts.
+  const int n = 40;
+  int at_iv = 0, unexplained = 0, named = 0, no_gap = 0;
+  for (int i = 0; i < n; ++i) {
+    const EffectRanking r = dataset({{StandInEffect::bounce_out, 0.05}}, true, 4000 + i);
+    no_gap += r.kind == VerdictKind::no_significant_gap;
+    unexplained += r.kind == VerdictKind::unexplained;
+    at_iv += r.kind == VerdictKind::unexplained && r.residual_stage == kOutletStage;
+    named += r.kind == VerdictKind::named;
+    if (i == 0) std::printf("[ example  ] %s\n", r.verdict.c_str());
+  }
+  report("bounce_out 0.05, stage counts: unexplained", unexplained, n);
+  report("bounce_out 0.05, stage counts: unexplained at IV", at_iv, n);
+  report("bounce_out 0.05, stage counts: an effect named", named, n);
+  report("bounce_out 0.05, stage counts: no significant gap", no_gap, n);
+  // Misses come from the global test (power ~0.95 against +5 points of M1 at these sizes) and, rarely, from
+  // the stage I residual's liberal false alarm taking the smallest p: at least 0.8.
+  EXPECT_GE(double(at_iv) / n, 0.8);
+  EXPECT_LE(named, 2);
+}
+
+TEST(DiagnosisEffectRankingTest, OutletOnlyLossesAreAmbiguousWithASeparatingSpan) {
+  // friction_variability (II slips) and chain_vibration (III losses) both only lose seeds: outlet counts
+  // cannot tell them apart, so the verdict should be "ambiguous" and point at a span where they differ.
+  const int n = 20;
+  int ambiguous = 0, pointed = 0;
+  for (int i = 0; i < n; ++i) {
+    const EffectRanking r = dataset({{StandInEffect::chain_vibration, 0.04}}, false, 5000 + i);
+    if (r.kind != VerdictKind::ambiguous) continue;
+    ++ambiguous;
+    pointed += r.separating_to >= 0 && !r.separating_observed;
+    if (ambiguous == 1) std::printf("[ example  ] %s\n", r.verdict.c_str());
+  }
+  report("chain vibration 0.04, outlet counts: ambiguous", ambiguous, n);
+  report("chain vibration 0.04, outlet counts: ambiguous with an unmeasured separating span", pointed, n);
+  EXPECT_GE(ambiguous, 12);
+  EXPECT_EQ(pointed, ambiguous);
+}
+
+EffectRanking synthetic(double lead, const std::string& best) {
+  EffectRanking r;
+  r.global.significant = true;
+  RankedEffect a, b;
+  a.effect = best;
+  a.candidate = 0;
+  a.parameters = 1;
+  a.qaic_gain = 10.0 + lead;
+  b.effect = kBaseModel;
+  b.qaic_gain = 10.0;   // (gain of a stand-in runner-up)
+  b.effect = best == "x" ? "y" : "x";
+  b.candidate = 1;
+  r.ranking = {a, b};
+  r.best = 0;
+  r.runner_up = 1;
+  r.lead = lead;
+  return r;
+}
+
+TEST(DiagnosisEffectRankingTest, CalibrationPicksTheSmallestThresholdMeetingTheTarget) {
+  std::vector<LabelledRanking> d;
+  for (int i = 0; i < 10; ++i) d.push_back({"x", synthetic(1.0 + i, "x")});   // right names, leads 1..10
+  d.push_back({"y", synthetic(3.0, "x")});                                      // wrong name, lead 3
+  d.push_back({"y", synthetic(5.0, "x")});                                      // wrong name, lead 5
+  LabelledRanking base{kBaseModel, synthetic(0.0, "x")};
+  base.ranking.global.significant = false;
+  d.push_back(base);
+  const ThresholdCalibration c = calibrate_thresholds(d, 0.0);
+  EXPECT_GT(c.threshold, 5.0);            // naming must stop above the larger wrong lead
+  EXPECT_LT(c.threshold, 5.0 + 1e-9);
+  EXPECT_EQ(c.false_naming_rate, 0.0);
+  EXPECT_NEAR(c.missed_effect_rate, 7.0 / 12.0, 1e-12);   // leads 1..5 of x missed, and both y
+  const ThresholdCalibration loose = calibrate_thresholds(d, 1.0 / 13.0);
+  EXPECT_GT(loose.threshold, 3.0);        // one wrong naming (lead 5) of 13 allowed
+  EXPECT_LT(loose.threshold, 3.0 + 1e-9);
+  EXPECT_NEAR(loose.wrong_naming_rate, 1.0 / 12.0, 1e-12);
+}
+
+StandInCalibrationDesign calibration_design(std::uint64_t seed, bool stage_counts, int per_truth) {
+  StandInCalibrationDesign d;
+  d.library = library();
+  d.truths = {{StandInEffect::size_variation, 0.4},
+              {StandInEffect::friction_variability, 0.03},
+              {StandInEffect::soil_adhesion, 0.3},
+              {StandInEffect::chain_vibration, 0.03}};
+  d.datasets_per_truth = per_truth;
+  d.bench_stage_counts = stage_counts;
+  d.seed = seed;
+  d.target = 0.05;
+  return d;
+}
+
+void print(const char* what, const ThresholdCalibration& c) {
+  std::printf("[ measured ] %s (%d base + %d effect datasets): threshold %.2f, false naming %.3f (base %.3f, wrong "
+              "effect %.3f), missed effect %.3f; at threshold 0: false naming %.3f\n",
+              what, c.base_datasets, c.effect_datasets, c.threshold, c.false_naming_rate, c.base_naming_rate,
+              c.wrong_naming_rate, c.missed_effect_rate, c.curve.front().second);
+}
+
+TEST(DiagnosisEffectRankingTest, CalibratedThresholdFromOutletCounts) {
+  // Outlet counts only: the three loss effects (size_variation's empty spoons, friction slips, carrying
+  // losses) look alike at the outlet, so low thresholds name wrong effects and the calibration must raise it.
+  const StandInCalibrationDesign d = calibration_design(6, false, 20);
+  const ThresholdCalibration c = calibrate_thresholds_stand_in(d);
+  print("calibration, outlet counts", c);
+  EXPECT_EQ(c.base_datasets, 20);
+  EXPECT_EQ(c.effect_datasets, 80);
+  EXPECT_LE(c.false_naming_rate, d.target);   // by construction
+  for (std::size_t i = 1; i < c.curve.size(); ++i) EXPECT_LE(c.curve[i].second, c.curve[i - 1].second + 1e-12);
+  EXPECT_GT(c.curve.front().second, d.target);   // naming on any lead is too liberal here
+  EXPECT_GT(c.threshold, 0.0);
+  // Soil adhesion is named at any sensible threshold (~0.95 of its datasets), the loss effects rarely
+  // (outlet counts cannot tell them apart) and a quarter of the small ones are not detected at all: the
+  // missed rate is bounded by 1 - 0.25 x 0.8 (a quarter of the effect data is soil, named >= 0.8).
+  EXPECT_LE(c.missed_effect_rate, 0.8);
+  // Out of sample: the chosen threshold on fresh datasets (another seed) keeps false naming near the
+  // target: below target + the 99 % binomial half-band for 100 datasets.
+  StandInCalibrationDesign fresh = calibration_design(7, false, 20);
+  fresh.options.naming_threshold = c.threshold;
+  int wrong = 0, n = 0;
+  for (int t = -1; t < int(fresh.truths.size()); ++t)
+    for (int i = 0; i < fresh.datasets_per_truth; ++i, ++n) {
+      std::vector<EffectSetting> truth;
+      if (t >= 0) truth.push_back(fresh.truths[std::size_t(t)]);
+      const EffectRanking r = rank_stand_in(fresh.library, truth, 4, 4, 250, false, 900000 + 1000 * (t + 1) + i,
+                                            fresh.options);
+      wrong += r.kind == VerdictKind::named && (t < 0 || r.named != stand_in_effect_name(truth[0].effect));
+    }
+  report("calibrated threshold, fresh outlet-count datasets: false naming", wrong, n);
+  EXPECT_LE(double(wrong) / n, d.target + half_band(d.target, n));
+}
+
+TEST(DiagnosisEffectRankingTest, CalibratedThresholdFromStageCounts) {
+  // With stage counts every library effect has its own span, so wrong namings are rare at any threshold.
+  const StandInCalibrationDesign d = calibration_design(8, true, 8);
+  const ThresholdCalibration c = calibrate_thresholds_stand_in(d);
+  print("calibration, stage counts", c);
+  EXPECT_LE(c.false_naming_rate, d.target);
+  EXPECT_LE(c.threshold, 4.0);   // little penalty needed (measured: see the print)
+  // Missed: the global test on the outlet misses friction 0.03 / chain 0.03 (+3 points of M1) about half the
+  // time at these sizes, and the stage I residual alarms ~0.1: at most 0.5.
+  EXPECT_LE(c.missed_effect_rate, 0.5);
+}
+
+TEST(DiagnosisEffectRankingTest, RankingIsOrderedAndRejectsAnEmptyLibrary) {
+  const EffectRanking r = dataset({{StandInEffect::soil_adhesion, 0.3}}, false, 77);
+  ASSERT_EQ(r.ranking.size(), 5u);   // the base model and four effects
+  for (std::size_t i = 1; i < r.ranking.size(); ++i) EXPECT_GE(r.ranking[i - 1].qaic_gain, r.ranking[i].qaic_gain);
+  bool base_seen = false;
+  for (const RankedEffect& e : r.ranking)
+    if (e.candidate < 0) {
+      base_seen = true;
+      EXPECT_EQ(e.qaic_gain, 0.0);
+      EXPECT_EQ(e.parameters, 0);
+    } else {
+      EXPECT_NEAR(e.qaic_gain, e.estimate.likelihood_ratio * e.estimate.dispersion / r.dispersion - 2.0, 1e-9);
+    }
+  EXPECT_TRUE(base_seen);
+  EXPECT_EQ(r.ranking[std::size_t(r.best)].effect, "soil_adhesion");
+  EXPECT_NE(r.verdict.find("named: soil_adhesion (magnitude"), std::string::npos) << r.verdict;
+  // A higher threshold than the lead turns the same ranking into "ambiguous" without refitting.
+  const EffectRanking a = with_naming_threshold(r, r.lead + 1.0);
+  EXPECT_EQ(a.kind, VerdictKind::ambiguous);
+  EXPECT_EQ(a.named, "soil_adhesion");
+  const std::vector<RunCounts> bench = simulate_stand_in_runs(StandInParams{}, {}, 2, 50, 5);
+  EXPECT_THROW(rank_effects(bench, bench, {}), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace spudsim
