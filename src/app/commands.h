@@ -151,6 +151,22 @@ CLI::App* add_calibrate_subcommand(CLI::App& app, CalibrateArgumentSet& args);
 // 0 when the report is written; 2 for bad input (named), 1 when the runs could not be made.
 // `device`: the subcommand chosen (repose, incline, drop, slide or all).
 int calibrate_command(const CalibrateArgumentSet& args, const std::string& device);
+struct DiagnoseArguments {
+  std::string measured;                 // --measured FILE
+  std::string scene;                    // --scene SCENE
+  std::vector<std::string> effects;     // --effects a,b (empty: the whole library)
+  std::vector<std::string> magnitudes;  // --magnitudes EFFECT=m1,m2 (repeatable)
+  int replicates = 4;
+  std::uint64_t first_seed = 1;
+  std::vector<std::string> overrides;   // --set, every run
+  int jobs = 0;
+  double naming_threshold = 2.0;
+  std::string out;                      // empty: out/<scene name>_diagnosis/
+};
+// Adds `diagnose` (diagnose_command.cpp) to the command line, filling `args`.
+CLI::App* add_diagnose_subcommand(CLI::App& app, DiagnoseArguments& args);
+// 0 when the report is written; 2 for bad input (named), 1 when the runs could not be made, 130 if stopped.
+int diagnose_command(const DiagnoseArguments& args);
 // Adds `plot` and its options (plot_command.cpp) to the command line, filling `args`.
 CLI::App* add_plot_subcommand(CLI::App& app, PlotArguments& args);
 // The paper's time series as PNG figures through gnuplot (render/plots.h); 0 on success, 1 on any error.

@@ -1,0 +1,328 @@
+#include "experiments/diagnosis/diagnosis_run.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include <nlohmann/json.hpp>
+
+#include "experiments/diagnosis/effect_library.h"
+#include "experiments/diagnosis/simulated_run.h"
+#include "io/scene.h"
+
+namespace spudsim {
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string number(double v, int digits = 6) {
+  if (!std::isfinite(v)) return "-";
+  std::ostringstream s;
+  s.precision(digits);
+  s << v;
+  return s.str();
+}
+
+std::string percent(double fraction) { return number(100.0 * fraction, 3); }
+
+// A folder name from a condition name: letters, digits, '-', '_' and '.' kept, anything else '_'.
+std::string folder_name(const std::string& s) {
+  std::string out;
+  for (char c : s) out += (std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.') ? c : '_';
+  return out.empty() ? std::string("condition") : out;
+}
+
+std::vector<std::string> condition_overrides(const ConditionData& c) {
+  std::vector<std::string> o = {"device.chain.speed=" + number(c.chain_speed, 12)};
+  if (c.forward_speed) o.push_back("device.forward_speed_ratio=" + number(*c.forward_speed / c.chain_speed, 12));
+  if (c.fill_level) o.push_back("fill[0].count=" + std::to_string(std::llround(*c.fill_level)));
+  return o;
+}
+
+std::vector<std::string> chosen_effects(const DiagnosisSpec& spec) {
+  std::vector<std::string> names = spec.effects;
+  if (names.empty())
+    for (const LibraryEffect& e : effect_library()) names.push_back(e.name);
+  for (const std::string& n : names) library_effect(n);   // throws for an unknown name
+  for (const auto& [name, values] : spec.magnitudes)
+    if (std::find(names.begin(), names.end(), name) == names.end())
+      throw std::invalid_argument("magnitudes given for '" + name + "', which is not among the effects diagnosed");
+  return names;
+}
+
+std::vector<double> magnitudes_of(const DiagnosisSpec& spec, const LibraryEffect& e) {
+  const auto it = spec.magnitudes.find(e.name);
+  std::vector<double> m = it == spec.magnitudes.end() ? e.default_magnitudes : it->second;
+  if (m.empty()) throw std::invalid_argument(e.name + ": no magnitudes");
+  for (std::size_t i = 0; i < m.size(); ++i)
+    if (!(m[i] > 0.0) || (i > 0 && !(m[i] > m[i - 1])))
+      throw std::invalid_argument(e.name + ": magnitudes must be > 0 and increasing (0, the base model, is added)");
+  return m;
+}
+
+}  // namespace
+
+std::vector<DiagnosisJob> plan_diagnosis(const DiagnosisSpec& spec, const Measurements& measured) {
+  if (spec.scene.empty() || spec.out_dir.empty()) throw std::invalid_argument("diagnosis: a scene and an output folder are needed");
+  if (spec.replicates < 2)
+    throw std::invalid_argument("diagnosis: replicates must be >= 2 (the run is the unit: one run gives no between-run dispersion)");
+  if (measured.conditions.empty()) throw std::invalid_argument(measured.file + ": no conditions");
+  for (const std::string& o : spec.extra_overrides)
+    if (o.rfind("simulation.seed=", 0) == 0) throw std::invalid_argument("--set simulation.seed: the diagnosis sets the seeds");
+  const std::vector<std::string> effects = chosen_effects(spec);
+  std::vector<DiagnosisJob> plan;
+  std::vector<std::string> folders;
+  for (std::size_t c = 0; c < measured.conditions.size(); ++c) {
+    const ConditionData& cond = measured.conditions[c];
+    const std::string folder = folder_name(cond.name);
+    if (std::find(folders.begin(), folders.end(), folder) != folders.end())
+      throw std::invalid_argument(measured.file + ": conditions '" + cond.name + "' and another share the folder name " + folder);
+    folders.push_back(folder);
+    std::vector<std::string> base_overrides = condition_overrides(cond);
+    base_overrides.insert(base_overrides.end(), spec.extra_overrides.begin(), spec.extra_overrides.end());
+    const Scene base_scene = load_scene(spec.scene, base_overrides);   // throws SceneError naming the key
+    if (!base_scene.device) throw std::invalid_argument(spec.scene + ": no device: section; a diagnosis needs a metering device");
+    struct Setting { std::string effect; double magnitude; std::vector<std::string> overrides; };
+    std::vector<Setting> settings = {{"", 0.0, {}}};
+    for (const std::string& name : effects) {
+      const LibraryEffect& e = library_effect(name);
+      for (const double m : magnitudes_of(spec, e)) {
+        Setting s{name, m, e.overrides(m, base_scene)};
+        std::vector<std::string> all = base_overrides;
+        all.insert(all.end(), s.overrides.begin(), s.overrides.end());
+        const Scene with = load_scene(spec.scene, all);
+        if (name == "soil_adhesion" && !soil_adhesion_reaches_the_potatoes(with, m))
+          throw std::invalid_argument(spec.scene + ": soil_adhesion sets interactions[0].cohesion_energy_density, but "
+                                      "interactions[0] is not the potato-potato pair; list that pair first");
+        settings.push_back(std::move(s));
+      }
+    }
+    for (std::size_t k = 0; k < settings.size(); ++k) {
+      const Setting& s = settings[k];
+      const std::string sub = s.effect.empty() ? std::string("base") : s.effect + "=" + number(s.magnitude);
+      for (int r = 0; r < spec.replicates; ++r) {
+        DiagnosisJob j;
+        j.condition = c;
+        j.effect = s.effect;
+        j.magnitude = s.magnitude;
+        j.job.index = plan.size();
+        j.job.value = cond.name + " " + (s.effect.empty() ? std::string("base") : sub);
+        j.job.replicate = r;
+        // Independent seeds for every setting: the magnitude fit takes the levels as independent samples,
+        // and with seeds shared between levels (common random numbers) their errors would be one offset
+        // that no pooling reduces, so the intervals would be too narrow (measured: 8 of 12 covered).
+        j.job.seed = spec.first_seed + std::uint64_t(k) * std::uint64_t(spec.replicates) + std::uint64_t(r);
+        j.job.overrides = base_overrides;
+        j.job.overrides.insert(j.job.overrides.end(), s.overrides.begin(), s.overrides.end());
+        j.job.overrides.push_back("simulation.seed=" + std::to_string(j.job.seed));
+        j.job.out_dir = (fs::path(spec.out_dir) / folder / sub / ("seed" + std::to_string(j.job.seed))).string();
+        j.job.log_path = j.job.out_dir + "/log.txt";
+        plan.push_back(std::move(j));
+      }
+    }
+  }
+  return plan;
+}
+
+Diagnosis analyse_diagnosis(const DiagnosisSpec& spec, const Measurements& measured,
+                            const std::vector<DiagnosisJob>& plan, const std::vector<JobResult>& results) {
+  if (plan.size() != results.size()) throw std::invalid_argument("analyse_diagnosis: one result per job expected");
+  Diagnosis d;
+  d.runs = plan.size();
+  const std::vector<std::string> effects = chosen_effects(spec);
+  for (std::size_t c = 0; c < measured.conditions.size(); ++c) {
+    ConditionDiagnosis cd;
+    cd.name = measured.conditions[c].name;
+    cd.bench = measured.conditions[c].runs;
+    std::map<std::string, std::map<double, std::vector<RunCounts>>> by_effect;
+    for (std::size_t i = 0; i < plan.size(); ++i) {
+      const DiagnosisJob& j = plan[i];
+      if (j.condition != c) continue;
+      std::string problem;
+      if (results[i].status != JobStatus::kOk) {
+        problem = j.job.value + " seed " + std::to_string(j.job.seed) + ": " + to_string(results[i].status) +
+                  " (log " + j.job.log_path + ")";
+      } else {
+        try {
+          SimulatedRun run = read_simulated_run(j.job.out_dir + "/results.h5");
+          cd.capped_counts += run.capped;
+          if (j.effect.empty())
+            cd.base.push_back(std::move(run.run));
+          else
+            by_effect[j.effect][j.magnitude].push_back(std::move(run.run));
+        } catch (const std::exception& e) {
+          problem = e.what();
+        }
+      }
+      if (!problem.empty()) {
+        ++cd.failed_runs;
+        ++d.failed;
+        cd.problems.push_back(problem);
+      }
+    }
+    for (const std::string& name : effects) {
+      EffectEnsemble ensemble;
+      ensemble.effect = name;
+      ensemble.levels.push_back({0.0, cd.base});
+      for (const auto& [m, runs] : by_effect[name])
+        if (runs.size() >= 2) ensemble.levels.push_back({m, runs});
+      if (ensemble.levels.size() >= 2) cd.candidates.push_back(std::move(ensemble));
+    }
+    if (cd.base.size() < 2) {
+      cd.error = "fewer than 2 base-model runs finished";
+    } else if (cd.candidates.empty()) {
+      cd.error = "no effect has 2 finished runs at a magnitude";
+    } else {
+      try {
+        cd.localisation = localise_gap(cd.bench, cd.base, {spec.ranking.alpha, spec.ranking.assumed_dispersion});
+        cd.ranking = rank_effects(cd.bench, cd.base, cd.candidates, spec.ranking);
+        const OutletRates bench = outlet_rates(sum_outlet_counts(cd.bench));
+        auto gap = [&](const std::string& label, const std::vector<RunCounts>& runs) {
+          GapRow g;
+          g.model = label;
+          g.simulated = outlet_rates(sum_outlet_counts(runs));
+          g.single_gap = bench.single - g.simulated.single;
+          g.missing_gap = bench.missing - g.simulated.missing;
+          g.multiple_gap = bench.multiple - g.simulated.multiple;
+          return g;
+        };
+        cd.gaps.push_back(gap(kBaseModel, cd.base));
+        if (cd.ranking.best >= 0) {
+          const RankedEffect& best = cd.ranking.ranking[std::size_t(cd.ranking.best)];
+          const EffectEnsemble& e = cd.candidates[std::size_t(best.candidate)];
+          const MagnitudeLevel* nearest = &e.levels.front();
+          for (const MagnitudeLevel& l : e.levels)
+            if (std::abs(l.magnitude - best.estimate.magnitude) < std::abs(nearest->magnitude - best.estimate.magnitude))
+              nearest = &l;
+          cd.gaps.push_back(gap(best.effect + " at " + number(nearest->magnitude) + " (nearest simulated to " +
+                                    number(best.estimate.magnitude, 3) + ")",
+                                nearest->runs));
+        }
+        cd.analysed = true;
+      } catch (const std::exception& e) {
+        cd.error = e.what();
+      }
+    }
+    d.conditions.push_back(std::move(cd));
+  }
+  return d;
+}
+
+Diagnosis run_diagnosis(const DiagnosisSpec& spec, const Measurements& measured, const SweepRunOptions& options) {
+  const std::vector<DiagnosisJob> plan = plan_diagnosis(spec, measured);
+  std::vector<SweepJob> jobs;
+  for (const DiagnosisJob& j : plan) jobs.push_back(j.job);
+  const std::vector<JobResult> results = execute_jobs(spec.scene, jobs, spec.jobs, options);
+  Diagnosis d = analyse_diagnosis(spec, measured, plan, results);
+  d.stopped = std::any_of(results.begin(), results.end(),
+                          [](const JobResult& r) { return r.status == JobStatus::kInterrupted || r.status == JobStatus::kNotRun; });
+  return d;
+}
+
+std::vector<std::string> write_diagnosis_report(const DiagnosisSpec& spec, const Measurements& measured,
+                                                const Diagnosis& d) {
+  fs::create_directories(spec.out_dir);
+  const std::string md_path = (fs::path(spec.out_dir) / "diagnosis.md").string();
+  const std::string json_path = (fs::path(spec.out_dir) / "diagnosis.json").string();
+  std::ostringstream m;
+  nlohmann::ordered_json j;
+  j["measured"] = measured.file;
+  j["scene"] = spec.scene;
+  j["replicates"] = spec.replicates;
+  j["first_seed"] = spec.first_seed;
+  j["extra_overrides"] = spec.extra_overrides;
+  j["runs"] = d.runs;
+  j["failed"] = d.failed;
+  j["stopped"] = d.stopped;
+  m << "# Gap diagnosis\n\nBench: `" << measured.file << "`; simulation: `" << spec.scene << "`, " << spec.replicates
+    << " seeds per model (from " << spec.first_seed << ")";
+  if (!spec.extra_overrides.empty()) {
+    m << ", with";
+    for (const std::string& o : spec.extra_overrides) m << " `" << o << "`";
+  }
+  m << "; " << d.runs << " runs, " << d.failed << " failed. Method: docs/diagnosis.md.\n";
+  if (d.stopped) m << "\n**Stopped before every run finished: the numbers below use the runs that did.**\n";
+  nlohmann::ordered_json conditions = nlohmann::ordered_json::array();
+  for (const ConditionDiagnosis& c : d.conditions) {
+    nlohmann::ordered_json jc;
+    jc["name"] = c.name;
+    jc["failed_runs"] = c.failed_runs;
+    jc["capped_counts"] = c.capped_counts;
+    jc["problems"] = c.problems;
+    m << "\n## Condition " << c.name << "\n\n";
+    for (const std::string& p : c.problems) m << "- failed: " << p << "\n";
+    if (!c.analysed) {
+      m << "Not analysed: " << c.error << ".\n";
+      jc["analysed"] = false;
+      jc["error"] = c.error;
+      conditions.push_back(jc);
+      continue;
+    }
+    const EffectRanking& r = c.ranking;
+    m << "**Verdict: " << r.verdict << "**\n\n";
+    m << "- Is there a gap? " << r.global.summary << "\n";
+    m << "- Where? " << c.localisation.summary << "\n";
+    if (c.capped_counts > 0)
+      m << "- " << c.capped_counts << " simulated stage counts were capped at the previous stage's (a seed "
+        << "gained after collecting, simulated_run.h).\n";
+    m << "\n| model | QAIC gain | magnitude [" << number(100 * spec.ranking.fit.level, 3) << " % interval] | note |\n|---|---|---|---|\n";
+    nlohmann::ordered_json ranking = nlohmann::ordered_json::array();
+    for (const RankedEffect& e : r.ranking) {
+      m << "| " << e.effect << " | " << number(e.qaic_gain, 3) << " | ";
+      nlohmann::ordered_json je = {{"effect", e.effect}, {"qaic_gain", e.qaic_gain}};
+      if (e.candidate >= 0) {
+        m << number(e.estimate.magnitude, 3) << " [" << (e.estimate.lower_bounded ? number(e.estimate.lower, 3) : "0")
+          << ", " << (e.estimate.upper_bounded ? number(e.estimate.upper, 3) : ">" + number(e.estimate.upper, 3)) << "]";
+        je["magnitude"] = e.estimate.magnitude;
+        je["interval"] = {e.estimate.lower, e.estimate.upper};
+        je["lower_bounded"] = e.estimate.lower_bounded;
+        je["upper_bounded"] = e.estimate.upper_bounded;
+        je["likelihood_ratio"] = e.estimate.likelihood_ratio;
+      } else {
+        m << "-";
+      }
+      m << " | " << e.estimate.note << " |\n";
+      ranking.push_back(je);
+    }
+    m << "\nHow far the gap shrinks (bench minus simulation, percentage points):\n\n"
+      << "| simulation | D | M1 | multiple | gap in D | gap in M1 | gap in multiple |\n|---|---|---|---|---|---|---|\n";
+    nlohmann::ordered_json gaps = nlohmann::ordered_json::array();
+    for (const GapRow& g : c.gaps) {
+      m << "| " << g.model << " | " << percent(g.simulated.single) << " | " << percent(g.simulated.missing) << " | "
+        << percent(g.simulated.multiple) << " | " << percent(g.single_gap) << " | " << percent(g.missing_gap) << " | "
+        << percent(g.multiple_gap) << " |\n";
+      gaps.push_back({{"model", g.model}, {"single", g.simulated.single}, {"missing", g.simulated.missing},
+                      {"multiple", g.simulated.multiple}, {"single_gap", g.single_gap}, {"missing_gap", g.missing_gap},
+                      {"multiple_gap", g.multiple_gap}});
+    }
+    const OutletRates bench = outlet_rates(sum_outlet_counts(c.bench));
+    m << "\nBench: D " << percent(bench.single) << " %, M1 " << percent(bench.missing) << " %, multiple "
+      << percent(bench.multiple) << " % over " << c.bench.size() << " runs.\n";
+    jc["analysed"] = true;
+    jc["verdict"] = r.verdict;
+    jc["verdict_kind"] = int(r.kind);
+    jc["named"] = r.named;
+    jc["alternative"] = r.alternative;
+    jc["global"] = {{"statistic", r.global.statistic}, {"df", r.global.df}, {"p", r.global.p_value},
+                    {"dispersion", r.global.dispersion}, {"significant", r.global.significant},
+                    {"detectable_missing_gap", r.global.detectable_missing_gap},
+                    {"detectable_multiple_gap", r.global.detectable_multiple_gap}, {"summary", r.global.summary}};
+    jc["localisation"] = {{"summary", c.localisation.summary}, {"located", c.localisation.located}};
+    jc["ranking"] = ranking;
+    jc["gaps"] = gaps;
+    jc["bench"] = {{"single", bench.single}, {"missing", bench.missing}, {"multiple", bench.multiple}, {"runs", c.bench.size()}};
+    conditions.push_back(jc);
+  }
+  j["conditions"] = conditions;
+  for (const auto& [path, text] : {std::pair<std::string, std::string>{md_path, m.str()}, {json_path, j.dump(2) + "\n"}}) {
+    std::ofstream out(path);
+    out << text;
+    if (!out) throw std::runtime_error(path + ": cannot write");
+  }
+  return {md_path, json_path};
+}
+
+}  // namespace spudsim

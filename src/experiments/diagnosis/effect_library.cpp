@@ -1,0 +1,76 @@
+#include "experiments/diagnosis/effect_library.h"
+
+#include <sstream>
+#include <stdexcept>
+
+namespace spudsim {
+
+namespace {
+
+std::string number(double v) {
+  std::ostringstream s;
+  s.precision(12);
+  s << v;
+  return s.str();
+}
+
+std::vector<std::string> size_variation(double m, const Scene& scene) {
+  std::vector<std::string> out;
+  for (const TemplateFillReport& t : scene.template_fills) {
+    if (t.name.find('#') != std::string::npos) continue;   // already has variants: left as the scene has them
+    const Vec3& d = t.dimensions;
+    out.push_back("templates." + t.name + ".size_sd=[" + number(m * d.x()) + ", " + number(m * d.y()) + ", " +
+                  number(m * d.z()) + "]");
+    out.push_back("templates." + t.name + ".size_variants=6");
+  }
+  if (out.empty())
+    throw std::invalid_argument(scene.file + ": size_variation needs a template filled from a mesh or shape "
+                                "(templates: {NAME: {shape: ..., fill: ...}}), without size variants of its own");
+  return out;
+}
+
+std::vector<std::string> friction_variability(double m, const Scene&) {
+  return {"simulation.friction_variability.static_cv=" + number(m),
+          "simulation.friction_variability.rolling_cv=" + number(m)};
+}
+
+std::vector<std::string> chain_vibration(double m, const Scene& scene) {
+  if (!scene.device) throw std::invalid_argument(scene.file + ": chain_vibration needs a device: section");
+  return {"device.chain.vibration.amplitude=" + number(m), "device.chain.vibration.frequency=20"};
+}
+
+std::vector<std::string> soil_adhesion(double m, const Scene& scene) {
+  // Whether interactions[0] is the potato-potato pair is checked by soil_adhesion_reaches_the_potatoes.
+  if (scene.model.templates.empty())
+    throw std::invalid_argument(scene.file + ": soil_adhesion needs potato templates, the scene has none");
+  return {"interactions[0].cohesion_energy_density=" + number(m)};
+}
+
+}  // namespace
+
+const std::vector<LibraryEffect>& effect_library() {
+  static const std::vector<LibraryEffect> library = {
+      {"size_variation", "- (relative SD)", "I collecting", {0.05, 0.10}, size_variation},
+      {"friction_variability", "- (cv)", "I collecting, II bridging", {0.10, 0.20}, friction_variability},
+      {"chain_vibration", "m (amplitude at 20 Hz)", "II bridging, III carrying", {0.002, 0.004}, chain_vibration},
+      {"soil_adhesion", "J/m^3", "II bridging and clearing", {5000.0, 10000.0}, soil_adhesion},
+  };
+  return library;
+}
+
+bool soil_adhesion_reaches_the_potatoes(const Scene& with_effect, double m) {
+  const int potato = with_effect.model.templates.front().material;
+  return with_effect.model.materials.has_interaction(potato, potato) &&
+         with_effect.model.materials.interaction(potato, potato).cohesion_energy_density == m;
+}
+
+const LibraryEffect& library_effect(const std::string& name) {
+  std::string known;
+  for (const LibraryEffect& e : effect_library()) {
+    if (e.name == name) return e;
+    known += (known.empty() ? "" : ", ") + e.name;
+  }
+  throw std::invalid_argument("unknown effect '" + name + "'; the library has " + known);
+}
+
+}  // namespace spudsim

@@ -1,0 +1,50 @@
+#include "experiments/diagnosis/simulated_run.h"
+
+#include <filesystem>
+#include <stdexcept>
+
+#include "io/hdf5_handle.h"
+
+namespace spudsim {
+
+SimulatedRun read_simulated_run(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) throw std::runtime_error(path + ": no such file");
+  silence_hdf5_errors();
+  if (H5Fis_hdf5(path.c_str()) <= 0) throw std::runtime_error(path + ": not an HDF5 file");
+  SimulatedRun out;
+  RunCounts& run = out.run;
+  try {
+    const H5Id file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose, "open " + path);
+    if (!link_exists(file.get(), "device"))
+      throw std::runtime_error(path + ": no /device group: not the results of a metering run (a scene with device:)");
+    const H5Id device = open_group(file.get(), "device");
+    const H5Id passages = open_group(device.get(), "passages");
+    const std::vector<double> held = read_doubles(passages.get(), "held");
+    const std::vector<double> complete = read_doubles(passages.get(), "complete");
+    if (held.size() != 4 * complete.size())
+      throw std::runtime_error(path + ": /device/passages: held has " + std::to_string(held.size()) +
+                               " values for " + std::to_string(complete.size()) + " passages (expected 4 each)");
+    for (std::size_t i = 0; i < complete.size(); ++i) {
+      if (complete[i] == 0.0) continue;   // stage IV not final (the run ended while it was carried)
+      PassageCounts p;
+      for (int s = 0; s < kStageCount; ++s) {
+        int n = int(held[4 * i + std::size_t(s)]);
+        if (n < 0) throw std::runtime_error(path + ": /device/passages: complete passage " + std::to_string(i) +
+                                            " has no count at stage " + std::to_string(s + 1));
+        if (s > 0 && n > p.held[std::size_t(s - 1)]) {
+          n = p.held[std::size_t(s - 1)];
+          ++out.capped;
+        }
+        p.held[std::size_t(s)] = n;
+      }
+      run.passages.push_back(p);
+    }
+  } catch (const Hdf5Error& e) {
+    throw std::runtime_error(path + ": " + e.what());
+  }
+  if (const std::string problem = check_run(run); !problem.empty()) throw std::runtime_error(path + ": " + problem);
+  return out;
+}
+
+}  // namespace spudsim

@@ -1,0 +1,22 @@
+#pragma once
+// A simulated run as the diagnosis sees it: the stage table of a metering run's results file
+// (/device/passages: held (n x 4), complete), its complete passages in order, every stage observed.
+// A simulated spoon can gain a seed after collecting (one falling from the spoon ahead: the paper's
+// "reseeding"), which the diagnosis' kernels (keep or lose, from stage II on) do not allow and a bench
+// camera would see as a seed arriving: such a count is capped at the previous stage's and counted in
+// `capped`, so the caller can say how often it happened.
+#include <string>
+
+#include "experiments/diagnosis/stage_data.h"
+
+namespace spudsim {
+
+// Throws std::runtime_error naming the file: missing, not HDF5, no /device group (not a metering run), or a
+// negative count.
+struct SimulatedRun {
+  RunCounts run;
+  int capped = 0;   // stage counts lowered to the previous stage's
+};
+SimulatedRun read_simulated_run(const std::string& results_path);
+
+}  // namespace spudsim
