@@ -76,24 +76,6 @@ TEST(ExternalLoad, ALeverGivesItsTorqueAndAWorldHeightItsOwn) {
   }
 }
 
-// A steel plate, one sphere of radius 20 mm resting on it, pulled along +x from 0.2 s at `rate` N/s, at
-// `where` (a loads: key) ; the pair's SF and RF as given.
-std::string pulled_sphere_scene(double sf, double rf, const std::string& where, double duration) {
-  return "materials: {builtin: paper_table4}\n"
-         "interactions:\n"
-         "  - {pair: [potato, steel], restitution: 0.3, static_friction: " + std::to_string(sf) +
-         ", rolling_friction: " + std::to_string(rf) + "}\n"
-         "templates:\n"
-         "  ball: {material: potato, spheres: [[0, 0, 0, 0.02]]}\n"
-         "parts:\n"
-         "  - {name: plate, material: steel, mesh: {rectangle: {size: [0.6, 0.4]}}}\n"
-         "particles:\n"
-         "  - {template: ball, position: [0, 0, 0.0199]}\n"
-         "loads:\n"
-         "  - {clump: 0, direction: [1, 0, 0], rate: 0.1, from: 0.2, " + where + "}\n"
-         "simulation: {dt: 1.0e-4, duration: " + std::to_string(duration) + ", output_interval: 0.005}\n";
-}
-
 std::string run_text(const std::string& text) {
   const auto dir = temp_dir();
   const Scene scene = load_scene(write_file(dir, "slide.yaml", text));

@@ -56,22 +56,12 @@ TEST(FrictionVariability, FactorsAreOneWhenOffAndNeverNegative) {
   }
 }
 
-// One sphere on a steel plate pulled at its contact (experiments/calibration/slide_onset.h), with the
-// pair's SF 0.4 and a static cv of 0.2 drawn with `seed`.
+// One sphere on a steel plate pulled at its contact (test_support.h), the pair's SF 0.4, `seed` and the
+// friction variability as given.
 std::string varied_scene(std::uint64_t seed, const std::string& variability) {
-  return "materials: {builtin: paper_table4}\n"
-         "interactions:\n"
-         "  - {pair: [potato, steel], restitution: 0.3, static_friction: 0.4, rolling_friction: 0.05}\n"
-         "templates:\n"
-         "  ball: {material: potato, spheres: [[0, 0, 0, 0.02]]}\n"
-         "parts:\n"
-         "  - {name: plate, material: steel, mesh: {rectangle: {size: [0.6, 0.4]}}}\n"
-         "particles:\n"
-         "  - {template: ball, position: [0, 0, 0.0199]}\n"
-         "loads:\n"
-         "  - {clump: 0, direction: [1, 0, 0], rate: 0.1, from: 0.2, at_height: 0.0}\n"
-         "simulation: {dt: 1.0e-4, duration: 3.0, output_interval: 0.005, seed: " + std::to_string(seed) +
-         (variability.empty() ? "" : ", friction_variability: " + variability) + "}\n";
+  return pulled_sphere_scene(0.4, 0.05, "at_height: 0.0", 3.0,
+                             ", seed: " + std::to_string(seed) +
+                                 (variability.empty() ? "" : ", friction_variability: " + variability));
 }
 
 TEST(FrictionVariability, APulledSphereSlidesAtItsOwnFactorTimesThePairsFriction) {

@@ -60,6 +60,27 @@ inline void expect_names(const SceneFailure& f, int line, const std::string& key
   EXPECT_THAT(f.message, HasSubstr(expectation));
 }
 
+// A steel plate, one sphere of radius 20 mm resting on it, pulled along +x from 0.2 s at 0.1 N/s, at
+// `where` (a loads: key, e.g. "at_height: 0.0"); the potato-steel pair's SF and RF as given, and
+// `simulation_extra` (", seed: 2") appended to the simulation: map. For the sliding-friction tests.
+inline std::string pulled_sphere_scene(double sf, double rf, const std::string& where, double duration,
+                                       const std::string& simulation_extra = "") {
+  return "materials: {builtin: paper_table4}\n"
+         "interactions:\n"
+         "  - {pair: [potato, steel], restitution: 0.3, static_friction: " + std::to_string(sf) +
+         ", rolling_friction: " + std::to_string(rf) + "}\n"
+         "templates:\n"
+         "  ball: {material: potato, spheres: [[0, 0, 0, 0.02]]}\n"
+         "parts:\n"
+         "  - {name: plate, material: steel, mesh: {rectangle: {size: [0.6, 0.4]}}}\n"
+         "particles:\n"
+         "  - {template: ball, position: [0, 0, 0.0199]}\n"
+         "loads:\n"
+         "  - {clump: 0, direction: [1, 0, 0], rate: 0.1, from: 0.2, " + where + "}\n"
+         "simulation: {dt: 1.0e-4, duration: " + std::to_string(duration) + ", output_interval: 0.005" +
+         simulation_extra + "}\n";
+}
+
 // Every verification case passes; a failure prints the case, its numbers and its conventions.
 inline void expect_all_pass(const CaseResults& results) {
   ASSERT_FALSE(results.empty());
