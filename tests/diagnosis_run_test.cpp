@@ -15,6 +15,7 @@
 #include "experiments/diagnosis/effect_library.h"
 #include "experiments/diagnosis/simulated_run.h"
 #include "experiments/diagnosis/stand_in_model.h"
+#include "experiments/diagnosis/synthetic_bench.h"
 #include "io/hdf5_handle.h"
 #include "test_support.h"
 
@@ -224,6 +225,108 @@ TEST(DiagnosisRun, AWithheldSoilAdhesionIsNamedAndTheReportWritten) {
   const nlohmann::json j = nlohmann::json::parse(js);
   EXPECT_EQ(j["conditions"][0]["verdict"], c.ranking.verdict);
   EXPECT_EQ(j["failed"], 1);
+}
+
+TEST(DiagnosisRun, AHeldOutConditionsGapShrinksWithTheEffectFittedOnTheOthers) {
+  // Two conditions whose benches both carry the stand-in's soil adhesion 0.3 (7500 J/m^3 on this scale);
+  // holding out the second, soil adhesion is fitted on the first alone, and on the second its simulated
+  // level nearest that estimate must fit better than the base model (its own deviance falls) and shrink
+  // the gap in multiples, the effect's signature. (Measured over bench seeds 1-15: every check held for
+  // 14; in one the joint interval ended at 7014, short of the truth, as a 95 % interval may.)
+  const auto dir = temp_dir();
+  DiagnosisSpec spec;
+  spec.scene = write_file(dir, "device.yaml", device_scene());
+  spec.out_dir = (dir / "diag").string();
+  spec.effects = {"soil_adhesion", "chain_vibration"};
+  spec.replicates = 4;
+  spec.hold_out = "fast";
+  Measurements measured = parse_measurements(
+      "conditions:\n"
+      "  - {name: slow, chain_speed: 0.4, runs: [{counts: {missing: 1, single: 30, multiple: 1}}]}\n"
+      "  - {name: fast, chain_speed: 0.6, runs: [{counts: {missing: 1, single: 30, multiple: 1}}]}\n",
+      "bench.yaml");
+  for (std::size_t c = 0; c < 2; ++c)
+    measured.conditions[c].runs = outlet_only(
+        simulate_stand_in_runs(StandInParams{}, {{StandInEffect::soil_adhesion, 0.3}}, 4, 250, 5000 + 17 * c));
+  const std::vector<DiagnosisJob> plan = plan_diagnosis(spec, measured);
+  std::vector<JobResult> results(plan.size());
+  for (std::size_t i = 0; i < plan.size(); ++i) {
+    const DiagnosisJob& j = plan[i];
+    std::vector<EffectSetting> effect;
+    if (j.effect == "soil_adhesion") effect = {{StandInEffect::soil_adhesion, j.magnitude / 5000.0 * 0.2}};
+    if (j.effect == "chain_vibration") effect = {{StandInEffect::chain_vibration, j.magnitude / 0.002 * 0.02}};
+    write_stage_table(j.job.out_dir + "/results.h5",
+                      simulate_stand_in_run(StandInParams{}, effect, 250, 3000 + 100 * j.condition + j.job.seed));
+    results[i].status = JobStatus::kOk;
+  }
+  const Diagnosis d = analyse_diagnosis(spec, measured, plan, results);
+  const HeldOutCheck& h = d.held_out;
+  ASSERT_TRUE(h.done) << h.error;
+  EXPECT_THAT(h.fitted_on, ::testing::ElementsAre("slow"));
+  ASSERT_FALSE(h.joint.empty());
+  EXPECT_EQ(h.joint.front().effect, "soil_adhesion");
+  EXPECT_LE(h.joint.front().lower, 7500.0);
+  EXPECT_GE(h.joint.front().upper, 7500.0);
+  EXPECT_TRUE(h.shrinks);
+  EXPECT_LT(h.deviance_at_joint, h.deviance_at_zero);
+  EXPECT_LT(std::abs(h.after.multiple_gap), std::abs(h.before.multiple_gap));
+  const std::vector<std::string> files = write_diagnosis_report(spec, measured, d);
+  std::ifstream md(files[0]);
+  std::stringstream text;
+  text << md.rdbuf();
+  EXPECT_THAT(text.str(), HasSubstr("## Held-out condition fast"));
+  EXPECT_THAT(text.str(), HasSubstr("the effect explains part of the held-out gap"));
+
+  DiagnosisSpec unknown = spec;
+  unknown.hold_out = "medium";
+  EXPECT_THROW(plan_diagnosis(unknown, measured), std::invalid_argument);
+}
+
+TEST(DiagnosisSyntheticBench, ItsSeedsAreHiddenFromTheDiagnosisAndItsFileReadsBack) {
+  const auto dir = temp_dir();
+  SyntheticBenchSpec spec;
+  spec.scene = write_file(dir, "device.yaml", device_scene());
+  spec.out_dir = (dir / "bench").string();
+  ConditionData slow;
+  slow.name = "slow";
+  slow.chain_speed = 0.4;
+  spec.conditions = {slow};
+  spec.effect = "soil_adhesion";
+  spec.magnitude = 8000.0;
+  spec.runs = 2;
+  spec.seed = 3;
+  const std::vector<SweepJob> plan = plan_synthetic_bench(spec);
+  ASSERT_EQ(plan.size(), 2u);
+  EXPECT_EQ(plan[0].seed, 1000003000u);   // 10^9 + 1000 x seed + run: never a diagnosis' seed
+  EXPECT_THAT(plan[1].overrides, ::testing::Contains("interactions[0].cohesion_energy_density=8000"));
+  spec.effect = "gremlins";
+  EXPECT_THROW(plan_synthetic_bench(spec), std::invalid_argument);
+  spec.effect = "soil_adhesion";
+  spec.magnitude = 0.0;
+  EXPECT_THROW(plan_synthetic_bench(spec), std::invalid_argument);
+
+  // The file: outlet counts per spoon, and the stages when asked; it parses back to the same counts.
+  Measurements m;
+  m.file = "x";
+  m.conditions = {slow};
+  m.conditions[0].runs = simulate_stand_in_runs(StandInParams{}, {}, 2, 40, 9);
+  for (const bool stages : {false, true}) {
+    const Measurements back = parse_measurements(measurements_yaml(m, stages, "made by a test\nsecond line"), "b.yaml");
+    ASSERT_EQ(back.conditions.size(), 1u);
+    EXPECT_EQ(back.conditions[0].name, "slow");
+    EXPECT_EQ(back.conditions[0].chain_speed, 0.4);
+    ASSERT_EQ(back.conditions[0].runs.size(), 2u);
+    for (std::size_t r = 0; r < 2; ++r) {
+      ASSERT_EQ(back.conditions[0].runs[r].passages.size(), 40u);
+      for (std::size_t i = 0; i < 40; ++i) {
+        const auto& want = m.conditions[0].runs[r].passages[i].held;
+        const auto& got = back.conditions[0].runs[r].passages[i].held;
+        EXPECT_EQ(got[3], want[3]);
+        EXPECT_EQ(got[0], stages ? want[0] : -1);
+        EXPECT_EQ(got[1], stages ? want[1] : -1);
+      }
+    }
+  }
 }
 
 }  // namespace

@@ -161,12 +161,25 @@ struct DiagnoseArguments {
   std::vector<std::string> overrides;   // --set, every run
   int jobs = 0;
   double naming_threshold = 2.0;
+  std::string hold_out;                 // --hold-out CONDITION: checked on the others' joint fit
   std::string out;                      // empty: out/<scene name>_diagnosis/
 };
 // Adds `diagnose` (diagnose_command.cpp) to the command line, filling `args`.
 CLI::App* add_diagnose_subcommand(CLI::App& app, DiagnoseArguments& args);
 // 0 when the report is written; 2 for bad input (named), 1 when the runs could not be made, 130 if stopped.
 int diagnose_command(const DiagnoseArguments& args);
+struct SyntheticBenchArguments {
+  std::string scene, out;
+  std::vector<std::string> conditions;  // NAME=CHAIN_SPEED
+  std::string effect = "none";          // EFFECT=MAGNITUDE or none
+  int runs = 3;
+  std::uint64_t seed = 1;
+  bool stages = false;
+  std::vector<std::string> overrides;
+  int jobs = 0;
+};
+CLI::App* add_synthetic_bench_subcommand(CLI::App& app, SyntheticBenchArguments& args);
+int synthetic_bench_command(const SyntheticBenchArguments& args);
 // Adds `plot` and its options (plot_command.cpp) to the command line, filling `args`.
 CLI::App* add_plot_subcommand(CLI::App& app, PlotArguments& args);
 // The paper's time series as PNG figures through gnuplot (render/plots.h); 0 on success, 1 on any error.

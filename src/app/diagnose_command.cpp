@@ -31,6 +31,8 @@ CLI::App* add_diagnose_subcommand(CLI::App& app, DiagnoseArguments& args) {
   d->add_option("--set", args.overrides, "override a scene value in every run, e.g. simulation.duration=6");
   d->add_option("--jobs", args.jobs, "runs at a time (0: all cores)")->capture_default_str();
   d->add_option("--naming-threshold", args.naming_threshold, "QAIC lead needed to name an effect")->capture_default_str();
+  d->add_option("--hold-out", args.hold_out,
+                "a condition left out of the joint magnitude fit, to check that the best effect shrinks its gap");
   d->add_option("--out", args.out, "folder (default out/<scene name>_diagnosis/)");
   return d;
 }
@@ -74,6 +76,7 @@ int diagnose_command(const DiagnoseArguments& args) {
   spec.extra_overrides = args.overrides;
   spec.jobs = args.jobs;
   spec.ranking.naming_threshold = args.naming_threshold;
+  spec.hold_out = args.hold_out;
   spec.out_dir = !args.out.empty() ? args.out : "out/" + std::filesystem::path(args.scene).stem().string() + "_diagnosis";
   Measurements measured;
   std::vector<DiagnosisJob> plan;

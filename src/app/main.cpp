@@ -70,6 +70,9 @@ int main(int argc, char** argv) {
   spudsim::DiagnoseArguments diagnose_args;
   CLI::App* diagnose = spudsim::add_diagnose_subcommand(app, diagnose_args);
 
+  spudsim::SyntheticBenchArguments synthetic_args;
+  CLI::App* synthetic = spudsim::add_synthetic_bench_subcommand(app, synthetic_args);
+
   CLI11_PARSE(app, argc, argv);
   if (generate->parsed()) return spudsim::generate_models_command(models_out);
   if (run->parsed()) return spudsim::run_command(run_args);
@@ -80,6 +83,7 @@ int main(int argc, char** argv) {
   if (plot->parsed()) return spudsim::plot_command(plot_args);
   if (calibrate->parsed())
     return spudsim::calibrate_command(calibrate_args, calibrate->get_subcommands().at(0)->get_name());
+  if (synthetic->parsed()) return spudsim::synthetic_bench_command(synthetic_args);
   if (diagnose->parsed()) return spudsim::diagnose_command(diagnose_args);
   if (verify->parsed()) return spudsim::verify_command();
   return 1;

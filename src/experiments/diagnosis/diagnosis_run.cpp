@@ -63,6 +63,79 @@ std::vector<double> magnitudes_of(const DiagnosisSpec& spec, const LibraryEffect
   return m;
 }
 
+GapRow gap_row(const std::string& label, const std::vector<RunCounts>& bench_runs, const std::vector<RunCounts>& runs) {
+  const OutletRates bench = outlet_rates(sum_outlet_counts(bench_runs));
+  GapRow g;
+  g.model = label;
+  g.simulated = outlet_rates(sum_outlet_counts(runs));
+  g.single_gap = bench.single - g.simulated.single;
+  g.missing_gap = bench.missing - g.simulated.missing;
+  g.multiple_gap = bench.multiple - g.simulated.multiple;
+  return g;
+}
+
+// The level of `e` nearest magnitude m.
+const MagnitudeLevel& nearest_level(const EffectEnsemble& e, double m) {
+  const MagnitudeLevel* nearest = &e.levels.front();
+  for (const MagnitudeLevel& l : e.levels)
+    if (std::abs(l.magnitude - m) < std::abs(nearest->magnitude - m)) nearest = &l;
+  return *nearest;
+}
+
+const RankedEffect* ranked(const EffectRanking& r, const std::string& effect) {
+  for (const RankedEffect& e : r.ranking)
+    if (e.effect == effect) return &e;
+  return nullptr;
+}
+
+HeldOutCheck check_held_out(const std::string& name, const std::vector<ConditionDiagnosis>& conditions, double level) {
+  HeldOutCheck h;
+  h.held_out = name;
+  const ConditionDiagnosis* held = nullptr;
+  for (const ConditionDiagnosis& c : conditions) {
+    if (c.name == name) {
+      held = &c;
+    } else if (c.analysed) {
+      h.fitted_on.push_back(c.name);
+    }
+  }
+  if (!held || !held->analysed) {
+    h.error = "the held-out condition was not analysed" + (held ? ": " + held->error : std::string());
+    return h;
+  }
+  if (h.fitted_on.empty()) {
+    h.error = "no other condition was analysed to fit on";
+    return h;
+  }
+  for (const EffectEnsemble& e : held->candidates) {
+    std::vector<MagnitudeEstimate> estimates;
+    for (const ConditionDiagnosis& c : conditions)
+      if (c.name != name && c.analysed)
+        if (const RankedEffect* r = ranked(c.ranking, e.effect)) estimates.push_back(r->estimate);
+    if (!estimates.empty()) h.joint.push_back(joint_magnitude(estimates, level));
+  }
+  if (h.joint.empty()) {
+    h.error = "no effect was fitted on the other conditions";
+    return h;
+  }
+  std::sort(h.joint.begin(), h.joint.end(), [](const JointMagnitude& a, const JointMagnitude& b) { return a.qaic_gain > b.qaic_gain; });
+  const JointMagnitude& best = h.joint.front();
+  for (const EffectEnsemble& e : held->candidates)
+    if (e.effect == best.effect) {
+      const MagnitudeLevel& l = nearest_level(e, best.magnitude);
+      h.before = gap_row(kBaseModel, held->bench, held->base);
+      h.after = gap_row(best.effect + " at " + number(l.magnitude) + " (nearest simulated to the joint " +
+                            number(best.magnitude, 3) + ")",
+                        held->bench, l.runs);
+    }
+  const RankedEffect* own = ranked(held->ranking, best.effect);
+  h.deviance_at_zero = profile_deviance(own->estimate, 0.0);
+  h.deviance_at_joint = profile_deviance(own->estimate, best.magnitude);
+  h.shrinks = h.deviance_at_joint < h.deviance_at_zero;
+  h.done = true;
+  return h;
+}
+
 }  // namespace
 
 std::vector<DiagnosisJob> plan_diagnosis(const DiagnosisSpec& spec, const Measurements& measured) {
@@ -70,6 +143,13 @@ std::vector<DiagnosisJob> plan_diagnosis(const DiagnosisSpec& spec, const Measur
   if (spec.replicates < 2)
     throw std::invalid_argument("diagnosis: replicates must be >= 2 (the run is the unit: one run gives no between-run dispersion)");
   if (measured.conditions.empty()) throw std::invalid_argument(measured.file + ": no conditions");
+  if (!spec.hold_out.empty()) {
+    const bool known = std::any_of(measured.conditions.begin(), measured.conditions.end(),
+                                   [&](const ConditionData& c) { return c.name == spec.hold_out; });
+    if (!known) throw std::invalid_argument(measured.file + ": no condition named '" + spec.hold_out + "' to hold out");
+    if (measured.conditions.size() < 2)
+      throw std::invalid_argument(measured.file + ": holding out '" + spec.hold_out + "' leaves no condition to fit on");
+  }
   for (const std::string& o : spec.extra_overrides)
     if (o.rfind("simulation.seed=", 0) == 0) throw std::invalid_argument("--set simulation.seed: the diagnosis sets the seeds");
   const std::vector<std::string> effects = chosen_effects(spec);
@@ -179,27 +259,14 @@ Diagnosis analyse_diagnosis(const DiagnosisSpec& spec, const Measurements& measu
       try {
         cd.localisation = localise_gap(cd.bench, cd.base, {spec.ranking.alpha, spec.ranking.assumed_dispersion});
         cd.ranking = rank_effects(cd.bench, cd.base, cd.candidates, spec.ranking);
-        const OutletRates bench = outlet_rates(sum_outlet_counts(cd.bench));
-        auto gap = [&](const std::string& label, const std::vector<RunCounts>& runs) {
-          GapRow g;
-          g.model = label;
-          g.simulated = outlet_rates(sum_outlet_counts(runs));
-          g.single_gap = bench.single - g.simulated.single;
-          g.missing_gap = bench.missing - g.simulated.missing;
-          g.multiple_gap = bench.multiple - g.simulated.multiple;
-          return g;
-        };
-        cd.gaps.push_back(gap(kBaseModel, cd.base));
+        cd.gaps.push_back(gap_row(kBaseModel, cd.bench, cd.base));
         if (cd.ranking.best >= 0) {
           const RankedEffect& best = cd.ranking.ranking[std::size_t(cd.ranking.best)];
-          const EffectEnsemble& e = cd.candidates[std::size_t(best.candidate)];
-          const MagnitudeLevel* nearest = &e.levels.front();
-          for (const MagnitudeLevel& l : e.levels)
-            if (std::abs(l.magnitude - best.estimate.magnitude) < std::abs(nearest->magnitude - best.estimate.magnitude))
-              nearest = &l;
-          cd.gaps.push_back(gap(best.effect + " at " + number(nearest->magnitude) + " (nearest simulated to " +
-                                    number(best.estimate.magnitude, 3) + ")",
-                                nearest->runs));
+          const MagnitudeLevel& nearest =
+              nearest_level(cd.candidates[std::size_t(best.candidate)], best.estimate.magnitude);
+          cd.gaps.push_back(gap_row(best.effect + " at " + number(nearest.magnitude) + " (nearest simulated to " +
+                                        number(best.estimate.magnitude, 3) + ")",
+                                    cd.bench, nearest.runs));
         }
         cd.analysed = true;
       } catch (const std::exception& e) {
@@ -208,6 +275,7 @@ Diagnosis analyse_diagnosis(const DiagnosisSpec& spec, const Measurements& measu
     }
     d.conditions.push_back(std::move(cd));
   }
+  if (!spec.hold_out.empty()) d.held_out = check_held_out(spec.hold_out, d.conditions, spec.ranking.fit.level);
   return d;
 }
 
@@ -317,6 +385,45 @@ std::vector<std::string> write_diagnosis_report(const DiagnosisSpec& spec, const
     conditions.push_back(jc);
   }
   j["conditions"] = conditions;
+  if (!spec.hold_out.empty()) {
+    const HeldOutCheck& h = d.held_out;
+    m << "\n## Held-out condition " << h.held_out << "\n\n";
+    nlohmann::ordered_json jh = {{"held_out", h.held_out}, {"done", h.done}};
+    if (!h.done) {
+      m << "Not checked: " << h.error << ".\n";
+      jh["error"] = h.error;
+    } else {
+      m << "Magnitudes fitted jointly on";
+      for (const std::string& c : h.fitted_on) m << " " << c;
+      m << " (one magnitude for all; joint_fit.h):\n\n| effect | joint QAIC gain | magnitude [interval] |\n|---|---|---|\n";
+      nlohmann::ordered_json joint = nlohmann::ordered_json::array();
+      for (const JointMagnitude& e : h.joint) {
+        m << "| " << e.effect << " | " << number(e.qaic_gain, 3) << " | " << number(e.magnitude, 3) << " ["
+          << number(e.lower, 3) << ", " << number(e.upper, 3) << "] |\n";
+        joint.push_back({{"effect", e.effect}, {"qaic_gain", e.qaic_gain}, {"magnitude", e.magnitude},
+                         {"interval", {e.lower, e.upper}}, {"lower_bounded", e.lower_bounded},
+                         {"upper_bounded", e.upper_bounded}});
+      }
+      m << "\nOn " << h.held_out << ", which took no part in that fit (bench minus simulation, percentage points):\n\n"
+        << "| simulation | gap in D | gap in M1 | gap in multiple |\n|---|---|---|---|\n";
+      for (const GapRow* g : {&h.before, &h.after})
+        m << "| " << g->model << " | " << percent(g->single_gap) << " | " << percent(g->missing_gap) << " | "
+          << percent(g->multiple_gap) << " |\n";
+      m << "\nIts own profile deviance: " << number(h.deviance_at_zero, 4) << " without the effect, "
+        << number(h.deviance_at_joint, 4) << " at the joint magnitude: the effect "
+        << (h.shrinks ? "explains part of the held-out gap" : "does not improve the held-out fit") << ".\n";
+      jh["fitted_on"] = h.fitted_on;
+      jh["joint"] = joint;
+      jh["before"] = {{"single_gap", h.before.single_gap}, {"missing_gap", h.before.missing_gap},
+                      {"multiple_gap", h.before.multiple_gap}};
+      jh["after"] = {{"model", h.after.model}, {"single_gap", h.after.single_gap}, {"missing_gap", h.after.missing_gap},
+                     {"multiple_gap", h.after.multiple_gap}};
+      jh["deviance_at_zero"] = h.deviance_at_zero;
+      jh["deviance_at_joint"] = h.deviance_at_joint;
+      jh["shrinks"] = h.shrinks;
+    }
+    j["held_out"] = jh;
+  }
   for (const auto& [path, text] : {std::pair<std::string, std::string>{md_path, m.str()}, {json_path, j.dump(2) + "\n"}}) {
     std::ofstream out(path);
     out << text;

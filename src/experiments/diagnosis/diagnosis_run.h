@@ -10,6 +10,12 @@
 // far the gap shrinks with it (the bench's D, M1 and multiple rate against the base model and against
 // the best effect's simulated level nearest its estimate).
 //
+// With `hold_out` naming a condition, the effects' magnitudes are also fitted jointly over the other
+// conditions (joint_fit.h: one magnitude for all), the best effect by the joint QAIC gain, and the gap on the
+// held-out condition, which took no part in that fit, is compared before (base model) and after (the best
+// effect's simulated level nearest the joint estimate), in D, M1, multiples and in the held-out condition's
+// own profile deviance: the check that an effect explains the gap rather than absorbs it.
+//
 // A condition maps to scene overrides: chain_speed -> device.chain.speed, forward_speed ->
 // device.forward_speed_ratio (forward / chain), fill_level -> fill[0].count. The lot (washed, with soil)
 // is reported, not simulated: which effect soil brings is what the diagnosis asks.
@@ -19,6 +25,7 @@
 #include <vector>
 
 #include "experiments/diagnosis/effect_ranking.h"
+#include "experiments/diagnosis/joint_fit.h"
 #include "experiments/diagnosis/measurements_file.h"
 #include "experiments/diagnosis/stage_localisation.h"
 #include "experiments/sweep.h"
@@ -35,6 +42,7 @@ struct DiagnosisSpec {
   std::vector<std::string> extra_overrides;   // for every run, e.g. simulation.duration=6 (a reduced run)
   int jobs = 0;                               // child processes at a time; 0: all cores
   std::string out_dir;
+  std::string hold_out;                       // a condition's name: left out of the joint fit and checked
   EffectRankingOptions ranking;
 };
 
@@ -71,8 +79,21 @@ struct ConditionDiagnosis {
   std::vector<GapRow> gaps;     // base model, then the best effect
 };
 
+struct HeldOutCheck {
+  bool done = false;
+  std::string error;                          // why not
+  std::string held_out;
+  std::vector<std::string> fitted_on;         // the other analysed conditions
+  std::vector<JointMagnitude> joint;          // per effect, best joint QAIC gain first
+  GapRow before, after;                       // on the held-out condition
+  double deviance_at_zero = 0.0;              // the held-out condition's own profile deviance at m = 0
+  double deviance_at_joint = 0.0;             // and at the joint estimate: lower = the effect fits it better
+  bool shrinks = false;                       // deviance_at_joint < deviance_at_zero
+};
+
 struct Diagnosis {
   std::vector<ConditionDiagnosis> conditions;
+  HeldOutCheck held_out;                      // when spec.hold_out is set
   std::size_t runs = 0, failed = 0;
   bool stopped = false;
 };
