@@ -272,8 +272,9 @@ MagnitudeEstimate fit_magnitude(const std::vector<RunCounts>& bench, const Effec
       out.upper_bounded = true;
       break;
     }
-  if (!out.lower_bounded) out.note += "one-sided: the data cannot exclude magnitude 0 at this level; ";
-  if (!out.upper_bounded) out.note += "the upper limit lies beyond the largest simulated magnitude; ";
+  if (!out.lower_bounded) out.note = "one-sided: the data cannot exclude magnitude 0 at this level";
+  if (!out.upper_bounded)
+    out.note += std::string(out.note.empty() ? "" : "; ") + "the upper limit lies beyond the largest simulated magnitude";
   return out;
 }
 
