@@ -185,11 +185,9 @@ void sphere_wall_forces(const ContactForceInputs& in, const ContactList& contact
 void compute_contact_forces(const ContactForceInputs& in, const ContactList& contacts, const SphereArrays& spheres,
                             ParticleState& particles, std::vector<PartState>& part_states, ContactHistory& history) {
   reset_accumulators(in, particles, part_states);
-  // Off by default: then no factors are drawn and every contact uses its pair's coefficients as they are.
-  const FrictionFactors factors = in.variability.enabled() ? friction_factors(in.variability, particles.id) : FrictionFactors{};
-  const FrictionFactors* f = in.variability.enabled() ? &factors : nullptr;
-  sphere_sphere_forces(in, contacts, spheres, f, particles, history);
-  sphere_wall_forces(in, contacts, spheres, f, particles, part_states, history);
+  // Off by default (nullptr): every contact uses its pair's coefficients as they are.
+  sphere_sphere_forces(in, contacts, spheres, in.friction_factors, particles, history);
+  sphere_wall_forces(in, contacts, spheres, in.friction_factors, particles, part_states, history);
 }
 
 }  // namespace spudsim

@@ -29,7 +29,8 @@ struct ContactForceInputs {
   const ContactLawOptions& options;
   Vec3 gravity;      // m/s^2
   double dt;         // s
-  const FrictionVariability& variability;   // per-clump factors on the pairs' friction (off by default)
+  // Per-clump factors on the pairs' friction, in clump order (friction_variability.h); nullptr: off.
+  const FrictionFactors* friction_factors;
 };
 
 // Zeroes the accumulators, then adds gravity and every contact's force and torques. `history` is

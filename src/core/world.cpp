@@ -137,7 +137,7 @@ void World::step() {
   collision_.detect(particles_, spheres_, model_.templates, part_states_, contacts_);   // Bullet + spheres
   const auto t2 = Clock::now();
   compute_contact_forces({model_.templates, model_.parts, pair_table_, model_.contact, model_.gravity, model_.dt,
-                          model_.friction_variability},
+                          current_friction_factors()},
                          contacts_, spheres_, particles_, part_states_, history_);    // Eqs 1-15
   apply_external_loads(model_.loads, time_, particles_);                               // pulls on clumps
   const auto t3 = Clock::now();
@@ -151,6 +151,15 @@ void World::step() {
   stage_times_.collision += seconds(t2 - t1);
   stage_times_.contact_law += seconds(t3 - t2);
   stage_times_.integration += seconds(t4 - t3);
+}
+
+const FrictionFactors* World::current_friction_factors() {
+  if (!model_.friction_variability.enabled()) return nullptr;
+  if (factor_ids_ != particles_.id) {
+    factor_ids_ = particles_.id;
+    friction_factors_ = friction_factors(model_.friction_variability, factor_ids_);
+  }
+  return &friction_factors_;
 }
 
 void World::move_parts() {

@@ -65,6 +65,9 @@ class World {
  private:
   void move_parts();              // kinematic parts: pose and velocity at the current time
   void update_sphere_centres();   // clump poses -> world sphere centres
+  // The clumps' friction factors, drawn again only when the clumps changed (fills, sinks, restarts): a
+  // draw costs a hash and a Box-Muller per clump, 12 % of a step if done every step.
+  const FrictionFactors* current_friction_factors();
 
   Model model_;
   PairTable pair_table_;
@@ -79,6 +82,8 @@ class World {
   std::uint64_t step_count_ = 0;
   std::uint64_t next_id_ = 0;
   StageTimes stage_times_;
+  std::vector<std::uint64_t> factor_ids_;   // the ids friction_factors_ were drawn for, in order
+  FrictionFactors friction_factors_;
 };
 
 }  // namespace spudsim
