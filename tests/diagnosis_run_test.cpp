@@ -140,6 +140,23 @@ void write_stage_table(const std::string& path, const RunCounts& run, int incomp
   write_int32s(passages.get(), "complete", complete.data(), {complete.size()}, "-");
 }
 
+// Each planned run's results file written from the stand-in model instead of the simulator: soil
+// adhesion's magnitudes 5000 and 10000 J/m^3 as the stand-in's 0.2 and 0.4, chain vibration's 2 and 4 mm
+// as 0.02 and 0.04; 250 spoons, seed seed_base + 100 x condition + the run's seed. Every run "ok".
+std::vector<JobResult> stand_in_results(const std::vector<DiagnosisJob>& plan, std::uint64_t seed_base) {
+  std::vector<JobResult> results(plan.size());
+  for (std::size_t i = 0; i < plan.size(); ++i) {
+    const DiagnosisJob& j = plan[i];
+    std::vector<EffectSetting> effect;
+    if (j.effect == "soil_adhesion") effect = {{StandInEffect::soil_adhesion, j.magnitude / 5000.0 * 0.2}};
+    if (j.effect == "chain_vibration") effect = {{StandInEffect::chain_vibration, j.magnitude / 0.002 * 0.02}};
+    write_stage_table(j.job.out_dir + "/results.h5",
+                      simulate_stand_in_run(StandInParams{}, effect, 250, seed_base + 100 * j.condition + j.job.seed));
+    results[i].status = JobStatus::kOk;
+  }
+  return results;
+}
+
 TEST(DiagnosisRun, ASimulatedRunIsItsCompletePassagesWithGainsCapped) {
   const auto dir = temp_dir();
   RunCounts run;
@@ -186,16 +203,7 @@ TEST(DiagnosisRun, AWithheldSoilAdhesionIsNamedAndTheReportWritten) {
   measured.conditions[0].runs = outlet_only(
       simulate_stand_in_runs(StandInParams{}, {{StandInEffect::soil_adhesion, 0.3}}, 4, 250, 424242));
   const std::vector<DiagnosisJob> plan = plan_diagnosis(spec, measured);
-  std::vector<JobResult> results(plan.size());
-  for (std::size_t i = 0; i < plan.size(); ++i) {
-    const DiagnosisJob& j = plan[i];
-    std::vector<EffectSetting> effect;
-    if (j.effect == "soil_adhesion") effect = {{StandInEffect::soil_adhesion, j.magnitude / 5000.0 * 0.2}};
-    if (j.effect == "chain_vibration") effect = {{StandInEffect::chain_vibration, j.magnitude / 0.002 * 0.02}};
-    write_stage_table(j.job.out_dir + "/results.h5",
-                      simulate_stand_in_run(StandInParams{}, effect, 250, 1000 + j.job.seed));
-    results[i].status = JobStatus::kOk;
-  }
+  std::vector<JobResult> results = stand_in_results(plan, 1000);
   results.back().status = JobStatus::kFailed;   // one run failed: left out and reported
   const Diagnosis d = analyse_diagnosis(spec, measured, plan, results);
   ASSERT_EQ(d.conditions.size(), 1u);
@@ -249,16 +257,7 @@ TEST(DiagnosisRun, AHeldOutConditionsGapShrinksWithTheEffectFittedOnTheOthers) {
     measured.conditions[c].runs = outlet_only(
         simulate_stand_in_runs(StandInParams{}, {{StandInEffect::soil_adhesion, 0.3}}, 4, 250, 5000 + 17 * c));
   const std::vector<DiagnosisJob> plan = plan_diagnosis(spec, measured);
-  std::vector<JobResult> results(plan.size());
-  for (std::size_t i = 0; i < plan.size(); ++i) {
-    const DiagnosisJob& j = plan[i];
-    std::vector<EffectSetting> effect;
-    if (j.effect == "soil_adhesion") effect = {{StandInEffect::soil_adhesion, j.magnitude / 5000.0 * 0.2}};
-    if (j.effect == "chain_vibration") effect = {{StandInEffect::chain_vibration, j.magnitude / 0.002 * 0.02}};
-    write_stage_table(j.job.out_dir + "/results.h5",
-                      simulate_stand_in_run(StandInParams{}, effect, 250, 3000 + 100 * j.condition + j.job.seed));
-    results[i].status = JobStatus::kOk;
-  }
+  const std::vector<JobResult> results = stand_in_results(plan, 3000);
   const Diagnosis d = analyse_diagnosis(spec, measured, plan, results);
   const HeldOutCheck& h = d.held_out;
   ASSERT_TRUE(h.done) << h.error;

@@ -35,13 +35,6 @@ std::string folder_name(const std::string& s) {
   return out.empty() ? std::string("condition") : out;
 }
 
-std::vector<std::string> condition_overrides(const ConditionData& c) {
-  std::vector<std::string> o = {"device.chain.speed=" + number(c.chain_speed, 12)};
-  if (c.forward_speed) o.push_back("device.forward_speed_ratio=" + number(*c.forward_speed / c.chain_speed, 12));
-  if (c.fill_level) o.push_back("fill[0].count=" + std::to_string(std::llround(*c.fill_level)));
-  return o;
-}
-
 std::vector<std::string> chosen_effects(const DiagnosisSpec& spec) {
   std::vector<std::string> names = spec.effects;
   if (names.empty())

@@ -1,5 +1,6 @@
 #include "experiments/diagnosis/effect_library.h"
 
+#include <cmath>
 #include <sstream>
 #include <stdexcept>
 
@@ -56,6 +57,13 @@ const std::vector<LibraryEffect>& effect_library() {
       {"soil_adhesion", "J/m^3", "II bridging and clearing", {5000.0, 10000.0}, soil_adhesion},
   };
   return library;
+}
+
+std::vector<std::string> condition_overrides(const ConditionData& c) {
+  std::vector<std::string> o = {"device.chain.speed=" + number(c.chain_speed)};
+  if (c.forward_speed) o.push_back("device.forward_speed_ratio=" + number(*c.forward_speed / c.chain_speed));
+  if (c.fill_level) o.push_back("fill[0].count=" + std::to_string(std::llround(*c.fill_level)));
+  return o;
 }
 
 bool soil_adhesion_reaches_the_potatoes(const Scene& with_effect, double m) {

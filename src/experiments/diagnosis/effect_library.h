@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "experiments/diagnosis/stage_data.h"
 #include "io/scene.h"
 
 namespace spudsim {
@@ -34,6 +35,10 @@ struct LibraryEffect {
 };
 
 const std::vector<LibraryEffect>& effect_library();
+
+// A measured condition as scene overrides: chain_speed -> device.chain.speed, forward_speed ->
+// device.forward_speed_ratio (forward / chain), fill_level -> fill[0].count.
+std::vector<std::string> condition_overrides(const ConditionData& condition);
 // The scene loaded with soil_adhesion's overrides at m gives the first template's own material pair that
 // cohesion (interactions[0] was the potato-potato pair).
 bool soil_adhesion_reaches_the_potatoes(const Scene& with_effect, double m);

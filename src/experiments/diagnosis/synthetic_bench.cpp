@@ -22,13 +22,6 @@ std::string number(double v) {
   return s.str();
 }
 
-std::vector<std::string> condition_overrides(const ConditionData& c) {
-  std::vector<std::string> o = {"device.chain.speed=" + number(c.chain_speed)};
-  if (c.forward_speed) o.push_back("device.forward_speed_ratio=" + number(*c.forward_speed / c.chain_speed));
-  if (c.fill_level) o.push_back("fill[0].count=" + std::to_string(std::llround(*c.fill_level)));
-  return o;
-}
-
 }  // namespace
 
 std::vector<SweepJob> plan_synthetic_bench(const SyntheticBenchSpec& spec) {
