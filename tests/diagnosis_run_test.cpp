@@ -17,6 +17,8 @@
 #include "experiments/diagnosis/stand_in_model.h"
 #include "experiments/diagnosis/synthetic_bench.h"
 #include "io/hdf5_handle.h"
+#include "render/diagnosis_plot.h"
+#include "render/png_reader.h"
 #include "test_support.h"
 
 namespace spudsim {
@@ -233,6 +235,19 @@ TEST(DiagnosisRun, AWithheldSoilAdhesionIsNamedAndTheReportWritten) {
   const nlohmann::json j = nlohmann::json::parse(js);
   EXPECT_EQ(j["conditions"][0]["verdict"], c.ranking.verdict);
   EXPECT_EQ(j["failed"], 1);
+  EXPECT_EQ(j["conditions"][0]["ranking"][0]["profile"].size(), 41u);   // the fit's grid
+  // The figure: one PNG for the one condition, of the script's size; a missing JSON is named.
+  const std::vector<std::string> pngs = plot_diagnosis_profiles(files[1], spec.out_dir);
+  ASSERT_EQ(pngs.size(), 1u);
+  const Image image = read_png(pngs[0]);
+  EXPECT_EQ(image.width, 900);
+  EXPECT_EQ(image.height, 560);
+  try {
+    plot_diagnosis_profiles((dir / "none.json").string(), spec.out_dir);
+    FAIL() << "no error";
+  } catch (const std::exception& e) {
+    EXPECT_THAT(e.what(), HasSubstr("none.json: no such file"));
+  }
 }
 
 TEST(DiagnosisRun, AHeldOutConditionsGapShrinksWithTheEffectFittedOnTheOthers) {

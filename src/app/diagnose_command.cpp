@@ -13,6 +13,7 @@
 #include "experiments/diagnosis/diagnosis_run.h"
 #include "experiments/diagnosis/effect_library.h"
 #include "io/scene_error.h"
+#include "render/diagnosis_plot.h"
 
 namespace spudsim {
 
@@ -105,7 +106,13 @@ int diagnose_command(const DiagnoseArguments& args) {
     const std::vector<JobResult> results = execute_jobs(spec.scene, jobs, spec.jobs, options);
     Diagnosis d = analyse_diagnosis(spec, measured, plan, results);
     for (const JobResult& r : results) d.stopped = d.stopped || r.status == JobStatus::kInterrupted || r.status == JobStatus::kNotRun;
-    for (const std::string& path : write_diagnosis_report(spec, measured, d)) std::cout << "report " << path << "\n";
+    const std::vector<std::string> reports = write_diagnosis_report(spec, measured, d);
+    for (const std::string& path : reports) std::cout << "report " << path << "\n";
+    try {
+      for (const std::string& png : plot_diagnosis_profiles(reports.back(), spec.out_dir)) std::cout << "plot " << png << "\n";
+    } catch (const std::exception& e) {
+      std::cerr << "warning: no plots: " << e.what() << "\n";
+    }
     for (const ConditionDiagnosis& c : d.conditions)
       std::cout << c.name << ": " << (c.analysed ? c.ranking.verdict : "not analysed: " + c.error) << "\n";
     return d.stopped ? 130 : 0;

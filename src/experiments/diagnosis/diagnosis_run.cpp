@@ -304,7 +304,8 @@ std::vector<std::string> write_diagnosis_report(const DiagnosisSpec& spec, const
     m << ", with";
     for (const std::string& o : spec.extra_overrides) m << " `" << o << "`";
   }
-  m << "; " << d.runs << " runs, " << d.failed << " failed. Method: docs/diagnosis.md.\n";
+  m << "; " << d.runs << " runs, " << d.failed << " failed. Method: docs/diagnosis.md. Figures: "
+    << "`profiles_K.png`, each effect's profile deviance per analysed condition K (`spudsim diagnose` draws them).\n";
   if (d.stopped) m << "\n**Stopped before every run finished: the numbers below use the runs that did.**\n";
   nlohmann::ordered_json conditions = nlohmann::ordered_json::array();
   for (const ConditionDiagnosis& c : d.conditions) {
@@ -342,6 +343,10 @@ std::vector<std::string> write_diagnosis_report(const DiagnosisSpec& spec, const
         je["lower_bounded"] = e.estimate.lower_bounded;
         je["upper_bounded"] = e.estimate.upper_bounded;
         je["likelihood_ratio"] = e.estimate.likelihood_ratio;
+        je["critical"] = e.estimate.critical;
+        nlohmann::ordered_json profile = nlohmann::ordered_json::array();
+        for (const auto& [mag, dev] : e.estimate.profile) profile.push_back({mag, dev});
+        je["profile"] = profile;   // (m, 2 (l(m_hat) - l(m))) on the fit's grid
       } else {
         m << "-";
       }
