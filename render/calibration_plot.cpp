@@ -5,28 +5,19 @@
 #include <sstream>
 
 #include "render/child_process.h"
+#include "render/plot_script.h"
 #include "render/render_error.h"
 
 namespace spudsim {
 namespace fs = std::filesystem;
 
-namespace {
-
-// A gnuplot single-quoted string: a quote is doubled.
-std::string quoted(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) out += c == '\'' ? std::string("''") : std::string(1, c);
-  return out + "'";
-}
-
-}  // namespace
 
 std::string calibration_plot_script(const std::string& csv, const std::string& png, int width, int height) {
   // Columns of calibration.csv: 1 device, 2 plate, 5 bench, 6 bench_sd, 10 reading_at_middle, 11-12 its
   // interval. "-" cells are not numbers, so gnuplot leaves those points out.
   std::ostringstream s;
   s << "set terminal pngcairo size " << width << "," << height << " font 'sans,10'\n"
-    << "set output " << quoted(png) << "\n"
+    << "set output " << gnuplot_quoted(png) << "\n"
     << "set datafile separator ','\n"
     << "set key top left autotitle columnhead\n"
     << "set title 'Calibration devices: simulated reading at the Table 4 coefficient / bench reading'\n"
@@ -35,10 +26,10 @@ std::string calibration_plot_script(const std::string& csv, const std::string& p
     << "set grid ytics\n"
     << "set offsets 0.5, 0.5, 0, 0\n"
     << "set arrow from graph 0, first 1 to graph 1, first 1 nohead dt 2 lc rgb '#666666'\n"
-    << "plot " << quoted(csv)
+    << "plot " << gnuplot_quoted(csv)
     << " using ($0 - 0.1):($10 / $5):($11 / $5):($12 / $5):xtic(stringcolumn(1).' '.stringcolumn(2)) "
        "with yerrorbars pt 7 ps 1.2 lc rgb '#d62728' title 'simulated, 95 % interval', \\\n     "
-    << quoted(csv) << " using ($0 + 0.1):(1):(1 - $6 / $5):(1 + $6 / $5) with yerrorbars pt 5 ps 1 lc rgb '#1f77b4' "
+    << gnuplot_quoted(csv) << " using ($0 + 0.1):(1):(1 - $6 / $5):(1 + $6 / $5) with yerrorbars pt 5 ps 1 lc rgb '#1f77b4' "
        "title 'bench +- SD'\n";
   return s.str();
 }

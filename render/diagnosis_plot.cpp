@@ -7,20 +7,12 @@
 #include <nlohmann/json.hpp>
 
 #include "render/child_process.h"
+#include "render/plot_script.h"
 #include "render/render_error.h"
 
 namespace spudsim {
 namespace fs = std::filesystem;
 
-namespace {
-
-std::string quoted(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) out += c == '\'' ? std::string("''") : std::string(1, c);
-  return out + "'";
-}
-
-}  // namespace
 
 std::vector<std::string> plot_diagnosis_profiles(const std::string& diagnosis_json, const std::string& out_dir,
                                                  const std::string& gnuplot) {
@@ -61,10 +53,10 @@ std::vector<std::string> plot_diagnosis_profiles(const std::string& diagnosis_js
     }
     if (!out) throw RenderError(data.string() + ": cannot write");
     if (titles.empty()) continue;
-    script << "set output " << quoted(png.string()) << "\nset title " << quoted("Condition " + c.value("name", std::string()))
+    script << "set output " << gnuplot_quoted(png.string()) << "\nset title " << gnuplot_quoted("Condition " + c.value("name", std::string()))
            << "\nplot ";
     for (std::size_t i = 0; i < titles.size(); ++i)
-      script << quoted(data.string()) << " index " << i << " using 1:2 with lines lw 2 title " << quoted(titles[i]) << ", ";
+      script << gnuplot_quoted(data.string()) << " index " << i << " using 1:2 with lines lw 2 title " << gnuplot_quoted(titles[i]) << ", ";
     script << critical << " with lines dt 2 lc rgb '#666666' title 'interval level'\n";
     pngs.push_back(png.string());
     ++k;

@@ -8,14 +8,13 @@
 
 namespace spudsim {
 
-namespace {
-
-// A gnuplot single-quoted string: no escapes inside but '' for a quote.
-std::string quoted(const std::string& text) {
+std::string gnuplot_quoted(const std::string& text) {
   std::string out = "'";
   for (const char c : text) out += c == '\'' ? std::string("''") : std::string(1, c);
   return out + "'";
 }
+
+namespace {
 
 std::string hex_colour(int k) {
   const Rgb c = categorical(std::size_t(k));
@@ -55,16 +54,16 @@ std::string gnuplot_script(const std::vector<PlotFigure>& figures, const std::ve
     << "set key outside right top\n";
   for (std::size_t f = 0; f < figures.size() && f < lines_of.size(); ++f) {
     const PlotFigure& fig = figures[f];
-    s << "\nset output " << quoted(out_dir + "/" + fig.file) << "\n"
-      << "set title " << quoted(fig.title) << "\n"
-      << "set xlabel " << quoted(fig.xlabel) << "\n"
-      << "set ylabel " << quoted(fig.ylabel) << "\n"
+    s << "\nset output " << gnuplot_quoted(out_dir + "/" + fig.file) << "\n"
+      << "set title " << gnuplot_quoted(fig.title) << "\n"
+      << "set xlabel " << gnuplot_quoted(fig.xlabel) << "\n"
+      << "set ylabel " << gnuplot_quoted(fig.ylabel) << "\n"
       << "plot";
     for (std::size_t k = 0; k < lines_of[f].size(); ++k) {
       const PlotLine& l = lines_of[f][k];
-      s << (k ? ", \\\n     " : " ") << quoted(l.data_dir + "/" + fig.csv) << " skip 1 using " << fig.columns
+      s << (k ? ", \\\n     " : " ") << gnuplot_quoted(l.data_dir + "/" + fig.csv) << " skip 1 using " << fig.columns
         << " with " << fig.style << " lc rgb '" << hex_colour(l.colour) << "' "
-        << (l.label.empty() ? std::string("notitle") : "title " + quoted(l.label));
+        << (l.label.empty() ? std::string("notitle") : "title " + gnuplot_quoted(l.label));
     }
     s << "\nunset output\n";
   }

@@ -8,6 +8,9 @@
 
 namespace spudsim {
 
+// A gnuplot single-quoted string: no escapes inside but '' for a quote (paths and labels of every script).
+std::string gnuplot_quoted(const std::string& text);
+
 // One figure: a CSV file of each run, the columns plotted, and the text around them.
 struct PlotFigure {
   std::string file;     // PNG name in the output folder
