@@ -25,12 +25,15 @@ double min_distance(const Vec3& p, const TriangleMesh& mesh) {
 TEST(SpoonAssembly, HasThePapersDimensions) {
   const SpoonAssemblyDims d;
   const TriangleMesh mesh = spoon_assembly_mesh(d);
-  // Small spoon: vertices with z <= mount_height (the cup below its rim plane).
+  // Small spoon: the mesh begins with the cup's (resolution + 1) x (rings + 1) grid (device_geometry.cpp).
+  const int cup_vertices = (d.resolution + 1) * (std::max(3, d.resolution / 4) + 1);
   double rim = 0.0, hole = 1e9, bottom = 1e9, top = -1e9, x_lo = 1e9, y_hi = 0.0;
-  for (const Vec3& v : mesh.vertices) {
+  for (int i = 0; i < int(mesh.vertices.size()); ++i) {
+    const Vec3& v = mesh.vertices[i];
     top = std::max(top, v.z());
-    if (v.z() <= d.mount_height + 1e-12) {
-      const double r = std::hypot(v.x(), v.y());
+    if (i < cup_vertices) {
+      EXPECT_LE(v.z(), d.mount_height + 1e-12);
+      const double r = std::hypot(v.x() - d.small_spoon_offset, v.y());
       rim = std::max(rim, r);
       hole = std::min(hole, r);
       bottom = std::min(bottom, v.z());
@@ -47,6 +50,27 @@ TEST(SpoonAssembly, HasThePapersDimensions) {
   EXPECT_NEAR(top - d.mount_height, 0.090, 1e-12);   // large spoon 90 mm long
   EXPECT_NEAR(-x_lo, 0.022, 1e-9);                   // 22 mm deep ("thickness")
   EXPECT_NEAR(2 * y_hi, 0.059, 1e-9);                // 59 mm across
+}
+
+// The small spoon stands ahead of the large spoon's rim plane (x = 0) by its radius: its rear rim touches
+// that plane, so a seed resting on the trough's rims (centre 30-38 mm ahead of it) slides down into the cup.
+TEST(SpoonAssembly, SmallSpoonStandsAheadOfTheTroughsRims) {
+  // The mesh begins with the cup's (resolution + 1) x (rings + 1) grid (device_geometry.cpp).
+  const auto cup_extent = [](const SpoonAssemblyDims& d) {
+    const TriangleMesh mesh = spoon_assembly_mesh(d);
+    const int cup_vertices = (d.resolution + 1) * (std::max(3, d.resolution / 4) + 1);
+    double lo = 1e9, hi = -1e9;
+    for (int v = 0; v < cup_vertices; ++v) {
+      lo = std::min(lo, mesh.vertices[v].x());
+      hi = std::max(hi, mesh.vertices[v].x());
+    }
+    return std::make_pair(lo, hi);
+  };
+  SpoonAssemblyDims d;
+  EXPECT_NEAR(cup_extent(d).first, 0.0, 1e-9);
+  EXPECT_NEAR(cup_extent(d).second, 0.059, 1e-9);
+  d.small_spoon_offset = 0.0;   // the earlier design: the cup centred on the rim plane
+  EXPECT_NEAR(cup_extent(d).first, -0.0295, 1e-9);
 }
 
 TEST(SpoonAssembly, RejectsImpossibleDimensions) {
@@ -90,6 +114,7 @@ TEST(MeteringDevice, SpoonsNeverTouchTheStaticParts) {
   append_mesh(statics, meshes.chain_rack);
   append_mesh(statics, meshes.seed_separator);
   append_mesh(statics, meshes.carrying_box);
+  append_mesh(statics, meshes.spoon_guides);
   const TriangleMesh& spoon = model.parts[device.spoon_parts[0]].mesh;
   const double period = device.spacing() / spec.chain.speed;
   double closest = 1e300;
@@ -103,6 +128,71 @@ TEST(MeteringDevice, SpoonsNeverTouchTheStaticParts) {
   // and the guard round sprocket III is within the clearance of the spoons' sweep: a potato (61 mm thin
   // at the smallest) cannot pass between them.
   EXPECT_LT(closest, DeviceLayoutDims{}.spoon_clearance + 0.01);
+}
+
+// With a cross slope, the separator is a ridge along the chain's plane that falls by half the box width x
+// tan(cross slope) to each side wall, and the rising rack's top follows it (no step where seeds roll off
+// its rear edge). The default is a flat plate (cross slope 0).
+TEST(MeteringDevice, SeparatorIsARidgeFallingToTheSides) {
+  Model model;
+  const DeviceSpec spec;
+  const MeteringDevice device = add_metering_device(spec, model);
+  DeviceLayoutDims dims;
+  EXPECT_EQ(dims.separator_cross_slope_deg, 0.0);
+  dims.separator_cross_slope_deg = 25.0;
+  const DeviceMeshes meshes = device_meshes(*device.path, spec.spoons.dims, dims, "III", "I", "II");
+  const double half = 0.5 * dims.box_width;
+  double ridge_lo = 1e9, side_lo = 1e9, ridge_hi = -1e9, side_hi = -1e9;
+  for (const Vec3& v : meshes.seed_separator.vertices) {
+    if (std::abs(v.y()) < 1e-12) { ridge_lo = std::min(ridge_lo, v.z()); ridge_hi = std::max(ridge_hi, v.z()); }
+    if (std::abs(std::abs(v.y()) - half) < 1e-12) { side_lo = std::min(side_lo, v.z()); side_hi = std::max(side_hi, v.z()); }
+    EXPECT_LE(std::abs(v.y()), half + 1e-12);
+  }
+  const double fall = half * std::tan(dims.separator_cross_slope_deg * 3.14159265358979323846 / 180.0);
+  EXPECT_NEAR(ridge_lo - side_lo, fall, 1e-9);
+  EXPECT_NEAR(ridge_hi - side_hi, fall, 1e-9);
+  // (within 1 mm: the rack, and the ridge's rear end on it, stand rack_offset outward of the chain)
+  EXPECT_NEAR(ridge_lo, device.path->sprockets()[1].centre.y() - dims.separator_rear_drop, 1e-3);
+  // The rising rack ends where the separator begins: its highest point is the ridge's rear end, and
+  // at the side walls it ends at the separator's side corner.
+  double rack_ridge = -1e9, rack_side = -1e9;
+  for (const Vec3& v : meshes.chain_rack.vertices) {
+    if (v.x() > 0.0) continue;   // the falling rack (the carrying box's back wall) lies ahead of x = 0
+    if (std::abs(v.y()) < 1e-12) rack_ridge = std::max(rack_ridge, v.z());
+    if (std::abs(std::abs(v.y()) - half) < 1e-12) rack_side = std::max(rack_side, v.z());
+  }
+  EXPECT_NEAR(rack_ridge, ridge_lo, 1e-9);
+  EXPECT_NEAR(rack_side, side_lo, 1e-9);
+  DeviceLayoutDims steep = dims;
+  steep.separator_cross_slope_deg = 70.0;
+  EXPECT_THROW(device_meshes(*device.path, spec.spoons.dims, steep, "III", "I", "II"), std::invalid_argument);
+}
+
+// The spoon guides flank the spoons (12 mm outside the large spoon's rims) from 0.10 m below sprocket I's
+// centre on the rising run, round the sprocket, to 50 mm along the top run, and reach past the spoons.
+TEST(MeteringDevice, SpoonGuidesFlankTheSpoonsRoundSprocketI) {
+  Model model;
+  const DeviceSpec spec;
+  const MeteringDevice device = add_metering_device(spec, model);
+  const DeviceLayoutDims dims;
+  const DeviceMeshes meshes = device_meshes(*device.path, spec.spoons.dims, dims, "III", "I", "II");
+  ASSERT_FALSE(meshes.spoon_guides.vertices.empty());
+  const Vec2 c1 = device.path->sprockets()[1].centre;
+  double z_lo = 1e9, reach = 0.0;
+  for (const Vec3& v : meshes.spoon_guides.vertices) {
+    EXPECT_NEAR(std::abs(v.y()), 0.0295 + 0.012, 1e-12);
+    z_lo = std::min(z_lo, v.z());
+    reach = std::max(reach, std::hypot(v.x() - c1.x(), v.z() - c1.y()));
+  }
+  // The inner edge starts guide_rear_drop below the centre (walked back in 1 mm steps of chain); the outer
+  // edge, along the rising run's outward normal, may lie lower since that run leans back.
+  const double outer = spoon_outward_reach(spec.spoons.dims) + dims.guide_reach_margin;
+  EXPECT_LT(z_lo, c1.y() - dims.guide_rear_drop + 0.002);
+  EXPECT_GT(z_lo, c1.y() - dims.guide_rear_drop - outer);
+  EXPECT_GT(reach, device.path->pitch_radius(1) + spoon_outward_reach(spec.spoons.dims));
+  DeviceLayoutDims bad = dims;
+  bad.guide_clearance = 0.0;
+  EXPECT_THROW(device_meshes(*device.path, spec.spoons.dims, bad, "III", "I", "II"), std::invalid_argument);
 }
 
 TEST(MeteringDevice, SeedBoxFloorMeetsTheGuardWithoutAGap) {
@@ -141,7 +231,8 @@ std::string file_text(const std::string& path) {
 TEST(DeviceModels, CommittedMeshesAreTheGeneratorsOutput) {
   const std::string dir = ::testing::TempDir() + "/device_models";
   write_device_models(dir);
-  for (const char* name : {"spoon_assembly.obj", "seed_box.obj", "chain_rack.obj", "seed_separator.obj", "carrying_box.obj"}) {
+  for (const char* name : {"spoon_assembly.obj", "seed_box.obj", "chain_rack.obj", "seed_separator.obj", "carrying_box.obj",
+                           "spoon_guides.obj"}) {
     const std::string committed = file_text(std::string(SPUDSIM_SOURCE_DIR) + "/models/device/" + name);
     ASSERT_FALSE(committed.empty()) << name;
     EXPECT_EQ(file_text(dir + "/" + name), committed) << name << " differs: run spudsim generate-models";

@@ -35,6 +35,7 @@ std::string device_scene(const std::string& device_extra = "", const std::string
          "  - {name: chain_rack, material: steel, mesh: {file: " + models + "chain_rack.obj, unit: mm}}\n"
          "  - {name: seed_separator, material: steel, mesh: {file: " + models + "seed_separator.obj, unit: mm}}\n"
          "  - {name: carrying_box, material: steel, mesh: {file: " + models + "carrying_box.obj, unit: mm}}\n"
+
          "device:\n"
          "  spoons: {material: plastic, mesh: {file: " + models + "spoon_assembly.obj, unit: mm}}\n" +
          device_extra + fill +
@@ -97,6 +98,39 @@ TEST(DeviceRun, OneSeedPassesEveryStage) {
   EXPECT_EQ(j["impacts"]["potatoes_hit"].get<int>(), 1);
   EXPECT_DOUBLE_EQ(j["impacts"]["max_energy_J"].get<double>(), impacts[0].max_energy);
   EXPECT_DOUBLE_EQ(j["impacts"]["part_energy_share"].get<double>(), 1.0);
+}
+
+// A potato at rest in the large spoon's pocket box as the spoon passes the collecting count (a bed potato
+// beside an empty spoon, where the bed reaches the top of the rising run) is not picked: only potatoes that
+// move with the spoon are held. With the check off (held_relative_speed 0) the same potato counts.
+TEST(DeviceRun, APotatoAtRestBesideThePassingSpoonIsNotPicked) {
+  for (const bool check : {true, false}) {
+    const std::string extra = check ? "" : "  sensors: {held_relative_speed: 0}\n";
+    const std::string text = device_scene() + "";
+    std::string scene_text = text;
+    scene_text.replace(scene_text.find("  spoons:"), 0, extra);
+    scene_text.replace(scene_text.find("seed: 3}"), 8, "seed: 3, gravity: [0, 0, 0]}");
+    Scene scene = load_scene(write_file(temp_dir(), "device_rest.yaml", scene_text));
+    const MeteringDevice& device = *scene.device;
+    // When assembly 2's rear joint reaches the collecting count, and where its pocket is then: 158 mm
+    // out and 60 mm ahead, its 63 mm thickness along the spoon, so the spoon's 120 mm end plate passes
+    // 6 mm below it and never touches it.
+    double t_count = 0.0;
+    while (device.spoon_motions[2]->trailing_joint_at(t_count) < scene.sensors.stages.collect) t_count += 1e-4;
+    ClumpInit bed_potato;
+    const Pose spoon = device.spoon_motions[2]->pose_at(t_count);
+    bed_potato.pose.position = spoon.to_world(Vec3(0.06, 0.0, 0.158));
+    bed_potato.pose.orientation = spoon.orientation;   // the template's thin z axis along the spoon
+    ASSERT_TRUE(scene.sensors.large_pocket.contains(Vec3(0.06, 0.0, 0.158)));
+    scene.particles.push_back(bed_potato);
+    Simulation sim = Simulation::from_scene(scene);
+    while (sim.world().time() < t_count + 0.01) sim.step();
+    int picked = -1;
+    for (const PassageRecord& r : sim.sensors()->passages())
+      if (r.assembly == 2) picked = r.held[0];
+    EXPECT_LT(sim.world().particles().velocity[0].norm(), 1e-9);   // untouched: it was at rest throughout
+    EXPECT_EQ(picked, check ? 0 : 1) << (check ? "with" : "without") << " the co-moving check";
+  }
 }
 
 TEST(DeviceRun, SpoonCountThatDoesNotFitTheChainNamesTheKey) {

@@ -74,12 +74,12 @@ TEST(MeteringRegression, SameBinarySameCountsTwice) {
 }
 
 // The band: 6 replicate restarts (seeds 1-6, rolling friction 0.01 between potatoes, 2.5 s) picked
-// 44, 39, 41, 49, 55 and 49 seeds in all (measured 2026-12-16, docs/device.md): mean 46.17, sd 5.95. The
-// 99 % prediction interval for one more replicate, mean +- t(0.995, 5) sd sqrt(1 + 1/6) with t = 4.032,
-// [20.3, 72.1], is the band: a correct model fails it with probability 0.01 if the totals are normal.
-// It is wide because 2.5 s holds only 9 passages; it catches a device that stops picking or floods.
-constexpr double kBandMean = 46.17;
-constexpr double kBandSd = 5.95;
+// 16, 18, 18, 14, 15 and 15 seeds in all (measured 2026-12-17 with the spoon geometry and co-moving count
+// of that day, docs/device.md): mean 16.0, sd 1.67. The 99 % prediction interval for one more replicate,
+// mean +- t(0.995, 5) sd sqrt(1 + 1/6) with t = 4.032, [8.7, 23.3], is the band: a correct model fails it
+// with probability 0.01 if the totals are normal. It catches a device that stops picking or floods.
+constexpr double kBandMean = 16.0;
+constexpr double kBandSd = 1.67;
 
 TEST(MeteringRegression, FixedSeedPicksStayInTheReplicateBand) {
   const Counts c = run_from_filled(2.5, replicate(1, 0.01));
@@ -90,23 +90,22 @@ TEST(MeteringRegression, FixedSeedPicksStayInTheReplicateBand) {
 }
 
 // The RF trend of the paper (more rolling friction between potatoes, fewer seeds picked: 2.47 / 1.75 /
-// 1.41 per spoon for RF 0.01 / 0.06 / 0.12). From the freshly settled box it is weak over 2.5 s (46.2 vs
-// 37.0 picks for RF 0.01 vs 0.12; 37.2 for 0.3), since a bed at rest hardly rolls; once the chain has
-// stirred the bed (the 8 s checkpoint) it is strong. Measured 2026-12-16, 6 replicates each from
-// baseline_8s.bin: RF 0.01 picked 41, 41, 35, 37, 35, 32 (mean 36.8, sd 3.6); RF 0.3 picked 9, 17, 14,
-// 15, 21, 19 (mean 15.8, sd 4.2). The test runs 3 replicates of each (seeds 1-3) and asserts that the
-// mean difference exceeds half the measured one, 10.5: with the pooled sd 3.9, a difference of 3
-// replicates each has a standard error of 3.2, so the threshold is 3.3 standard errors from both the
-// measured effect and from no effect. If the totals are normal with that sd, a correct model fails with
-// probability 5e-4 and a model that has lost the trend passes with probability 5e-4 (the sd is itself
-// from 6 runs: read both as below 1 %).
+// 1.41 per spoon for RF 0.01 / 0.06 / 0.12), from the stirred bed (the 8 s checkpoint), where the chain
+// has set the bed moving. Measured 2026-12-17, 6 replicates each of 2.5 s (10 passages) from
+// baseline_8s.bin: RF 0.01 picked 12, 14, 8, 9, 6, 8 (mean 9.5, sd 2.95); RF 0.3 picked 2, 7, 6, 6, 2, 5
+// (mean 4.67, sd 2.16). Only seeds that ride with the spoon count since that day, and spoons leave this
+// bed with about one seed, so the difference is 4.8 with a standard error of 2.1 for the 3 replicates a
+// level this test runs (pooled sd 2.6). The test asks only that the sign holds (mean difference > 0): a
+// correct model fails it with probability about 0.01 (the difference 2.3 standard errors below its
+// mean), and a model whose trend is reversed as strongly passes it with the same probability; a model
+// without any trend passes half the time, so this guards the direction, not the size, of the trend.
 TEST(MeteringRegression, MoreRollingFrictionPicksFewerSeeds) {
   double low = 0.0, high = 0.0;
   for (int seed = 1; seed <= 3; ++seed) {
     low += run_from(kStirred, 8.0, 2.5, replicate(seed, 0.01)).picked / 3.0;
     high += run_from(kStirred, 8.0, 2.5, replicate(seed, 0.3)).picked / 3.0;
   }
-  EXPECT_GT(low - high, 10.5) << "mean picks: RF 0.01 " << low << ", RF 0.3 " << high;
+  EXPECT_GT(low - high, 0.0) << "mean picks: RF 0.01 " << low << ", RF 0.3 " << high;
 }
 
 // The factory must not create a potato inside a part (the spoons sweep the fill region's corner near

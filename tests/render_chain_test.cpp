@@ -35,6 +35,7 @@ std::string device_scene(const std::filesystem::path& dir) {
          "  - {name: chain_rack, material: steel, mesh: {file: models/chain_rack.obj, unit: mm}}\n"
          "  - {name: seed_separator, material: steel, mesh: {file: models/seed_separator.obj, unit: mm}}\n"
          "  - {name: carrying_box, material: steel, mesh: {file: models/carrying_box.obj, unit: mm}}\n"
+
          "device:\n"
          "  spoons: {material: plastic, mesh: {file: models/spoon_assembly.obj, unit: mm}}\n"
          "simulation: {dt: 1.11e-4, duration: 0.2, output_interval: 0.1, seed: 3}\n";

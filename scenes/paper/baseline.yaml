@@ -28,6 +28,10 @@ parts:
   - {name: chain_rack, material: steel, mesh: {file: ../../models/device/chain_rack.obj, unit: mm}}
   - {name: seed_separator, material: steel, mesh: {file: ../../models/device/seed_separator.obj, unit: mm}}
   - {name: carrying_box, material: steel, mesh: {file: ../../models/device/carrying_box.obj, unit: mm}}
+  # Optional, off: plates beside the spoons round sprocket I (models/device/spoon_guides.obj). They keep a
+  # seed from rolling off the 59 mm large spoon sideways over the sprocket, but their entry pinches
+  # potatoes lying across the spoon against it (10 m/s shots, 13-16 J impacts): docs/device.md.
+  # - {name: spoon_guides, material: steel, mesh: {file: ../../models/device/spoon_guides.obj, unit: mm}}
 
 device:
   chain:

@@ -46,6 +46,35 @@ int sprocket_index(const ChainPath& path, const std::string& name) {
   throw std::invalid_argument("device: no sprocket named '" + name + "'");
 }
 
+
+// The spoon guides: for each side, a strip in the plane y = +-(half the large spoon's width + clearance)
+// between the chain's path and guide_reach_margin beyond the spoons' reach, sampled along the path.
+TriangleMesh spoon_guides_mesh(const ChainPath& path, const SpoonAssemblyDims& spoon, const DeviceLayoutDims& d,
+                               const std::string& top_rear) {
+  if (!(d.guide_clearance > 0.0 && d.guide_reach_margin >= 0.0 && d.guide_rear_drop >= 0.0 &&
+        d.guide_top_run_length >= 0.0))
+    throw std::invalid_argument("device: the spoon guides need guide_clearance > 0 and non-negative "
+                                "guide_reach_margin, guide_rear_drop and guide_top_run_length");
+  const int i = sprocket_index(path, top_rear);
+  const double wrap0 = path.wrap_start(top_rear), wrap1 = wrap0 + path.wrap_length(top_rear);
+  // Where the rising run passes guide_rear_drop below sprocket I's centre: walk back from the wrap.
+  const double target_z = path.sprockets()[i].centre.y() - d.guide_rear_drop;
+  double s0 = wrap0;
+  while (s0 > wrap0 - 1.0 && path.at(s0).position.y() > target_z) s0 -= 0.001;
+  const double s1 = wrap1 + d.guide_top_run_length;
+  const double outer = spoon_outward_reach(spoon) + d.guide_reach_margin;
+  const int samples = std::max(8, int(std::ceil((s1 - s0) / 0.01)));
+  TriangleMesh mesh;
+  for (double sign : {-1.0, 1.0}) {
+    const double y = sign * (0.5 * spoon.large_spoon_width + d.guide_clearance);
+    append_mesh(mesh, grid_mesh(samples, 2, [&](double u, double v) {
+      const PathPoint p = path.at(s0 + (s1 - s0) * u);
+      return in_plane(p.position + outer * v * p.outward, y);
+    }));
+  }
+  return mesh;
+}
+
 }  // namespace
 
 TriangleMesh quad_mesh(const Vec3& p00, const Vec3& p10, const Vec3& p11, const Vec3& p01, int n, int m) {
@@ -63,13 +92,13 @@ void append_mesh(TriangleMesh& to, const TriangleMesh& from) {
 TriangleMesh spoon_assembly_mesh(const SpoonAssemblyDims& d) {
   if (!(d.small_spoon_diameter > d.small_spoon_hole && d.small_spoon_hole >= 0.0 && d.small_spoon_depth > 0.0 &&
         d.large_spoon_width > 0.0 && d.large_spoon_depth > 0.0 && d.large_spoon_length > 0.0 &&
-        d.mount_height >= d.small_spoon_depth && d.end_plate_lip >= 0.0))
+        d.mount_height >= d.small_spoon_depth && d.end_plate_lip >= 0.0 && std::isfinite(d.small_spoon_offset)))
     throw std::invalid_argument("spoon assembly: need diameter > hole >= 0, positive depths, width and length, and "
                                 "mount_height >= small spoon depth (the cup must not reach through the chain)");
   if (d.resolution < 6) throw std::invalid_argument("spoon assembly: resolution must be >= 6");
   TriangleMesh mesh;
   // Small spoon: a spherical cap with its rim in the plane z = mount_height, opening outward (+z),
-  // from the rim down to the hole at its bottom.
+  // from the rim down to the hole at its bottom, centred small_spoon_offset ahead of the trough's rims.
   const double rs = segment_radius(d.small_spoon_diameter, d.small_spoon_depth);
   const double centre_z = d.mount_height - d.small_spoon_depth + rs;
   const double theta_rim = std::asin(0.5 * d.small_spoon_diameter / rs);
@@ -77,7 +106,8 @@ TriangleMesh spoon_assembly_mesh(const SpoonAssemblyDims& d) {
   const int around = d.resolution, rings = std::max(3, d.resolution / 4);
   append_mesh(mesh, grid_mesh(around, rings, [&](double u, double v) {
     const double phi = 2.0 * kPi * u, theta = theta_hole + (theta_rim - theta_hole) * v;
-    return Vec3(rs * std::sin(theta) * std::cos(phi), rs * std::sin(theta) * std::sin(phi), centre_z - rs * std::cos(theta));
+    return Vec3(d.small_spoon_offset + rs * std::sin(theta) * std::cos(phi), rs * std::sin(theta) * std::sin(phi),
+                centre_z - rs * std::cos(theta));
   }));
   // Large spoon: a cylindrical trough along z from the small spoon's rim outward, hollow towards +x
   // (the direction of travel), its rim edges in the plane x = 0 through the small spoon's centre.
@@ -146,8 +176,18 @@ DeviceMeshes device_meshes(const ChainPath& path, const SpoonAssemblyDims& spoon
   const Vec2 rack_foot = lift.a + d.rack_offset * lift_out;
   const double up = (path.sprockets()[i].centre.y() - d.separator_rear_drop - lift.a.y()) / lift_dir.y();
   const Vec2 rack_top = rack_foot + up * lift_dir;
-  append_mesh(out.chain_rack, quad_mesh(in_plane(rack_foot, -half), in_plane(rack_top, -half), in_plane(rack_top, half),
-                                        in_plane(rack_foot, half), n, 4 * n));
+  if (!(d.separator_cross_slope_deg >= 0.0 && d.separator_cross_slope_deg < 60.0))
+    throw std::invalid_argument("device: separator_cross_slope_deg must lie in [0, 60)");
+  // The separator's ridge falls by `fall_to_side` from the chain's plane to the side walls.
+  const double fall_to_side = half * std::tan(d.separator_cross_slope_deg * kPi / 180.0);
+  const Vec2 rack_side_top = rack_top - fall_to_side / lift_dir.y() * lift_dir;
+  if (!((rack_side_top - rack_foot).dot(lift_dir) > 0.0))
+    throw std::invalid_argument("device: the separator's sides fall below the rising rack's foot (reduce "
+                                "separator_cross_slope_deg or separator_rear_drop)");
+  for (double sign : {-1.0, 1.0})
+    append_mesh(out.chain_rack, quad_mesh(in_plane(rack_foot, 0.0), in_plane(rack_top, 0.0),
+                                          in_plane(rack_side_top, sign * half), in_plane(rack_foot, sign * half), n,
+                                          4 * n));
   // Chain rack on the falling run: the seed carrying box's back wall, its full length.
   const Vec2 fall_out = path.at(fall.start + 0.5 * fall.length).outward;
   const Vec2 fall_dir = (fall.b - fall.a).normalized();
@@ -155,15 +195,19 @@ DeviceMeshes device_meshes(const ChainPath& path, const SpoonAssemblyDims& spoon
   const Vec2 back_top = fall.a + d.rack_offset * fall_out, back_foot = fall.b + d.rack_offset * fall_out;
   append_mesh(out.chain_rack, quad_mesh(in_plane(back_top, -cw), in_plane(back_foot, -cw), in_plane(back_foot, cw),
                                         in_plane(back_top, cw), n, 4 * n));
-  // Seed separator: inside the loop, from the rising rack's top forward and up to the falling rack, so
-  // seeds that fall off the spoons at sprocket I roll back into the seed box.
+  // Seed separator: inside the loop, from the rising rack's top forward and up to the falling rack, a
+  // ridge along the chain's plane, so seeds that fall off the spoons roll back and to the side, past the
+  // rising spoons, into the seed box.
   const double front_z = path.sprockets()[ii].centre.y() - d.separator_front_drop;
   const Vec2 separator_front = back_top + (front_z - back_top.y()) / fall_dir.y() * fall_dir;
   if (!(front_z > rack_top.y()) || !(front_z < back_top.y()))
     throw std::invalid_argument("device: the seed separator must rise from the rising rack's top to a point on the "
                                 "falling rack (check separator_rear_drop and separator_front_drop)");
-  append_mesh(out.seed_separator, quad_mesh(in_plane(rack_top, -half), in_plane(separator_front, -half),
-                                            in_plane(separator_front, half), in_plane(rack_top, half), 2 * n, n));
+  const Vec2 separator_side_front = separator_front - fall_to_side / fall_dir.y() * fall_dir;
+  for (double sign : {-1.0, 1.0})
+    append_mesh(out.seed_separator, quad_mesh(in_plane(rack_top, 0.0), in_plane(separator_front, 0.0),
+                                              in_plane(separator_side_front, sign * half),
+                                              in_plane(rack_side_top, sign * half), 2 * n, n));
   // Seed carrying box: front wall parallel to the falling run beyond the spoons' reach, and side walls,
   // from the top sprocket II's centre height down to sprocket III's (below it: the outlet).
   const double depth = d.rack_offset + spoon_outward_reach(spoon) + d.carrying_clearance;
@@ -189,6 +233,7 @@ DeviceMeshes device_meshes(const ChainPath& path, const SpoonAssemblyDims& spoon
     append_mesh(out.carrying_box, quad_mesh(Vec3(side_front, y, z_top), Vec3(f_top.x(), y, z_top),
                                             Vec3(f_top.x(), y, d.box_top), Vec3(side_front, y, d.box_top), n, 2 * n));
   }
+  out.spoon_guides = spoon_guides_mesh(path, spoon, d, top_rear);
   return out;
 }
 

@@ -27,6 +27,14 @@ struct SpoonAssemblyDims {
   // direction of travel, its bottom line behind the small spoon's centre (so a potato sliding down the
   // large spoon towards the chain falls into the small one: the spoons face each other).
   double mount_height = 0.030;           // m
+  // Not in the paper (choice): how far the small spoon's centre lies ahead (+x) of the large spoon's rim
+  // plane. A potato is thicker (61-75 mm) than the trough is deep (22 mm), so one lying in the trough
+  // rests on its rim edges with its centre 30-38 mm ahead of that plane; it slides down the trough on the
+  // top run and lands where its centre is. With the cup centred on the plane (offset 0) the seed's centre
+  // comes down ahead of the cup's front rim and the seed falls past the cup (20 % of single seeds, the
+  // bridging bench, docs/device.md); set to the cup's radius, the trough stands on the cup's rear rim and
+  // the seed comes down into the cup, the trough its backrest ("the spoons face each other").
+  double small_spoon_offset = 0.0295;    // m
   // Choice (not in the paper): a plate closing the large spoon's outer end, reaching `end_plate_lip`
   // past its rim plane. Over sprocket I the spoon turns at ~6 rad/s and a seed slides outward along it
   // (centripetal acceleration beats the slope); without the plate it leaves the tip and never reaches
@@ -55,10 +63,28 @@ struct DeviceLayoutDims {
   double guard_end_deg = 285.0;
   // The seed separator runs inside the loop from the rising rack's top, this far below sprocket I's
   // centre, up to the falling rack, this far below sprocket II's: cleared seeds land on it and roll back.
-  double separator_rear_drop = 0.15;    // m
+  // At 0.15 m below I (a 30 deg plate) the returning seeds dropped off the plate's rear edge onto the
+  // rising spoons above the bed, rode over sprocket I and fell on it again, and a pile grew inside the
+  // loop until it reached the top run; at 0.30 m (44 deg) they slide straight back into the bed.
+  double separator_rear_drop = 0.30;    // m
   double separator_front_drop = 0.05;   // m
+  // Choice: how steeply the separator falls to each side of the chain's plane (0: a flat plate). A ridge
+  // would steer returning seeds past the rising spoons (59 mm wide), but at 25 deg they wedge between it
+  // and the side walls and stay (friction on both beats the slope; 20 s baseline runs, docs/device.md).
+  double separator_cross_slope_deg = 0.0;
   double rack_offset = 0.004;       // m, outward of the chain: the spoon chain rack plates that keep
                                     // potatoes out of the loop (the chain itself is not simulated)
+  // Spoon guides (the paper's item 12, "scoop rack"; placement a choice): two plates beside the spoons,
+  // guide_clearance outside the large spoon's rims, reaching guide_reach_margin beyond the spoons' reach,
+  // from guide_rear_drop below sprocket I's centre on the rising run, round sprocket I, to
+  // guide_top_run_length along the top run. A seed lying on the large spoon rests on its two rims (it is
+  // wider than the 59 mm trough) and, without them, rolls off sideways over sprocket I in 8 of 40
+  // single-seed passages with random orientations (the bridging bench in docs/device.md; 1 in 40 with
+  // them). They end on the top run, so that extra seeds can still fall off there (clearing).
+  double guide_clearance = 0.012;       // m
+  double guide_reach_margin = 0.03;     // m
+  double guide_rear_drop = 0.10;        // m
+  double guide_top_run_length = 0.05;   // m
   double carrying_width = 0.11;     // m, across, of the seed carrying box (one potato wide)
   double carrying_clearance = 0.015;  // m, from the spoons' reach to its front wall
   int cells = 8;                    // subdivisions of each flat panel
@@ -69,6 +95,7 @@ struct DeviceMeshes {
   TriangleMesh chain_rack;     // plates along the inside of the rising and falling runs
   TriangleMesh seed_separator; // inside the loop under the top run: returns cleared seeds to the box
   TriangleMesh carrying_box;   // front and side walls of the seed carrying box
+  TriangleMesh spoon_guides;   // plates beside the spoons round sprocket I
 };
 // `bottom`, `top_rear` and `top_front`: the names of sprockets III, I and II in `path`.
 DeviceMeshes device_meshes(const ChainPath& path, const SpoonAssemblyDims& spoon, const DeviceLayoutDims& dims,

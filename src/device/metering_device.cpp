@@ -72,6 +72,7 @@ void write_device_models(const std::string& folder) {
   write_obj(folder + "/chain_rack.obj", meshes.chain_rack, why + "; world frame");
   write_obj(folder + "/seed_separator.obj", meshes.seed_separator, why + "; world frame");
   write_obj(folder + "/carrying_box.obj", meshes.carrying_box, why + "; world frame");
+  write_obj(folder + "/spoon_guides.obj", meshes.spoon_guides, why + "; world frame");
 }
 
 }  // namespace spudsim

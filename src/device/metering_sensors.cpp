@@ -1,5 +1,6 @@
 #include "device/metering_sensors.h"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <stdexcept>
@@ -28,7 +29,8 @@ SensorSpec default_sensor_spec(const MeteringDevice& device, const DeviceLayoutD
   s.large_pocket = {Vec3(-d.large_spoon_depth - 0.01, -0.07, 0.0), Vec3(0.10, 0.07, reach + 0.04)};
   // A seed in the small spoon: its centre above the cup (the potato is larger than the cup, so it sits
   // on the rim, leaning on the large spoon's hollow) and below where a second seed on top would be.
-  s.small_pocket = {Vec3(-0.02, -0.04, d.mount_height - 0.01), Vec3(0.065, 0.04, d.mount_height + 0.07)};
+  s.small_pocket = {Vec3(-0.02, -0.04, d.mount_height - 0.01),
+                    Vec3(std::max(0.065, d.small_spoon_offset + 0.045), 0.04, d.mount_height + 0.07)};
   s.carry_pocket = {Vec3(0.0, -0.07, 0.0), Vec3(device.spacing() - 0.02, 0.07, reach + 0.02)};
 
   const Vec2 c3 = path.sprockets()[0].centre;
@@ -59,10 +61,13 @@ MeteringSensors::MeteringSensors(const MeteringDevice& device, const SensorSpec&
 
 int MeteringSensors::count_in(const World& world, int assembly, const Box3& pocket, std::vector<std::uint64_t>* ids) const {
   const Pose& pose = world.parts()[device_.spoon_parts[assembly]].pose;
+  const Twist twist = device_.spoon_motions[assembly]->twist_at(world.time());
   const ParticleState& p = world.particles();
+  const double limit = spec_.held_relative_speed;
   int n = 0;
   for (std::size_t i = 0; i < p.size(); ++i)
-    if (pocket.contains(pose.to_local(p.position[i]))) {
+    if (pocket.contains(pose.to_local(p.position[i])) &&
+        (limit <= 0.0 || (p.velocity[i] - twist.velocity_at(p.position[i])).norm() < limit)) {
       ++n;
       if (ids) ids->push_back(p.id[i]);
     }

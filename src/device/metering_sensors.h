@@ -45,6 +45,12 @@ struct SensorSpec {
   // Pockets in the assembly's link frame (x travel, z outward): a potato whose centre of mass is inside
   // is held. carry_pocket spans the gap to the assembly ahead, where a seed rides on its back.
   Box3 large_pocket, small_pocket, carry_pocket;
+  // A potato counts as held only if it also moves with the assembly: its speed relative to the spoon's
+  // material point at its centre is below this (m/s). Where the bed reaches the top of the rising run, the
+  // pocket box also holds bed potatoes at rest while the spoon passes them at the chain speed; counting
+  // those made an empty spoon read 1 or 2 "picked" seeds that then "vanished" in bridging (a traced
+  // baseline passage, docs/device.md). Half the paper's chain speed; <= 0 turns the check off.
+  double held_relative_speed = 0.3;
   Box3 activity_zone;   // world, m
   // World box inside the settled bed: mass of the potatoes whose centre is inside / its volume, each
   // sample (bulk density; paper 631.88 kg/m^3). Counting by centres is unbiased for a box many potatoes
@@ -113,6 +119,8 @@ class MeteringSensors {
 
  private:
   void check_stages(const World& world, double previous, double now);
+  // Potatoes whose centre is in `pocket` (the assembly's link frame) and that move with it (see
+  // SensorSpec::held_relative_speed); their ids are appended to `ids` when given.
   int count_in(const World& world, int assembly, const Box3& pocket, std::vector<std::uint64_t>* ids) const;
   void sample(const World& world);
 

@@ -64,16 +64,21 @@
 //     spoons: {count: 12, every_links: 6, first_link: 0, material: NAME (required),
 //              mesh: {file, unit, scale} (optional; default: built from `dimensions`),
 //              dimensions: {small_spoon_diameter, small_spoon_depth, small_spoon_hole, large_spoon_width,
-//                           large_spoon_depth, large_spoon_length, mount_height, end_plate_lip (m),
+//                           large_spoon_depth, large_spoon_length, mount_height, small_spoon_offset,
+//                           end_plate_lip (m),
 //                           resolution}}
 //     forward_speed_ratio: 2.17     machine forward speed / chain speed
 //     layout: {box_width, box_rear, box_top, floor_slope_deg, spoon_clearance, guard_start_deg,
-//              guard_end_deg, separator_rear_drop, separator_front_drop, rack_offset, carrying_width,
+//              guard_end_deg, separator_rear_drop, separator_front_drop, separator_cross_slope_deg,
+//              rack_offset, guide_clearance, guide_reach_margin, guide_rear_drop, guide_top_run_length,
+//              carrying_width,
 //              carrying_clearance, cells}: the dimensions
 //              the default sensor zones assume (device_geometry.h); keep them those of the static meshes
 //     sensors: {sample_interval: 0.2 s, outlet_z: m, ground_z: m, activity_zone: {lo, hi},
 //               clearing_zone: {lo, hi}, bulk_density_zone: {lo, hi}, bounds: {lo, hi},
-//               stages: {collect, bridge, carry, complete} (chain coordinates, m)}
+//               stages: {collect, bridge, carry, complete} (chain coordinates, m),
+//               held_relative_speed: 0.3 m/s (a potato in a pocket counts only if it moves with the
+//               spoon to within this; <= 0: every potato in the pocket counts)}
 //              every key optional (defaults: default_sensor_spec in src/device/metering_sensors.h)
 //   particles:                      list of clumps present at t = 0
 //     - {template: NAME, position: [x, y, z], rotation_deg: {axis, angle}, velocity: m/s, angular_velocity: rad/s}

@@ -73,7 +73,8 @@ void read_chain(const Field& f, ChainSpec& c) {
 
 void read_spoon_dims(const Field& f, SpoonAssemblyDims& d) {
   f.allow_only({"small_spoon_diameter", "small_spoon_depth", "small_spoon_hole", "large_spoon_width",
-                "large_spoon_depth", "large_spoon_length", "mount_height", "end_plate_lip", "resolution"});
+                "large_spoon_depth", "large_spoon_length", "mount_height", "small_spoon_offset", "end_plate_lip",
+                "resolution"});
   if (const auto v = f.get("small_spoon_diameter")) d.small_spoon_diameter = v->positive();
   if (const auto v = f.get("small_spoon_depth")) d.small_spoon_depth = v->positive();
   if (const auto v = f.get("small_spoon_hole")) d.small_spoon_hole = v->non_negative();
@@ -81,13 +82,16 @@ void read_spoon_dims(const Field& f, SpoonAssemblyDims& d) {
   if (const auto v = f.get("large_spoon_depth")) d.large_spoon_depth = v->positive();
   if (const auto v = f.get("large_spoon_length")) d.large_spoon_length = v->positive();
   if (const auto v = f.get("mount_height")) d.mount_height = v->positive();
+  if (const auto v = f.get("small_spoon_offset")) d.small_spoon_offset = v->number();
   if (const auto v = f.get("end_plate_lip")) d.end_plate_lip = v->non_negative();
   if (const auto v = f.get("resolution")) d.resolution = read_count(*v, 6, 512, "a whole number in [6, 512]");
 }
 
 void read_layout(const Field& f, DeviceLayoutDims& d) {
   f.allow_only({"box_width", "box_rear", "box_top", "floor_slope_deg", "spoon_clearance", "guard_start_deg",
-                "guard_end_deg", "separator_rear_drop", "separator_front_drop", "rack_offset", "carrying_width",
+                "guard_end_deg", "separator_rear_drop", "separator_front_drop", "separator_cross_slope_deg", "rack_offset",
+                "guide_clearance", "guide_reach_margin", "guide_rear_drop", "guide_top_run_length",
+                "carrying_width",
                 "carrying_clearance", "cells"});
   if (const auto v = f.get("box_width")) d.box_width = v->positive();
   if (const auto v = f.get("box_rear")) d.box_rear = v->number();
@@ -98,6 +102,11 @@ void read_layout(const Field& f, DeviceLayoutDims& d) {
   if (const auto v = f.get("guard_end_deg")) d.guard_end_deg = v->number();
   if (const auto v = f.get("separator_rear_drop")) d.separator_rear_drop = v->number();
   if (const auto v = f.get("separator_front_drop")) d.separator_front_drop = v->number();
+  if (const auto v = f.get("separator_cross_slope_deg")) d.separator_cross_slope_deg = v->number();
+  if (const auto v = f.get("guide_clearance")) d.guide_clearance = v->positive();
+  if (const auto v = f.get("guide_reach_margin")) d.guide_reach_margin = v->non_negative();
+  if (const auto v = f.get("guide_rear_drop")) d.guide_rear_drop = v->non_negative();
+  if (const auto v = f.get("guide_top_run_length")) d.guide_top_run_length = v->non_negative();
   if (const auto v = f.get("rack_offset")) d.rack_offset = v->non_negative();
   if (const auto v = f.get("carrying_width")) d.carrying_width = v->positive();
   if (const auto v = f.get("carrying_clearance")) d.carrying_clearance = v->positive();
@@ -106,8 +115,9 @@ void read_layout(const Field& f, DeviceLayoutDims& d) {
 
 void read_sensors(const Field& f, SensorSpec& s) {
   f.allow_only({"sample_interval", "outlet_z", "ground_z", "activity_zone", "bulk_density_zone", "clearing_zone",
-                "bounds", "stages"});
+                "bounds", "stages", "held_relative_speed"});
   if (const auto v = f.get("sample_interval")) s.sample_interval = v->positive();
+  if (const auto v = f.get("held_relative_speed")) s.held_relative_speed = v->number();
   if (const auto v = f.get("outlet_z")) s.outlet_z = v->number();
   if (const auto v = f.get("ground_z")) s.ground_z = v->number();
   if (const auto v = f.get("activity_zone")) s.activity_zone = read_box3(*v);
