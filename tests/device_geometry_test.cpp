@@ -22,6 +22,16 @@ double min_distance(const Vec3& p, const TriangleMesh& mesh) {
   return best;
 }
 
+// The default device (metering_device.h): its chain and spoons, and the static meshes for a layout.
+struct DefaultDevice {
+  Model model;
+  DeviceSpec spec;
+  MeteringDevice device = add_metering_device(spec, model);
+  DeviceMeshes meshes(const DeviceLayoutDims& dims) const {
+    return device_meshes(*device.path, spec.spoons.dims, dims, "III", "I", "II");
+  }
+};
+
 TEST(SpoonAssembly, HasThePapersDimensions) {
   const SpoonAssemblyDims d;
   const TriangleMesh mesh = spoon_assembly_mesh(d);
@@ -134,13 +144,12 @@ TEST(MeteringDevice, SpoonsNeverTouchTheStaticParts) {
 // tan(cross slope) to each side wall, and the rising rack's top follows it (no step where seeds roll off
 // its rear edge). The default is a flat plate (cross slope 0).
 TEST(MeteringDevice, SeparatorIsARidgeFallingToTheSides) {
-  Model model;
-  const DeviceSpec spec;
-  const MeteringDevice device = add_metering_device(spec, model);
+  const DefaultDevice d;
+  const MeteringDevice& device = d.device;
   DeviceLayoutDims dims;
   EXPECT_EQ(dims.separator_cross_slope_deg, 0.0);
   dims.separator_cross_slope_deg = 25.0;
-  const DeviceMeshes meshes = device_meshes(*device.path, spec.spoons.dims, dims, "III", "I", "II");
+  const DeviceMeshes meshes = d.meshes(dims);
   const double half = 0.5 * dims.box_width;
   double ridge_lo = 1e9, side_lo = 1e9, ridge_hi = -1e9, side_hi = -1e9;
   for (const Vec3& v : meshes.seed_separator.vertices) {
@@ -165,42 +174,39 @@ TEST(MeteringDevice, SeparatorIsARidgeFallingToTheSides) {
   EXPECT_NEAR(rack_side, side_lo, 1e-9);
   DeviceLayoutDims steep = dims;
   steep.separator_cross_slope_deg = 70.0;
-  EXPECT_THROW(device_meshes(*device.path, spec.spoons.dims, steep, "III", "I", "II"), std::invalid_argument);
+  EXPECT_THROW(d.meshes(steep), std::invalid_argument);
 }
 
 // The spoon guides flank the spoons (12 mm outside the large spoon's rims) from 0.10 m below sprocket I's
 // centre on the rising run, round the sprocket, to 50 mm along the top run, and reach past the spoons.
 TEST(MeteringDevice, SpoonGuidesFlankTheSpoonsRoundSprocketI) {
-  Model model;
-  const DeviceSpec spec;
-  const MeteringDevice device = add_metering_device(spec, model);
+  const DefaultDevice d;
   const DeviceLayoutDims dims;
-  const DeviceMeshes meshes = device_meshes(*device.path, spec.spoons.dims, dims, "III", "I", "II");
-  ASSERT_FALSE(meshes.spoon_guides.vertices.empty());
-  const Vec2 c1 = device.path->sprockets()[1].centre;
+  const TriangleMesh guides = d.meshes(dims).spoon_guides;
+  ASSERT_FALSE(guides.vertices.empty());
+  const Vec2 c1 = d.device.path->sprockets()[1].centre;
   double z_lo = 1e9, reach = 0.0;
-  for (const Vec3& v : meshes.spoon_guides.vertices) {
+  for (const Vec3& v : guides.vertices) {
     EXPECT_NEAR(std::abs(v.y()), 0.0295 + 0.012, 1e-12);
     z_lo = std::min(z_lo, v.z());
     reach = std::max(reach, std::hypot(v.x() - c1.x(), v.z() - c1.y()));
   }
   // The inner edge starts guide_rear_drop below the centre (walked back in 1 mm steps of chain); the outer
   // edge, along the rising run's outward normal, may lie lower since that run leans back.
-  const double outer = spoon_outward_reach(spec.spoons.dims) + dims.guide_reach_margin;
+  const double outer = spoon_outward_reach(d.spec.spoons.dims) + dims.guide_reach_margin;
   EXPECT_LT(z_lo, c1.y() - dims.guide_rear_drop + 0.002);
   EXPECT_GT(z_lo, c1.y() - dims.guide_rear_drop - outer);
-  EXPECT_GT(reach, device.path->pitch_radius(1) + spoon_outward_reach(spec.spoons.dims));
+  EXPECT_GT(reach, d.device.path->pitch_radius(1) + spoon_outward_reach(d.spec.spoons.dims));
   DeviceLayoutDims bad = dims;
   bad.guide_clearance = 0.0;
-  EXPECT_THROW(device_meshes(*device.path, spec.spoons.dims, bad, "III", "I", "II"), std::invalid_argument);
+  EXPECT_THROW(d.meshes(bad), std::invalid_argument);
 }
 
 TEST(MeteringDevice, SeedBoxFloorMeetsTheGuardWithoutAGap) {
-  Model model;
-  const DeviceSpec spec;
-  const MeteringDevice device = add_metering_device(spec, model);
+  const DefaultDevice d;
+  const MeteringDevice& device = d.device;
   const DeviceLayoutDims dims;
-  const DeviceMeshes meshes = device_meshes(*device.path, spec.spoons.dims, dims, "III", "I", "II");
+  const DeviceMeshes meshes = d.meshes(dims);
   // The guard's rear edge (its first row of vertices) lies on the floor panel.
   TriangleMesh floor_and_walls = meshes.seed_box;
   const Vec3 c3(device.path->sprockets()[0].centre.x(), 0.0, device.path->sprockets()[0].centre.y());
