@@ -4,7 +4,6 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <filesystem>
 
 #include "render/camera.h"
@@ -63,18 +62,18 @@ TEST(RenderPreview, TheParticleAtItsPixelAndNothingRuns) {
   EXPECT_EQ(read_png((dir / "cli" / "preview.png").string()).height, 48);
 }
 
-TEST(RenderPreview, BaselineSceneWithItsSensorZonesInSeconds) {
+// How long a preview takes is a benchmark, not a test (README: about 0.8 s for the baseline here); a wall
+// time limit failed under the sanitizers on a loaded machine.
+TEST(RenderPreview, BaselineSceneWithItsSensorZones) {
   const std::filesystem::path dir = temp_dir();
   RenderRequest r;
   r.out_dir = dir.string();
   r.camera = "eye=-0.3,-3,0.6;target=-0.3,0,0.6;ortho=1.3";
   r.width = 480;
   r.height = 360;
-  const auto start = std::chrono::steady_clock::now();
   std::string line;
   const PreviewResult out = render_preview(std::string(SPUDSIM_SOURCE_DIR) + "/scenes/paper/baseline.yaml", r,
                                            [&](const std::string& l) { line = l; });
-  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 5.0);
   EXPECT_THAT(line, HasSubstr("16 parts"));
   EXPECT_THAT(line, HasSubstr("3 zones"));
   EXPECT_EQ(out.parts, 16u);   // 4 static parts and the 12 spoons
