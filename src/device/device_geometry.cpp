@@ -46,7 +46,6 @@ int sprocket_index(const ChainPath& path, const std::string& name) {
   throw std::invalid_argument("device: no sprocket named '" + name + "'");
 }
 
-
 // The spoon guides: for each side, a strip in the plane y = +-(half the large spoon's width + clearance)
 // between the chain's path and guide_reach_margin beyond the spoons' reach, sampled along the path.
 TriangleMesh spoon_guides_mesh(const ChainPath& path, const SpoonAssemblyDims& spoon, const DeviceLayoutDims& d,
@@ -110,7 +109,7 @@ TriangleMesh spoon_assembly_mesh(const SpoonAssemblyDims& d) {
                 centre_z - rs * std::cos(theta));
   }));
   // Large spoon: a cylindrical trough along z from the small spoon's rim outward, hollow towards +x
-  // (the direction of travel), its rim edges in the plane x = 0 through the small spoon's centre.
+  // (the direction of travel), its rim edges in the plane x = 0, small_spoon_offset behind the cup's centre.
   const double rl = segment_radius(d.large_spoon_width, d.large_spoon_depth);
   const double axis_x = rl - d.large_spoon_depth;
   const double psi_rim = std::asin(0.5 * d.large_spoon_width / rl);
@@ -195,9 +194,9 @@ DeviceMeshes device_meshes(const ChainPath& path, const SpoonAssemblyDims& spoon
   const Vec2 back_top = fall.a + d.rack_offset * fall_out, back_foot = fall.b + d.rack_offset * fall_out;
   append_mesh(out.chain_rack, quad_mesh(in_plane(back_top, -cw), in_plane(back_foot, -cw), in_plane(back_foot, cw),
                                         in_plane(back_top, cw), n, 4 * n));
-  // Seed separator: inside the loop, from the rising rack's top forward and up to the falling rack, a
-  // ridge along the chain's plane, so seeds that fall off the spoons roll back and to the side, past the
-  // rising spoons, into the seed box.
+  // Seed separator: inside the loop, from the rising rack's top forward and up to the falling rack, so
+  // seeds that fall off the spoons slide back into the seed box; with a cross slope, a ridge along the
+  // chain's plane that also sends them to the sides.
   const double front_z = path.sprockets()[ii].centre.y() - d.separator_front_drop;
   const Vec2 separator_front = back_top + (front_z - back_top.y()) / fall_dir.y() * fall_dir;
   if (!(front_z > rack_top.y()) || !(front_z < back_top.y()))

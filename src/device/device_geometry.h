@@ -79,8 +79,9 @@ struct DeviceLayoutDims {
   // from guide_rear_drop below sprocket I's centre on the rising run, round sprocket I, to
   // guide_top_run_length along the top run. A seed lying on the large spoon rests on its two rims (it is
   // wider than the 59 mm trough) and, without them, rolls off sideways over sprocket I in 8 of 40
-  // single-seed passages with random orientations (the bridging bench in docs/device.md; 1 in 40 with
-  // them). They end on the top run, so that extra seeds can still fall off there (clearing).
+  // single-seed passages with random orientations (the bridging bench in docs/device.md; none of 40 with
+  // them). They end on the top run, so that extra seeds can still fall off there (clearing). Not in the
+  // baseline: their entry pinches potatoes lying across the spoon (docs/device.md).
   double guide_clearance = 0.012;       // m
   double guide_reach_margin = 0.03;     // m
   double guide_rear_drop = 0.10;        // m
