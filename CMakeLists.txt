@@ -69,6 +69,13 @@ target_link_libraries(spudsim_render PUBLIC spudsim_lib PkgConfig::OSMESA PNG::P
 file(GLOB SPUDSIM_APP_SOURCES CONFIGURE_DEPENDS src/app/*.cpp)
 add_executable(spudsim ${SPUDSIM_APP_SOURCES})
 target_link_libraries(spudsim PRIVATE spudsim_lib spudsim_render)
+# Optional: Open MPI spreads an ensemble's runs over machines (src/app/mpi_ranks.h). Only the executable
+# links it, and only under an MPI launcher does it call MPI_Init; without it spudsim builds and runs alike.
+find_package(MPI COMPONENTS C QUIET)
+if(MPI_C_FOUND)
+  target_link_libraries(spudsim PRIVATE MPI::MPI_C)
+  target_compile_definitions(spudsim PRIVATE SPUDSIM_HAVE_MPI=1)
+endif()
 
 file(GLOB SPUDSIM_BENCH_SOURCES CONFIGURE_DEPENDS bench/*.cpp)
 if(SPUDSIM_BENCH_SOURCES)
@@ -85,6 +92,9 @@ if(SPUDSIM_BUILD_TESTS AND CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
   target_compile_definitions(spudsim_tests PRIVATE SPUDSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   # The sweep test runs the real executable as its child processes.
   target_compile_definitions(spudsim_tests PRIVATE SPUDSIM_EXECUTABLE="$<TARGET_FILE:spudsim>")
+  if(MPI_C_FOUND AND MPIEXEC_EXECUTABLE)   # tests/mpi_ranks_test.cpp runs the executable under it
+    target_compile_definitions(spudsim_tests PRIVATE SPUDSIM_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+  endif()
   add_dependencies(spudsim_tests spudsim)
   include(GoogleTest)
   gtest_discover_tests(spudsim_tests DISCOVERY_TIMEOUT 60)

@@ -9,6 +9,7 @@
 #include <CLI/CLI.hpp>
 
 #include "app/commands.h"
+#include "app/mpi_ranks.h"
 #include "app/stop_signal.h"
 #include "experiments/calibration/calibration_suite.h"
 #include "experiments/calibration/drop_calibration.h"
@@ -94,6 +95,7 @@ namespace {
 SweepRunOptions progress_options() {
   SweepRunOptions options;
   options.stop = &g_stop_signal;
+  spread_over_ranks(options);   // under mpirun: this rank's share of the runs (app/mpi_ranks.h)
   options.on_end = [](const SweepJob& job, const JobResult& r, std::size_t ended, std::size_t all) {
     std::cout << "[" << ended << "/" << all << "] " << job.value << " seed " << job.seed << ": " << to_string(r.status)
               << " in " << r.wall_seconds << " s" << std::endl;

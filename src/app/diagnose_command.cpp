@@ -9,6 +9,7 @@
 #include <CLI/CLI.hpp>
 
 #include "app/commands.h"
+#include "app/mpi_ranks.h"
 #include "app/stop_signal.h"
 #include "experiments/diagnosis/diagnosis_run.h"
 #include "experiments/diagnosis/effect_library.h"
@@ -92,6 +93,7 @@ int diagnose_command(const DiagnoseArguments& args) {
             << " conditions), " << effective_jobs(spec.jobs) << " at a time, into " << spec.out_dir << "/" << std::endl;
   SweepRunOptions options;
   options.stop = &g_stop_signal;
+  spread_over_ranks(options);   // under mpirun: this rank's share of the runs (app/mpi_ranks.h)
   options.on_end = [](const SweepJob& job, const JobResult& r, std::size_t ended, std::size_t all) {
     const int width = 30, filled = int(width * ended / all);
     std::printf("[%s%s] %zu/%zu  %s seed %llu: %s in %.1f s\n", std::string(std::size_t(filled), '#').c_str(),
@@ -103,7 +105,7 @@ int diagnose_command(const DiagnoseArguments& args) {
   try {
     std::vector<SweepJob> jobs;
     for (const DiagnosisJob& j : plan) jobs.push_back(j.job);
-    const std::vector<JobResult> results = execute_jobs(spec.scene, jobs, spec.jobs, options);
+    const std::vector<JobResult> results = run_jobs(spec.scene, jobs, spec.jobs, options);
     Diagnosis d = analyse_diagnosis(spec, measured, plan, results);
     for (const JobResult& r : results) d.stopped = d.stopped || r.status == JobStatus::kInterrupted || r.status == JobStatus::kNotRun;
     const std::vector<std::string> reports = write_diagnosis_report(spec, measured, d);

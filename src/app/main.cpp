@@ -1,8 +1,11 @@
 // spudsim command line: `spudsim run SCENE [...]`, `spudsim sweep SCENE --param KEY --values ...`,
 // `spudsim export RESULTS.h5 --out DIR`, `spudsim verify` and `spudsim generate-models`.
+#include <iostream>
+
 #include <CLI/CLI.hpp>
 
 #include "app/commands.h"
+#include "app/mpi_ranks.h"
 #include "io/version.h"
 
 int main(int argc, char** argv) {
@@ -74,17 +77,31 @@ int main(int argc, char** argv) {
   CLI::App* synthetic = spudsim::add_synthetic_bench_subcommand(app, synthetic_args);
 
   CLI11_PARSE(app, argc, argv);
-  if (generate->parsed()) return spudsim::generate_models_command(models_out);
-  if (run->parsed()) return spudsim::run_command(run_args);
-  if (sweep->parsed()) return spudsim::sweep_command(sweep_args);
-  if (export_->parsed()) return spudsim::export_command(export_args);
-  if (zone->parsed()) return spudsim::zone_command(zone_args);
-  if (render->parsed()) return spudsim::render_command(render_args);
-  if (plot->parsed()) return spudsim::plot_command(plot_args);
-  if (calibrate->parsed())
-    return spudsim::calibrate_command(calibrate_args, calibrate->get_subcommands().at(0)->get_name());
-  if (synthetic->parsed()) return spudsim::synthetic_bench_command(synthetic_args);
-  if (diagnose->parsed()) return spudsim::diagnose_command(diagnose_args);
-  if (verify->parsed()) return spudsim::verify_command();
-  return 1;
+  // Under mpirun, the ensemble commands spread their runs over the ranks (app/mpi_ranks.h).
+  const bool ensemble = sweep->parsed() || calibrate->parsed() || synthetic->parsed() || diagnose->parsed();
+  spudsim::MpiRanks ranks(ensemble);
+  if (!ranks.refusal().empty()) {
+    std::cerr << "error: " << ranks.refusal() << "\n";
+    return 2;
+  }
+  const auto dispatch = [&]() -> int {
+    if (generate->parsed()) return spudsim::generate_models_command(models_out);
+    if (run->parsed()) return spudsim::run_command(run_args);
+    if (sweep->parsed()) return spudsim::sweep_command(sweep_args);
+    if (export_->parsed()) return spudsim::export_command(export_args);
+    if (zone->parsed()) return spudsim::zone_command(zone_args);
+    if (render->parsed()) return spudsim::render_command(render_args);
+    if (plot->parsed()) return spudsim::plot_command(plot_args);
+    if (calibrate->parsed())
+      return spudsim::calibrate_command(calibrate_args, calibrate->get_subcommands().at(0)->get_name());
+    if (synthetic->parsed()) return spudsim::synthetic_bench_command(synthetic_args);
+    if (diagnose->parsed()) return spudsim::diagnose_command(diagnose_args);
+    if (verify->parsed()) return spudsim::verify_command();
+    return 1;
+  };
+  try {
+    return ranks.finish(dispatch());
+  } catch (const spudsim::RankShareSent&) {   // a rank > 0 sent its share of the runs to rank 0
+    return ranks.finish(0);
+  }
 }

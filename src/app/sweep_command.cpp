@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "app/commands.h"
+#include "app/mpi_ranks.h"
 #include "app/stop_signal.h"
 #include "experiments/sweep.h"
 #include "experiments/sweep_anova.h"
@@ -95,6 +96,7 @@ int sweep_command(const SweepArguments& args) {
 
   SweepRunOptions options;
   options.stop = &g_stop_signal;
+  spread_over_ranks(options);   // under mpirun: this rank's share of the runs (app/mpi_ranks.h)
   options.on_end = [&](const SweepJob& job, const JobResult& r, std::size_t ended, std::size_t all) {
     std::cout << "[" << ended << "/" << all << "] " << job_name(leaf, job) << ": " << outcome_text(r, job.log_path)
               << std::endl;

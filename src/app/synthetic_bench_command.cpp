@@ -9,6 +9,7 @@
 #include <CLI/CLI.hpp>
 
 #include "app/commands.h"
+#include "app/mpi_ranks.h"
 #include "app/stop_signal.h"
 #include "experiments/diagnosis/synthetic_bench.h"
 
@@ -71,6 +72,7 @@ int synthetic_bench_command(const SyntheticBenchArguments& args) {
   }
   SweepRunOptions options;
   options.stop = &g_stop_signal;
+  spread_over_ranks(options);   // under mpirun: this rank's share of the runs (app/mpi_ranks.h)
   options.on_end = [](const SweepJob& job, const JobResult& r, std::size_t ended, std::size_t all) {
     std::printf("[%zu/%zu] %s run %d: %s in %.1f s\n", ended, all, job.value.c_str(), job.replicate + 1,
                 to_string(r.status), r.wall_seconds);

@@ -411,11 +411,23 @@ void write_sweep_json(const std::string& path, const SweepSpec& spec, const std:
   check_written(out, path);
 }
 
+std::vector<JobResult> run_jobs(const std::string& scene, const std::vector<SweepJob>& plan, int jobs,
+                                const SweepRunOptions& options) {
+  if (!options.executor) return execute_jobs(scene, plan, jobs, options);
+  SweepRunOptions local = options;
+  local.executor = nullptr;
+  std::vector<JobResult> results = options.executor(scene, plan, jobs, local);
+  if (results.size() != plan.size())
+    throw std::logic_error("sweep: the executor returned " + std::to_string(results.size()) + " results for " +
+                           std::to_string(plan.size()) + " jobs");
+  return results;
+}
+
 SweepOutcome run_sweep(const SweepSpec& spec, const SweepRunOptions& options) {
   SweepOutcome outcome;
   outcome.plan = plan_sweep(spec);
   fs::create_directories(spec.out_dir);
-  const std::vector<JobResult> results = execute_jobs(spec.scene, outcome.plan, spec.jobs, options);
+  const std::vector<JobResult> results = run_jobs(spec.scene, outcome.plan, spec.jobs, options);
   outcome.records = gather_sweep(spec, outcome.plan, results);
   outcome.stopped = options.stop != nullptr && *options.stop != 0;
   for (const JobResult& r : results)

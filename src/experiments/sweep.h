@@ -7,6 +7,8 @@
 //                   throws SceneError (naming the key) before anything runs
 //   execute_jobs    the child processes; a failed job does not stop the others; a stop request (Ctrl-C)
 //                   is forwarded to the running children, which are waited for, and no new job starts
+//   run_jobs        execute_jobs, or the options' executor when one is set (app/mpi_ranks.h spreads the
+//                   plan over MPI ranks with it); every ensemble (sweep, calibration, diagnosis) runs through it
 //   gather_sweep    each job's outcome and the top-level numbers of its summary.json
 //   write_sweep_csv / write_sweep_json   out_dir/sweep.csv and out_dir/sweep.json
 //   run_sweep       all of the above except validation
@@ -70,6 +72,12 @@ struct JobResult {
   std::string error;           // why it could not start (posix_spawn, log file), empty otherwise
 };
 
+struct SweepRunOptions;
+// Runs a plan and returns one result per job, in plan order, as execute_jobs does; it may run the jobs
+// anywhere, as long as each job's files end up in its out_dir.
+using JobExecutor = std::function<std::vector<JobResult>(const std::string& scene, const std::vector<SweepJob>& plan,
+                                                               int jobs, const SweepRunOptions& options)>;
+
 struct SweepRunOptions {
   std::string executable;   // the spudsim to run; empty: this process's own (/proc/self/exe)
   // Polled while children run: non-zero (a signal number) means stop: the signal (SIGINT for values that
@@ -80,6 +88,8 @@ struct SweepRunOptions {
   std::function<void(const SweepJob&)> on_start;
   // After each job ends: the job, its result, how many have ended (1-based) and the plan's size.
   std::function<void(const SweepJob&, const JobResult&, std::size_t ended, std::size_t total)> on_end;
+  // Empty: run_jobs runs the plan here (execute_jobs). The executor gets these options with this field empty.
+  JobExecutor executor;
 };
 
 // The child's argument vector: executable run SCENE --quiet --out DIR --set O1 --set O2 ...
@@ -92,6 +102,10 @@ int effective_jobs(int jobs);
 // log_path (its folder is created). Returns one result per job, in plan order.
 std::vector<JobResult> execute_jobs(const std::string& scene, const std::vector<SweepJob>& plan, int jobs,
                                     const SweepRunOptions& options);
+
+// options.executor(scene, plan, jobs, options without it) when set, else execute_jobs.
+std::vector<JobResult> run_jobs(const std::string& scene, const std::vector<SweepJob>& plan, int jobs,
+                                const SweepRunOptions& options);
 
 // One row of sweep.csv / one entry of sweep.json.
 struct SweepRecord {

@@ -276,7 +276,7 @@ Diagnosis run_diagnosis(const DiagnosisSpec& spec, const Measurements& measured,
   const std::vector<DiagnosisJob> plan = plan_diagnosis(spec, measured);
   std::vector<SweepJob> jobs;
   for (const DiagnosisJob& j : plan) jobs.push_back(j.job);
-  const std::vector<JobResult> results = execute_jobs(spec.scene, jobs, spec.jobs, options);
+  const std::vector<JobResult> results = run_jobs(spec.scene, jobs, spec.jobs, options);
   Diagnosis d = analyse_diagnosis(spec, measured, plan, results);
   d.stopped = std::any_of(results.begin(), results.end(),
                           [](const JobResult& r) { return r.status == JobStatus::kInterrupted || r.status == JobStatus::kNotRun; });
@@ -372,8 +372,10 @@ std::vector<std::string> write_diagnosis_report(const DiagnosisSpec& spec, const
     jc["verdict_kind"] = int(r.kind);
     jc["named"] = r.named;
     jc["alternative"] = r.alternative;
-    jc["global"] = {{"statistic", r.global.statistic}, {"df", r.global.df}, {"p", r.global.p_value},
+    jc["global"] = {{"outlet_statistic", r.global.statistic}, {"outlet_df", r.global.df}, {"p", r.global.p_value},
                     {"dispersion", r.global.dispersion}, {"significant", r.global.significant},
+                    {"outlet_p", r.global.outlet_p_value}, {"stage_counts", r.global.stage_counts},
+                    {"combined_statistic", r.global.combined_statistic}, {"combined_df", r.global.combined_df},
                     {"detectable_missing_gap", r.global.detectable_missing_gap},
                     {"detectable_multiple_gap", r.global.detectable_multiple_gap}, {"summary", r.global.summary}};
     jc["localisation"] = {{"summary", c.localisation.summary}, {"located", c.localisation.located}};

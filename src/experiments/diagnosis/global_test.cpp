@@ -1,5 +1,6 @@
 #include "experiments/diagnosis/global_test.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
@@ -9,12 +10,6 @@
 
 namespace spudsim {
 namespace {
-
-std::vector<CountTable> outlet_tables(const std::vector<RunCounts>& runs) {
-  std::vector<CountTable> t;
-  for (const RunCounts& r : runs) t.push_back(span_table(r, kStart, kOutletStage));
-  return t;
-}
 
 std::string percent(double fraction) {
   char b[32];
@@ -39,30 +34,42 @@ GlobalTestResult global_test(const std::vector<RunCounts>& bench, const std::vec
   r.bench_rates = outlet_rates(r.bench);
   r.simulation_rates = outlet_rates(r.simulation);
 
-  const std::vector<CountTable> tb = outlet_tables(bench), ts = outlet_tables(simulation);
-  DispersionEstimate d = between_run_dispersion(tb);
-  d += between_run_dispersion(ts);
-  r.dispersion_df = d.df;
-  r.dispersion_estimated = d.df > 0;
-  r.dispersion = d.phi(o.assumed_dispersion);
-  if (!(r.dispersion > 0.0)) r.dispersion = 1e-12;   // runs identical to their pooled proportions
+  const SpanTestResult outlet = test_span(bench, simulation, kStart, kOutletStage, o.assumed_dispersion);
+  const int dispersion_df = outlet.dispersion_df;
+  r.dispersion_df = dispersion_df;
+  r.dispersion_estimated = dispersion_df > 0;
+  r.dispersion = outlet.dispersion;
+  r.deviance = outlet.deviance;
+  r.df = outlet.df;
+  r.statistic = outlet.statistic;
+  r.outlet_p_value = outlet.p_value;
+  r.p_value = outlet.p_value;
 
-  CountTable pb(1, kOutletCategories), ps(1, kOutletCategories);
-  for (const CountTable& t : tb) pb += t;
-  for (const CountTable& t : ts) ps += t;
-  const GroupDeviance g = two_group_deviance(pb, ps);
-  r.deviance = g.g2;
-  r.df = g.df;
-  const QuasiTest q = quasi_test(g.g2, g.df, r.dispersion, d.df);
-  r.statistic = q.statistic;
-  r.p_value = q.p_value;
-  r.significant = q.p_value < o.alpha;
+  const std::vector<int> observed = observed_stages(bench);
+  r.stage_counts = observed.size() > 1;
+  if (r.stage_counts) {
+    const std::vector<int> simulated = observed_stages(simulation);
+    int from = kStart;
+    for (const int to : observed) {
+      if (std::find(simulated.begin(), simulated.end(), to) == simulated.end())
+        throw std::invalid_argument(std::string("global test: the bench observes ") + stage_name(to) +
+                                    " on every passage, the simulation does not");
+      r.spans.push_back(test_span(bench, simulation, from, to, o.assumed_dispersion));
+      if (r.spans.back().df > 0) {
+        r.combined_statistic += -2.0 * std::log(std::max(r.spans.back().p_value, 1e-300));
+        r.combined_df += 2;
+      }
+      from = to;
+    }
+    r.p_value = r.combined_df > 0 ? chi_square_survival(r.combined_statistic, r.combined_df) : 1.0;
+  }
+  r.significant = r.p_value < o.alpha;
 
   // Smallest detectable gap, for the full 2-df test: noncentral F when the dispersion is estimated.
   const int df1 = 2;
   double lambda = 0.0;
-  if (d.df > 0) {
-    lambda = noncentrality_for_power(f_critical(o.alpha, df1, d.df), df1, o.power, d.df);
+  if (dispersion_df > 0) {
+    lambda = noncentrality_for_power(f_critical(o.alpha, df1, dispersion_df), df1, o.power, dispersion_df);
   } else {   // chi^2 critical value by bisection on the survival
     double lo = 0.0, hi = 100.0;
     for (int i = 0; i < 200; ++i) {
@@ -82,15 +89,26 @@ GlobalTestResult global_test(const std::vector<RunCounts>& bench, const std::vec
   r.detectable_multiple_gap = std::sqrt(lambda * r.dispersion / (neff * (1.0 / p2 + 1.0 / p1)));
 
   char line[512];
-  std::snprintf(line, sizeof line, "M1 %s (bench) vs %s (simulation), multiples %s vs %s: %s %s = %.3g on (%d, %d) df, p = %.3g, dispersion %.3g%s",
-                percent(r.bench_rates.missing).c_str(), percent(r.simulation_rates.missing).c_str(),
-                percent(r.bench_rates.multiple).c_str(), percent(r.simulation_rates.multiple).c_str(),
-                r.significant ? "significant gap:" : "no significant gap:", d.df > 0 ? "F" : "chi^2", r.statistic, r.df,
-                d.df, r.p_value, r.dispersion, d.df > 0 ? "" : " (assumed: one run per group)");
-  r.summary = line;
+  const char* verdict = r.significant ? "significant gap:" : "no significant gap:";
+  const std::string rates = "M1 " + percent(r.bench_rates.missing) + " (bench) vs " + percent(r.simulation_rates.missing) +
+                            " (simulation), multiples " + percent(r.bench_rates.multiple) + " vs " +
+                            percent(r.simulation_rates.multiple);
+  std::snprintf(line, sizeof line, "%s %s = %.3g on (%d, %d) df, p = %.3g, dispersion %.3g%s",
+                r.stage_counts ? "the outlet alone:" : verdict, dispersion_df > 0 ? "F" : "chi^2", r.statistic, r.df,
+                dispersion_df, r.outlet_p_value, r.dispersion, dispersion_df > 0 ? "" : " (assumed: one run per group)");
+  std::string outlet_text = line;
+  if (r.stage_counts) {
+    std::string names;
+    for (const SpanTestResult& span : r.spans) names += (names.empty() ? "" : ", ") + span.name;
+    std::snprintf(line, sizeof line, "%s over the observed stages (%s): Fisher's X = %.3g on %d df, p = %.3g; ", verdict,
+                  names.c_str(), r.combined_statistic, r.combined_df, r.p_value);
+    outlet_text = line + outlet_text;
+  }
+  r.summary = rates + ": " + outlet_text;
   if (!r.significant)
     r.summary += "; the smallest gap detectable with " + percent(o.power) + " power: " +
-                 percent(r.detectable_missing_gap) + " in M1, " + percent(r.detectable_multiple_gap) + " in the multiple rate";
+                 percent(r.detectable_missing_gap) + " in M1, " + percent(r.detectable_multiple_gap) + " in the multiple rate" +
+                 (r.stage_counts ? " (by the outlet test)" : "");
   return r;
 }
 

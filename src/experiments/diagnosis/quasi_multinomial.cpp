@@ -1,5 +1,6 @@
 #include "experiments/diagnosis/quasi_multinomial.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -54,6 +55,31 @@ GroupDeviance two_group_deviance(const CountTable& a, const CountTable& b) {
   }
   g.g2 = std::max(0.0, g.g2);
   return g;
+}
+
+SpanTestResult test_span(const std::vector<RunCounts>& bench, const std::vector<RunCounts>& simulation, int from,
+                         int to, double assumed_dispersion) {
+  SpanTestResult s;
+  s.from = from;
+  s.to = to;
+  s.name = span_name(from, to);
+  std::vector<CountTable> tb, ts;
+  for (const RunCounts& r : bench) tb.push_back(span_table(r, from, to));
+  for (const RunCounts& r : simulation) ts.push_back(span_table(r, from, to));
+  DispersionEstimate d = between_run_dispersion(tb);
+  d += between_run_dispersion(ts);
+  s.dispersion = std::max(d.phi(assumed_dispersion), 1e-12);   // 1e-12: runs identical to their pooled proportions
+  s.dispersion_df = d.df;
+  CountTable pb(span_rows(from), span_cols(to)), ps(span_rows(from), span_cols(to));
+  for (const CountTable& t : tb) pb += t;
+  for (const CountTable& t : ts) ps += t;
+  const GroupDeviance g = two_group_deviance(pb, ps);
+  s.deviance = g.g2;
+  s.df = g.df;
+  const QuasiTest q = quasi_test(g.g2, g.df, s.dispersion, d.df);
+  s.statistic = q.statistic;
+  s.p_value = q.p_value;
+  return s;
 }
 
 QuasiTest quasi_test(double deviance, int df1, double phi, int df2) {

@@ -6,6 +6,7 @@
 // their group's pooled proportions, so the run, not the spoon, is the unit.
 //
 // Also the chi-square distribution functions the tests need (central and noncentral), standard library only.
+#include <string>
 #include <vector>
 
 #include "experiments/diagnosis/stage_data.h"
@@ -45,6 +46,23 @@ struct QuasiTest {
   int df1 = 0, df2 = 0;
 };
 QuasiTest quasi_test(double deviance, int df1, double phi, int df2);
+
+// Bench vs simulation on one span's table (stage_data.h), conditional on its rows: G^2 of "same row
+// probabilities" (two_group_deviance) over df1, divided by the dispersion phi from the between-run Pearson
+// chi-square of that span's tables in both groups (df2; `assumed_dispersion` when df2 = 0).
+struct SpanTestResult {
+  int from = kStart, to = 0;      // the span (stage_data.h)
+  std::string name;               // span_name(from, to)
+  double deviance = 0.0;          // G^2
+  int df = 0;                     // df1
+  double dispersion = 1.0;        // phi of this span's tables
+  int dispersion_df = 0;          // df2
+  double statistic = 0.0, p_value = 1.0;
+  double p_holm = 1.0;            // Holm-adjusted, when several spans are tested (stage_localisation.h)
+  bool significant = false;       // p_holm < alpha
+};
+SpanTestResult test_span(const std::vector<RunCounts>& bench, const std::vector<RunCounts>& simulation, int from,
+                         int to, double assumed_dispersion);
 
 // Chi-square survival P(X > x), df > 0, via the regularized upper incomplete gamma Q(df/2, x/2)
 // (series for x < a + 1, Lentz continued fraction otherwise; Numerical Recipes 3rd ed. 6.2).

@@ -176,26 +176,8 @@ LocalisationResult localise_gap(const std::vector<RunCounts>& bench, const std::
     int from = kStart;
     std::vector<double> p;
     for (const int to : observed) {
-      SpanTestResult s;
-      s.from = from;
-      s.to = to;
-      s.name = span_name(from, to);
-      const auto tb = tables_of(bench, from, to), ts = tables_of(simulation, from, to);
-      DispersionEstimate d = between_run_dispersion(tb);
-      d += between_run_dispersion(ts);
-      s.dispersion = std::max(d.phi(o.assumed_dispersion), 1e-12);
-      s.dispersion_df = d.df;
-      CountTable pb(span_rows(from), span_cols(to)), ps(span_rows(from), span_cols(to));
-      for (const auto& t : tb) pb += t;
-      for (const auto& t : ts) ps += t;
-      const GroupDeviance g = two_group_deviance(pb, ps);
-      s.deviance = g.g2;
-      s.df = g.df;
-      const QuasiTest q = quasi_test(g.g2, g.df, s.dispersion, d.df);
-      s.statistic = q.statistic;
-      s.p_value = q.p_value;
-      p.push_back(q.p_value);
-      result.spans.push_back(s);
+      result.spans.push_back(test_span(bench, simulation, from, to, o.assumed_dispersion));
+      p.push_back(result.spans.back().p_value);
       from = to;
     }
     const std::vector<double> adjusted = holm_adjust(p);

@@ -26,21 +26,10 @@
 #include <string>
 #include <vector>
 
+#include "experiments/diagnosis/quasi_multinomial.h"
 #include "experiments/diagnosis/stage_data.h"
 
 namespace spudsim {
-
-struct SpanTestResult {
-  int from = kStart, to = 0;      // the span (stage_data.h)
-  std::string name;               // span_name(from, to)
-  double deviance = 0.0;          // G^2
-  int df = 0;                     // df1
-  double dispersion = 1.0;        // phi of this span's tables
-  int dispersion_df = 0;          // df2
-  double statistic = 0.0, p_value = 1.0;
-  double p_holm = 1.0;            // Holm-adjusted
-  bool significant = false;       // p_holm < alpha
-};
 
 struct StageExplanation {
   int stage = 0;                  // 0..3, the stage whose kernel alone is changed

@@ -63,7 +63,7 @@ std::vector<SweepJob> plan_synthetic_bench(const SyntheticBenchSpec& spec) {
 
 Measurements generate_synthetic_bench(const SyntheticBenchSpec& spec, const SweepRunOptions& options) {
   const std::vector<SweepJob> plan = plan_synthetic_bench(spec);
-  const std::vector<JobResult> results = execute_jobs(spec.scene, plan, spec.jobs, options);
+  const std::vector<JobResult> results = run_jobs(spec.scene, plan, spec.jobs, options);
   Measurements m;
   m.file = "(synthetic)";
   m.conditions = spec.conditions;

@@ -1,0 +1,127 @@
+// Ensembles across machines (app/mpi_ranks.h), run here as `mpirun -np 2` on one machine: two ranks share a
+// sweep, rank 0 gathers every run into the planned folders, byte for byte what a run on one machine writes,
+// and no scratch folder is left; a command that is not an ensemble is refused under the launcher.
+// Built only where CMake found MPI and its launcher (SPUDSIM_MPIEXEC).
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "test_support.h"
+
+#ifdef SPUDSIM_MPIEXEC
+namespace spudsim {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+
+// Three balls dropped on a steel plate for 0.01 s: each run takes a fraction of a second.
+const char* kTinyScene = R"(materials:
+  builtin: paper_table4
+interactions:
+  - {pair: [potato, steel], restitution: 0.7, static_friction: 0.3, rolling_friction: 0.2}
+templates:
+  ball: {material: potato, spheres: [[0, 0, 0, 0.01]]}
+parts:
+  - {name: plate, material: steel, mesh: {rectangle: {size: [0.2, 0.2]}}}
+particles:
+  - {template: ball, position: [0, 0, 0.0105]}
+  - {template: ball, position: [0.03, 0, 0.02]}
+  - {template: ball, position: [-0.03, 0, 0.015], velocity: [0, 0, -0.2]}
+simulation:
+  dt: 1.0e-4
+  duration: 0.01
+  output_interval: 0.005
+)";
+
+std::string read_text(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+struct Shell {
+  int status = -1;
+  std::string output;
+};
+
+// Runs `command` with stdout and stderr to a file in `dir`; the exit status and the output.
+Shell shell(const fs::path& dir, const std::string& command) {
+  const fs::path log = dir / "shell.log";
+  const int raw = std::system((command + " > '" + log.string() + "' 2>&1").c_str());
+  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, read_text(log)};
+}
+
+// The launcher with what it needs in a container: root allowed, more ranks than cores, no leak check of
+// Open MPI's own allocations under the sanitizers, and a scratch TMPDIR the test can inspect.
+std::string mpirun(const fs::path& tmp, int ranks) {
+  return "TMPDIR='" + tmp.string() +
+         "' OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1 "
+         "ASAN_OPTIONS=detect_leaks=0 " SPUDSIM_MPIEXEC " -np " + std::to_string(ranks) + " ";
+}
+
+std::string sweep_arguments(const std::string& scene, const fs::path& out) {
+  return std::string(" sweep '") + scene +
+         "' --param interactions[0].rolling_friction --values 0.01,0.12 --replicates 2 --first-seed 3 --jobs 1 --out '" +
+         out.string() + "'";
+}
+
+TEST(MpiRanks, TwoRanksShareASweepAndRankZeroGathersEveryRunAsOneMachineWritesIt) {
+  const fs::path dir = temp_dir();
+  const fs::path tmp = dir / "tmp";
+  fs::create_directories(tmp);
+  const std::string scene = write_file(dir, "tiny.yaml", kTinyScene);
+
+  const Shell alone = shell(dir, std::string(SPUDSIM_EXECUTABLE) + sweep_arguments(scene, dir / "alone"));
+  ASSERT_EQ(alone.status, 0) << alone.output;
+  const Shell spread = shell(dir, mpirun(tmp, 2) + SPUDSIM_EXECUTABLE + sweep_arguments(scene, dir / "spread"));
+  ASSERT_EQ(spread.status, 0) << spread.output;
+  EXPECT_THAT(spread.output, HasSubstr("rank 1 of 2: ran and sent 2 of 4 runs"));
+  EXPECT_THAT(spread.output, HasSubstr("rank 0 of 2: gathered 2 runs from 1 rank"));
+
+  // Every run, the two that rank 1 ran included (jobs 1 and 3: seed 4 of each value), is in its planned
+  // folder with the same results as on one machine: the same seed gives the same bytes.
+  for (const char* value : {"rolling_friction=0.01", "rolling_friction=0.12"})
+    for (const char* seed : {"seed3", "seed4"}) {
+      SCOPED_TRACE(std::string(value) + "/" + seed);
+      const fs::path a = dir / "alone" / value / seed, b = dir / "spread" / value / seed;
+      ASSERT_TRUE(fs::exists(b / "checkpoint.bin"));
+      EXPECT_EQ(read_text(b / "checkpoint.bin"), read_text(a / "checkpoint.bin"));
+      EXPECT_THAT(read_text(b / "log.txt"), HasSubstr("--set simulation.seed=" + std::string(seed).substr(4)));
+    }
+  const std::string csv = read_text(dir / "spread" / "sweep.csv");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 5);
+  EXPECT_THAT(csv, HasSubstr(",0.12,4,1,ok,0,"));
+  EXPECT_THAT(csv, ::testing::Not(HasSubstr("failed")));
+  // Rank 1's scratch folder is gone.
+  for (const fs::directory_entry& e : fs::directory_iterator(tmp))
+    EXPECT_THAT(e.path().filename().string(), ::testing::Not(HasSubstr("spudsim-rank"))) << e.path();
+}
+
+TEST(MpiRanks, ACommandThatIsNotAnEnsembleIsRefusedUnderTheLauncher) {
+  const fs::path dir = temp_dir();
+  const std::string scene = write_file(dir, "tiny.yaml", kTinyScene);
+  const Shell s = shell(dir, mpirun(dir, 2) + SPUDSIM_EXECUTABLE + " run '" + scene + "' --out '" + (dir / "run").string() + "'");
+  EXPECT_NE(s.status, 0);
+  EXPECT_THAT(s.output, HasSubstr("only sweep, calibrate, diagnose and synthetic-bench spread their runs over ranks"));
+  EXPECT_FALSE(fs::exists(dir / "run" / "results.h5"));
+}
+
+TEST(MpiRanks, BadInputEndsEveryRankWithTheMessage) {
+  const fs::path dir = temp_dir();
+  const std::string scene = write_file(dir, "tiny.yaml", kTinyScene);
+  const Shell s = shell(dir, mpirun(dir, 2) + SPUDSIM_EXECUTABLE + " sweep '" + scene +
+                                 "' --param interactions[0].no_such_key --values 1,2 --out '" + (dir / "s").string() + "'");
+  EXPECT_NE(s.status, 0);
+  EXPECT_THAT(s.output, HasSubstr("no_such_key"));
+}
+
+}  // namespace
+}  // namespace spudsim
+#endif
