@@ -99,6 +99,16 @@ TEST(SweepPlan, TheChildCommandIsRunQuietIntoTheJobFolder) {
                           "simulation.duration=0.02"));
 }
 
+TEST(SweepPlan, ARestartGoesToEveryChild) {
+  SweepSpec spec = spec_3x2("o");
+  spec.restart = "filled.bin";
+  const SweepJob job = plan_sweep(spec)[3];
+  EXPECT_THAT(job_command("/bin/spudsim", "scene.yaml", job),
+              ElementsAre("/bin/spudsim", "run", "scene.yaml", "--quiet", "--out", job.out_dir, "--restart", "filled.bin",
+                          "--set", "interactions[0].rolling_friction=0.06", "--set", "simulation.seed=8", "--set",
+                          "simulation.duration=0.02"));
+}
+
 std::string plan_error(const SweepSpec& spec) {
   try {
     plan_sweep(spec);
@@ -336,6 +346,69 @@ TEST(SweepEndToEnd, TwoValuesTimesTwoSeedsRunInParallelThroughTheExecutable) {
   EXPECT_THAT(csv[1], HasSubstr("interactions[0].rolling_friction,0.01,3,0,ok,0,"));
   EXPECT_THAT(csv[4], HasSubstr("interactions[0].rolling_friction,0.12,4,1,ok,0,"));
   EXPECT_TRUE(fs::exists(outcome.json_path));
+}
+
+// A checkpoint of the tiny scene at its end (0.01 s), written by a real run.
+std::string tiny_checkpoint(const fs::path& dir, const std::string& scene) {
+  const std::string out = (dir / "fill").string();
+  const std::string command = std::string(SPUDSIM_EXECUTABLE) + " run '" + scene + "' --quiet --out '" + out + "' > /dev/null 2>&1";
+  EXPECT_EQ(std::system(command.c_str()), 0);
+  return out + "/checkpoint.bin";
+}
+
+std::string restart_error(const std::string& checkpoint, const std::string& scene, const std::vector<std::string>& overrides,
+                          int replicates) {
+  try {
+    check_restart(checkpoint, load_scene(scene, overrides), "v=1", replicates);
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+TEST(SweepRestart, ACheckpointThatCannotServeTheRunsIsRefusedSayingWhy) {
+  const fs::path dir = temp_dir();
+  const std::string scene = write_file(dir, "tiny.yaml", kTinyScene);
+  const std::string checkpoint = tiny_checkpoint(dir, scene);
+  const std::vector<std::string> longer = {"simulation.duration=0.02", "simulation.restart_jitter=0.01"};
+  EXPECT_EQ(restart_error(checkpoint, scene, longer, 2), "(no error)");
+  // Friction is not part of the checkpoint's state: a sweep over it restarts from one filled box.
+  std::vector<std::string> friction = longer;
+  friction.push_back("interactions[0].static_friction=0.5");
+  EXPECT_EQ(restart_error(checkpoint, scene, friction, 2), "(no error)");
+  std::vector<std::string> other_dt = longer;
+  other_dt.push_back("simulation.dt=5e-5");
+  EXPECT_THAT(restart_error(checkpoint, scene, other_dt, 2), HasSubstr("run v=1: the checkpoint is of another state"));
+  EXPECT_THAT(restart_error(checkpoint, scene, {"simulation.restart_jitter=0.01"}, 2),
+              HasSubstr("simulation.duration 0.010000 s does not go past the checkpoint's time 0.010000 s"));
+  EXPECT_THAT(restart_error(checkpoint, scene, {"simulation.duration=0.02"}, 2),
+              HasSubstr("add --set simulation.restart_jitter=0.01"));
+  EXPECT_EQ(restart_error(checkpoint, scene, {"simulation.duration=0.02"}, 1), "(no error)");   // one run needs no kick
+  EXPECT_THAT(restart_error((dir / "none.bin").string(), scene, longer, 2), HasSubstr((dir / "none.bin").string()));
+}
+
+TEST(SweepRestart, ReplicatesContinueFromTheCheckpointEachWithItsOwnKick) {
+  const fs::path dir = temp_dir();
+  SweepSpec spec;
+  spec.scene = write_file(dir, "tiny.yaml", kTinyScene);
+  spec.restart = tiny_checkpoint(dir, spec.scene);
+  spec.parameter = "interactions[0].rolling_friction";
+  spec.values = {"0.05"};
+  spec.replicates = 2;
+  spec.extra_overrides = {"simulation.duration=0.02", "simulation.restart_jitter=0.05"};
+  spec.out_dir = (dir / "sweep").string();
+  spec.jobs = 2;
+  ASSERT_NO_THROW(validate_sweep(spec));
+  SweepRunOptions options;
+  options.executable = SPUDSIM_EXECUTABLE;
+  const SweepOutcome outcome = run_sweep(spec, options);
+  ASSERT_EQ(outcome.records.size(), 2u);
+  for (const SweepRecord& r : outcome.records) {
+    ASSERT_EQ(r.result.status, JobStatus::kOk) << read_text(r.log_path);
+    EXPECT_THAT(read_text(r.log_path), HasSubstr("restart"));
+  }
+  // Different kicks: the two runs end in different states.
+  EXPECT_NE(read_text(outcome.records[0].out_dir + "/checkpoint.bin"), read_text(outcome.records[1].out_dir + "/checkpoint.bin"));
 }
 
 }  // namespace

@@ -28,6 +28,7 @@ struct SweepArguments {
   int jobs = 0;                         // --jobs J; 0: all cores
   std::string out;                      // --out DIR; empty: out/<scene name>_<parameter leaf>_sweep/
   double anova_start = 1.0;             // --anova-start S (s): activity samples before it are left out of anova.md
+  std::string restart;                  // --restart CHECKPOINT: every run continues from it
 };
 
 struct ExportArguments {
@@ -163,6 +164,7 @@ struct DiagnoseArguments {
   double naming_threshold = 2.0;
   std::string hold_out;                 // --hold-out CONDITION: checked on the others' joint fit
   std::string out;                      // empty: out/<scene name>_diagnosis/
+  std::string restart;                  // --restart CHECKPOINT: every run continues from it
 };
 // Adds `diagnose` (diagnose_command.cpp) to the command line, filling `args`.
 CLI::App* add_diagnose_subcommand(CLI::App& app, DiagnoseArguments& args);
@@ -177,6 +179,7 @@ struct SyntheticBenchArguments {
   bool stages = false;
   std::vector<std::string> overrides;
   int jobs = 0;
+  std::string restart;                  // --restart CHECKPOINT: every run continues from it
 };
 CLI::App* add_synthetic_bench_subcommand(CLI::App& app, SyntheticBenchArguments& args);
 int synthetic_bench_command(const SyntheticBenchArguments& args);

@@ -36,6 +36,7 @@ CLI::App* add_diagnose_subcommand(CLI::App& app, DiagnoseArguments& args) {
   d->add_option("--hold-out", args.hold_out,
                 "a condition left out of the joint magnitude fit, to check that the best effect shrinks its gap");
   d->add_option("--out", args.out, "folder (default out/<scene name>_diagnosis/)");
+  d->add_option("--restart", args.restart, "continue every run from this checkpoint (a filled box; replicates need simulation.restart_jitter > 0)");
   return d;
 }
 
@@ -79,6 +80,7 @@ int diagnose_command(const DiagnoseArguments& args) {
   spec.jobs = args.jobs;
   spec.ranking.naming_threshold = args.naming_threshold;
   spec.hold_out = args.hold_out;
+  spec.restart = args.restart;
   spec.out_dir = !args.out.empty() ? args.out : "out/" + std::filesystem::path(args.scene).stem().string() + "_diagnosis";
   Measurements measured;
   std::vector<DiagnosisJob> plan;

@@ -68,6 +68,7 @@ int sweep_command(const SweepArguments& args) {
   spec.first_seed = args.first_seed;
   spec.extra_overrides = args.overrides;
   spec.jobs = args.jobs;
+  spec.restart = args.restart;
   const std::string leaf = parameter_leaf(args.parameter);
   spec.out_dir = !args.out.empty()
                      ? args.out
@@ -84,6 +85,9 @@ int sweep_command(const SweepArguments& args) {
     std::cerr << "error: " << e.what() << "\n";
     return 2;
   } catch (const std::invalid_argument& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::runtime_error& e) {   // CheckpointError: the --restart file
     std::cerr << "error: " << e.what() << "\n";
     return 2;
   }

@@ -20,6 +20,7 @@
 #include <thread>
 
 #include "experiments/sweep_anova.h"
+#include "io/checkpoint.h"
 #include "io/scene.h"
 
 extern char** environ;
@@ -83,6 +84,7 @@ std::vector<SweepJob> plan_sweep(const SweepSpec& spec) {
       job.overrides.insert(job.overrides.end(), spec.extra_overrides.begin(), spec.extra_overrides.end());
       const fs::path dir = fs::path(spec.out_dir) / (leaf + "=" + value) / ("seed" + std::to_string(job.seed));
       job.out_dir = dir.string();
+      job.restart = spec.restart;
       job.log_path = (dir / "log.txt").string();
       plan.push_back(std::move(job));
     }
@@ -97,7 +99,25 @@ void validate_sweep(const SweepSpec& spec) {
     bad_spec("the output folder " + spec.out_dir + " exists and is not a folder");
   // The seed cannot make a scene invalid, so one load per value (its first replicate) checks every job.
   for (const SweepJob& job : plan)
-    if (job.replicate == 0) load_scene(spec.scene, job.overrides);
+    if (job.replicate == 0) {
+      const Scene scene = load_scene(spec.scene, job.overrides);
+      if (!spec.restart.empty()) check_restart(spec.restart, scene, job.value, spec.replicates);
+    }
+}
+
+void check_restart(const std::string& checkpoint, const Scene& scene, const std::string& job, int replicates) {
+  const Checkpoint c = read_checkpoint(checkpoint);   // CheckpointError names the file
+  const std::string head = "--restart " + checkpoint + ": run " + job + ": ";
+  if (c.scene_hash != scene.state_hash)
+    throw std::invalid_argument(head + "the checkpoint is of another state (its clumps, parts, their motion, fill or dt "
+                                "differ from the scene's with this run's overrides); a restart can change only "
+                                "materials, interactions, the contact settings, the seed and friction variability");
+  if (!(scene.run.duration > c.time))
+    throw std::invalid_argument(head + "simulation.duration " + std::to_string(scene.run.duration) +
+                                " s does not go past the checkpoint's time " + std::to_string(c.time) + " s");
+  if (replicates > 1 && !(scene.run.restart_jitter > 0.0))
+    throw std::invalid_argument(head + "replicates from one checkpoint differ only through simulation.restart_jitter, "
+                                "which is 0: add --set simulation.restart_jitter=0.01");
 }
 
 const char* to_string(JobStatus status) {
@@ -112,6 +132,10 @@ const char* to_string(JobStatus status) {
 
 std::vector<std::string> job_command(const std::string& executable, const std::string& scene, const SweepJob& job) {
   std::vector<std::string> argv = {executable, "run", scene, "--quiet", "--out", job.out_dir};
+  if (!job.restart.empty()) {
+    argv.push_back("--restart");
+    argv.push_back(job.restart);
+  }
   for (const std::string& o : job.overrides) {
     argv.push_back("--set");
     argv.push_back(o);

@@ -25,6 +25,8 @@
 
 namespace spudsim {
 
+struct Scene;
+
 struct SweepSpec {
   std::string scene;                          // scene file, as `spudsim run` takes it
   std::string parameter;                      // a --set key path, e.g. interactions[0].rolling_friction
@@ -34,6 +36,7 @@ struct SweepSpec {
   std::vector<std::string> extra_overrides;   // further --set key=value, the same for every job
   std::string out_dir;                        // the sweep's folder (created)
   int jobs = 0;                               // child processes at a time; 0: all cores
+  std::string restart;                        // a checkpoint every run continues from; empty: each from t = 0
 };
 
 struct SweepJob {
@@ -44,6 +47,7 @@ struct SweepJob {
   std::vector<std::string> overrides;    // {parameter=value, simulation.seed=seed, extra...}, in that order
   std::string out_dir;                   // out_dir/<leaf>=<value>/seed<seed>
   std::string log_path;                  // out_dir/log.txt of this job
+  std::string restart;                   // --restart CHECKPOINT for the run; empty: from t = 0
 };
 
 // The last key of a path: "interactions[0].rolling_friction" -> "rolling_friction",
@@ -92,7 +96,14 @@ struct SweepRunOptions {
   JobExecutor executor;
 };
 
-// The child's argument vector: executable run SCENE --quiet --out DIR --set O1 --set O2 ...
+// Whether runs of `scene` (loaded with a job's overrides) can continue from `checkpoint`: it is readable
+// (CheckpointError naming the file otherwise), comes from a scene with the same state (clumps, parts and
+// their motion, fill, dt: Scene::state_hash), ends before the scene's duration, and, when `replicates` > 1,
+// the scene kicks the replicates apart (simulation.restart_jitter > 0; without it every seed would continue
+// bit for bit alike). Throws std::invalid_argument naming `job` and what to change.
+void check_restart(const std::string& checkpoint, const Scene& scene, const std::string& job, int replicates);
+
+// The child's argument vector: executable run SCENE --quiet --out DIR [--restart CHECKPOINT] --set O1 --set O2 ...
 std::vector<std::string> job_command(const std::string& executable, const std::string& scene, const SweepJob& job);
 
 // Resolves jobs = 0 to the number of cores (at least 1).

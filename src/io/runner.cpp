@@ -53,6 +53,9 @@ RunSummary run_scene(const Scene& scene, const RunOptions& options) {
                            : Simulation::from_scene(scene, log);
   World& world = sim.world();
   summary.first_step = world.step_count();
+  if (restart)
+    print_message(options, "restart from " + options.restart + " at t = " + std::to_string(world.time()) + " s" +
+                               (scene.run.restart_jitter > 0.0 ? ", velocities kicked by simulation.restart_jitter" : ""));
   // A restart appends to this folder's results if they exist (dropping frames past the checkpoint, which
   // the continued run rewrites); otherwise it starts a results file whose first frame is the restored state.
   const bool append = restart && std::filesystem::exists(summary.results_path);

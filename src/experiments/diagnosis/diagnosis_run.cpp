@@ -158,6 +158,7 @@ std::vector<DiagnosisJob> plan_diagnosis(const DiagnosisSpec& spec, const Measur
     base_overrides.insert(base_overrides.end(), spec.extra_overrides.begin(), spec.extra_overrides.end());
     const Scene base_scene = load_scene(spec.scene, base_overrides);   // throws SceneError naming the key
     if (!base_scene.device) throw std::invalid_argument(spec.scene + ": no device: section; a diagnosis needs a metering device");
+    if (!spec.restart.empty()) check_restart(spec.restart, base_scene, cond.name + " base", spec.replicates);
     struct Setting { std::string effect; double magnitude; std::vector<std::string> overrides; };
     std::vector<Setting> settings = {{"", 0.0, {}}};
     for (const std::string& name : effects) {
@@ -167,6 +168,7 @@ std::vector<DiagnosisJob> plan_diagnosis(const DiagnosisSpec& spec, const Measur
         std::vector<std::string> all = base_overrides;
         all.insert(all.end(), s.overrides.begin(), s.overrides.end());
         const Scene with = load_scene(spec.scene, all);
+        if (!spec.restart.empty()) check_restart(spec.restart, with, cond.name + " " + name + "=" + number(m), spec.replicates);
         if (name == "soil_adhesion" && !soil_adhesion_reaches_the_potatoes(with, m))
           throw std::invalid_argument(spec.scene + ": soil_adhesion sets interactions[0].cohesion_energy_density, but "
                                       "interactions[0] is not the potato-potato pair; list that pair first");
@@ -193,6 +195,7 @@ std::vector<DiagnosisJob> plan_diagnosis(const DiagnosisSpec& spec, const Measur
         j.job.overrides.push_back("simulation.seed=" + std::to_string(j.job.seed));
         j.job.out_dir = (fs::path(spec.out_dir) / folder / sub / ("seed" + std::to_string(j.job.seed))).string();
         j.job.log_path = j.job.out_dir + "/log.txt";
+        j.job.restart = spec.restart;
         plan.push_back(std::move(j));
       }
     }

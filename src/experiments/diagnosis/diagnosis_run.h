@@ -43,6 +43,10 @@ struct DiagnosisSpec {
   int jobs = 0;                               // child processes at a time; 0: all cores
   std::string out_dir;
   std::string hold_out;                       // a condition's name: left out of the joint fit and checked
+  // A checkpoint every run continues from (a filled box: runs spend their time metering, not filling).
+  // Only effects that leave the checkpoint's state alone apply (soil adhesion, friction variability), at
+  // conditions of the checkpoint's chain speed and fill; replicates need simulation.restart_jitter > 0.
+  std::string restart;
   EffectRankingOptions ranking;
 };
 

@@ -43,8 +43,9 @@ std::vector<SweepJob> plan_synthetic_bench(const SyntheticBenchSpec& spec) {
     if (!spec.effect.empty()) {
       const std::vector<std::string> effect = library_effect(spec.effect).overrides(spec.magnitude, scene);
       overrides.insert(overrides.end(), effect.begin(), effect.end());
-      load_scene(spec.scene, overrides);
     }
+    const Scene with_effect = load_scene(spec.scene, overrides);   // throws SceneError naming the key
+    if (!spec.restart.empty()) check_restart(spec.restart, with_effect, cond.name, spec.runs);
     for (int r = 0; r < spec.runs; ++r) {
       SweepJob j;
       j.index = plan.size();
@@ -55,6 +56,7 @@ std::vector<SweepJob> plan_synthetic_bench(const SyntheticBenchSpec& spec) {
       j.overrides.push_back("simulation.seed=" + std::to_string(j.seed));
       j.out_dir = (fs::path(spec.out_dir) / ("condition" + std::to_string(c)) / ("run" + std::to_string(r))).string();
       j.log_path = j.out_dir + "/log.txt";
+      j.restart = spec.restart;
       plan.push_back(std::move(j));
     }
   }

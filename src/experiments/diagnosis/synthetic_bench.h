@@ -24,6 +24,7 @@ struct SyntheticBenchSpec {
   std::vector<std::string> extra_overrides;  // every run (e.g. simulation.duration)
   int jobs = 0;
   std::string out_dir;                       // the runs' folders
+  std::string restart;                       // a checkpoint every run continues from (see DiagnosisSpec)
 };
 
 // The runs' plan: one SweepJob per (condition, run). Loads the scene with each condition's overrides;
