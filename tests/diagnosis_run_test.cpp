@@ -17,6 +17,8 @@
 #include "experiments/diagnosis/stand_in_model.h"
 #include "experiments/diagnosis/synthetic_bench.h"
 #include "io/hdf5_handle.h"
+#include "io/scene.h"
+#include "io/simulation.h"
 #include "render/diagnosis_plot.h"
 #include "render/png_reader.h"
 #include "test_support.h"
@@ -121,6 +123,37 @@ TEST(DiagnosisRun, BadInputIsNamedBeforeAnythingRuns) {
   s = spec;
   s.extra_overrides = {"simulation.dtt=1"};
   EXPECT_THAT(error_of(s), HasSubstr("unknown key 'dtt'"));
+}
+
+TEST(DiagnosisRun, ARestartIsCheckedForEverySettingAndGoesToEveryRun) {
+  const auto dir = temp_dir();
+  DiagnosisSpec spec;
+  spec.scene = write_file(dir, "device.yaml", device_scene());
+  spec.out_dir = (dir / "diag").string();
+  spec.replicates = 2;
+  spec.restart = (dir / "start.bin").string();
+  const Measurements measured = parse_measurements(kMeasured, "bench.yaml");
+  // The scene at t = 0, at the measured condition's chain speed and fill (they are part of the state).
+  const Scene scene = load_scene(spec.scene, condition_overrides(measured.conditions[0]));
+  Simulation::from_scene(scene).write_checkpoint(spec.restart);
+  auto error_of = [&](const DiagnosisSpec& s) {
+    try {
+      plan_diagnosis(s, measured);
+    } catch (const std::exception& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  DiagnosisSpec s = spec;
+  s.effects = {"soil_adhesion", "friction_variability"};
+  EXPECT_THAT(error_of(s), HasSubstr("add --set simulation.restart_jitter=0.01"));
+  s.extra_overrides = {"simulation.restart_jitter=0.01"};
+  const std::vector<DiagnosisJob> plan = plan_diagnosis(s, measured);
+  ASSERT_FALSE(plan.empty());
+  for (const DiagnosisJob& j : plan) EXPECT_EQ(j.job.restart, spec.restart) << j.job.value;
+  s.effects = {"chain_vibration"};   // moves the parts: the checkpoint's state no longer holds
+  EXPECT_THAT(error_of(s), HasSubstr("the checkpoint is of another state"));
+  EXPECT_THAT(error_of(s), HasSubstr("chain_vibration cannot continue from a checkpoint: leave it out with --effects"));
 }
 
 // A results file holding only what read_simulated_run reads: /device/passages/held and complete.

@@ -168,7 +168,14 @@ std::vector<DiagnosisJob> plan_diagnosis(const DiagnosisSpec& spec, const Measur
         std::vector<std::string> all = base_overrides;
         all.insert(all.end(), s.overrides.begin(), s.overrides.end());
         const Scene with = load_scene(spec.scene, all);
-        if (!spec.restart.empty()) check_restart(spec.restart, with, cond.name + " " + name + "=" + number(m), spec.replicates);
+        if (!spec.restart.empty()) {
+          try {
+            check_restart(spec.restart, with, cond.name + " " + name + "=" + number(m), spec.replicates);
+          } catch (const std::invalid_argument& e) {
+            throw std::invalid_argument(std::string(e.what()) + " (" + name +
+                                        " cannot continue from a checkpoint: leave it out with --effects)");
+          }
+        }
         if (name == "soil_adhesion" && !soil_adhesion_reaches_the_potatoes(with, m))
           throw std::invalid_argument(spec.scene + ": soil_adhesion sets interactions[0].cohesion_energy_density, but "
                                       "interactions[0] is not the potato-potato pair; list that pair first");
