@@ -24,13 +24,6 @@ namespace {
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 
-std::string read_text(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 void doubles(hid_t g, const std::string& name, const std::vector<double>& v, std::vector<hsize_t> dims = {}) {
   if (dims.empty()) dims = {hsize_t(v.size())};
   write_doubles(g, name, v.data(), dims, "-");
@@ -103,34 +96,34 @@ std::string write_results(const fs::path& dir, bool device, int load_samples = 1
 TEST(CsvExportTest, EverySeriesExactly) {
   const fs::path dir = temp_dir();
   const std::string results = write_results(dir, true);
-  const std::string before = read_text(results);
+  const std::string before = file_text(results);
   const fs::path out = dir / "csv" / "nested";   // created
   const std::vector<std::string> paths = export_device_csv(results, out.string());
   ASSERT_EQ(paths.size(), 5u);
   EXPECT_EQ(paths[0], (out / "activity.csv").string());
 
-  EXPECT_EQ(read_text(out / "activity.csv"),
+  EXPECT_EQ(file_text(out / "activity.csv"),
             "time_s,count,mean_speed_m_s,mean_angular_speed_rad_s\n"
             "0.2,3,0.5,2.25\n"
             "0.4,0,0,0\n");
-  EXPECT_EQ(read_text(out / "clearing.csv"),
+  EXPECT_EQ(file_text(out / "clearing.csv"),
             "time_s,entries\n"
             "0.2,1\n"
             "0.4,0\n");
-  EXPECT_EQ(read_text(out / "passages.csv"),
+  EXPECT_EQ(file_text(out / "passages.csv"),
             "passage,assembly,lap,collect_time_s,held_I,held_II,held_III,held_IV,complete\n"
             "0,0,0,1.5,3,1,1,1,1\n"
             "1,1,-1,2.25,2,1,-1,-1,0\n");
-  EXPECT_EQ(read_text(out / "deliveries.csv"),
+  EXPECT_EQ(file_text(out / "deliveries.csv"),
             "id,passage,time_s,x_m,y_m,z_m,vx_m_s,vy_m_s,vz_m_s,landing_time_s,ground_x_m\n"
             "42,0,3.5,0.1,-0.2,0.3,0.5,0,-1.25,3.75,0.125\n");
-  EXPECT_EQ(read_text(out / "loads.csv"),
+  EXPECT_EQ(file_text(out / "loads.csv"),
             "time_s,drive_torque_N_m,drive_power_W,"
             "spoons_fx_N,spoons_fy_N,spoons_fz_N,spoons_tx_N_m,spoons_ty_N_m,spoons_tz_N_m,"
             "\"box, left_fx_N\",\"box, left_fy_N\",\"box, left_fz_N\","
             "\"box, left_tx_N_m\",\"box, left_ty_N_m\",\"box, left_tz_N_m\"\n"
             "0.2,1.5,0.25,1,2,3,0.5,0,0,4,5,6,0,0,-0.5\n");
-  EXPECT_EQ(read_text(results), before);   // opened read-only, never changed
+  EXPECT_EQ(file_text(results), before);   // opened read-only, never changed
 }
 
 // /impacts as the real writer makes it (io/impact_results.h), from a head-on pair of spheres.
@@ -151,7 +144,7 @@ TEST(CsvExportTest, ImpactsWhenTheResultsHaveThem) {
   }
   const std::vector<std::string> paths = export_device_csv(results, dir.string());
   ASSERT_EQ(paths.size(), 6u);
-  const std::string text = read_text(dir / "impacts.csv");
+  const std::string text = file_text(dir / "impacts.csv");
   EXPECT_EQ(text.substr(0, text.find('\n')),
             "id,impacts,part_impacts,max_energy_J,total_energy_J,part_energy_J,max_speed_m_s");
   EXPECT_THAT(text, ::testing::HasSubstr("\n0,1,0,"));
@@ -163,7 +156,7 @@ TEST(CsvExportTest, ImpactsWhenTheResultsHaveThem) {
 TEST(CsvExportTest, NoLoadSamplesStillNamesTheParts) {
   const fs::path dir = temp_dir();
   export_device_csv(write_results(dir, true, 0), dir.string());
-  EXPECT_EQ(read_text(dir / "loads.csv"),
+  EXPECT_EQ(file_text(dir / "loads.csv"),
             "time_s,drive_torque_N_m,drive_power_W,"
             "spoons_fx_N,spoons_fy_N,spoons_fz_N,spoons_tx_N_m,spoons_ty_N_m,spoons_tz_N_m,"
             "\"box, left_fx_N\",\"box, left_fy_N\",\"box, left_fz_N\","

@@ -85,20 +85,23 @@ TEST(DiagnosisRun, ThePlanSimulatesEveryEffectAtEveryMagnitudeWithItsOwnSeeds) {
   EXPECT_THAT(plan[11].job.overrides, ::testing::Contains("device.chain.vibration.amplitude=0.003"));
 }
 
+// plan_diagnosis's error message, "no error" when it plans.
+std::string plan_error(const DiagnosisSpec& spec, const Measurements& measured) {
+  try {
+    plan_diagnosis(spec, measured);
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
 TEST(DiagnosisRun, BadInputIsNamedBeforeAnythingRuns) {
   const auto dir = temp_dir();
   DiagnosisSpec spec;
   spec.scene = write_file(dir, "device.yaml", device_scene());
   spec.out_dir = (dir / "diag").string();
   const Measurements measured = parse_measurements(kMeasured, "bench.yaml");
-  auto error_of = [&](const DiagnosisSpec& s) {
-    try {
-      plan_diagnosis(s, measured);
-    } catch (const std::exception& e) {
-      return std::string(e.what());
-    }
-    return std::string("no error");
-  };
+  auto error_of = [&](const DiagnosisSpec& s) { return plan_error(s, measured); };
   DiagnosisSpec s = spec;
   s.effects = {"gremlins"};
   EXPECT_THAT(error_of(s), HasSubstr("unknown effect 'gremlins'; the library has size_variation, friction_variability"));
@@ -136,14 +139,7 @@ TEST(DiagnosisRun, ARestartIsCheckedForEverySettingAndGoesToEveryRun) {
   // The scene at t = 0, at the measured condition's chain speed and fill (they are part of the state).
   const Scene scene = load_scene(spec.scene, condition_overrides(measured.conditions[0]));
   Simulation::from_scene(scene).write_checkpoint(spec.restart);
-  auto error_of = [&](const DiagnosisSpec& s) {
-    try {
-      plan_diagnosis(s, measured);
-    } catch (const std::exception& e) {
-      return std::string(e.what());
-    }
-    return std::string("no error");
-  };
+  auto error_of = [&](const DiagnosisSpec& s) { return plan_error(s, measured); };
   DiagnosisSpec s = spec;
   s.effects = {"soil_adhesion", "friction_variability"};
   EXPECT_THAT(error_of(s), HasSubstr("add --set simulation.restart_jitter=0.01"));

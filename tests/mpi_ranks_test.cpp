@@ -20,32 +20,6 @@ namespace {
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 
-// Three balls dropped on a steel plate for 0.01 s: each run takes a fraction of a second.
-const char* kTinyScene = R"(materials:
-  builtin: paper_table4
-interactions:
-  - {pair: [potato, steel], restitution: 0.7, static_friction: 0.3, rolling_friction: 0.2}
-templates:
-  ball: {material: potato, spheres: [[0, 0, 0, 0.01]]}
-parts:
-  - {name: plate, material: steel, mesh: {rectangle: {size: [0.2, 0.2]}}}
-particles:
-  - {template: ball, position: [0, 0, 0.0105]}
-  - {template: ball, position: [0.03, 0, 0.02]}
-  - {template: ball, position: [-0.03, 0, 0.015], velocity: [0, 0, -0.2]}
-simulation:
-  dt: 1.0e-4
-  duration: 0.01
-  output_interval: 0.005
-)";
-
-std::string read_text(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 struct Shell {
   int status = -1;
   std::string output;
@@ -55,7 +29,7 @@ struct Shell {
 Shell shell(const fs::path& dir, const std::string& command) {
   const fs::path log = dir / "shell.log";
   const int raw = std::system((command + " > '" + log.string() + "' 2>&1").c_str());
-  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, read_text(log)};
+  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, file_text(log)};
 }
 
 // The launcher with what it needs in a container: root allowed, more ranks than cores, no leak check of
@@ -76,7 +50,7 @@ TEST(MpiRanks, TwoRanksShareASweepAndRankZeroGathersEveryRunAsOneMachineWritesIt
   const fs::path dir = temp_dir();
   const fs::path tmp = dir / "tmp";
   fs::create_directories(tmp);
-  const std::string scene = write_file(dir, "tiny.yaml", kTinyScene);
+  const std::string scene = write_file(dir, "tiny.yaml", kThreeBallsScene);
 
   const Shell alone = shell(dir, std::string(SPUDSIM_EXECUTABLE) + sweep_arguments(scene, dir / "alone"));
   ASSERT_EQ(alone.status, 0) << alone.output;
@@ -92,10 +66,10 @@ TEST(MpiRanks, TwoRanksShareASweepAndRankZeroGathersEveryRunAsOneMachineWritesIt
       SCOPED_TRACE(std::string(value) + "/" + seed);
       const fs::path a = dir / "alone" / value / seed, b = dir / "spread" / value / seed;
       ASSERT_TRUE(fs::exists(b / "checkpoint.bin"));
-      EXPECT_EQ(read_text(b / "checkpoint.bin"), read_text(a / "checkpoint.bin"));
-      EXPECT_THAT(read_text(b / "log.txt"), HasSubstr("--set simulation.seed=" + std::string(seed).substr(4)));
+      EXPECT_EQ(file_text(b / "checkpoint.bin"), file_text(a / "checkpoint.bin"));
+      EXPECT_THAT(file_text(b / "log.txt"), HasSubstr("--set simulation.seed=" + std::string(seed).substr(4)));
     }
-  const std::string csv = read_text(dir / "spread" / "sweep.csv");
+  const std::string csv = file_text(dir / "spread" / "sweep.csv");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 5);
   EXPECT_THAT(csv, HasSubstr(",0.12,4,1,ok,0,"));
   EXPECT_THAT(csv, ::testing::Not(HasSubstr("failed")));
@@ -106,7 +80,7 @@ TEST(MpiRanks, TwoRanksShareASweepAndRankZeroGathersEveryRunAsOneMachineWritesIt
 
 TEST(MpiRanks, ACommandThatIsNotAnEnsembleIsRefusedUnderTheLauncher) {
   const fs::path dir = temp_dir();
-  const std::string scene = write_file(dir, "tiny.yaml", kTinyScene);
+  const std::string scene = write_file(dir, "tiny.yaml", kThreeBallsScene);
   const Shell s = shell(dir, mpirun(dir, 2) + SPUDSIM_EXECUTABLE + " run '" + scene + "' --out '" + (dir / "run").string() + "'");
   EXPECT_NE(s.status, 0);
   EXPECT_THAT(s.output, HasSubstr("only sweep, calibrate, diagnose and synthetic-bench spread their runs over ranks"));
@@ -115,7 +89,7 @@ TEST(MpiRanks, ACommandThatIsNotAnEnsembleIsRefusedUnderTheLauncher) {
 
 TEST(MpiRanks, BadInputEndsEveryRankWithTheMessage) {
   const fs::path dir = temp_dir();
-  const std::string scene = write_file(dir, "tiny.yaml", kTinyScene);
+  const std::string scene = write_file(dir, "tiny.yaml", kThreeBallsScene);
   const Shell s = shell(dir, mpirun(dir, 2) + SPUDSIM_EXECUTABLE + " sweep '" + scene +
                                  "' --param interactions[0].no_such_key --values 1,2 --out '" + (dir / "s").string() + "'");
   EXPECT_NE(s.status, 0);

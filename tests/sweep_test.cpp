@@ -23,32 +23,6 @@ namespace fs = std::filesystem;
 using ::testing::ElementsAre;
 using ::testing::HasSubstr;
 
-// Three balls dropped on a steel plate, 0.01 s (100 steps): a whole run takes a fraction of a second.
-const char* kTinyScene = R"(materials:
-  builtin: paper_table4
-interactions:
-  - {pair: [potato, steel], restitution: 0.7, static_friction: 0.3, rolling_friction: 0.2}
-templates:
-  ball: {material: potato, spheres: [[0, 0, 0, 0.01]]}
-parts:
-  - {name: plate, material: steel, mesh: {rectangle: {size: [0.2, 0.2]}}}
-particles:
-  - {template: ball, position: [0, 0, 0.0105]}
-  - {template: ball, position: [0.03, 0, 0.02]}
-  - {template: ball, position: [-0.03, 0, 0.015], velocity: [0, 0, -0.2]}
-simulation:
-  dt: 1.0e-4
-  duration: 0.01
-  output_interval: 0.005
-)";
-
-std::string read_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 std::vector<std::string> read_lines(const std::string& path) {
   std::ifstream in(path);
   std::vector<std::string> lines;
@@ -156,7 +130,7 @@ std::string validation_error(const SweepSpec& spec) {
 TEST(SweepValidation, EveryValueIsLoadedIntoTheSceneAndAnErrorNamesTheKey) {
   const fs::path dir = temp_dir();
   SweepSpec spec = spec_3x2(dir / "out");
-  spec.scene = write_file(dir, "scene.yaml", kTinyScene);
+  spec.scene = write_file(dir, "scene.yaml", kThreeBallsScene);
   EXPECT_NO_THROW(validate_sweep(spec));
   EXPECT_FALSE(fs::exists(dir / "out")) << "validation creates nothing";
 
@@ -228,7 +202,7 @@ TEST(SweepGather, SummaryNumbersBecomeColumnsWithEmptyCellsAndFailedJobsListed) 
 
   const std::string json_path = (dir / "sweep.json").string();
   write_sweep_json(json_path, spec, records);
-  const nlohmann::json doc = nlohmann::json::parse(read_text(json_path));
+  const nlohmann::json doc = nlohmann::json::parse(file_text(json_path));
   EXPECT_EQ(doc["parameter"], "interactions[0].static_friction");
   EXPECT_EQ(doc["fields"], nlohmann::json({"frames", "mean_speed", "spacing_cv"}));
   ASSERT_EQ(doc["jobs"].size(), 4u);
@@ -305,7 +279,7 @@ TEST(SweepExecute, AStopIsForwardedToTheRunningChildrenAndNoNewJobStarts) {
     if (i < 2) {
       EXPECT_EQ(results[i].status, JobStatus::kInterrupted);
       EXPECT_EQ(results[i].exit_code, 130);
-      EXPECT_THAT(read_text(plan[i].log_path), HasSubstr("stopped"));
+      EXPECT_THAT(file_text(plan[i].log_path), HasSubstr("stopped"));
     } else {
       EXPECT_EQ(results[i].status, JobStatus::kNotRun);
       EXPECT_FALSE(fs::exists(plan[i].out_dir));
@@ -316,7 +290,7 @@ TEST(SweepExecute, AStopIsForwardedToTheRunningChildrenAndNoNewJobStarts) {
 TEST(SweepEndToEnd, TwoValuesTimesTwoSeedsRunInParallelThroughTheExecutable) {
   const fs::path dir = temp_dir();
   SweepSpec spec;
-  spec.scene = write_file(dir, "tiny.yaml", kTinyScene);
+  spec.scene = write_file(dir, "tiny.yaml", kThreeBallsScene);
   spec.parameter = "interactions[0].rolling_friction";
   spec.values = {"0.01", "0.12"};
   spec.replicates = 2;
@@ -332,13 +306,13 @@ TEST(SweepEndToEnd, TwoValuesTimesTwoSeedsRunInParallelThroughTheExecutable) {
   EXPECT_FALSE(outcome.stopped);
   for (const SweepRecord& r : outcome.records) {
     SCOPED_TRACE(r.out_dir);
-    EXPECT_EQ(r.result.status, JobStatus::kOk) << read_text(r.log_path);
+    EXPECT_EQ(r.result.status, JobStatus::kOk) << file_text(r.log_path);
     EXPECT_TRUE(fs::exists(fs::path(r.out_dir) / "results.h5"));
     EXPECT_TRUE(fs::exists(r.log_path));
   }
   EXPECT_TRUE(fs::exists(dir / "sweep" / "rolling_friction=0.12" / "seed4" / "results.h5"));
   // Each run got its own overrides: its log holds the child's scene report, which lists them.
-  const std::string log = read_text(outcome.records[3].log_path);
+  const std::string log = file_text(outcome.records[3].log_path);
   EXPECT_THAT(log, HasSubstr("--set interactions[0].rolling_friction=0.12"));
   EXPECT_THAT(log, HasSubstr("--set simulation.seed=4"));
   const std::vector<std::string> csv = read_lines(outcome.csv_path);
@@ -368,7 +342,7 @@ std::string restart_error(const std::string& checkpoint, const std::string& scen
 
 TEST(SweepRestart, ACheckpointThatCannotServeTheRunsIsRefusedSayingWhy) {
   const fs::path dir = temp_dir();
-  const std::string scene = write_file(dir, "tiny.yaml", kTinyScene);
+  const std::string scene = write_file(dir, "tiny.yaml", kThreeBallsScene);
   const std::string checkpoint = tiny_checkpoint(dir, scene);
   const std::vector<std::string> longer = {"simulation.duration=0.02", "simulation.restart_jitter=0.01"};
   EXPECT_EQ(restart_error(checkpoint, scene, longer, 2), "(no error)");
@@ -390,7 +364,7 @@ TEST(SweepRestart, ACheckpointThatCannotServeTheRunsIsRefusedSayingWhy) {
 TEST(SweepRestart, ReplicatesContinueFromTheCheckpointEachWithItsOwnKick) {
   const fs::path dir = temp_dir();
   SweepSpec spec;
-  spec.scene = write_file(dir, "tiny.yaml", kTinyScene);
+  spec.scene = write_file(dir, "tiny.yaml", kThreeBallsScene);
   spec.restart = tiny_checkpoint(dir, spec.scene);
   spec.parameter = "interactions[0].rolling_friction";
   spec.values = {"0.05"};
@@ -404,11 +378,11 @@ TEST(SweepRestart, ReplicatesContinueFromTheCheckpointEachWithItsOwnKick) {
   const SweepOutcome outcome = run_sweep(spec, options);
   ASSERT_EQ(outcome.records.size(), 2u);
   for (const SweepRecord& r : outcome.records) {
-    ASSERT_EQ(r.result.status, JobStatus::kOk) << read_text(r.log_path);
-    EXPECT_THAT(read_text(r.log_path), HasSubstr("restart"));
+    ASSERT_EQ(r.result.status, JobStatus::kOk) << file_text(r.log_path);
+    EXPECT_THAT(file_text(r.log_path), HasSubstr("restart"));
   }
   // Different kicks: the two runs end in different states.
-  EXPECT_NE(read_text(outcome.records[0].out_dir + "/checkpoint.bin"), read_text(outcome.records[1].out_dir + "/checkpoint.bin"));
+  EXPECT_NE(file_text(outcome.records[0].out_dir + "/checkpoint.bin"), file_text(outcome.records[1].out_dir + "/checkpoint.bin"));
 }
 
 }  // namespace

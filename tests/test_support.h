@@ -7,6 +7,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 
 #include "io/scene.h"
@@ -32,6 +33,32 @@ inline std::string write_file(const std::filesystem::path& dir, const std::strin
   std::ofstream(path, std::ios::binary) << text;
   return path;
 }
+
+// The whole file as bytes ("" when it cannot be read).
+inline std::string file_text(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+// Three balls dropped on a steel plate, 0.01 s (100 steps): a whole run through the executable takes a
+// fraction of a second (the sweep and MPI tests).
+inline const char* const kThreeBallsScene = R"(materials:
+  builtin: paper_table4
+interactions:
+  - {pair: [potato, steel], restitution: 0.7, static_friction: 0.3, rolling_friction: 0.2}
+templates:
+  ball: {material: potato, spheres: [[0, 0, 0, 0.01]]}
+parts:
+  - {name: plate, material: steel, mesh: {rectangle: {size: [0.2, 0.2]}}}
+particles:
+  - {template: ball, position: [0, 0, 0.0105]}
+  - {template: ball, position: [0.03, 0, 0.02]}
+  - {template: ball, position: [-0.03, 0, 0.015], velocity: [0, 0, -0.2]}
+simulation:
+  dt: 1.0e-4
+  duration: 0.01
+  output_interval: 0.005
+)";
 
 // A scene file written from `text` and the SceneError loading it raised.
 struct SceneFailure {

@@ -1,5 +1,6 @@
 #include "experiments/diagnosis/effect_library.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -47,6 +48,40 @@ std::vector<std::string> soil_adhesion(double m, const Scene& scene) {
   return {"interactions[0].cohesion_energy_density=" + number(m)};
 }
 
+// Lots differ in their shape classes: the lot holds m more of its rarest shape (fill[0]'s smallest
+// weight: irregular in the paper's 238:233:29), as a share of all tubers, the other shapes scaled down in
+// proportion. Size variants of one template (NAME#k) count as that template.
+std::vector<std::string> shape_mix(double m, const Scene& scene) {
+  const std::string need = ": shape_mix needs fill[0] to mix two or more templates (fill: [{templates: {A: w, B: w}}])";
+  if (scene.fills.empty()) throw std::invalid_argument(scene.file + need);
+  const FillSpec& fill = scene.fills.front();
+  std::vector<std::pair<std::string, double>> weights;   // per template as written, in order
+  for (std::size_t k = 0; k < fill.mix_templates.size(); ++k) {
+    const std::string& full = scene.model.templates[std::size_t(fill.mix_templates[k])].name;
+    const std::string name = full.substr(0, full.find('#'));
+    auto it = std::find_if(weights.begin(), weights.end(), [&](const auto& w) { return w.first == name; });
+    if (it == weights.end()) weights.emplace_back(name, fill.mix_weights[k]);
+    else it->second += fill.mix_weights[k];
+  }
+  if (weights.size() < 2) throw std::invalid_argument(scene.file + need);
+  double total = 0.0;
+  std::size_t rarest = 0;
+  for (std::size_t i = 0; i < weights.size(); ++i) {
+    total += weights[i].second;
+    if (weights[i].second < weights[rarest].second) rarest = i;
+  }
+  const double share = weights[rarest].second / total;
+  if (!(share + m < 1.0))
+    throw std::invalid_argument(scene.file + ": shape_mix " + number(m) + ": the rarest template (" + weights[rarest].first +
+                                ", share " + number(share) + ") would reach a share of 1 or more");
+  std::vector<std::string> out;
+  for (std::size_t i = 0; i < weights.size(); ++i) {
+    const double w = i == rarest ? share + m : weights[i].second / total * (1.0 - share - m) / (1.0 - share);
+    out.push_back("fill[0].templates." + weights[i].first + "=" + number(w));
+  }
+  return out;
+}
+
 }  // namespace
 
 const std::vector<LibraryEffect>& effect_library() {
@@ -55,6 +90,7 @@ const std::vector<LibraryEffect>& effect_library() {
       {"friction_variability", "- (cv)", "I collecting, II bridging", {0.10, 0.20}, friction_variability},
       {"chain_vibration", "m (amplitude at 20 Hz)", "II bridging, III carrying", {0.002, 0.004}, chain_vibration},
       {"soil_adhesion", "J/m^3", "II bridging and clearing", {5000.0, 10000.0}, soil_adhesion},
+      {"shape_mix", "- (added share of the rarest shape)", "I collecting, II bridging", {0.10, 0.20}, shape_mix},
   };
   return library;
 }

@@ -12,6 +12,9 @@
 //                         paper's other named cause; m = amplitude (m)
 //   soil_adhesion         interactions[0].cohesion_energy_density = m: soil on the skins sticks tubers
 //                         together (simplified JKR), interactions[0] must be the potato-potato pair; m in J/m^3
+//   shape_mix             fill[0].templates weights: the lot holds m more of its rarest shape (irregular in the
+//                         paper's 238:233:29) as a share of all tubers, the others scaled down in proportion;
+//                         m = share (-)
 //
 // The chordal action of the chain is part of the base model (device.chain.speed_model chordal), so it is
 // not a candidate; `speed_model: uniform` removes it.
