@@ -83,8 +83,13 @@ TEST(MpiRanks, ACommandThatIsNotAnEnsembleIsRefusedUnderTheLauncher) {
   const std::string scene = write_file(dir, "tiny.yaml", kThreeBallsScene);
   const Shell s = shell(dir, mpirun(dir, 2) + SPUDSIM_EXECUTABLE + " run '" + scene + "' --out '" + (dir / "run").string() + "'");
   EXPECT_NE(s.status, 0);
-  EXPECT_THAT(s.output, HasSubstr("only sweep, calibrate, diagnose and synthetic-bench spread their runs over ranks"));
+  EXPECT_THAT(s.output, HasSubstr("only sweep, calibrate DEVICE (not all), diagnose and synthetic-bench spread their runs over ranks"));
   EXPECT_FALSE(fs::exists(dir / "run" / "results.h5"));
+  // `calibrate all` runs a sweep per device and plate: the ranks could not follow it past the first.
+  const Shell all = shell(dir, mpirun(dir, 2) + SPUDSIM_EXECUTABLE + " calibrate all --out '" + (dir / "cal").string() + "'");
+  EXPECT_NE(all.status, 0);
+  EXPECT_THAT(all.output, HasSubstr("calibrate DEVICE (not all)"));
+  EXPECT_FALSE(fs::exists(dir / "cal"));
 }
 
 TEST(MpiRanks, BadInputEndsEveryRankWithTheMessage) {

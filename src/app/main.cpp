@@ -78,8 +78,11 @@ int main(int argc, char** argv) {
   CLI::App* synthetic = spudsim::add_synthetic_bench_subcommand(app, synthetic_args);
 
   CLI11_PARSE(app, argc, argv);
-  // Under mpirun, the ensemble commands spread their runs over the ranks (app/mpi_ranks.h).
-  const bool ensemble = sweep->parsed() || calibrate->parsed() || synthetic->parsed() || diagnose->parsed();
+  // Under mpirun, the commands that run one ensemble spread its runs over the ranks (app/mpi_ranks.h);
+  // `calibrate all` runs one sweep per device and plate, which the ranks > 0 (they end after their first
+  // share) cannot follow.
+  const bool calibrate_one = calibrate->parsed() && calibrate->get_subcommands().at(0)->get_name() != "all";
+  const bool ensemble = sweep->parsed() || calibrate_one || synthetic->parsed() || diagnose->parsed();
   spudsim::MpiRanks ranks(ensemble);
   if (!ranks.refusal().empty()) {
     std::cerr << "error: " << ranks.refusal() << "\n";

@@ -1,5 +1,5 @@
 #pragma once
-// Ensembles across machines (issue #6): `mpirun -np N spudsim sweep|calibrate|diagnose|synthetic-bench ...`.
+// Ensembles across machines (issue #6): `mpirun -np N spudsim sweep|calibrate DEVICE|diagnose|synthetic-bench`.
 // Every rank plans the same ensemble from the same arguments, runs its share of the independent runs
 // (experiments/job_bundle.h: round robin) as the usual child processes, `--jobs` at a time, in a scratch
 // folder of its own, and sends each finished job (result and files) to rank 0, which writes them into the
