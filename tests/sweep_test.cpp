@@ -287,6 +287,14 @@ TEST(SweepExecute, AStopIsForwardedToTheRunningChildrenAndNoNewJobStarts) {
   }
 }
 
+// validate_sweep, then run_sweep with the real executable as the children.
+SweepOutcome run_through_the_executable(const SweepSpec& spec) {
+  EXPECT_NO_THROW(validate_sweep(spec));
+  SweepRunOptions options;
+  options.executable = SPUDSIM_EXECUTABLE;
+  return run_sweep(spec, options);
+}
+
 TEST(SweepEndToEnd, TwoValuesTimesTwoSeedsRunInParallelThroughTheExecutable) {
   const fs::path dir = temp_dir();
   SweepSpec spec;
@@ -297,10 +305,7 @@ TEST(SweepEndToEnd, TwoValuesTimesTwoSeedsRunInParallelThroughTheExecutable) {
   spec.first_seed = 3;
   spec.out_dir = (dir / "sweep").string();
   spec.jobs = 2;
-  ASSERT_NO_THROW(validate_sweep(spec));
-  SweepRunOptions options;
-  options.executable = SPUDSIM_EXECUTABLE;
-  const SweepOutcome outcome = run_sweep(spec, options);
+  const SweepOutcome outcome = run_through_the_executable(spec);
   ASSERT_EQ(outcome.records.size(), 4u);
   EXPECT_EQ(outcome.failed, 0u);
   EXPECT_FALSE(outcome.stopped);
@@ -372,10 +377,7 @@ TEST(SweepRestart, ReplicatesContinueFromTheCheckpointEachWithItsOwnKick) {
   spec.extra_overrides = {"simulation.duration=0.02", "simulation.restart_jitter=0.05"};
   spec.out_dir = (dir / "sweep").string();
   spec.jobs = 2;
-  ASSERT_NO_THROW(validate_sweep(spec));
-  SweepRunOptions options;
-  options.executable = SPUDSIM_EXECUTABLE;
-  const SweepOutcome outcome = run_sweep(spec, options);
+  const SweepOutcome outcome = run_through_the_executable(spec);
   ASSERT_EQ(outcome.records.size(), 2u);
   for (const SweepRecord& r : outcome.records) {
     ASSERT_EQ(r.result.status, JobStatus::kOk) << file_text(r.log_path);
