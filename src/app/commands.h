@@ -10,6 +10,10 @@ class App;
 
 namespace spudsim {
 
+// --restart of the ensemble commands (sweep, diagnose, synthetic-bench).
+inline constexpr const char* kRestartHelp =
+    "continue every run from this checkpoint (a filled box; replicates need simulation.restart_jitter > 0)";
+
 struct RunArguments {
   std::string scene;                    // scene file
   std::string out;                      // output folder; empty: out/<scene name>/

@@ -36,7 +36,7 @@ CLI::App* add_diagnose_subcommand(CLI::App& app, DiagnoseArguments& args) {
   d->add_option("--hold-out", args.hold_out,
                 "a condition left out of the joint magnitude fit, to check that the best effect shrinks its gap");
   d->add_option("--out", args.out, "folder (default out/<scene name>_diagnosis/)");
-  d->add_option("--restart", args.restart, "continue every run from this checkpoint (a filled box; replicates need simulation.restart_jitter > 0)");
+  d->add_option("--restart", args.restart, kRestartHelp);
   return d;
 }
 

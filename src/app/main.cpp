@@ -42,7 +42,7 @@ int main(int argc, char** argv) {
       ->allow_extra_args(false);
   sweep->add_option("--jobs", sweep_args.jobs, "runs at a time (0: all cores)")->capture_default_str();
   sweep->add_option("--out", sweep_args.out, "sweep folder (default out/<scene name>_<parameter>_sweep/)");
-  sweep->add_option("--restart", sweep_args.restart, "continue every run from this checkpoint (a filled box; replicates need simulation.restart_jitter > 0)");
+  sweep->add_option("--restart", sweep_args.restart, spudsim::kRestartHelp);
   sweep->add_option("--anova-start", sweep_args.anova_start,
                     "s: the ANOVA (anova.md) leaves out activity samples before this time")
       ->capture_default_str();

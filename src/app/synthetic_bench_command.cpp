@@ -27,7 +27,7 @@ CLI::App* add_synthetic_bench_subcommand(CLI::App& app, SyntheticBenchArguments&
   s->add_flag("--stages", args.stages, "also write collecting, bridging and carrying counts (a high-speed camera)");
   s->add_option("--set", args.overrides, "override a scene value in every run, e.g. simulation.duration=6");
   s->add_option("--jobs", args.jobs, "runs at a time (0: all cores)")->capture_default_str();
-  s->add_option("--restart", args.restart, "continue every run from this checkpoint (a filled box; replicates need simulation.restart_jitter > 0)");
+  s->add_option("--restart", args.restart, kRestartHelp);
   return s;
 }
 

@@ -48,19 +48,16 @@ GlobalTestResult global_test(const std::vector<RunCounts>& bench, const std::vec
   const std::vector<int> observed = observed_stages(bench);
   r.stage_counts = observed.size() > 1;
   if (r.stage_counts) {
-    const std::vector<int> simulated = observed_stages(simulation);
-    int from = kStart;
-    for (const int to : observed) {
-      if (std::find(simulated.begin(), simulated.end(), to) == simulated.end())
-        throw std::invalid_argument(std::string("global test: the bench observes ") + stage_name(to) +
-                                    " on every passage, the simulation does not");
-      r.spans.push_back(test_span(bench, simulation, from, to, o.assumed_dispersion));
-      if (r.spans.back().df > 0) {
-        r.combined_statistic += -2.0 * std::log(std::max(r.spans.back().p_value, 1e-300));
+    try {
+      r.spans = test_observed_spans(bench, simulation, o.assumed_dispersion);
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(std::string("global test: ") + e.what());
+    }
+    for (const SpanTestResult& span : r.spans)
+      if (span.df > 0) {
+        r.combined_statistic += -2.0 * std::log(std::max(span.p_value, 1e-300));
         r.combined_df += 2;
       }
-      from = to;
-    }
     r.p_value = r.combined_df > 0 ? chi_square_survival(r.combined_statistic, r.combined_df) : 1.0;
   }
   r.significant = r.p_value < o.alpha;

@@ -82,6 +82,21 @@ SpanTestResult test_span(const std::vector<RunCounts>& bench, const std::vector<
   return s;
 }
 
+std::vector<SpanTestResult> test_observed_spans(const std::vector<RunCounts>& bench,
+                                                const std::vector<RunCounts>& simulation, double assumed_dispersion) {
+  const std::vector<int> simulated = observed_stages(simulation);
+  std::vector<SpanTestResult> spans;
+  int from = kStart;
+  for (const int to : observed_stages(bench)) {
+    if (std::find(simulated.begin(), simulated.end(), to) == simulated.end())
+      throw std::invalid_argument(std::string("the bench observes ") + stage_name(to) +
+                                  " on every passage, the simulation does not");
+    spans.push_back(test_span(bench, simulation, from, to, assumed_dispersion));
+    from = to;
+  }
+  return spans;
+}
+
 QuasiTest quasi_test(double deviance, int df1, double phi, int df2) {
   QuasiTest t;
   t.df1 = df1;

@@ -63,6 +63,11 @@ struct SpanTestResult {
 };
 SpanTestResult test_span(const std::vector<RunCounts>& bench, const std::vector<RunCounts>& simulation, int from,
                          int to, double assumed_dispersion);
+// test_span over the chain of stages the bench observes on every passage (observed_stages: kStart -> the
+// first -> ... -> IV), in stage order. Throws std::invalid_argument ("the bench observes II bridging on every
+// passage, the simulation does not") when the simulation lacks one of them.
+std::vector<SpanTestResult> test_observed_spans(const std::vector<RunCounts>& bench,
+                                                const std::vector<RunCounts>& simulation, double assumed_dispersion);
 
 // Chi-square survival P(X > x), df > 0, via the regularized upper incomplete gamma Q(df/2, x/2)
 // (series for x < a + 1, Lentz continued fraction otherwise; Numerical Recipes 3rd ed. 6.2).

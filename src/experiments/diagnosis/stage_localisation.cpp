@@ -170,16 +170,13 @@ LocalisationResult localise_gap(const std::vector<RunCounts>& bench, const std::
   const std::vector<int> sim_observed = observed_stages(simulation);
   result.stage_counts = observed.size() > 1;
   if (result.stage_counts) {
-    for (const int k : observed)
-      if (std::find(sim_observed.begin(), sim_observed.end(), k) == sim_observed.end())
-        throw std::invalid_argument(std::string("localise_gap: the simulation does not observe ") + stage_name(k));
-    int from = kStart;
-    std::vector<double> p;
-    for (const int to : observed) {
-      result.spans.push_back(test_span(bench, simulation, from, to, o.assumed_dispersion));
-      p.push_back(result.spans.back().p_value);
-      from = to;
+    try {
+      result.spans = test_observed_spans(bench, simulation, o.assumed_dispersion);
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(std::string("localise_gap: ") + e.what());
     }
+    std::vector<double> p;
+    for (const SpanTestResult& span : result.spans) p.push_back(span.p_value);
     const std::vector<double> adjusted = holm_adjust(p);
     for (std::size_t i = 0; i < result.spans.size(); ++i) {
       result.spans[i].p_holm = adjusted[i];
