@@ -1,10 +1,12 @@
 // Effect ranking and its verdict (experiments/diagnosis/effect_ranking.h) on seeded stand-in data
 // (stand_in_model.h): a withheld soil adhesion is named with an interval about the truth; base-model data
-// give "no significant gap" about 1 - alpha of the time; bounce_out (not in the library) is "unexplained"
-// at stage IV; the naming threshold calibrated on labelled datasets keeps false naming at its target.
+// give "no significant gap" about 1 - alpha of the time; bounce_out and collect_shift (not in the library) are
+// "unexplained" at stages IV and I (from outlet counts: I among the stages that can explain the gap); the naming
+// threshold calibrated on labelled datasets keeps false naming at its target.
 // Every rate is printed as "[ measured ]"; docs/diagnosis.md ("Which: effect ranking") gives the values.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -134,6 +136,92 @@ TEST(DiagnosisEffectRankingTest, BounceOutIsUnexplainedAtStageIV) {
   // the stage I residual's liberal false alarm taking the smallest p: at least 0.8.
   EXPECT_GE(double(at_iv) / n, 0.8);
   EXPECT_LE(named, 2);
+}
+
+TEST(DiagnosisEffectRankingTest, CollectShiftIsUnexplainedAtStageIFromStageCounts) {
+  // collect_shift 1.0 (spoons fill more easily: M1 about 1 % against 2 %, multiples about 4 % against 1.5 %),
+  // not in the library, bench with stage counts: a second withheld effect, at the other end of the pipeline
+  // from bounce_out.
+  const int n = 20;
+  int at_i = 0, named = 0;
+  for (int i = 0; i < n; ++i) {
+    const EffectRanking r = dataset({{StandInEffect::collect_shift, 1.0}}, true, 6000 + i);
+    at_i += r.kind == VerdictKind::unexplained && r.residual_stage == 0;
+    named += r.kind == VerdictKind::named;
+    if (i == 0) std::printf("[ example  ] %s\n", r.verdict.c_str());
+  }
+  report("collect_shift 1.0, stage counts: unexplained at I", at_i, n);
+  report("collect_shift 1.0, stage counts: an effect named", named, n);
+  // The stage I span's shift is large (noncentrality in the hundreds at 1000 spoons), so misses come only from
+  // another span's liberal residual alarm taking the smallest p (~0.1 at most): at least 0.8, as for bounce_out.
+  EXPECT_GE(double(at_i) / n, 0.8);
+  EXPECT_LE(named, 1);
+}
+
+TEST(DiagnosisEffectRankingTest, OutletOnlyUnexplainedGapNamesTheStagesThatCanExplainIt) {
+  // collect_shift 1.0 with outlet counts only and a larger bench (4 x 1000 spoons, every level 4 x 1000).
+  // Soil adhesion gives the extra multiples but not the fewer misses; when the residual test sees the misses,
+  // the verdict must list the stages that could alone explain the gap from the base model: I (the truth) and
+  // II (less clearing and fewer slips) can; III and IV, which can only lose fewer seeds than simulated, cannot
+  // reach M1 ~1 % (their floor is the simulated empty spoons and slips, ~1.6 %).
+  const int n = 40;
+  int unexplained = 0, truth_possible = 0, late_ruled_out = 0, named = 0;
+  for (int i = 0; i < n; ++i) {
+    const EffectRanking r = rank_stand_in(library(), {{StandInEffect::collect_shift, 1.0}}, 4, 4, 1000, false, 6100 + i);
+    named += r.kind == VerdictKind::named;
+    if (r.kind != VerdictKind::unexplained) continue;
+    ++unexplained;
+    const auto& p = r.residual_stages_possible;
+    const auto has = [&](int k) { return std::find(p.begin(), p.end(), k) != p.end(); };
+    truth_possible += has(0);
+    late_ruled_out += !has(2) && !has(3);
+    EXPECT_FALSE(r.residual_summary.empty());
+    if (p.size() == 1) {
+      EXPECT_EQ(r.residual_stage, p.front());
+    }
+    if (unexplained == 1) std::printf("[ example  ] %s\n", r.verdict.c_str());
+  }
+  report("collect_shift 1.0, outlet counts (4 x 1000): unexplained", unexplained, n);
+  report("collect_shift 1.0, outlet counts: of those, stage I among the possible", truth_possible, unexplained);
+  report("collect_shift 1.0, outlet counts: of those, III and IV ruled out", late_ruled_out, unexplained);
+  report("collect_shift 1.0, outlet counts: soil adhesion (or another effect) named", named, n);
+  // Unexplained in 145 of 300 datasets (0.483, seeds 7000-7299; the rest mostly name soil adhesion: docs,
+  // "Limits of the ranking"); bound 11 of 40 (0.28, the lower end of the 99 % binomial band about 0.483).
+  EXPECT_GE(unexplained, 11);
+  // "Ruled out" is a claim held at alpha: the truth is ruled out in at most alpha of the datasets (+1 for
+  // the small count).
+  EXPECT_GE(truth_possible, unexplained - 1 - unexplained / 20);
+  EXPECT_GE(double(late_ruled_out), 0.8 * unexplained);
+}
+
+TEST(DiagnosisEffectRankingTest, OutletOnlyUnexplainedVerdictListsPossibleAndRuledOutStages) {
+  EffectRanking r;
+  r.global.significant = true;
+  RankedEffect a;
+  a.effect = "soil_adhesion";
+  a.candidate = 0;
+  a.qaic_gain = 12.0;
+  r.ranking = {a, RankedEffect{}};
+  r.best = 0;
+  r.runner_up = 1;
+  r.residual_significant = true;
+  EXPECT_EQ(with_naming_threshold(r, 2.0).verdict,
+            "unexplained (even soil_adhesion leaves a significant gap; outlet counts only: stage counts would locate it)");
+  r.residual_summary = "stages that can explain the outlet counts alone: I collecting, II bridging";
+  r.residual_stages_possible = {0, 1};
+  EXPECT_EQ(with_naming_threshold(r, 2.0).verdict,
+            "unexplained (even soil_adhesion leaves a significant gap; from outlet counts, stage I collecting or II "
+            "bridging could alone explain what remains, III carrying or IV throwing ruled out; stage counts would "
+            "tell which)");
+  r.residual_stages_possible = {};
+  EXPECT_EQ(with_naming_threshold(r, 2.0).verdict,
+            "unexplained (even soil_adhesion leaves a significant gap; from outlet counts, no single stage alone can "
+            "explain what remains)");
+  r.residual_stages_possible = {3};
+  r.residual_stage = 3;
+  EXPECT_EQ(with_naming_threshold(r, 2.0).verdict,
+            "unexplained at stage IV throwing (even soil_adhesion leaves a significant gap there; from outlet counts, "
+            "the only stage that can alone explain it)");
 }
 
 TEST(DiagnosisEffectRankingTest, OutletOnlyLossesAreAmbiguousWithASeparatingSpan) {

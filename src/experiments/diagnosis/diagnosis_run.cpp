@@ -337,6 +337,20 @@ std::vector<std::string> write_diagnosis_report(const DiagnosisSpec& spec, const
     m << "**Verdict: " << r.verdict << "**\n\n";
     m << "- Is there a gap? " << r.global.summary << "\n";
     m << "- Where? " << c.localisation.summary << "\n";
+    nlohmann::ordered_json residual_spans = nlohmann::ordered_json::array();
+    if (r.best >= 0 && !r.residual.empty()) {
+      m << "- What " << r.ranking[std::size_t(r.best)].effect << " leaves (Holm over the spans):";
+      for (const ResidualSpan& s : r.residual) {
+        m << " " << s.name << " F = " << number(s.statistic, 3) << " on " << s.df << " df, Holm p = " << number(s.p_holm, 3)
+          << (s.significant ? " (significant)" : "") << ";";
+        residual_spans.push_back({{"span", s.name}, {"statistic", s.statistic}, {"df", s.df}, {"p", s.p_value},
+                                  {"p_holm", s.p_holm}, {"significant", s.significant}});
+      }
+      m << "\n";
+      if (!r.residual_summary.empty()) m << "  - From outlet counts, " << r.residual_summary << ".\n";
+    }
+    std::vector<std::string> possible;
+    for (const int k : r.residual_stages_possible) possible.push_back(stage_name(k));
     if (c.capped_counts > 0)
       m << "- " << c.capped_counts << " simulated stage counts were capped at the previous stage's (a seed "
         << "gained after collecting, simulated_run.h).\n";
@@ -389,6 +403,9 @@ std::vector<std::string> write_diagnosis_report(const DiagnosisSpec& spec, const
                     {"detectable_missing_gap", r.global.detectable_missing_gap},
                     {"detectable_multiple_gap", r.global.detectable_multiple_gap}, {"summary", r.global.summary}};
     jc["localisation"] = {{"summary", c.localisation.summary}, {"located", c.localisation.located}};
+    jc["residual"] = {{"significant", r.residual_significant},
+                      {"stage", r.residual_stage >= 0 ? nlohmann::ordered_json(stage_name(r.residual_stage)) : nullptr},
+                      {"spans", residual_spans}, {"stages_possible", possible}, {"summary", r.residual_summary}};
     jc["ranking"] = ranking;
     jc["gaps"] = gaps;
     jc["bench"] = {{"single", bench.single}, {"missing", bench.missing}, {"multiple", bench.multiple}, {"runs", c.bench.size()}};

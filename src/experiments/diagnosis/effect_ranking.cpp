@@ -101,6 +101,21 @@ double span_distance(const EffectEnsemble& a, double ma, const EffectEnsemble& b
   return d;
 }
 
+// Outlet counts only, several or no stages possible: which could explain the residual, which are ruled out.
+std::string residual_stages_text(const EffectRanking& r) {
+  if (r.residual_summary.empty()) return "outlet counts only: stage counts would locate it";
+  if (r.residual_stages_possible.empty()) return "from outlet counts, no single stage alone can explain what remains";
+  std::string can, out;
+  for (int k = 0; k < kStageCount; ++k) {
+    const bool possible = std::find(r.residual_stages_possible.begin(), r.residual_stages_possible.end(), k) !=
+                          r.residual_stages_possible.end();
+    std::string& list = possible ? can : out;
+    list += (list.empty() ? "" : " or ") + std::string(stage_name(k));
+  }
+  return "from outlet counts, stage " + can + " could alone explain what remains" +
+         (out.empty() ? std::string() : ", " + out + " ruled out") + "; stage counts would tell which";
+}
+
 std::uint64_t mix(std::uint64_t x) {   // splitmix64
   x += 0x9e3779b97f4a7c15ULL;
   x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
@@ -125,9 +140,10 @@ EffectRanking with_naming_threshold(EffectRanking r, double threshold) {
     r.named = best.effect;
     r.verdict = r.residual_stage >= 0
                     ? std::string("unexplained at stage ") + stage_name(r.residual_stage) + " (even " + best.effect +
-                          " leaves a significant gap there)"
-                    : "unexplained (even " + best.effect +
-                          " leaves a significant gap; outlet counts only: stage counts would locate it)";
+                          " leaves a significant gap there" +
+                          (r.residual_summary.empty() ? "" : "; from outlet counts, the only stage that can alone explain it") +
+                          ")"
+                    : "unexplained (even " + best.effect + " leaves a significant gap; " + residual_stages_text(r) + ")";
     return r;
   }
   const RankedEffect& second = r.ranking[std::size_t(r.runner_up)];
@@ -210,6 +226,13 @@ EffectRanking rank_effects(const std::vector<RunCounts>& bench, const std::vecto
         r.residual_stage = s.from == kStart && s.to == kOutletStage && r.residual.size() == 1 ? -1 : s.to;
       }
     }
+  if (r.residual_significant && r.residual_stage < 0) {   // outlet counts only: which stages could explain it
+    const LocalisationResult where = localise_gap(bench, base, {o.alpha, o.assumed_dispersion});
+    r.residual_summary = where.summary;
+    for (const StageExplanation& e : where.stages)
+      if (e.can_explain) r.residual_stages_possible.push_back(e.stage);
+    if (r.residual_stages_possible.size() == 1) r.residual_stage = r.residual_stages_possible.front();
+  }
 
   // The span that separates best and runner-up (the base model: the best effect's ensemble at 0).
   const EffectEnsemble& es = second.candidate >= 0 ? candidates[std::size_t(second.candidate)] : eb;

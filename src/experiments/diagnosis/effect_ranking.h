@@ -19,7 +19,14 @@
 // Verdict, in this order:
 //   "no significant gap"          the global test (global_test.h) finds none;
 //   "unexplained at stage S"      even the best effect leaves a significant residual; S the `to` stage of the
-//                                 residual span with the smallest p (outlet counts only: S unknown, said so);
+//                                 residual span with the smallest p. With outlet counts only: one effect the
+//                                 library lacks, acting at one stage, must act at a stage whose kernel alone
+//                                 can turn the base model into the bench, so the candidates are the stages
+//                                 localise_gap (stage_localisation.h) finds able to explain the gap from the
+//                                 base runs. S is that stage when exactly one can; otherwise the verdict lists
+//                                 those that can and those ruled out ("stage counts would tell which"). (Not
+//                                 against the best effect's runs: its simulated levels straddle m_hat, and the
+//                                 nearest one's distance from the bench is not the residual's);
 //   "named: X"                    X's gain leads the runner-up's (the next effect, or the base model at 0)
 //                                 by at least naming_threshold;
 //   "ambiguous between A and B"   otherwise; with the measurement that would separate them: of the four
@@ -81,7 +88,11 @@ struct EffectRanking {
   double lead = 0.0;                       // gain(best) - gain(runner_up)
   std::vector<ResidualSpan> residual;      // after the best effect
   bool residual_significant = false;
-  int residual_stage = -1;                 // 0..3; -1 none or unknown (outlet counts only)
+  int residual_stage = -1;                 // 0..3; -1 none, or outlet counts that leave several stages
+  // outlet counts only, residual significant: the stages that could alone explain the residual (in order), and
+  // the reachability summary they come from (empty otherwise)
+  std::vector<int> residual_stages_possible;
+  std::string residual_summary;
   // the two effects' separating span (best vs runner-up), whatever the verdict
   int separating_from = kStart, separating_to = -1;   // -1: none reaches the threshold ("another condition")
   double separating_noncentrality = 0.0;   // of the span that differs most

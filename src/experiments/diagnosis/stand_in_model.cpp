@@ -49,13 +49,14 @@ const char* stand_in_effect_name(StandInEffect e) {
     case StandInEffect::soil_adhesion: return "soil_adhesion";
     case StandInEffect::chain_vibration: return "chain_vibration";
     case StandInEffect::bounce_out: return "bounce_out";
+    case StandInEffect::collect_shift: return "collect_shift";
   }
   return "?";
 }
 
 int stand_in_effect_stage(StandInEffect e) {
   switch (e) {
-    case StandInEffect::size_variation: return 0;
+    case StandInEffect::size_variation: case StandInEffect::collect_shift: return 0;
     case StandInEffect::friction_variability: case StandInEffect::soil_adhesion: return 1;
     case StandInEffect::chain_vibration: return 2;
     case StandInEffect::bounce_out: return 3;
@@ -66,7 +67,7 @@ int stand_in_effect_stage(StandInEffect e) {
 RunCounts simulate_stand_in_run(const StandInParams& p, const std::vector<EffectSetting>& effects, int spoons,
                                 std::uint64_t seed) {
   if (spoons <= 0) throw std::invalid_argument("stand-in run: spoons must be > 0");
-  double size = 0.0, friction = 0.0, soil = 0.0, vibration = 0.0, bounce = 0.0;
+  double size = 0.0, friction = 0.0, soil = 0.0, vibration = 0.0, bounce = 0.0, shift = 0.0;
   for (const EffectSetting& e : effects) {
     if (!(e.magnitude >= 0.0)) throw std::invalid_argument("stand-in run: effect magnitudes must be >= 0");
     switch (e.effect) {
@@ -76,6 +77,7 @@ RunCounts simulate_stand_in_run(const StandInParams& p, const std::vector<Effect
       case StandInEffect::soil_adhesion: soil += e.magnitude; break;
       case StandInEffect::chain_vibration: vibration += e.magnitude; break;
       case StandInEffect::bounce_out: bounce += e.magnitude; break;
+      case StandInEffect::collect_shift: shift += e.magnitude; break;
     }
   }
   const double clear = p.clear_extra * std::max(0.0, 1.0 - soil);
@@ -92,7 +94,7 @@ RunCounts simulate_stand_in_run(const StandInParams& p, const std::vector<Effect
   double x = d.normal();
   for (int t = 0; t < spoons; ++t) {
     if (t > 0) x = p.rho * x + innovation * d.normal();
-    const double latent = (u + x) * (1.0 + size);
+    const double latent = (u + x) * (1.0 + size) + shift;
     int held = 0;
     for (const double c : p.cut) held += latent > c;
     auto& h = run.passages[std::size_t(t)].held;

@@ -17,8 +17,11 @@
 //   friction_variability  II  (whole-spoon slips while bridging)
 //   soil_adhesion         II  (less clearing: more multiples)
 //   chain_vibration       III (per-seed losses while carrying)
-//   bounce_out            IV  (per-seed losses at the outlet; the effect kept OUT of the candidate library,
-//                              for the "unexplained" tests)
+//   bounce_out            IV  (per-seed losses at the outlet; kept OUT of the candidate library, for the
+//                              "unexplained" tests)
+//   collect_shift         I   (the latent shifted up by m: spoons fill more easily, as a larger spoon would:
+//                              fewer empty spoons AND more multiples, which no library effect gives together;
+//                              kept OUT of the library like bounce_out)
 // Random numbers: one std::mt19937_64 stream per stage (an effect on one stage leaves the others' draws
 // unchanged: common random numbers across magnitudes), turned into uniforms from its raw bits and normals by Box-Muller, so a
 // seed gives the same data with every standard library.
@@ -29,7 +32,8 @@
 
 namespace spudsim {
 
-enum class StandInEffect { none, size_variation, friction_variability, soil_adhesion, chain_vibration, bounce_out };
+enum class StandInEffect { none, size_variation, friction_variability, soil_adhesion, chain_vibration, bounce_out,
+                           collect_shift };
 const char* stand_in_effect_name(StandInEffect e);
 int stand_in_effect_stage(StandInEffect e);   // the stage it acts on (0..3); -1 for none
 
