@@ -18,6 +18,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <fstream>
+#include <sstream>
 
 #include "experiments/diagnosis/diagnosis_run.h"
 #include "experiments/diagnosis/measurements_file.h"
@@ -93,6 +95,23 @@ TEST(DiagnosisEndToEndRegression, AWithheldChainVibrationIsFoundLocatedAndBracke
               m.upper_bounded ? "" : "+", kWithheld);
   EXPECT_LE(m.lower, kWithheld);
   EXPECT_TRUE(!m.upper_bounded || m.upper >= kWithheld) << m.upper;
+
+  // The bench file carried each run's zone speed and drop spacings from the device's own sensors, and the
+  // report compares them (not part of the verdict): the zone speed has 3 runs a side, so it is tested.
+  ASSERT_FALSE(c.secondary_base.empty());
+  for (const MeasureComparison& q : c.secondary_base)
+    std::printf("[ measured ] %s: bench %.4g (%d runs), base %.4g (sd %.3g, %d runs), %s, Holm p %.3g\n",
+                q.quantity.c_str(), q.bench_mean, q.bench_runs, q.simulated_mean, q.simulated_sd, q.simulated_runs,
+                q.method.c_str(), q.p_holm);
+  EXPECT_EQ(c.secondary_base[0].quantity, "zone speed (m/s)");
+  EXPECT_EQ(c.secondary_base[0].bench_runs, 3);
+  EXPECT_TRUE(c.secondary_base[0].tested) << c.secondary_base[0].method;
+  EXPECT_GT(c.secondary_base[0].simulated_mean, 0.0);
+  const std::vector<std::string> files = write_diagnosis_report(spec, measured, d);
+  std::ifstream md(files[0]);
+  std::stringstream report;
+  report << md.rdbuf();
+  EXPECT_THAT(report.str(), HasSubstr("| zone speed (m/s) |"));
 }
 
 }  // namespace

@@ -233,6 +233,7 @@ TEST(DiagnosisRun, AWithheldSoilAdhesionIsNamedAndTheReportWritten) {
   Measurements measured = parse_measurements(kMeasured, "bench.yaml");
   measured.conditions[0].runs = outlet_only(
       simulate_stand_in_runs(StandInParams{}, {{StandInEffect::soil_adhesion, 0.3}}, 4, 250, 424242));
+  measured.conditions[0].runs[0].zone_velocity = ZoneVelocity{0.12, 0.03};   // the stand-in's runs have none
   const std::vector<DiagnosisJob> plan = plan_diagnosis(spec, measured);
   std::vector<JobResult> results = stand_in_results(plan, 1000);
   results.back().status = JobStatus::kFailed;   // one run failed: left out and reported
@@ -260,9 +261,13 @@ TEST(DiagnosisRun, AWithheldSoilAdhesionIsNamedAndTheReportWritten) {
   text << md.rdbuf();
   EXPECT_THAT(text.str(), HasSubstr("**Verdict: " + c.ranking.verdict + "**"));
   EXPECT_THAT(text.str(), HasSubstr("failed: slow run chain_vibration=0.004 seed 20"));
+  EXPECT_THAT(text.str(), HasSubstr("| zone speed (m/s) | 0.12 (1) | 0 (0, 0) | not tested: fewer than 2 simulated runs have it | - |"));
+  EXPECT_THAT(text.str(), HasSubstr("- What " + c.ranking.ranking[std::size_t(c.ranking.best)].effect + " leaves (Holm over the spans):"));
   std::ifstream js(files[1]);
   const nlohmann::json j = nlohmann::json::parse(js);
   EXPECT_EQ(j["conditions"][0]["verdict"], c.ranking.verdict);
+  EXPECT_EQ(j["conditions"][0]["secondary_measures"][0]["quantity"], "zone speed (m/s)");
+  EXPECT_EQ(j["conditions"][0]["residual"]["significant"], c.ranking.residual_significant);
   EXPECT_EQ(j["failed"], 1);
   EXPECT_EQ(j["conditions"][0]["ranking"][0]["profile"].size(), 41u);   // the fit's grid
   // The figure: one PNG for the one condition, of the script's size; a missing JSON is named.

@@ -88,5 +88,26 @@ TEST(SpacingIndicesTest, RejectsBadInput) {
   }
 }
 
+TEST(SpacingIndicesTest, FromSpacingsAsABenchMeasuresThem) {
+  // The row of RowWithAMissingSeedAndADouble given as its 8 spacings (in row order): the same indices.
+  const SpacingIndices s = spacing_indices_of_spacings({0.25, 0.25, 0.5, 0.25, 0.05, 0.20, 0.25, 0.25}, kRef);
+  EXPECT_EQ(s.seeds, 9);
+  EXPECT_EQ(s.spacings, 8);
+  EXPECT_EQ(s.miss_spacings, 1);
+  EXPECT_EQ(s.multiple_spacings, 1);
+  EXPECT_DOUBLE_EQ(s.quality_of_feed, 0.75);
+  EXPECT_NEAR(s.precision, 1.0 / std::sqrt(150.0), 1e-12);
+  // Two seeds landing together: a spacing of 0 is a multiple, not an error.
+  EXPECT_EQ(spacing_indices_of_spacings({0.0, 0.25}, kRef).multiple_spacings, 1);
+  EXPECT_THROW(spacing_indices_of_spacings({}, kRef), std::invalid_argument);
+  EXPECT_THROW(spacing_indices_of_spacings({0.25}, std::nan("")), std::invalid_argument);
+  try {
+    spacing_indices_of_spacings({0.25, -0.1}, kRef);
+    FAIL() << "expected std::invalid_argument";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("spacing 1 must be finite and >= 0 m, got -0.1"), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace spudsim

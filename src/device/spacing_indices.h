@@ -31,5 +31,8 @@ struct SpacingIndices {
 // positions: seed drop positions along the row (m), any order; x_ref: theoretical spacing (m).
 // Throws std::invalid_argument for fewer than 2 seeds, a non-finite position or x_ref not finite and > 0.
 SpacingIndices spacing_indices(const std::vector<double>& positions, double x_ref);
+// The same indices from the spacings themselves (as a bench measures them), seeds = spacings + 1. Throws
+// std::invalid_argument for no spacing, a negative or non-finite spacing, or a bad x_ref.
+SpacingIndices spacing_indices_of_spacings(const std::vector<double>& spacings, double x_ref);
 
 }  // namespace spudsim

@@ -263,6 +263,7 @@ Diagnosis analyse_diagnosis(const DiagnosisSpec& spec, const Measurements& measu
         cd.localisation = localise_gap(cd.bench, cd.base, {spec.ranking.alpha, spec.ranking.assumed_dispersion});
         cd.ranking = rank_effects(cd.bench, cd.base, cd.candidates, spec.ranking);
         cd.gaps.push_back(gap_row(kBaseModel, cd.bench, cd.base));
+        cd.secondary_base = compare_secondary_measures(cd.bench, cd.base, spec.ranking.alpha);
         if (cd.ranking.best >= 0) {
           const RankedEffect& best = cd.ranking.ranking[std::size_t(cd.ranking.best)];
           const MagnitudeLevel& nearest =
@@ -270,6 +271,8 @@ Diagnosis analyse_diagnosis(const DiagnosisSpec& spec, const Measurements& measu
           cd.gaps.push_back(gap_row(best.effect + " at " + number(nearest.magnitude) + " (nearest simulated to " +
                                         number(best.estimate.magnitude, 3) + ")",
                                     cd.bench, nearest.runs));
+          if (!cd.secondary_base.empty())
+            cd.secondary_best = compare_secondary_measures(cd.bench, nearest.runs, spec.ranking.alpha);
         }
         cd.analysed = true;
       } catch (const std::exception& e) {
@@ -388,6 +391,40 @@ std::vector<std::string> write_diagnosis_report(const DiagnosisSpec& spec, const
                       {"multiple", g.simulated.multiple}, {"single_gap", g.single_gap}, {"missing_gap", g.missing_gap},
                       {"multiple_gap", g.multiple_gap}});
     }
+    nlohmann::ordered_json secondary = nlohmann::ordered_json::array();
+    if (!c.secondary_base.empty()) {
+      const std::string best_model = c.gaps.size() > 1 ? c.gaps[1].model : "";
+      m << "\nOther measurements (run means, the run the unit; not used in the verdict; Holm over the quantities):\n\n"
+        << "| quantity | bench (runs) | base model mean (SD, runs) | test | Holm p |"
+        << (best_model.empty() ? "" : " " + best_model + " mean | Holm p |") << "\n|---|---|---|---|---|"
+        << (best_model.empty() ? "" : "---|---|") << "\n";
+      for (std::size_t q = 0; q < c.secondary_base.size(); ++q) {
+        const MeasureComparison& a = c.secondary_base[q];
+        m << "| " << a.quantity << " | " << number(a.bench_mean, 4) << " (" << a.bench_runs << ") | "
+          << number(a.simulated_mean, 4) << " (" << number(a.simulated_sd, 3) << ", " << a.simulated_runs << ") | "
+          << (a.tested ? a.method + ": t = " + number(a.statistic, 3) + " on " + number(a.df, 3) + " df" : a.method)
+          << " | " << (a.tested ? number(a.p_holm, 3) + (a.significant ? " (significant)" : "") : "-") << " |";
+        nlohmann::ordered_json jq = {{"quantity", a.quantity}, {"bench_mean", a.bench_mean}, {"bench_runs", a.bench_runs},
+                                     {"base_mean", a.simulated_mean}, {"base_sd", a.simulated_sd},
+                                     {"base_runs", a.simulated_runs}, {"tested", a.tested}, {"method", a.method},
+                                     {"statistic", a.statistic}, {"df", a.df}, {"p", a.p_value}, {"p_holm", a.p_holm},
+                                     {"significant", a.significant}};
+        if (!best_model.empty()) {
+          const MeasureComparison* e = nullptr;
+          for (const MeasureComparison& x : c.secondary_best)
+            if (x.quantity == a.quantity) e = &x;
+          if (e != nullptr) {
+            m << " " << number(e->simulated_mean, 4) << " | " << (e->tested ? number(e->p_holm, 3) : "-") << " |";
+            jq["best_effect"] = {{"model", best_model}, {"mean", e->simulated_mean}, {"sd", e->simulated_sd},
+                                 {"tested", e->tested}, {"p_holm", e->p_holm}, {"significant", e->significant}};
+          } else {
+            m << " - | - |";
+          }
+        }
+        m << "\n";
+        secondary.push_back(jq);
+      }
+    }
     const OutletRates bench = outlet_rates(sum_outlet_counts(c.bench));
     m << "\nBench: D " << percent(bench.single) << " %, M1 " << percent(bench.missing) << " %, multiple "
       << percent(bench.multiple) << " % over " << c.bench.size() << " runs.\n";
@@ -408,6 +445,7 @@ std::vector<std::string> write_diagnosis_report(const DiagnosisSpec& spec, const
                       {"spans", residual_spans}, {"stages_possible", possible}, {"summary", r.residual_summary}};
     jc["ranking"] = ranking;
     jc["gaps"] = gaps;
+    jc["secondary_measures"] = secondary;
     jc["bench"] = {{"single", bench.single}, {"missing", bench.missing}, {"multiple", bench.multiple}, {"runs", c.bench.size()}};
     conditions.push_back(jc);
   }

@@ -27,6 +27,7 @@
 #include "experiments/diagnosis/effect_ranking.h"
 #include "experiments/diagnosis/joint_fit.h"
 #include "experiments/diagnosis/measurements_file.h"
+#include "experiments/diagnosis/secondary_measures.h"
 #include "experiments/diagnosis/stage_localisation.h"
 #include "experiments/sweep.h"
 
@@ -81,6 +82,9 @@ struct ConditionDiagnosis {
   LocalisationResult localisation;
   EffectRanking ranking;
   std::vector<GapRow> gaps;     // base model, then the best effect
+  // the bench's spacings and zone velocity against the base model and the best effect's nearest simulated
+  // level (secondary_measures.h; not used in the verdict); empty when the bench has neither
+  std::vector<MeasureComparison> secondary_base, secondary_best;
 };
 
 struct HeldOutCheck {

@@ -1,11 +1,47 @@
 #include "experiments/diagnosis/simulated_run.h"
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <stdexcept>
 
 #include "io/hdf5_handle.h"
 
 namespace spudsim {
+
+namespace {
+
+void read_secondary_measures(hid_t device, RunCounts& run) {
+  if (H5Aexists(device, "theoretical_spacing") > 0) run.theoretical_spacing = read_double_attribute(device, "theoretical_spacing");
+  if (link_exists(device, "deliveries")) {
+    const H5Id deliveries = open_group(device, "deliveries");
+    if (link_exists(deliveries.get(), "ground_x")) {
+      std::vector<double> x = read_doubles(deliveries.get(), "ground_x");
+      std::sort(x.begin(), x.end());
+      for (std::size_t i = 0; i + 1 < x.size(); ++i) run.spacings.push_back(x[i + 1] - x[i]);
+    }
+  }
+  if (link_exists(device, "activity")) {
+    const H5Id activity = open_group(device, "activity");
+    const std::vector<double> time = read_doubles(activity.get(), "time");
+    const std::vector<double> count = read_doubles(activity.get(), "count");
+    const std::vector<double> speed = read_doubles(activity.get(), "mean_speed");
+    double sum = 0.0, sum2 = 0.0;
+    int n = 0;
+    for (std::size_t i = 0; i < time.size() && i < count.size() && i < speed.size(); ++i)
+      if (time[i] >= kZoneSettledTime - 1e-9 && count[i] > 0.0) {
+        sum += speed[i];
+        sum2 += speed[i] * speed[i];
+        ++n;
+      }
+    if (n > 0) {
+      const double mean = sum / n;
+      run.zone_velocity = ZoneVelocity{mean, n > 1 ? std::sqrt(std::max(0.0, (sum2 - n * mean * mean) / (n - 1))) : 0.0};
+    }
+  }
+}
+
+}  // namespace
 
 SimulatedRun read_simulated_run(const std::string& path) {
   std::error_code ec;
@@ -40,6 +76,7 @@ SimulatedRun read_simulated_run(const std::string& path) {
       }
       run.passages.push_back(p);
     }
+    read_secondary_measures(device.get(), run);
   } catch (const Hdf5Error& e) {
     throw std::runtime_error(path + ": " + e.what());
   }

@@ -52,8 +52,9 @@ struct ZoneVelocity {
 struct RunCounts {
   std::vector<PassageCounts> passages;   // in passage order; empty when only the totals are known
   OutletCounts totals;                   // used only when `passages` is empty
-  std::vector<double> spacings;          // m, drop spacings on the ground (optional, not used in the tests)
-  std::optional<ZoneVelocity> zone_velocity;
+  std::vector<double> spacings;          // m, drop spacings on the ground (optional; secondary_measures.h)
+  std::optional<ZoneVelocity> zone_velocity;   // of the population-activity zone over the run (optional)
+  std::optional<double> theoretical_spacing;   // m, simulated runs: forward speed x assembly spacing / chain speed
 };
 
 // A test condition: one setting of the machine, with its runs.

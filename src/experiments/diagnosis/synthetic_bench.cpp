@@ -106,6 +106,14 @@ std::string measurements_yaml(const Measurements& m, bool stage_counts, const st
       if (stage_counts)
         y << "        stages: {collecting: " << list(run, 0) << ", bridging: " << list(run, 1) << ", carrying: "
           << list(run, 2) << "}\n";
+      if (!run.spacings.empty()) {
+        y << "        spacings: [";
+        for (std::size_t i = 0; i < run.spacings.size(); ++i) y << (i ? ", " : "") << number(run.spacings[i]);
+        y << "]\n";
+      }
+      if (run.zone_velocity)
+        y << "        zone_velocity: {mean: " << number(run.zone_velocity->mean) << ", sd: "
+          << number(run.zone_velocity->sd) << "}\n";
     }
   }
   return y.str();
