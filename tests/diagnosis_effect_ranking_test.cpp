@@ -152,9 +152,10 @@ TEST(DiagnosisEffectRankingTest, CollectShiftIsUnexplainedAtStageIFromStageCount
   }
   report("collect_shift 1.0, stage counts: unexplained at I", at_i, n);
   report("collect_shift 1.0, stage counts: an effect named", named, n);
-  // The stage I span's shift is large (noncentrality in the hundreds at 1000 spoons), so misses come only from
-  // another span's liberal residual alarm taking the smallest p (~0.1 at most): at least 0.8, as for bounce_out.
-  EXPECT_GE(double(at_i) / n, 0.8);
+  // Misses are "no significant gap": Fisher's combination over the four spans dilutes an effect on one of
+  // them (measured: unexplained at I in 175 of 200 datasets, seeds 6000-6199, 0.875). Bound 14 of 20: the
+  // lower end of the 99 % binomial band about 0.875 for 20 datasets (0.685).
+  EXPECT_GE(at_i, 14);
   EXPECT_LE(named, 1);
 }
 

@@ -10,8 +10,10 @@
 // 6 mm at 20 Hz (16 g) shakes the seeds off the large spoons as they leave the bed (measured: 0.05 seeds
 // per spoon after collecting against 0.63 without), so a bench of 3 runs separates it from noise. Smaller
 // effects need hundreds of passages (docs/diagnosis.md, "End to end on the 2026-12-17 device").
-// The run is the unit, so the dispersion needs a few runs per group: 3 bench runs and 3 per setting (base,
-// vibration 9 mm, soil adhesion 30000 J/m^3), 12 runs of the executable, about 3 minutes on 2 cores: the
+// The run is the unit, so the dispersion needs a few runs per group: 4 bench runs and 4 per setting (base,
+// vibration 9 mm, soil adhesion 30000 J/m^3), 16 runs of the executable, about 3 minutes on 2 cores (with 3
+// and 3, the span tests' Rao-Scott second order left the gap at p = 0.052: its spread a^2 rests on too few
+// runs, docs/diagnosis.md, "Unequal overdispersion"): the
 // name holds "Regression", so run_tests.sh runs
 // it in the optimised build only.
 #include <gmock/gmock.h>
@@ -49,7 +51,7 @@ TEST(DiagnosisEndToEndRegression, AWithheldChainVibrationIsFoundLocatedAndBracke
   bench.conditions = {paper};
   bench.effect = "chain_vibration";
   bench.magnitude = kWithheld;
-  bench.runs = 3;
+  bench.runs = 4;
   bench.seed = 17;
   bench.stage_counts = true;
   bench.extra_overrides = kReduced;
@@ -65,7 +67,7 @@ TEST(DiagnosisEndToEndRegression, AWithheldChainVibrationIsFoundLocatedAndBracke
   spec.effects = {"chain_vibration", "soil_adhesion"};
   spec.magnitudes["chain_vibration"] = {0.009};
   spec.magnitudes["soil_adhesion"] = {30000.0};
-  spec.replicates = 3;
+  spec.replicates = 4;
   spec.extra_overrides = kReduced;
   spec.jobs = 2;
   spec.out_dir = (dir / "diagnosis").string();
@@ -104,7 +106,7 @@ TEST(DiagnosisEndToEndRegression, AWithheldChainVibrationIsFoundLocatedAndBracke
                 q.quantity.c_str(), q.bench_mean, q.bench_runs, q.simulated_mean, q.simulated_sd, q.simulated_runs,
                 q.method.c_str(), q.p_holm);
   EXPECT_EQ(c.secondary_base[0].quantity, "zone speed (m/s)");
-  EXPECT_EQ(c.secondary_base[0].bench_runs, 3);
+  EXPECT_EQ(c.secondary_base[0].bench_runs, 4);
   EXPECT_TRUE(c.secondary_base[0].tested) << c.secondary_base[0].method;
   EXPECT_GT(c.secondary_base[0].simulated_mean, 0.0);
   const std::vector<std::string> files = write_diagnosis_report(spec, measured, d);

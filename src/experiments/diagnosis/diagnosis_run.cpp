@@ -434,7 +434,7 @@ std::vector<std::string> write_diagnosis_report(const DiagnosisSpec& spec, const
     jc["named"] = r.named;
     jc["alternative"] = r.alternative;
     jc["global"] = {{"outlet_statistic", r.global.statistic}, {"outlet_df", r.global.df}, {"p", r.global.p_value},
-                    {"dispersion", r.global.dispersion}, {"significant", r.global.significant},
+                    {"dispersion", r.global.dispersion}, {"rao_scott_spread", r.global.spread}, {"significant", r.global.significant},
                     {"outlet_p", r.global.outlet_p_value}, {"stage_counts", r.global.stage_counts},
                     {"combined_statistic", r.global.combined_statistic}, {"combined_df", r.global.combined_df},
                     {"detectable_missing_gap", r.global.detectable_missing_gap},

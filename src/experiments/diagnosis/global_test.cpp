@@ -17,6 +17,11 @@ std::string percent(double fraction) {
   return b;
 }
 
+// A rate cannot move by more than 100 points: a larger "detectable" gap means none is detectable.
+std::string detectable_text(double gap) {
+  return gap < 1.0 ? percent(gap) : "none (over 100 points: too few spoons)";
+}
+
 }  // namespace
 
 GlobalTestResult global_test(const std::vector<RunCounts>& bench, const std::vector<RunCounts>& simulation,
@@ -39,6 +44,7 @@ GlobalTestResult global_test(const std::vector<RunCounts>& bench, const std::vec
   r.dispersion_df = dispersion_df;
   r.dispersion_estimated = dispersion_df > 0;
   r.dispersion = outlet.dispersion;
+  r.spread = outlet.spread;
   r.deviance = outlet.deviance;
   r.df = outlet.df;
   r.statistic = outlet.statistic;
@@ -63,17 +69,21 @@ GlobalTestResult global_test(const std::vector<RunCounts>& bench, const std::vec
   r.significant = r.p_value < o.alpha;
 
   // Smallest detectable gap, for the full 2-df test: noncentral F when the dispersion is estimated.
-  const int df1 = 2;
+  // With Rao and Scott's second order the test is on (2, df2) / (1 + a^2) df and its statistic's
+  // noncentrality is the first order's over (1 + a^2), so the gap's noncentrality is lambda (1 + a^2).
+  const double scale = 1.0 + outlet.spread;
+  const double df1 = 2.0 / scale;
   double lambda = 0.0;
   if (dispersion_df > 0) {
-    lambda = noncentrality_for_power(f_critical(o.alpha, df1, dispersion_df), df1, o.power, dispersion_df);
+    const double df2 = dispersion_df / scale;
+    lambda = scale * noncentrality_for_power(f_critical(o.alpha, df1, df2), df1, o.power, df2);
   } else {   // chi^2 critical value by bisection on the survival
     double lo = 0.0, hi = 100.0;
     for (int i = 0; i < 200; ++i) {
       const double mid = 0.5 * (lo + hi);
       (chi_square_survival(mid, df1) > o.alpha ? lo : hi) = mid;
     }
-    lambda = noncentrality_for_power(0.5 * (lo + hi), df1, o.power);
+    lambda = scale * noncentrality_for_power(0.5 * (lo + hi), df1, o.power);
   }
   const double nb = double(r.bench.total()), ns = double(r.simulation.total());
   const double neff = nb * ns / (nb + ns);
@@ -90,9 +100,10 @@ GlobalTestResult global_test(const std::vector<RunCounts>& bench, const std::vec
   const std::string rates = "M1 " + percent(r.bench_rates.missing) + " (bench) vs " + percent(r.simulation_rates.missing) +
                             " (simulation), multiples " + percent(r.bench_rates.multiple) + " vs " +
                             percent(r.simulation_rates.multiple);
-  std::snprintf(line, sizeof line, "%s %s = %.3g on (%d, %d) df, p = %.3g, dispersion %.3g%s",
-                r.stage_counts ? "the outlet alone:" : verdict, dispersion_df > 0 ? "F" : "chi^2", r.statistic, r.df,
-                dispersion_df, r.outlet_p_value, r.dispersion, dispersion_df > 0 ? "" : " (assumed: one run per group)");
+  std::snprintf(line, sizeof line, "%s %s = %.3g on (%.3g, %.3g) df, p = %.3g, dispersion %.3g%s",
+                r.stage_counts ? "the outlet alone:" : verdict, dispersion_df > 0 ? "F" : "chi^2", r.statistic,
+                r.df / scale, dispersion_df / scale, r.outlet_p_value, r.dispersion,
+                dispersion_df > 0 ? "" : " (assumed: one run per group)");
   std::string outlet_text = line;
   if (r.stage_counts) {
     std::string names;
@@ -104,8 +115,8 @@ GlobalTestResult global_test(const std::vector<RunCounts>& bench, const std::vec
   r.summary = rates + ": " + outlet_text;
   if (!r.significant)
     r.summary += "; the smallest gap detectable with " + percent(o.power) + " power: " +
-                 percent(r.detectable_missing_gap) + " in M1, " + percent(r.detectable_multiple_gap) + " in the multiple rate" +
-                 (r.stage_counts ? " (by the outlet test)" : "");
+                 detectable_text(r.detectable_missing_gap) + " in M1, " + detectable_text(r.detectable_multiple_gap) +
+                 " in the multiple rate" + (r.stage_counts ? " (by the outlet test)" : "");
   return r;
 }
 

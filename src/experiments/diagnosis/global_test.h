@@ -53,6 +53,7 @@ struct GlobalTestResult {
   int df = 0;                         // df1
   double dispersion = 1.0;            // phi
   int dispersion_df = 0;              // df2; 0: phi assumed, not estimated
+  double spread = 0.0;                // Rao-Scott a^2 of the outlet test: its df are (df, dispersion_df) / (1 + a^2)
   bool dispersion_estimated = false;
   double statistic = 0.0;             // F (or chi^2 when the dispersion is assumed)
   double outlet_p_value = 1.0;

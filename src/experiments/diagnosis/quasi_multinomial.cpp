@@ -5,6 +5,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include <Eigen/Dense>
+
 #include "core/statistics.h"
 
 namespace spudsim {
@@ -76,7 +78,8 @@ SpanTestResult test_span(const std::vector<RunCounts>& bench, const std::vector<
   const GroupDeviance g = two_group_deviance(pb, ps);
   s.deviance = g.g2;
   s.df = g.df;
-  const QuasiTest q = quasi_test(g.g2, g.df, s.dispersion, d.df);
+  s.spread = rao_scott_spread(tb, ts);
+  const QuasiTest q = quasi_test(g.g2, g.df, s.dispersion, d.df, s.spread);
   s.statistic = q.statistic;
   s.p_value = q.p_value;
   return s;
@@ -97,20 +100,73 @@ std::vector<SpanTestResult> test_observed_spans(const std::vector<RunCounts>& be
   return spans;
 }
 
-QuasiTest quasi_test(double deviance, int df1, double phi, int df2) {
+QuasiTest quasi_test(double deviance, int df1, double phi, int df2, double spread) {
   QuasiTest t;
   t.df1 = df1;
   t.df2 = df2;
+  const double scale = 1.0 + std::max(0.0, spread);
+  t.df1_effective = df1 / scale;
+  t.df2_effective = df2 / scale;
   if (df1 <= 0) return t;
   if (!(phi > 0.0)) phi = std::numeric_limits<double>::min();
   if (df2 > 0) {
     t.statistic = deviance / df1 / phi;
-    t.p_value = f_survival(t.statistic, df1, df2);
+    t.p_value = f_survival(t.statistic, t.df1_effective, t.df2_effective);
   } else {
     t.statistic = deviance / phi;
-    t.p_value = chi_square_survival(t.statistic, df1);
+    t.p_value = chi_square_survival(t.statistic / scale, t.df1_effective);
   }
   return t;
+}
+
+double rao_scott_spread(const std::vector<CountTable>& bench, const std::vector<CountTable>& simulation) {
+  if (bench.empty() || simulation.empty()) return 0.0;
+  const int rows = bench[0].rows, cols = bench[0].cols;
+  CountTable pooled_b(rows, cols), pooled_s(rows, cols);
+  for (const CountTable& t : bench) pooled_b += t;
+  for (const CountTable& t : simulation) pooled_s += t;
+  double sum_delta = 0.0, sum_delta2 = 0.0;
+  int df1 = 0;
+  for (int r = 0; r < rows; ++r) {
+    const double nb = pooled_b.row_total(r), ns = pooled_s.row_total(r);
+    if (!(nb > 0.0) || !(ns > 0.0)) continue;
+    std::vector<int> seen;
+    for (int c = 0; c < cols; ++c)
+      if (pooled_b(r, c) + pooled_s(r, c) > 0.0) seen.push_back(c);
+    const int q = int(seen.size()) - 1;   // the last category seen is the redundant one
+    if (q < 1) continue;
+    Eigen::VectorXd p(q);
+    for (int j = 0; j < q; ++j) p[j] = (pooled_b(r, seen[std::size_t(j)]) + pooled_s(r, seen[std::size_t(j)])) / (nb + ns);
+    const Eigen::MatrixXd multinomial =
+        (Eigen::MatrixXd(p.asDiagonal()) - p * p.transpose()) * (1.0 / nb + 1.0 / ns);
+    Eigen::MatrixXd between = Eigen::MatrixXd::Zero(q, q);
+    bool any = false;
+    for (const auto* group : {&bench, &simulation}) {
+      const CountTable& pooled = group == &bench ? pooled_b : pooled_s;
+      const double n = pooled.row_total(r);
+      Eigen::MatrixXd sum = Eigen::MatrixXd::Zero(q, q);
+      int runs = 0;
+      for (const CountTable& t : *group) {
+        const double nr = t.row_total(r);
+        if (!(nr > 0.0)) continue;
+        ++runs;
+        Eigen::VectorXd e(q);
+        for (int j = 0; j < q; ++j) e[j] = t(r, seen[std::size_t(j)]) - nr * pooled(r, seen[std::size_t(j)]) / n;
+        sum += e * e.transpose();
+      }
+      if (runs < 2) continue;
+      between += sum * (double(runs) / (runs - 1)) / (n * n);
+      any = true;
+    }
+    if (!any) continue;
+    const Eigen::MatrixXd effects = multinomial.ldlt().solve(between);
+    sum_delta += effects.trace();
+    sum_delta2 += (effects * effects).trace();
+    df1 += q;
+  }
+  if (df1 == 0 || !(sum_delta > 0.0)) return 0.0;
+  const double mean = sum_delta / df1;
+  return std::max(0.0, sum_delta2 / (df1 * mean * mean) - 1.0);
 }
 
 namespace {

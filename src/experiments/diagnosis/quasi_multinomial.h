@@ -40,16 +40,34 @@ GroupDeviance two_group_deviance(const CountTable& a, const CountTable& b);
 
 // The quasi-likelihood test of a deviance with df1 degrees of freedom and a dispersion estimated on df2
 // (F = G^2 / df1 / phi on (df1, df2)); with df2 = 0 the dispersion is taken as known (G^2 / phi on chi^2_df1).
+// spread = a^2 >= 0 (rao_scott_spread) turns it into Rao & Scott's second-order test: the same statistic on
+// (df1, df2) / (1 + a^2) degrees of freedom (chi^2: G^2 / phi / (1 + a^2) on df1 / (1 + a^2)).
 struct QuasiTest {
   double statistic = 0.0;   // F, or chi^2 when df2 = 0
   double p_value = 1.0;
   int df1 = 0, df2 = 0;
+  double df1_effective = 0.0, df2_effective = 0.0;   // (df1, df2) / (1 + a^2)
 };
-QuasiTest quasi_test(double deviance, int df1, double phi, int df2);
+QuasiTest quasi_test(double deviance, int df1, double phi, int df2, double spread = 0.0);
+
+// Rao & Scott's (1984) second-order correction. One dispersion phi is the MEAN of the generalised design
+// effects delta_i (the eigenvalues of P^-1 V: P the multinomial covariance of the bench-minus-simulation
+// proportions under "no gap", V their between-run covariance). When the delta_i differ (a rare category far
+// more overdispersed than a common one, as collecting is), G^2 / phi is not chi^2_df1 but sum delta_i / phi
+// chi^2_1, and the first-order test is liberal (measured: 0.090 false alarms at 0.05 on the stand-in's stage I
+// span). The second order matches the variance too, with the squared coefficient of variation
+//   a^2 = sum delta_i^2 / (df1 delta_bar^2) - 1,
+// sum delta_i = tr(P^-1 V), sum delta_i^2 = tr((P^-1 V)^2), per row of the span's table over the categories
+// seen (the rows' blocks taken as independent). V is the two groups' ratio-estimator covariance over their
+// runs, R / (R - 1) sum_r (n_r - N_r p_group)(n_r - N_r p_group)^T / N_group^2. With few runs the plug-in a^2 is
+// biased up, so the test errs conservative. This is the default "F" statistic of R's survey::svychisq.
+// 0 when no group has two runs.
+double rao_scott_spread(const std::vector<CountTable>& bench, const std::vector<CountTable>& simulation);
 
 // Bench vs simulation on one span's table (stage_data.h), conditional on its rows: G^2 of "same row
 // probabilities" (two_group_deviance) over df1, divided by the dispersion phi from the between-run Pearson
-// chi-square of that span's tables in both groups (df2; `assumed_dispersion` when df2 = 0).
+// chi-square of that span's tables in both groups (df2; `assumed_dispersion` when df2 = 0), with Rao and
+// Scott's second-order df (quasi_test, rao_scott_spread).
 struct SpanTestResult {
   int from = kStart, to = 0;      // the span (stage_data.h)
   std::string name;               // span_name(from, to)
@@ -57,6 +75,7 @@ struct SpanTestResult {
   int df = 0;                     // df1
   double dispersion = 1.0;        // phi of this span's tables
   int dispersion_df = 0;          // df2
+  double spread = 0.0;            // a^2 of the design effects (rao_scott_spread); the test's df are (df1, df2) / (1 + a^2)
   double statistic = 0.0, p_value = 1.0;
   double p_holm = 1.0;            // Holm-adjusted, when several spans are tested (stage_localisation.h)
   bool significant = false;       // p_holm < alpha
