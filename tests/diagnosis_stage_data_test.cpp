@@ -3,6 +3,9 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdio>
+
 #include "core/statistics.h"
 #include "experiments/diagnosis/quasi_multinomial.h"
 #include "experiments/diagnosis/stage_data.h"
@@ -106,6 +109,53 @@ TEST(DiagnosisStageDataTest, ChiSquareFunctions) {
   EXPECT_NEAR(noncentral_f_survival(f_critical(0.05, 2, 16), 2, 16, 0.0), 0.05, 1e-12);
   EXPECT_NEAR(noncentral_f_survival(5.991464547107979 / 2, 2, 1e6, 9.635), noncentral_chi_square_survival(5.991464547107979, 2, 9.635), 1e-4);
   EXPECT_GT(noncentrality_for_power(f_critical(0.05, 2, 16), 2, 0.8, 16), 9.635 * 1.1);   // estimating phi costs power
+}
+
+CountTable one_row(std::vector<double> counts) {
+  CountTable t(1, int(counts.size()));
+  for (std::size_t c = 0; c < counts.size(); ++c) t(0, int(c)) = counts[c];
+  return t;
+}
+
+TEST(DiagnosisStageDataTest, RaoScottSpreadOfTheDesignEffects) {
+  // Two categories: one design effect, no spread.
+  EXPECT_EQ(rao_scott_spread({one_row({10, 90}), one_row({20, 80})}, {one_row({15, 85}), one_row({30, 70})}), 0.0);
+  // Three categories, the bench's runs alike and the simulation's differing along one contrast only
+  // (residuals (-5, 5, 0) and (5, -5, 0) about their pooled 55 : 45 : 100): the between-run covariance has
+  // rank 1, so the design effects are (delta, 0) and a^2 = delta^2 / (2 (delta / 2)^2) - 1 = 1, whatever delta.
+  EXPECT_NEAR(rao_scott_spread({one_row({50, 50, 100}), one_row({50, 50, 100})},
+                               {one_row({50, 50, 100}), one_row({60, 40, 100})}),
+              1.0, 1e-12);
+  // No group with two runs: nothing to estimate.
+  EXPECT_EQ(rao_scott_spread({one_row({50, 50, 100})}, {one_row({60, 40, 100})}), 0.0);
+  // The second order widens the F test's df: the same statistic, p from (df1, df2) / (1 + a^2).
+  const QuasiTest first = quasi_test(12.0, 2, 1.5, 10), second = quasi_test(12.0, 2, 1.5, 10, 1.0);
+  EXPECT_EQ(second.statistic, first.statistic);
+  EXPECT_DOUBLE_EQ(second.df1_effective, 1.0);
+  EXPECT_DOUBLE_EQ(second.df2_effective, 5.0);
+  EXPECT_NEAR(second.p_value, f_survival(4.0, 1.0, 5.0), 1e-14);
+  EXPECT_GT(second.p_value, first.p_value);
+}
+
+TEST(DiagnosisStageDataTest, TheStageISpanTestKeepsItsSizeWithUnequalOverdispersion) {
+  // The stand-in's collecting table: empty spoons follow the run's bed and are far more overdispersed than
+  // singles (a^2 about 0.8). Over 2000 base-model datasets (bench 4 x 250, simulation 8 x 250) the
+  // first-order test alarmed 0.090 of the time at 0.05 and the second order 0.051 (the first 600 alone: 0.068,
+  // so all 2000 are run, 0.5 s). Bound: the upper end of the 99 % binomial band about 0.05 (0.0626).
+  const StandInParams p;
+  const int n = 2000;
+  int alarms = 0;
+  double spread = 0.0;
+  for (int i = 0; i < n; ++i) {
+    const SpanTestResult s = test_span(simulate_stand_in_runs(p, {}, 4, 250, 500000 + i),
+                                       simulate_stand_in_runs(p, {}, 8, 250, 300000 + i), kStart, 0, 1.0);
+    alarms += s.p_value < 0.05;
+    spread += s.spread / n;
+  }
+  std::printf("[ measured ] stage I span alone, base model: false alarms %d / %d = %.3f, mean a^2 %.2f\n", alarms, n,
+              double(alarms) / n, spread);
+  EXPECT_LE(double(alarms) / n, 0.05 + 2.576 * std::sqrt(0.05 * 0.95 / n));
+  EXPECT_GT(spread, 0.5);
 }
 
 }  // namespace
