@@ -6,6 +6,7 @@
 
 #include "core/statistics.h"
 #include "device/spacing_indices.h"
+#include "experiments/calibration/level_stats.h"
 #include "experiments/diagnosis/stage_localisation.h"
 
 namespace spudsim {
@@ -22,11 +23,11 @@ Sample sample_of(const std::vector<RunCounts>& runs, const RunValue& value) {
   std::vector<double> v;
   for (const RunCounts& r : runs)
     if (const auto x = value(r); x && std::isfinite(*x)) v.push_back(*x);
+  const LevelStats stats = level_stats(v);
   Sample s;
-  s.n = int(v.size());
-  for (const double x : v) s.mean += x / s.n;
-  if (s.n > 1)
-    for (const double x : v) s.variance += (x - s.mean) * (x - s.mean) / (s.n - 1);
+  s.n = stats.n;
+  if (s.n > 0) s.mean = stats.mean;
+  if (s.n > 1) s.variance = stats.sd * stats.sd;
   return s;
 }
 

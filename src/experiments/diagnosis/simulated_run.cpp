@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "experiments/calibration/level_stats.h"
 #include "io/hdf5_handle.h"
 
 namespace spudsim {
@@ -26,17 +27,12 @@ void read_secondary_measures(hid_t device, RunCounts& run) {
     const std::vector<double> time = read_doubles(activity.get(), "time");
     const std::vector<double> count = read_doubles(activity.get(), "count");
     const std::vector<double> speed = read_doubles(activity.get(), "mean_speed");
-    double sum = 0.0, sum2 = 0.0;
-    int n = 0;
+    std::vector<double> settled;
     for (std::size_t i = 0; i < time.size() && i < count.size() && i < speed.size(); ++i)
-      if (time[i] >= kZoneSettledTime - 1e-9 && count[i] > 0.0) {
-        sum += speed[i];
-        sum2 += speed[i] * speed[i];
-        ++n;
-      }
-    if (n > 0) {
-      const double mean = sum / n;
-      run.zone_velocity = ZoneVelocity{mean, n > 1 ? std::sqrt(std::max(0.0, (sum2 - n * mean * mean) / (n - 1))) : 0.0};
+      if (time[i] >= kZoneSettledTime - 1e-9 && count[i] > 0.0) settled.push_back(speed[i]);
+    if (!settled.empty()) {
+      const LevelStats s = level_stats(settled);
+      run.zone_velocity = ZoneVelocity{s.mean, s.n > 1 ? s.sd : 0.0};
     }
   }
 }
