@@ -176,6 +176,23 @@ TEST(CheckpointRestart, CheckpointOfADifferentSceneIsRefused) {
   EXPECT_NO_THROW(Simulation::from_checkpoint(longer, path));
 }
 
+// The Verlet skin only says how often the candidate lists are rebuilt, not which contacts are found: a
+// restart may change it, and the run continues bit for bit as with the skin it was started with.
+TEST(CheckpointRestart, ARestartMayChangeTheSkinAndStaysBitIdentical) {
+  const auto dir = temp_dir();
+  const Scene scene = load_scene(scene_file(dir));
+  Simulation straight = Simulation::from_scene(scene);
+  run(straight, kN);
+  const std::string path = (dir / "checkpoint.bin").string();
+  straight.write_checkpoint(path);
+  run(straight, kM);
+  const Scene wider = load_scene(scene_file(dir), {"simulation.broadphase_margin=0.007"});
+  ASSERT_EQ(wider.model.broadphase_margin, 0.007);
+  Simulation restarted = Simulation::from_checkpoint(wider, path);
+  run(restarted, kM);
+  expect_identical(straight.world(), restarted.world());
+}
+
 // One filled checkpoint serves every run of a sweep: contact parameters may change, the state is
 // restored as saved, and the continued run then follows the new parameters.
 TEST(CheckpointRestart, CheckpointServesASweepOfContactParameters) {

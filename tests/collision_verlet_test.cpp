@@ -1,5 +1,6 @@
-// The Verlet lists of CollisionDetection are an optimisation only: every step's contacts must equal,
-// bit for bit and in order, those of a detector built from scratch at that step (which always rebuilds).
+// The Verlet lists of CollisionDetection (and their partial rebuilds and cached triangles) are an
+// optimisation only: every step's contacts must equal, bit for bit and in order, those of a detector
+// built from scratch at that step (which always rebuilds).
 #include <gtest/gtest.h>
 
 #include <cstring>
@@ -100,6 +101,30 @@ TEST(CollisionVerlet, MovingPartReachesARestingClump) {
   c.pose.position = Vec3(0.077, 0.036, 0.025);   // 25 degrees ahead of the paddle arm: hit after ~600 steps
   world.add_clump(c);
   EXPECT_GT(compare_with_fresh_detector(world, 1500, 1), 100u);
+}
+
+// A clump shot along a row of resting clumps (no gravity), each 1 mm from the next: inside the skin, so
+// their pairs sit in the lists untouched until the shot clump knocks them on. The lists are rebuilt for
+// the clumps that move and kept for the rest, and the contacts still equal a fresh detector's.
+TEST(CollisionVerlet, AShotClumpRebuildsOnlyTheMovingClumpsPairs) {
+  World world(pile_model(0.0, Vec3::Zero()));
+  const double length = 0.044, gap = 0.001;   // a "pair" clump spans 44 mm along x
+  for (int row = 0; row < 3; ++row)
+    for (int k = 0; k < 8; ++k) {
+      ClumpInit c;
+      c.pose.position = Vec3(-0.1 + k * (length + gap), 0.03 * (row - 1), 0.1);
+      world.add_clump(c);
+    }
+  ClumpInit shot;
+  shot.pose.position = Vec3(-0.1 - length - 0.004, 0.0, 0.1);
+  shot.velocity = Vec3(3.0, 0, 0);
+  world.add_clump(shot);
+  EXPECT_GT(compare_with_fresh_detector(world, 1500, 1), 100u);
+  const CollisionCounters& n = world.collision_counters();
+  EXPECT_GT(n.partial_rebuilds, 10u);
+  // Only the shot row moves: on average fewer than a third of the 25 clumps per rebuild.
+  EXPECT_LT(double(n.clumps_rebuilt), 25.0 / 3.0 * double(n.partial_rebuilds));
+  EXPECT_LE(n.rebuilds, 2u);   // the first step's, and none for the whole bed after
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 #include "core/collision_detection.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <map>
@@ -21,6 +22,7 @@ struct PartShape {
   std::unique_ptr<btTriangleMesh> mesh;
   std::unique_ptr<btBvhTriangleMeshShape> shape;
   std::unique_ptr<btCollisionObject> object;
+  std::vector<std::array<Vec3, 3>> triangles;   // the mesh's triangles in the part's frame, by index
   Vec3 local_lo, local_hi;   // AABB of the mesh in the part's frame
   double reach = 0.0;        // largest distance of a vertex from the part's frame origin
 };
@@ -34,24 +36,30 @@ struct TriangleCandidate {
   Vec3 vertices[3];
 };
 
+// Appends the triangle (in the part's frame) to `out` if its closest point to `centre` is nearer than
+// `radius`.
+void add_if_touching(const Vec3& centre, double radius, const Vec3& a, const Vec3& b, const Vec3& c, int triangle,
+                     std::vector<TriangleCandidate>& out) {
+  const ClosestPoint cp = closest_point_on_triangle(centre, a, b, c);
+  const Vec3 d = centre - cp.point;
+  const double dist2 = d.squaredNorm();
+  if (dist2 >= radius * radius) return;
+  const double dist = std::sqrt(dist2);
+  Vec3 normal;
+  if (dist > 1e-12 * radius) {
+    normal = d / dist;            // two-sided: push the centre away from whichever side it is on
+  } else {
+    normal = (b - a).cross(c - a).normalized();   // centre on the surface: fall back to the face normal
+  }
+  out.push_back(TriangleCandidate{cp.point, normal, dist, triangle, {a, b, c}});
+}
+
 class TriangleCollector final : public btTriangleCallback {
  public:
   TriangleCollector(const Vec3& centre, double radius, std::vector<TriangleCandidate>& out)
       : centre_(centre), radius_(radius), out_(out) {}
   void processTriangle(btVector3* tri, int, int triangle_index) override {
-    const Vec3 a = from_bt(tri[0]), b = from_bt(tri[1]), c = from_bt(tri[2]);
-    const ClosestPoint cp = closest_point_on_triangle(centre_, a, b, c);
-    const Vec3 d = centre_ - cp.point;
-    const double dist2 = d.squaredNorm();
-    if (dist2 >= radius_ * radius_) return;
-    const double dist = std::sqrt(dist2);
-    Vec3 normal;
-    if (dist > 1e-12 * radius_) {
-      normal = d / dist;            // two-sided: push the centre away from whichever side it is on
-    } else {
-      normal = (b - a).cross(c - a).normalized();   // centre on the surface: fall back to the face normal
-    }
-    out_.push_back(TriangleCandidate{cp.point, normal, dist, triangle_index, {a, b, c}});
+    add_if_touching(centre_, radius_, from_bt(tri[0]), from_bt(tri[1]), from_bt(tri[2]), triangle_index, out_);
   }
 
  private:
@@ -180,9 +188,11 @@ void CollisionDetection::add_part(const TriangleMesh& mesh) {
   }
   // 32-bit indices, 4-component (btScalar = double) vertices: the 3-component storage would be float.
   p.mesh = std::make_unique<btTriangleMesh>(true, true);
-  for (const auto& t : mesh.triangles)
+  for (const auto& t : mesh.triangles) {
+    p.triangles.push_back({mesh.vertices.at(t[0]), mesh.vertices.at(t[1]), mesh.vertices.at(t[2])});
     p.mesh->addTriangle(to_bt(mesh.vertices.at(t[0])), to_bt(mesh.vertices.at(t[1])),
                         to_bt(mesh.vertices.at(t[2])), /*removeDuplicateVertices=*/false);
+  }
   p.shape = std::make_unique<btBvhTriangleMeshShape>(p.mesh.get(), /*useQuantizedAabbCompression=*/true);
   // The part's broadphase box is grown by half the skin, like the clumps' (the sum covers the skin).
   p.shape->setMargin(0.5 * skin_);
@@ -196,20 +206,134 @@ void CollisionDetection::add_part(const TriangleMesh& mesh) {
   lists_valid_ = false;
 }
 
-bool CollisionDetection::spheres_still_valid(const SphereArrays& spheres, std::size_t parts) const {
-  if (!lists_valid_ || reference_centres_.size() != spheres.size() || reference_part_poses_.size() != parts) return false;
-  const double limit = 0.25 * skin_ * skin_;
-  for (std::size_t s = 0; s < spheres.size(); ++s)
-    if (!((spheres.centre[s] - reference_centres_[s]).squaredNorm() <= limit)) return false;   // NaN: rebuild
-  return true;
+// Drops the near walls for which drop(wall) is true, and their triangles; the rest keep their order.
+template <typename Predicate>
+void CollisionDetection::drop_walls_if(Predicate drop) {
+  std::vector<int> triangles;
+  triangles.reserve(wall_triangles_.size());
+  std::size_t kept = 0;
+  for (const NearWall& wall : near_walls_) {
+    if (drop(wall)) continue;
+    NearWall moved = wall;
+    moved.first = std::uint32_t(triangles.size());
+    triangles.insert(triangles.end(), wall_triangles_.begin() + wall.first,
+                     wall_triangles_.begin() + wall.first + wall.count);
+    near_walls_[kept++] = moved;
+  }
+  near_walls_.resize(kept);
+  wall_triangles_ = std::move(triangles);
+}
+
+bool CollisionDetection::lists_match(const SphereArrays& spheres, std::size_t parts) const {
+  return lists_valid_ && reference_centres_.size() == spheres.size() && reference_part_poses_.size() == parts;
+}
+
+namespace {
+
+// Collects the clumps and parts whose broadphase boxes overlap a query box.
+class ProxyCollector final : public btBroadphaseAabbCallback {
+ public:
+  explicit ProxyCollector(std::vector<const btCollisionObject*>& out) : out_(out) {}
+  bool process(const btBroadphaseProxy* proxy) override {
+    out_.push_back(static_cast<const btCollisionObject*>(proxy->m_clientObject));
+    return true;
+  }
+
+ private:
+  std::vector<const btCollisionObject*>& out_;
+};
+
+}  // namespace
+
+void CollisionDetection::rebuild_moved_clumps(const ParticleState& particles, const SphereArrays& spheres,
+                                              const std::vector<ClumpTemplate>& templates,
+                                              const std::vector<PartState>& parts) {
+  // Each clump has its own reference centres. A clump whose spheres have moved more than skin / 2 since
+  // gets new pairs while the others keep theirs (LIGGGHTS rebuilds every list when one atom has moved,
+  // which on a metering device is every few steps: a falling seed covers skin / 2 in three). A pair with
+  // a clump d that is not rebuilt is taken within skin + disp_d, disp_d being how far d's spheres have
+  // moved since d's reference: from now until one of the two is rebuilt, the rebuilt clump moves at most
+  // skin / 2 and d at most skin / 2 + disp_d. A part counts as such a d with its surface's displacement.
+  // So no pair outside the lists can touch before a check fires, as with full rebuilds, and the contacts,
+  // sorted by key, are the same.
+  const std::size_t n = particles.size();
+  std::vector<double>& moved_by = clump_displacement_;
+  moved_by.assign(n, 0.0);
+  for (std::size_t s = 0; s < spheres.size(); ++s) {
+    const double d2 = (spheres.centre[s] - reference_centres_[s]).squaredNorm();
+    double& m = moved_by[spheres.body[s]];
+    if (!(d2 <= m) && !std::isnan(m)) m = d2;   // a NaN stays: the clump counts as moved
+  }
+  std::vector<int> moved;
+  for (std::size_t c = 0; c < n; ++c) {
+    moved_by[c] = std::sqrt(moved_by[c]);
+    if (!(moved_by[c] <= 0.5 * skin_)) moved.push_back(int(c));
+  }
+  if (moved.empty()) return;
+  // Past half the bed, one broadphase pass over every pair costs less than a query per clump.
+  if (2 * moved.size() > n) {
+    rebuild_lists(particles, spheres, templates, parts);
+    return;
+  }
+  std::vector<char> is_moved(n, 0);
+  for (int c : moved) {
+    is_moved[c] = 1;
+    moved_by[c] = 0.0;
+    for (int s = spheres.first_sphere[c]; s < spheres.first_sphere[c + 1]; ++s) reference_centres_[s] = spheres.centre[s];
+  }
+  near_pairs_.erase(std::remove_if(near_pairs_.begin(), near_pairs_.end(),
+                                   [&](std::uint64_t key) {
+                                     return is_moved[spheres.body[key >> 32]] || is_moved[spheres.body[key & 0xffffffffu]];
+                                   }),
+                    near_pairs_.end());
+  drop_walls_if([&](const NearWall& wall) { return is_moved[spheres.body[wall.key >> 32]] != 0; });
+  const std::size_t kept_pairs = near_pairs_.size(), kept_walls = near_walls_.size();
+
+  // Only the moved clumps' and the parts' boxes are brought up to date: every other clump's box, taken at
+  // its reference and grown by skin / 2, still holds its spheres.
+  for (int c : moved) {
+    bullet_->clumps[c]->setWorldTransform(to_bt(Pose{particles.position[c], particles.orientation[c]}));
+    bullet_->world.updateSingleAabb(bullet_->clumps[c].get());
+  }
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    bullet_->parts[i].object->setWorldTransform(to_bt(parts[i].pose));
+    bullet_->world.updateSingleAabb(bullet_->parts[i].object.get());
+  }
+  std::vector<double> part_moved_by(parts.size());
+  for (std::size_t p = 0; p < parts.size(); ++p)
+    part_moved_by[p] = max_mesh_displacement(reference_part_poses_[p], parts[p].pose, bullet_->parts[p].reach);
+  std::vector<const btCollisionObject*> near;
+  ProxyCollector collector(near);
+  for (int c : moved) {
+    // The query box holds every point within the widest reach (1.5 skins) of the clump's spheres; every
+    // other proxy's box holds its spheres or mesh.
+    const Vec3 half = Vec3::Constant(templates[particles.template_id[c]].bounding_radius + 1.5 * skin_);
+    near.clear();
+    bullet_->broadphase.aabbTest(to_bt(Vec3(particles.position[c] - half)), to_bt(Vec3(particles.position[c] + half)),
+                                 collector);
+    for (const btCollisionObject* o : near) {
+      const int other = o->getUserIndex();
+      if (o->getUserIndex2() == kKindPart) {
+        near_clump_part(c, other, spheres, parts[other], skin_ + part_moved_by[other]);
+      } else if (other != c && !(is_moved[other] && other < c)) {   // a moved pair once, from its lower clump
+        near_clump_clump(c, other, particles, spheres, templates, skin_ + moved_by[other]);
+      }
+    }
+  }
+  // The kept pairs are still sorted: sort the new ones and merge.
+  std::sort(near_pairs_.begin() + kept_pairs, near_pairs_.end());
+  std::inplace_merge(near_pairs_.begin(), near_pairs_.begin() + kept_pairs, near_pairs_.end());
+  sort_new_walls(kept_walls);
+  ++counters_.partial_rebuilds;
+  counters_.clumps_rebuilt += moved.size();
 }
 
 void CollisionDetection::refresh_moved_parts(const ParticleState& particles, const SphereArrays& spheres,
                                              const std::vector<ClumpTemplate>& templates,
                                              const std::vector<PartState>& parts) {
   // A part that has moved more than skin / 2 gets a new list of (sphere, part) pairs while the sphere
-  // lists stay. Its pairs are taken within 1.5 skins: a sphere may have moved up to skin / 2 since the
-  // last full rebuild before this one and may move skin / 2 more before the next, and the part skin / 2,
+  // lists stay. Its pairs are taken within 1.5 skins: a sphere may have moved up to skin / 2 since its
+  // clump's reference and may move skin / 2 more before its clump is rebuilt, and the part skin / 2,
   // so no pair outside the list can come into contact before one of the checks fires.
   std::vector<int> moved;
   for (std::size_t i = 0; i < parts.size(); ++i)
@@ -218,9 +342,8 @@ void CollisionDetection::refresh_moved_parts(const ParticleState& particles, con
   if (moved.empty()) return;
   std::vector<char> is_moved(parts.size(), 0);
   for (int i : moved) is_moved[i] = 1;
-  near_walls_.erase(std::remove_if(near_walls_.begin(), near_walls_.end(),
-                                   [&](std::uint64_t key) { return is_moved[key & 0xffffffffu] != 0; }),
-                    near_walls_.end());
+  drop_walls_if([&](const NearWall& wall) { return is_moved[wall.key & 0xffffffffu] != 0; });
+  const std::size_t kept_walls = near_walls_.size();
   const double reach = 1.5 * skin_;
   for (int i : moved) {
     const PartShape& ps = bullet_->parts[i];
@@ -233,28 +356,32 @@ void CollisionDetection::refresh_moved_parts(const ParticleState& particles, con
     }
     reference_part_poses_[i] = parts[i].pose;
   }
-  std::sort(near_walls_.begin(), near_walls_.end());
-  near_walls_.erase(std::unique(near_walls_.begin(), near_walls_.end()), near_walls_.end());
-  ++part_refreshes_;
+  sort_new_walls(kept_walls);
+  ++counters_.part_refreshes;
+}
+
+void CollisionDetection::update_broadphase(const ParticleState& particles, const std::vector<PartState>& parts) {
+  for (std::size_t i = 0; i < particles.size(); ++i)
+    bullet_->clumps[i]->setWorldTransform(to_bt(Pose{particles.position[i], particles.orientation[i]}));
+  for (std::size_t i = 0; i < parts.size(); ++i) bullet_->parts[i].object->setWorldTransform(to_bt(parts[i].pose));
+  bullet_->world.updateAabbs();
 }
 
 void CollisionDetection::rebuild_lists(const ParticleState& particles, const SphereArrays& spheres,
                                        const std::vector<ClumpTemplate>& templates,
                                        const std::vector<PartState>& parts) {
-  for (std::size_t i = 0; i < particles.size(); ++i)
-    bullet_->clumps[i]->setWorldTransform(to_bt(Pose{particles.position[i], particles.orientation[i]}));
-  for (std::size_t i = 0; i < parts.size(); ++i) bullet_->parts[i].object->setWorldTransform(to_bt(parts[i].pose));
-  bullet_->world.updateAabbs();
+  update_broadphase(particles, parts);
   bullet_->broadphase.calculateOverlappingPairs(&bullet_->dispatcher);
 
   near_pairs_.clear();
   near_walls_.clear();
+  wall_triangles_.clear();
   btBroadphasePairArray& pairs = bullet_->broadphase.getOverlappingPairCache()->getOverlappingPairArray();
   for (int i = 0; i < pairs.size(); ++i) {
     const auto* o0 = static_cast<const btCollisionObject*>(pairs[i].m_pProxy0->m_clientObject);
     const auto* o1 = static_cast<const btCollisionObject*>(pairs[i].m_pProxy1->m_clientObject);
     if (o0->getUserIndex2() == kKindClump && o1->getUserIndex2() == kKindClump) {
-      near_clump_clump(o0->getUserIndex(), o1->getUserIndex(), particles, spheres, templates);
+      near_clump_clump(o0->getUserIndex(), o1->getUserIndex(), particles, spheres, templates, skin_);
     } else if (o0->getUserIndex2() == kKindClump) {
       near_clump_part(o0->getUserIndex(), o1->getUserIndex(), spheres, parts[o1->getUserIndex()], skin_);
     } else if (o1->getUserIndex2() == kKindClump) {
@@ -264,51 +391,59 @@ void CollisionDetection::rebuild_lists(const ParticleState& particles, const Sph
   // Sorted once per rebuild, so the contacts of every step come out in key order without a sort, and
   // force sums, and so whole runs, do not depend on Bullet's pair-cache order.
   std::sort(near_pairs_.begin(), near_pairs_.end());
-  std::sort(near_walls_.begin(), near_walls_.end());
-  near_walls_.erase(std::unique(near_walls_.begin(), near_walls_.end()), near_walls_.end());
+  sort_new_walls(0);
   reference_centres_ = spheres.centre;
   reference_part_poses_.clear();
   for (const PartState& p : parts) reference_part_poses_.push_back(p.pose);
   lists_valid_ = true;
-  ++rebuilds_;
+  ++counters_.rebuilds;
 }
 
 void CollisionDetection::detect(const ParticleState& particles, const SphereArrays& spheres,
                                 const std::vector<ClumpTemplate>& templates, const std::vector<PartState>& parts,
                                 ContactList& out) {
   out.clear();
-  if (!spheres_still_valid(spheres, parts.size())) {
+  if (!lists_match(spheres, parts.size())) {
     rebuild_lists(particles, spheres, templates, parts);
   } else {
-    refresh_moved_parts(particles, spheres, templates, parts);   // only the machine parts that moved
+    rebuild_moved_clumps(particles, spheres, templates, parts);   // only the clumps that moved
+    refresh_moved_parts(particles, spheres, templates, parts);    // only the machine parts that moved
   }
   for (const std::uint64_t key : near_pairs_) sphere_sphere(int(key >> 32), int(key & 0xffffffffu), spheres, out);
-  for (const std::uint64_t key : near_walls_) {
-    const int part = int(key & 0xffffffffu);
-    sphere_part(int(key >> 32), part, spheres, parts[part], out);
-  }
+  for (const NearWall& wall : near_walls_) sphere_part(wall, spheres, parts, out);
+  counters_.sphere_pair_tests += near_pairs_.size();
+  counters_.wall_pair_tests += near_walls_.size();
 }
 
-// Every pair of spheres of clumps a and b closer than the skin (surface to surface), as sorted keys.
+// near_walls_[0, sorted) is sorted by key; sorts the rest and merges the two.
+void CollisionDetection::sort_new_walls(std::size_t sorted) {
+  const auto by_key = [](const NearWall& x, const NearWall& y) { return x.key < y.key; };
+  std::sort(near_walls_.begin() + std::ptrdiff_t(sorted), near_walls_.end(), by_key);
+  std::inplace_merge(near_walls_.begin(), near_walls_.begin() + std::ptrdiff_t(sorted), near_walls_.end(), by_key);
+}
+
+// Every pair of spheres of clumps a and b closer than `reach` (surface to surface), as keys.
 void CollisionDetection::near_clump_clump(int a, int b, const ParticleState& particles, const SphereArrays& spheres,
-                                          const std::vector<ClumpTemplate>& templates) {
-  const double bound_a = templates[particles.template_id[a]].bounding_radius + skin_;
+                                          const std::vector<ClumpTemplate>& templates, double reach_ab) {
+  const double bound_a = templates[particles.template_id[a]].bounding_radius + reach_ab;
   const double bound_b = templates[particles.template_id[b]].bounding_radius;
   const Vec3& xa = particles.position[a];
   const Vec3& xb = particles.position[b];
   if ((xa - xb).squaredNorm() >= (bound_a + bound_b) * (bound_a + bound_b)) return;
   for (int i = spheres.first_sphere[a]; i < spheres.first_sphere[a + 1]; ++i) {
-    const double reach = spheres.radius[i] + bound_b + skin_;
+    const double reach = spheres.radius[i] + bound_b + reach_ab;
     if ((spheres.centre[i] - xb).squaredNorm() >= reach * reach) continue;
     for (int j = spheres.first_sphere[b]; j < spheres.first_sphere[b + 1]; ++j) {
-      const double touch = spheres.radius[i] + spheres.radius[j] + skin_;
+      const double touch = spheres.radius[i] + spheres.radius[j] + reach_ab;
       if ((spheres.centre[i] - spheres.centre[j]).squaredNorm() < touch * touch)
         near_pairs_.push_back(pair_key(std::min(i, j), std::max(i, j)));
     }
   }
 }
 
-// Every sphere of the clump closer than the skin to the part's mesh, as (sphere, part) keys.
+// Every sphere of the clump closer than `skin` to the part's mesh, as (sphere, part) keys, each with the
+// triangles closer than `skin` (surface to surface): until the lists are rebuilt no other triangle can
+// touch the sphere, so each step tests those without walking the part's BVH.
 void CollisionDetection::near_clump_part(int clump, int part, const SphereArrays& spheres,
                                          const PartState& part_state, double skin) {
   const PartShape& ps = bullet_->parts[part];
@@ -321,7 +456,10 @@ void CollisionDetection::near_clump_part(int clump, int part, const SphereArrays
     candidates.clear();
     TriangleCollector collector(local, reach, candidates);
     ps.shape->processAllTriangles(&collector, to_bt(local - Vec3::Constant(reach)), to_bt(local + Vec3::Constant(reach)));
-    if (!candidates.empty()) near_walls_.push_back(pair_key(s, part));
+    if (candidates.empty()) continue;
+    near_walls_.push_back(NearWall{pair_key(s, part), std::uint32_t(wall_triangles_.size()),
+                                   std::uint32_t(candidates.size())});
+    for (const TriangleCandidate& c : candidates) wall_triangles_.push_back(c.triangle);
   }
 }
 
@@ -340,15 +478,22 @@ void CollisionDetection::sphere_sphere(int i, int j, const SphereArrays& spheres
   out.sphere_sphere.push_back(c);
 }
 
-void CollisionDetection::sphere_part(int s, int part, const SphereArrays& spheres, const PartState& part_state,
-                                     ContactList& out) const {
+void CollisionDetection::sphere_part(const NearWall& wall, const SphereArrays& spheres,
+                                     const std::vector<PartState>& parts, ContactList& out) {
+  const int s = int(wall.key >> 32);
+  const int part = int(wall.key & 0xffffffffu);
   const PartShape& ps = bullet_->parts[part];
+  const PartState& part_state = parts[part];
   auto& candidates = bullet_->scratch;
   const double r = spheres.radius[s];
   const Vec3 local = part_state.pose.to_local(spheres.centre[s]);
   candidates.clear();
-  TriangleCollector collector(local, r, candidates);
-  ps.shape->processAllTriangles(&collector, to_bt(local - Vec3::Constant(r)), to_bt(local + Vec3::Constant(r)));
+  for (std::uint32_t k = wall.first; k < wall.first + wall.count; ++k) {
+    const int triangle = wall_triangles_[k];
+    const std::array<Vec3, 3>& v = ps.triangles[triangle];
+    add_if_touching(local, r, v[0], v[1], v[2], triangle, candidates);
+  }
+  counters_.triangle_tests += wall.count;
   if (candidates.empty()) return;
   keep_genuine_contacts(candidates, 1e-9 + 1e-6 * r);
   for (const TriangleCandidate& c : candidates) {

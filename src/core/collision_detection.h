@@ -10,10 +10,11 @@
 // Verlet lists (as LIGGGHTS' neighbor lists with `skin`): when a list is rebuilt, Bullet's dbvt
 // broadphase gives the (clump, clump) and (clump, part) pairs, and spudsim keeps every sphere pair, and
 // every (sphere, part) pair, that is closer than the skin (surface to surface), as sorted keys. Every
-// step then tests only those, in key order (so `out` is sorted without a sort), and the lists are rebuilt
-// as soon as any sphere has moved more than skin / 2 since, or any part's surface more than skin / 2:
-// until then no pair outside the lists can touch, so the contacts are exactly those of an all-pairs
-// test. Each sphere near a part queries the part's triangle BVH (Bullet's processAllTriangles) and keeps
+// step then tests only those, in key order (so `out` is sorted without a sort). A clump's pairs are
+// rebuilt as soon as one of its spheres has moved more than skin / 2 since its last rebuild (the others
+// keep theirs: see rebuild_moved_clumps), a part's as soon as its surface has: until then no pair outside
+// the lists can touch, so the contacts are exactly those of an all-pairs test. When a list is rebuilt, each sphere near a part queries the part's triangle BVH (Bullet's
+// processAllTriangles) and keeps the triangles closer than the skin; each step tests only those, and keeps
 // one contact per genuine touching region (see merge rule in collision_detection.cpp).
 #include <cstdint>
 #include <memory>
@@ -25,6 +26,18 @@
 #include "core/particle_state.h"
 
 namespace spudsim {
+
+// What the collision stage did, summed since construction (LIGGGHTS prints the first as "Neighbor list
+// builds"). For benchmarks and tests: the work per step is the tests, the work per rebuild is Bullet's.
+struct CollisionCounters {
+  std::uint64_t rebuilds = 0;            // full rebuilds of the candidate lists
+  std::uint64_t partial_rebuilds = 0;    // rebuilds of only the moved clumps' lists
+  std::uint64_t clumps_rebuilt = 0;      // clumps whose lists those rebuilt
+  std::uint64_t part_refreshes = 0;      // rebuilds of only the moved parts' (sphere, part) lists
+  std::uint64_t sphere_pair_tests = 0;   // sphere pairs tested, over all steps
+  std::uint64_t wall_pair_tests = 0;     // (sphere, part) pairs tested, over all steps
+  std::uint64_t triangle_tests = 0;      // (sphere, triangle) closest-point tests, over all steps
+};
 
 class CollisionDetection {
  public:
@@ -45,36 +58,48 @@ class CollisionDetection {
               const std::vector<ClumpTemplate>& templates, const std::vector<PartState>& parts,
               ContactList& out);
 
-  // Times the candidate lists were rebuilt, and times only moved parts' lists were (for benchmarks and tests).
-  std::uint64_t rebuilds() const { return rebuilds_; }
-  std::uint64_t part_refreshes() const { return part_refreshes_; }
+  const CollisionCounters& counters() const { return counters_; }
 
  private:
   struct Bullet;
   std::unique_ptr<Bullet> bullet_;
   double skin_;
-  // Verlet lists: sphere pairs and (sphere, part) pairs closer than the skin at the last rebuild, sorted
-  // keys. Valid while no sphere has moved more than skin / 2, and no part's surface more than skin / 2.
+  // Verlet lists: sphere pairs and (sphere, part) pairs that may touch before a check fires, sorted keys.
+  // A clump's pairs are rebuilt when one of its spheres has moved more than skin / 2, a part's when its
+  // surface has.
+  // A (sphere, part) pair with its triangles closer than the skin: wall_triangles_[first, first + count).
+  struct NearWall {
+    std::uint64_t key;   // sphere << 32 | part
+    std::uint32_t first;
+    std::uint32_t count;
+  };
   std::vector<std::uint64_t> near_pairs_;
-  std::vector<std::uint64_t> near_walls_;
-  std::vector<Vec3> reference_centres_;
+  std::vector<NearWall> near_walls_;      // sorted by key
+  std::vector<int> wall_triangles_;
+  std::vector<Vec3> reference_centres_;     // each clump's spheres at its last rebuild
+  std::vector<double> clump_displacement_;  // scratch: each clump's largest sphere displacement since
   std::vector<Pose> reference_part_poses_;
   bool lists_valid_ = false;
-  std::uint64_t rebuilds_ = 0;
-  std::uint64_t part_refreshes_ = 0;
+  CollisionCounters counters_;
 
-  bool spheres_still_valid(const SphereArrays& spheres, std::size_t parts) const;
+  bool lists_match(const SphereArrays& spheres, std::size_t parts) const;
+  void update_broadphase(const ParticleState& particles, const std::vector<PartState>& parts);
+  void rebuild_moved_clumps(const ParticleState& particles, const SphereArrays& spheres,
+                            const std::vector<ClumpTemplate>& templates, const std::vector<PartState>& parts);
   void refresh_moved_parts(const ParticleState& particles, const SphereArrays& spheres,
                            const std::vector<ClumpTemplate>& templates, const std::vector<PartState>& parts);
   void rebuild_lists(const ParticleState& particles, const SphereArrays& spheres,
                      const std::vector<ClumpTemplate>& templates, const std::vector<PartState>& parts);
   void near_clump_clump(int a, int b, const ParticleState& particles, const SphereArrays& spheres,
-                        const std::vector<ClumpTemplate>& templates);
+                        const std::vector<ClumpTemplate>& templates, double reach);
   // (sphere, part) pairs of the clump closer than `skin`, surface to surface.
   void near_clump_part(int clump, int part, const SphereArrays& spheres, const PartState& part_state, double skin);
   void sphere_sphere(int i, int j, const SphereArrays& spheres, ContactList& out) const;
-  void sphere_part(int s, int part, const SphereArrays& spheres, const PartState& part_state,
-                   ContactList& out) const;
+  template <typename Predicate>
+  void drop_walls_if(Predicate drop);
+  void sort_new_walls(std::size_t sorted);
+  void sphere_part(const NearWall& wall, const SphereArrays& spheres, const std::vector<PartState>& parts,
+                   ContactList& out);
 };
 
 }  // namespace spudsim

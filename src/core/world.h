@@ -56,6 +56,7 @@ class World {
   std::uint64_t step_count() const { return step_count_; }
   double rayleigh_time() const { return rayleigh_time_; }     // s
   const StageTimes& stage_times() const { return stage_times_; }
+  const CollisionCounters& collision_counters() const { return collision_.counters(); }
   // Restores time and step counter (the kinematic phase is a function of time).
   void set_clock(double time, std::uint64_t step_count);
   // The id the next added clump gets; restarts set it back (it must exceed every live id).

@@ -179,7 +179,7 @@ void restore_checkpoint(const Checkpoint& c, std::uint64_t scene_hash, World& wo
   if (c.scene_hash != scene_hash)
     throw CheckpointError(source + ": written by a different scene (scene hash " + hex(c.scene_hash) +
                           ", this scene " + hex(scene_hash) + "); only materials, interactions, contact options, "
-                          "duration and output settings may change");
+                          "duration, output settings and the broadphase margin may change");
   if (c.dt != world.model().dt)
     throw CheckpointError(source + ": written with dt = " + std::to_string(c.dt) + " s, the scene has " +
                           std::to_string(world.model().dt) + " s");

@@ -139,6 +139,13 @@ void write_summary_json(const std::string& path, const Scene& scene, const Meter
   j["stage_seconds"] = {{"kinematics", totals.stages.kinematics}, {"collision", totals.stages.collision},
                         {"contact_law", totals.stages.contact_law}, {"integration", totals.stages.integration}};
   j["steps"] = totals.steps;
+  j["collision_counts"] = {{"list_rebuilds", totals.collision.rebuilds},
+                           {"partial_list_rebuilds", totals.collision.partial_rebuilds},
+                           {"clumps_rebuilt", totals.collision.clumps_rebuilt},
+                           {"part_list_refreshes", totals.collision.part_refreshes},
+                           {"sphere_pair_tests", totals.collision.sphere_pair_tests},
+                           {"sphere_part_pair_tests", totals.collision.wall_pair_tests},
+                           {"sphere_triangle_tests", totals.collision.triangle_tests}};
   j["interrupted"] = totals.interrupted;
   j["chain_speed"] = sensors.device().spec.chain.speed;
   j["forward_speed"] = sensors.device().forward_speed();

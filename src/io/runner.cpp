@@ -87,8 +87,8 @@ RunSummary run_scene(const Scene& scene, const RunOptions& options) {
     results.write_device(*sensors);
     summary.summary_path = (std::filesystem::path(options.out_dir) / "summary.json").string();
     write_summary_json(summary.summary_path, scene, *sensors,
-                       RunTotals{summary.wall_seconds, world.stage_times(), summary.last_step - summary.first_step,
-                                 summary.interrupted},
+                       RunTotals{summary.wall_seconds, world.stage_times(), world.collision_counters(),
+                                 summary.last_step - summary.first_step, summary.interrupted},
                        &sim.impacts());
   }
   results.close();

@@ -22,14 +22,15 @@ std::string read_text(const std::string& path) {
   return s.str();
 }
 
-// What determines the dynamics: the effective YAML minus the keys that only say how long to run and how
-// often to write, plus the mesh geometry (a mesh file can change without the scene text changing).
+// What determines the dynamics: the effective YAML minus the keys that only say how long to run, how
+// often to write and how wide the Verlet skin is (contacts are exact whatever the skin), plus the mesh geometry (a mesh file can change without the scene text changing).
 // With `contact_parameters` false, materials, interactions and contact conventions are left out too (the
 // state hash: see Scene::state_hash).
 std::uint64_t scene_hash(const YAML::Node& root, const Model& model, bool contact_parameters) {
   YAML::Node copy = YAML::Clone(root);
   if (copy["simulation"].IsMap())
-    for (const char* key : {"duration", "output_interval", "checkpoint_interval", "impact_speed_floor"}) copy["simulation"].remove(key);
+    for (const char* key : {"duration", "output_interval", "checkpoint_interval", "impact_speed_floor",
+                             "broadphase_margin"}) copy["simulation"].remove(key);
   if (!contact_parameters) {
     copy.remove("materials");
     copy.remove("interactions");
