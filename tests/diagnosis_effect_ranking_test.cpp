@@ -70,8 +70,9 @@ TEST(DiagnosisEffectRankingTest, LargeSoilAdhesionIsNamedWithItsMagnitude) {
   // multiples, so "named or ambiguous with it" should fail only by the residual test's false alarm (~alpha):
   // at least 54 of 60 (0.90; the 99 % binomial band about 0.95 for 60 datasets reaches 0.878).
   EXPECT_GE(named_or_ambiguous, n - 6);
-  // Coverage: the outlet-only interval is known to cover ~0.86 rather than 0.95 (docs, "How large"); 0.75 is
-  // the lower end of the 99 % binomial band about 0.86 for 60 datasets (0.86 - 2.576 sqrt(0.86 0.14 / 60)).
+  // Coverage: the outlet-only interval is known to cover less than 0.95 with 4 runs a side (0.88 in the
+  // response-fit test, 0.91 over 400 datasets; docs, "How large"). 55 / 60 here. The bound is the lower end
+  // of the 99 % binomial band about 0.86 for 60 datasets (0.86 - 2.576 sqrt(0.86 0.14 / 60) = 0.745).
   EXPECT_GE(double(covered) / n, 0.86 - half_band(0.86, n));
   EXPECT_GE(double(both) / n, 0.86 - half_band(0.86, n) - 0.1);
   EXPECT_NEAR(mean, truth, 0.03);
@@ -94,9 +95,9 @@ TEST(DiagnosisEffectRankingTest, LargeSoilAdhesionIsNamedFromStageCounts) {
   // time at 0.05 (docs, "Known limits"), so "unexplained at I" takes ~10 %: at least 14 of 20 (0.70; the
   // 99 % binomial band about 0.9 for 20 datasets reaches 0.73, less one dataset for the coarse count).
   EXPECT_GE(among, 14);
-  // Coverage with stage counts at 0.3 (design 0/0.2/0.4) measures 15/20 here, below the 0.92 of the
-  // response-fit test at 0.15: the common dispersion is dominated by the less dispersed later spans. Bound:
-  // the lower end of the 99 % band about 0.86 (the outlet-only coverage) for 20 datasets, 0.66 -> 13.
+  // Coverage with stage counts at 0.3 (design 0/0.2/0.4) measures 17/20 here (15/20 with one dispersion
+  // for the interval, before the magnitude direction's own). Bound: the lower end of the 99 % band about
+  // 0.86 for 20 datasets, 0.66 -> 13.
   EXPECT_GE(covered, 13);
 }
 

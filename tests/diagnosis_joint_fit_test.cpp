@@ -40,6 +40,19 @@ TEST(DiagnosisJointFit, QuadraticProfilesCombineToTheirPrecisionWeightedMean) {
   EXPECT_NEAR(j.qaic_gain, j.likelihood_ratio - 2.0, 1e-12);
 }
 
+// A condition whose magnitude direction is 4 times as dispersed as its pooled phi counts a quarter in the
+// interval, and fully in the evidence (the ranking keeps phi).
+TEST(DiagnosisJointFit, TheIntervalWeighsEachConditionByItsDirectionsDispersion) {
+  MagnitudeEstimate dispersed = quadratic_profile(0.5, 0.1);
+  dispersed.interval_dispersion = 4.0;
+  const JointMagnitude j = joint_magnitude({quadratic_profile(0.5, 0.1), dispersed});
+  // Interval curvature 100 + 100 / 4 = 125: +- sqrt(3.8415 / 125) = 0.1753 (0.1386 with 200).
+  EXPECT_NEAR(j.magnitude, 0.5, 1e-9);
+  EXPECT_NEAR(j.lower, 0.5 - 0.1753, 2e-3);
+  EXPECT_NEAR(j.upper, 0.5 + 0.1753, 2e-3);
+  EXPECT_NEAR(j.likelihood_ratio, 0.25 * 200, 1e-6);
+}
+
 TEST(DiagnosisJointFit, AnIntervalThatReachesZeroIsOneSided) {
   const JointMagnitude j = joint_magnitude({quadratic_profile(0.02, 0.2)});
   EXPECT_FALSE(j.lower_bounded);

@@ -53,11 +53,12 @@ void expect_coverage(const Coverage& c, const char* what, double slack = 0.0) {
 
 TEST(DiagnosisResponseFitTest, IntervalCoverageFromOutletCounts) {
   const Coverage c = coverage(StandInEffect::chain_vibration, 0.02, {0.0, 0.01, 0.02, 0.03, 0.04}, false, 150, 1);
-  // KNOWN SHORTFALL (docs/diagnosis.md): from outlet counts alone the coverage measures 0.86, not 0.95. The
-  // common dispersion of the quasi-multinomial averages over categories, and M1 (fed by the strongly
-  // correlated empty collections) is more overdispersed than the average, so the interval is too narrow.
-  // The bound below holds that measured value so a regression shows; fixing it is listed as not done.
-  expect_coverage(c, "chain vibration 0.02, outlet counts", 0.07);
+  // KNOWN SHORTFALL (docs/diagnosis.md, "How large"): from outlet counts with 4 runs a side the coverage
+  // measures 0.88 here (0.910 over 400 datasets), not 0.95. The interval's dispersion is already the
+  // magnitude direction's own (0.86 with one dispersion for all categories); what remains shrinks with runs
+  // (0.94 with 16 simulated runs a level), the small-sample upward bias of m_hat (0.0225 for 0.02) and its
+  // misses mostly above. The bound, 0.854, fails at 4 datasets in 150 fewer than measured (132).
+  expect_coverage(c, "chain vibration 0.02, outlet counts", 0.05);
   EXPECT_NEAR(c.mean_estimate, 0.02, 0.003);
 }
 
@@ -82,6 +83,38 @@ TEST(DiagnosisResponseFitTest, NoEffectGivesAOneSidedIntervalFromZero) {
   const std::vector<double> p4 = predicted_span(e, kStart, kOutletStage, 0.04);
   EXPECT_GT(p4[0], p0[0] + 0.03);   // +4 % per seed lost while carrying: M1 up by ~4 points
   EXPECT_NEAR(p0[0] + p0[1] + p0[2], 1.0, 1e-12);
+}
+
+// The interval's dispersion is the between-run Pearson ratio of the magnitude's score direction: about 1
+// when spoons are independent (no run effect, no serial correlation), above 1 with them, on sum over the
+// groups of (runs - 1) df.
+TEST(DiagnosisResponseFitTest, IntervalDispersionIsTheDesignEffectOfTheMagnitudeDirection) {
+  StandInParams independent;
+  independent.run_sd = 0.0;
+  independent.rho = 0.0;
+  const int n = 100;
+  double mean_independent = 0.0, mean_correlated = 0.0;
+  for (int rep = 0; rep < n; ++rep) {
+    EffectEnsemble e;
+    e.effect = "chain_vibration";
+    for (int l = 0; l < 5; ++l)
+      e.levels.push_back({0.01 * l, simulate_stand_in_runs(independent, {{StandInEffect::chain_vibration, 0.01 * l}}, 4,
+                                                           250, 500 + 10 * rep + l)});
+    const auto bench = outlet_only(
+        simulate_stand_in_runs(independent, {{StandInEffect::chain_vibration, 0.02}}, 4, 250, 90000 + rep));
+    const MagnitudeEstimate m = fit_magnitude(bench, e);
+    ASSERT_EQ(m.interval_dispersion_df, 6 * 3);   // bench + 5 levels, 4 runs each
+    mean_independent += m.interval_dispersion / n;
+    const EffectEnsemble c = ensemble_of(StandInEffect::chain_vibration, {0.0, 0.01, 0.02, 0.03, 0.04}, 4, 250, 3000 + rep);
+    const auto correlated = outlet_only(
+        simulate_stand_in_runs(StandInParams{}, {{StandInEffect::chain_vibration, 0.02}}, 4, 250, 95000 + rep));
+    mean_correlated += fit_magnitude(correlated, c).interval_dispersion / n;
+  }
+  std::printf("[ measured ] interval dispersion, mean of %d: independent spoons %.3f, run effect + AR(1) %.3f\n", n,
+              mean_independent, mean_correlated);
+  // A chi^2_18 / 18 has sd 0.333, so a mean of 100 has sd 0.033: 1 +/- 0.1 is 3 sd.
+  EXPECT_NEAR(mean_independent, 1.0, 0.1);
+  EXPECT_GT(mean_correlated, 1.3);
 }
 
 TEST(DiagnosisResponseFitTest, RejectsABadEnsemble) {

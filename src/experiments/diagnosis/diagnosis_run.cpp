@@ -370,10 +370,13 @@ std::vector<std::string> write_diagnosis_report(const DiagnosisSpec& spec, const
         je["lower_bounded"] = e.estimate.lower_bounded;
         je["upper_bounded"] = e.estimate.upper_bounded;
         je["likelihood_ratio"] = e.estimate.likelihood_ratio;
-        je["critical"] = e.estimate.critical;
+        je["dispersion"] = e.estimate.dispersion;
+        je["interval_dispersion"] = e.estimate.interval_dispersion;
+        je["interval_dispersion_df"] = e.estimate.interval_dispersion_df;
+        je["critical"] = e.estimate.critical;   // on profile x dispersion / interval_dispersion
         nlohmann::ordered_json profile = nlohmann::ordered_json::array();
         for (const auto& [mag, dev] : e.estimate.profile) profile.push_back({mag, dev});
-        je["profile"] = profile;   // (m, 2 (l(m_hat) - l(m))) on the fit's grid
+        je["profile"] = profile;   // (m, 2 (l(m_hat) - l(m))) on the fit's grid, phi's scale
       } else {
         m << "-";
       }

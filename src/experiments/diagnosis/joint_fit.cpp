@@ -25,19 +25,23 @@ JointMagnitude joint_magnitude(const std::vector<MagnitudeEstimate>& per_conditi
   j.effect = per_condition.front().effect;
   j.conditions = int(per_condition.size());
   int df2 = 0;
-  bool estimated = false;
   for (const MagnitudeEstimate& e : per_condition) {
     if (e.effect != j.effect) throw std::invalid_argument("joint_magnitude: estimates of " + j.effect + " and " + e.effect);
     if (e.profile.empty()) throw std::invalid_argument(e.effect + ": an empty likelihood profile");
-    df2 += e.dispersion_df;
-    estimated = estimated || e.dispersion_df > 0;
+    df2 += e.interval_dispersion_df;
   }
-  std::vector<double> ms, ds;
+  // ds: the summed deviance on phi's scale (the evidence); is: on each condition's interval scale.
+  std::vector<double> ms, ds, is;
   for (const auto& point : per_condition.front().profile) {
-    double d = 0.0;
-    for (const MagnitudeEstimate& e : per_condition) d += profile_deviance(e, point.first);
+    double d = 0.0, i = 0.0;
+    for (const MagnitudeEstimate& e : per_condition) {
+      const double dev = profile_deviance(e, point.first);
+      d += dev;
+      i += dev * e.dispersion / e.interval_dispersion;
+    }
     ms.push_back(point.first);
     ds.push_back(d);
+    is.push_back(i);
   }
   const std::size_t n = ms.size();
   std::size_t best = std::size_t(std::min_element(ds.begin(), ds.end()) - ds.begin());
@@ -55,20 +59,24 @@ JointMagnitude joint_magnitude(const std::vector<MagnitudeEstimate>& per_conditi
   for (double& d : ds) d -= d_min;
   j.likelihood_ratio = std::max(0.0, ds.front());
   j.qaic_gain = j.likelihood_ratio - 2.0;
-  j.critical = estimated ? f_critical(1.0 - level, 1.0, double(std::max(df2, 1)))
-                         : std::pow(normal_quantile(0.5 + 0.5 * level), 2);   // chi^2_1 quantile
+  // The interval, on the interval scale: each condition's deviance over its magnitude direction's
+  // dispersion (response_fit.h), F on their summed df.
+  const std::size_t best_i = std::size_t(std::min_element(is.begin(), is.end()) - is.begin());
+  const double i_min = is[best_i];
+  for (double& v : is) v -= i_min;
+  j.critical = interval_critical(level, df2);
   // Ends: the first grid point on each side beyond the critical value, interpolated.
   j.lower = ms.front();
-  for (std::size_t i = best; i-- > 0;)
-    if (ds[i] > j.critical) {
-      j.lower = ms[i] + (ms[i + 1] - ms[i]) * (ds[i] - j.critical) / (ds[i] - ds[i + 1]);
+  for (std::size_t i = best_i; i-- > 0;)
+    if (is[i] > j.critical) {
+      j.lower = ms[i] + (ms[i + 1] - ms[i]) * (is[i] - j.critical) / (is[i] - is[i + 1]);
       j.lower_bounded = true;
       break;
     }
   j.upper = ms.back();
-  for (std::size_t i = best + 1; i < n; ++i)
-    if (ds[i] > j.critical) {
-      j.upper = ms[i - 1] + (ms[i] - ms[i - 1]) * (j.critical - ds[i - 1]) / (ds[i] - ds[i - 1]);
+  for (std::size_t i = best_i + 1; i < n; ++i)
+    if (is[i] > j.critical) {
+      j.upper = ms[i - 1] + (ms[i] - ms[i - 1]) * (j.critical - is[i - 1]) / (is[i] - is[i - 1]);
       j.upper_bounded = true;
       break;
     }

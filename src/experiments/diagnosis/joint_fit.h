@@ -4,8 +4,9 @@
 // conditions' profile deviances (response_fit.h: D_c(m) = 2 (l_c(m_hat_c) - l_c(m)), quasi, on the same
 // magnitude grid since every condition simulates the same magnitudes) are independent (different runs), so
 // the joint deviance is their sum, D(m) = sum_c D_c(m) - min over m of that sum, and
-//   m_hat = argmin sum_c D_c,   interval {m : D(m) <= F_crit(level; 1, sum of the conditions' df2)}
-//   (chi^2_1 when no condition estimated its dispersion),
+//   m_hat = argmin sum_c D_c,   interval {m : I(m) <= F_crit(level; 1, sum of the conditions' df_m)},
+//   I(m) = sum_c D_c(m) phi_c / phi_m,c - its minimum: each condition's deviance on its interval scale
+//   (response_fit.h; chi^2_1 when no condition estimated its dispersion),
 //   evidence LR = D(0): the joint likelihood ratio against no effect, QAIC gain LR - 2.
 // Grid points are the first condition's; the others' profiles are interpolated linearly onto them. The
 // minimum is refined by a parabola through the best grid point and its neighbours, the interval's ends by

@@ -23,6 +23,7 @@ struct RowData {
   int ref = 0;                               // index into cells of the reference category
   int degree = 1;
   Eigen::VectorXd beta;                      // warm start
+  int span = 0, row = 0;                     // where it lies: spans[span], row of that span's table
 };
 
 int parameters(const RowData& r) { return int(r.cells.size() - 1) * (r.degree + 1); }
@@ -129,7 +130,8 @@ Model build_model(const std::vector<RunCounts>* bench, const EffectEnsemble& e, 
       throw std::invalid_argument("fit_magnitude: " + e.effect + ": magnitudes must increase");
   Model m;
   m.m_max = e.levels.back().magnitude;
-  for (const auto& [from, to] : spans) {
+  for (std::size_t span = 0; span < spans.size(); ++span) {
+    const auto [from, to] = spans[span];
     std::vector<CountTable> level_tables;
     for (const MagnitudeLevel& lv : e.levels) {
       for (const RunCounts& run : lv.runs)
@@ -142,6 +144,8 @@ Model build_model(const std::vector<RunCounts>* bench, const EffectEnsemble& e, 
     for (int row = 0; row < span_rows(from); ++row) {
       if (bench && !(b.row_total(row) > 0.0)) continue;   // no bench data: the row does not depend on m
       RowData r;
+      r.span = int(span);
+      r.row = row;
       for (int c = 0; c < span_cols(to); ++c)
         if (span_cell_possible(from, to, row, c)) r.cells.push_back(c);
       double best = -1.0;
@@ -167,6 +171,67 @@ Model build_model(const std::vector<RunCounts>* bench, const EffectEnsemble& e, 
   return m;
 }
 
+// The dispersion in the direction the magnitude moves the counts (see response_fit.h). Every run's counts
+// are projected on the score of x at x_hat, w_c = d log p_c / dx per row (the fitted curves, which must be
+// at x_hat); each run is taken about its group's pooled proportions.
+DispersionEstimate directional_dispersion(const Model& model, const std::vector<std::pair<int, int>>& spans,
+                                          const std::vector<RunCounts>& bench, const EffectEnsemble& e, double x_hat) {
+  std::vector<std::vector<double>> w(model.rows.size());
+  const double h = 1e-4;
+  for (std::size_t i = 0; i < model.rows.size(); ++i) {
+    const RowData& r = model.rows[i];
+    if (parameters(r) == 0) continue;   // one possible cell: no direction
+    std::vector<double> lo, hi;
+    probabilities(r, r.beta, x_hat - h, lo);
+    probabilities(r, r.beta, x_hat + h, hi);
+    for (std::size_t c = 0; c < r.cells.size(); ++c)
+      w[i].push_back((std::log(std::max(hi[c], 1e-300)) - std::log(std::max(lo[c], 1e-300))) / (2.0 * h));
+  }
+  DispersionEstimate d;
+  auto add_group = [&](const std::vector<RunCounts>& runs) {
+    std::vector<std::vector<CountTable>> tables(spans.size());   // [span][run]
+    for (std::size_t s = 0; s < spans.size(); ++s)
+      for (const RunCounts& run : runs) tables[s].push_back(span_table(run, spans[s].first, spans[s].second));
+    std::vector<std::vector<double>> pooled(model.rows.size());
+    for (std::size_t i = 0; i < model.rows.size(); ++i) {
+      const RowData& r = model.rows[i];
+      if (w[i].empty()) continue;
+      double total = 0.0;
+      pooled[i].assign(r.cells.size(), 0.0);
+      for (const CountTable& t : tables[std::size_t(r.span)])
+        for (std::size_t c = 0; c < r.cells.size(); ++c) {
+          pooled[i][c] += t(r.row, r.cells[c]);
+          total += t(r.row, r.cells[c]);
+        }
+      for (double& v : pooled[i]) v = total > 0.0 ? v / total : 0.0;
+    }
+    int used = 0;
+    for (std::size_t k = 0; k < runs.size(); ++k) {
+      double score = 0.0, variance = 0.0;
+      for (std::size_t i = 0; i < model.rows.size(); ++i) {
+        const RowData& r = model.rows[i];
+        if (w[i].empty()) continue;
+        const CountTable& t = tables[std::size_t(r.span)][k];
+        double n = 0.0, mean = 0.0, square = 0.0;
+        for (std::size_t c = 0; c < r.cells.size(); ++c) {
+          n += t(r.row, r.cells[c]);
+          mean += pooled[i][c] * w[i][c];
+          square += pooled[i][c] * w[i][c] * w[i][c];
+        }
+        for (std::size_t c = 0; c < r.cells.size(); ++c) score += (t(r.row, r.cells[c]) - n * pooled[i][c]) * w[i][c];
+        variance += n * (square - mean * mean);
+      }
+      if (!(variance > 0.0)) continue;
+      d.pearson += score * score / variance;
+      ++used;
+    }
+    if (used > 1) d.df += used - 1;
+  };
+  add_group(bench);
+  for (const MagnitudeLevel& lv : e.levels) add_group(lv.runs);
+  return d;
+}
+
 std::vector<std::pair<int, int>> spans_of(const std::vector<RunCounts>& bench) {
   std::vector<std::pair<int, int>> spans;
   int from = kStart;
@@ -178,6 +243,12 @@ std::vector<std::pair<int, int>> spans_of(const std::vector<RunCounts>& bench) {
 }
 
 }  // namespace
+
+double interval_critical(double level, int dispersion_df) {
+  const double alpha = 1.0 - level;
+  if (dispersion_df > 0) return f_critical(alpha, 1.0, dispersion_df);
+  return std::pow(normal_quantile(1.0 - 0.5 * alpha), 2);   // chi^2_1: the dispersion taken as known
+}
 
 MagnitudeEstimate fit_magnitude(const std::vector<RunCounts>& bench, const EffectEnsemble& e, const MagnitudeFitOptions& o) {
   if (bench.empty()) throw std::invalid_argument("fit_magnitude: no bench runs");
@@ -204,17 +275,6 @@ MagnitudeEstimate fit_magnitude(const std::vector<RunCounts>& bench, const Effec
   }
   out.dispersion = std::max(d.phi(o.assumed_dispersion), 1e-12);
   out.dispersion_df = d.df;
-  const double alpha = 1.0 - o.level;
-  if (d.df > 0) {
-    out.critical = f_critical(alpha, 1.0, d.df);
-  } else {
-    double lo = 0.0, hi = 100.0;
-    for (int i = 0; i < 200; ++i) {
-      const double mid = 0.5 * (lo + hi);
-      (chi_square_survival(mid, 1.0) > alpha ? lo : hi) = mid;
-    }
-    out.critical = 0.5 * (lo + hi);
-  }
   auto profile = [&](double m) {
     double ll = 0.0;
     for (RowData& r : model.rows) ll += fit_row(r, m / model.m_max);
@@ -247,7 +307,15 @@ MagnitudeEstimate fit_magnitude(const std::vector<RunCounts>& bench, const Effec
   out.log_likelihood_at_zero = ls[0];
   out.likelihood_ratio = std::max(0.0, 2.0 * (out.log_likelihood - out.log_likelihood_at_zero));
   for (int i = 0; i < o.grid; ++i) out.profile.emplace_back(ms[i], 2.0 * (out.log_likelihood - ls[i]));
-  auto inside = [&](double m) { return 2.0 * (out.log_likelihood - profile(m)) <= out.critical; };
+
+  // The interval's dispersion: the design effect of the magnitude's own direction, on its own df.
+  profile(out.magnitude);   // every row's curve at m_hat
+  const DispersionEstimate directional = directional_dispersion(model, spans, bench, e, out.magnitude / model.m_max);
+  out.interval_dispersion = directional.df > 0 ? std::max(directional.phi(), 1e-12) : out.dispersion;
+  out.interval_dispersion_df = directional.df > 0 ? directional.df : out.dispersion_df;
+  out.critical = interval_critical(o.level, out.interval_dispersion_df);
+  const double to_interval = out.dispersion / out.interval_dispersion;
+  auto inside = [&](double m) { return 2.0 * (out.log_likelihood - profile(m)) * to_interval <= out.critical; };
   auto crossing = [&](double in, double outside) {
     for (int i = 0; i < 40; ++i) {
       const double mid = 0.5 * (in + outside);
@@ -259,7 +327,7 @@ MagnitudeEstimate fit_magnitude(const std::vector<RunCounts>& bench, const Effec
   out.lower = 0.0;
   out.lower_bounded = false;
   for (int i = best; i >= 0; --i)
-    if (ms[i] < out.magnitude && out.profile[i].second > out.critical) {
+    if (ms[i] < out.magnitude && out.profile[i].second * to_interval > out.critical) {
       out.lower = crossing(out.magnitude, ms[i]);
       out.lower_bounded = true;
       break;
@@ -267,7 +335,7 @@ MagnitudeEstimate fit_magnitude(const std::vector<RunCounts>& bench, const Effec
   out.upper = model.m_max;
   out.upper_bounded = false;
   for (int i = best; i < o.grid; ++i)
-    if (ms[i] > out.magnitude && out.profile[i].second > out.critical) {
+    if (ms[i] > out.magnitude && out.profile[i].second * to_interval > out.critical) {
       out.upper = crossing(out.magnitude, ms[i]);
       out.upper_bounded = true;
       break;

@@ -19,8 +19,14 @@
 // (bench runs about the bench, simulated runs about their level, over the tables used).
 //
 // Estimate: m_hat maximises l_p on [0, m_L] (a 41-point grid refined by golden section). Interval: the m with
-//   2 (l_p(m_hat) - l_p(m)) <= F_crit(1 - level; 1, df2)   (chi^2_1 when phi is assumed),
-// found by bisection. The interval is never extrapolated beyond the simulated range: an end at 0 is a
+//   2 (l_p(m_hat) - l_p(m)) phi / phi_m <= F_crit(1 - level; 1, df_m)   (chi^2_1 when phi is assumed),
+// found by bisection. phi_m is the dispersion of the one direction the interval rests on (Rao and Scott's
+// generalised design effect of a 1-df contrast): every run's counts projected on the score of x at x_hat,
+// w_c = d log p_c / dx, and the projection's between-run Pearson ratio, each run about its group's pooled
+// proportions,  phi_m = sum_groups sum_runs [sum_rows sum_c (y_c - n_row p_c) w_c]^2 / [sum_rows n_row
+// Var_p(w)]  over  df_m = sum_groups (runs - 1). phi averages over categories, and its df, (runs - 1) x
+// (categories - 1), overstate the information when a run effect moves every category together; phi_m
+// falls back to phi when no group has two runs. The likelihood ratio and the ranking keep phi. The interval is never extrapolated beyond the simulated range: an end at 0 is a
 // one-sided interval ("lower_bounded = false": the data cannot exclude no effect), an end at m_L means
 // the upper limit lies beyond the simulated magnitudes ("upper_bounded = false"), said in `note`.
 #include <string>
@@ -56,11 +62,13 @@ struct MagnitudeEstimate {
   double log_likelihood = 0.0;             // l_p(m_hat), quasi (divided by phi)
   double log_likelihood_at_zero = 0.0;     // l_p(0)
   double likelihood_ratio = 0.0;           // 2 (l_p(m_hat) - l_p(0)) >= 0: the evidence against "no effect"
-  double dispersion = 1.0;
+  double dispersion = 1.0;                 // phi, pooled over every category (the likelihoods' scale)
   int dispersion_df = 0;
-  double critical = 0.0;                   // the threshold of the interval
+  double interval_dispersion = 1.0;        // the design effect of the magnitude's direction
+  int interval_dispersion_df = 0;
+  double critical = 0.0;                   // the interval's threshold on profile x dispersion / interval_dispersion
   std::vector<int> spans_from, spans_to;   // the spans used
-  std::vector<std::pair<double, double>> profile;   // (m, 2 (l_p(m_hat) - l_p(m))) on the grid
+  std::vector<std::pair<double, double>> profile;   // (m, 2 (l_p(m_hat) - l_p(m))) on the grid, phi's scale
   std::string note;
 };
 
@@ -68,6 +76,10 @@ struct MagnitudeEstimate {
 // decreasing magnitudes or with simulated runs missing a stage the bench observes.
 MagnitudeEstimate fit_magnitude(const std::vector<RunCounts>& bench, const EffectEnsemble& ensemble,
                                 const MagnitudeFitOptions& options = {});
+
+// The threshold of a 1-df profile interval at `level` with a dispersion estimated on dispersion_df (F),
+// or known (chi^2_1) when dispersion_df is 0.
+double interval_critical(double level, int dispersion_df);
 
 // The ensemble's fitted (simulation only) probabilities of span (from, to) at magnitude m: rows x cols,
 // row-major; a row never simulated is NaN.
