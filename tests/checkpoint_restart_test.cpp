@@ -114,6 +114,15 @@ bool any_position_differs(const World& a, const World& b) {
 
 constexpr int kN = 4000, kM = 2000;
 
+// The straight run a restart is compared with: kN steps, its checkpoint written to `path`, kM more.
+Simulation straight_run_through_checkpoint(const Scene& scene, const std::string& path) {
+  Simulation straight = Simulation::from_scene(scene);
+  run(straight, kN);
+  straight.write_checkpoint(path);
+  run(straight, kM);
+  return straight;
+}
+
 TEST(CheckpointRestart, RestartedRunIsBitIdenticalToStraightRun) {
   const auto dir = temp_dir();
   const Scene scene = load_scene(scene_file(dir));
@@ -139,11 +148,8 @@ TEST(CheckpointRestart, LosingTheContactHistoryWouldBeDetected) {
   // The comparison above is sensitive: a restart that forgets the tangential history diverges.
   const auto dir = temp_dir();
   const Scene scene = load_scene(scene_file(dir));
-  Simulation straight = Simulation::from_scene(scene);
-  run(straight, kN);
   const std::string path = (dir / "checkpoint.bin").string();
-  straight.write_checkpoint(path);
-  run(straight, kM);
+  Simulation straight = straight_run_through_checkpoint(scene, path);
   Simulation restarted = Simulation::from_checkpoint(scene, path);
   restarted.world().mutable_history() = ContactHistory{};
   run(restarted, kM);
@@ -181,11 +187,8 @@ TEST(CheckpointRestart, CheckpointOfADifferentSceneIsRefused) {
 TEST(CheckpointRestart, ARestartMayChangeTheSkinAndStaysBitIdentical) {
   const auto dir = temp_dir();
   const Scene scene = load_scene(scene_file(dir));
-  Simulation straight = Simulation::from_scene(scene);
-  run(straight, kN);
   const std::string path = (dir / "checkpoint.bin").string();
-  straight.write_checkpoint(path);
-  run(straight, kM);
+  Simulation straight = straight_run_through_checkpoint(scene, path);
   const Scene wider = load_scene(scene_file(dir), {"simulation.broadphase_margin=0.007"});
   ASSERT_EQ(wider.model.broadphase_margin, 0.007);
   Simulation restarted = Simulation::from_checkpoint(wider, path);
