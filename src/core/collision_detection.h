@@ -13,9 +13,10 @@
 // step then tests only those, in key order (so `out` is sorted without a sort). A clump's pairs are
 // rebuilt as soon as one of its spheres has moved more than skin / 2 since its last rebuild (the others
 // keep theirs: see rebuild_moved_clumps), a part's as soon as its surface has: until then no pair outside
-// the lists can touch, so the contacts are exactly those of an all-pairs test. When a list is rebuilt, each sphere near a part queries the part's triangle BVH (Bullet's
-// processAllTriangles) and keeps the triangles closer than the skin; each step tests only those, and keeps
-// one contact per genuine touching region (see merge rule in collision_detection.cpp).
+// the lists can touch, so the contacts are exactly those of an all-pairs test. When a list is rebuilt,
+// each sphere near a part queries the part's triangle BVH (Bullet's processAllTriangles) and keeps the
+// triangles closer than the skin; each step tests only those, and keeps one contact per genuine touching
+// region (see merge rule in collision_detection.cpp).
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -77,7 +78,7 @@ class CollisionDetection {
   std::vector<NearWall> near_walls_;      // sorted by key
   std::vector<int> wall_triangles_;
   std::vector<Vec3> reference_centres_;     // each clump's spheres at its last rebuild
-  std::vector<double> clump_displacement_;  // scratch: each clump's largest sphere displacement since
+  std::vector<double> clump_displacement_;  // scratch: each clump's largest sphere displacement since then
   std::vector<Pose> reference_part_poses_;
   bool lists_valid_ = false;
   CollisionCounters counters_;
