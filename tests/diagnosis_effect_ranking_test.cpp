@@ -372,5 +372,51 @@ TEST(DiagnosisEffectRankingTest, RankingIsOrderedAndRejectsAnEmptyLibrary) {
   EXPECT_THROW(rank_effects(bench, bench, {}), std::invalid_argument);
 }
 
+// The caveats a verdict carries (effect_ranking.h): from outlet counts a named effect does not exclude one
+// outside the library, and few runs make the interval short of its level; stage counts and many runs do not
+// need either, and "no significant gap" needs neither.
+TEST(DiagnosisEffectRankingTest, AVerdictFromOutletCountsStatesWhatItCannotExclude) {
+  auto has = [](const EffectRanking& r, const std::string& text) {
+    return std::any_of(r.caveats.begin(), r.caveats.end(),
+                       [&](const std::string& c) { return c.find(text) != std::string::npos; });
+  };
+  // The first named dataset of a seed range (naming rates are the other tests' business).
+  auto first_named = [](int bench_runs, int sim_runs, bool stage_counts, std::uint64_t seed) {
+    for (std::uint64_t s = seed; s < seed + 10; ++s) {
+      EffectRanking r = rank_stand_in(library(), {{StandInEffect::soil_adhesion, 0.3}}, bench_runs, sim_runs, 250,
+                                      stage_counts, s);
+      if (r.kind == VerdictKind::named) return r;
+    }
+    ADD_FAILURE() << "no named dataset in seeds " << seed << "-" << seed + 9;
+    return EffectRanking{};
+  };
+  const EffectRanking outlet = first_named(4, 4, false, 1000);
+  EXPECT_TRUE(outlet.outlet_only);
+  EXPECT_EQ(outlet.fewest_runs, 4);
+  ASSERT_EQ(outlet.caveats.size(), 2u);
+  EXPECT_TRUE(has(outlet, "outside the library that changes the outlet counts as soil_adhesion does"));
+  EXPECT_TRUE(has(outlet, "with 4 runs in the smallest group"));
+
+  const EffectRanking many = first_named(16, 16, false, 1000);
+  EXPECT_EQ(many.fewest_runs, 16);
+  ASSERT_EQ(many.caveats.size(), 1u);
+  EXPECT_TRUE(has(many, "outside the library"));
+
+  const EffectRanking staged = first_named(4, 4, true, 2000);
+  EXPECT_FALSE(staged.outlet_only);
+  EXPECT_TRUE(staged.caveats.empty());
+
+  // A threshold no lead reaches makes the same data ambiguous; the caveats follow the new verdict.
+  const EffectRanking strict = with_naming_threshold(outlet, 1e9);
+  EXPECT_EQ(strict.kind, VerdictKind::ambiguous);
+  EXPECT_EQ(strict.caveats.size(), 2u);
+
+  for (int i = 0; i < 20; ++i) {
+    const EffectRanking none = dataset({}, false, 3000 + i);
+    if (none.kind != VerdictKind::no_significant_gap) continue;
+    EXPECT_TRUE(none.caveats.empty()) << "seed " << 3000 + i;
+  }
+}
+
 }  // namespace
 }  // namespace spudsim

@@ -261,11 +261,17 @@ TEST(DiagnosisRun, AWithheldSoilAdhesionIsNamedAndTheReportWritten) {
   text << md.rdbuf();
   EXPECT_THAT(text.str(), HasSubstr("**Verdict: " + c.ranking.verdict + "**"));
   EXPECT_THAT(text.str(), HasSubstr("failed: slow run chain_vibration=0.004 seed 20"));
+  // Outlet counts, 4 runs a side (one level lost a run): both caveats, in the report and the JSON.
+  ASSERT_EQ(c.ranking.caveats.size(), 2u) << c.ranking.verdict;
+  for (const std::string& caveat : c.ranking.caveats) EXPECT_THAT(text.str(), HasSubstr("- Caveat: " + caveat + ".\n"));
+  EXPECT_THAT(c.ranking.caveats[1], HasSubstr("with 3 runs in the smallest group"));
   EXPECT_THAT(text.str(), HasSubstr("| zone speed (m/s) | 0.12 (1) | 0 (0, 0) | not tested: fewer than 2 simulated runs have it | - |"));
   EXPECT_THAT(text.str(), HasSubstr("- What " + c.ranking.ranking[std::size_t(c.ranking.best)].effect + " leaves (Holm over the spans):"));
   std::ifstream js(files[1]);
   const nlohmann::json j = nlohmann::json::parse(js);
   EXPECT_EQ(j["conditions"][0]["verdict"], c.ranking.verdict);
+  EXPECT_EQ(j["conditions"][0]["caveats"].size(), 2u);
+  EXPECT_EQ(j["conditions"][0]["caveats"][0], c.ranking.caveats[0]);
   EXPECT_EQ(j["conditions"][0]["secondary_measures"][0]["quantity"], "zone speed (m/s)");
   EXPECT_EQ(j["conditions"][0]["residual"]["significant"], c.ranking.residual_significant);
   EXPECT_EQ(j["failed"], 1);

@@ -338,6 +338,7 @@ std::vector<std::string> write_diagnosis_report(const DiagnosisSpec& spec, const
     }
     const EffectRanking& r = c.ranking;
     m << "**Verdict: " << r.verdict << "**\n\n";
+    for (const std::string& caveat : r.caveats) m << "- Caveat: " << caveat << ".\n";
     m << "- Is there a gap? " << r.global.summary << "\n";
     m << "- Where? " << c.localisation.summary << "\n";
     nlohmann::ordered_json residual_spans = nlohmann::ordered_json::array();
@@ -433,6 +434,7 @@ std::vector<std::string> write_diagnosis_report(const DiagnosisSpec& spec, const
       << percent(bench.multiple) << " % over " << c.bench.size() << " runs.\n";
     jc["analysed"] = true;
     jc["verdict"] = r.verdict;
+    jc["caveats"] = r.caveats;
     jc["verdict_kind"] = int(r.kind);
     jc["named"] = r.named;
     jc["alternative"] = r.alternative;

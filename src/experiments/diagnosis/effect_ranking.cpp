@@ -125,7 +125,28 @@ std::uint64_t mix(std::uint64_t x) {   // splitmix64
 
 }  // namespace
 
-EffectRanking with_naming_threshold(EffectRanking r, double threshold) {
+// The measured limits that apply to a verdict (docs/diagnosis.md): from outlet counts, a named effect does not
+// exclude an effect outside the library with the same outlet signature (collect_shift named as soil adhesion
+// in 25/40 stand-in datasets), and the magnitude interval from few runs covers less than its level (0.910
+// with 4 runs a side, 0.930-0.940 with 16 simulated runs a level).
+namespace {
+
+constexpr int kRunsForNominalCoverage = 16;
+
+std::vector<std::string> caveats_of(const EffectRanking& r) {
+  std::vector<std::string> out;
+  if (!r.outlet_only || r.kind == VerdictKind::no_significant_gap) return out;
+  if (r.kind == VerdictKind::named || r.kind == VerdictKind::ambiguous)
+    out.push_back("from outlet counts only, an unmodelled effect outside the library that changes the outlet counts as " +
+                  r.named + " does is not excluded; stage counts on the bench would test it");
+  if (r.fewest_runs < kRunsForNominalCoverage)
+    out.push_back("from outlet counts with " + std::to_string(r.fewest_runs) +
+                  " runs in the smallest group, the magnitude intervals cover less than their level (about 0.91 "
+                  "with 4 runs a side on the stand-in model, 0.93-0.94 with 16 simulated runs a level)");
+  return out;
+}
+
+EffectRanking verdict_at(EffectRanking r, double threshold) {
   r.naming_threshold = threshold;
   r.named.clear();
   r.alternative.clear();
@@ -169,6 +190,14 @@ EffectRanking with_naming_threshold(EffectRanking r, double threshold) {
   return r;
 }
 
+}  // namespace
+
+EffectRanking with_naming_threshold(EffectRanking r, double threshold) {
+  r = verdict_at(std::move(r), threshold);
+  r.caveats = caveats_of(r);
+  return r;
+}
+
 EffectRanking rank_effects(const std::vector<RunCounts>& bench, const std::vector<RunCounts>& base,
                            const std::vector<EffectEnsemble>& candidates, const EffectRankingOptions& o) {
   if (candidates.empty()) throw std::invalid_argument("rank_effects: no candidate effects");
@@ -177,6 +206,10 @@ EffectRanking rank_effects(const std::vector<RunCounts>& bench, const std::vecto
   go.alpha = o.alpha;
   go.assumed_dispersion = o.assumed_dispersion;
   r.global = global_test(bench, base, go);
+  r.outlet_only = observed_stages(bench).size() == 1;
+  r.fewest_runs = int(bench.size());
+  for (const EffectEnsemble& e : candidates)
+    for (const MagnitudeLevel& lv : e.levels) r.fewest_runs = std::min(r.fewest_runs, int(lv.runs.size()));
 
   MagnitudeFitOptions fo = o.fit;
   fo.assumed_dispersion = o.assumed_dispersion;

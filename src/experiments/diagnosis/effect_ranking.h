@@ -102,6 +102,11 @@ struct EffectRanking {
   std::string alternative;                 // B
   double naming_threshold = 0.0;           // the threshold the verdict used
   std::string verdict;                     // one line
+  // What the verdict cannot say on these data (docs/diagnosis.md, "Limits of the ranking" and "How large"):
+  // set by with_naming_threshold from the two facts below, one sentence each.
+  bool outlet_only = false;                // the bench observes the outlet alone
+  int fewest_runs = 0;                     // the fewest runs of any group (the bench, a candidate's level)
+  std::vector<std::string> caveats;
 };
 
 // bench: runs with the stages they observe; base: simulated runs at magnitude 0 (every stage observed);
