@@ -15,7 +15,6 @@ namespace spudsim {
 namespace {
 
 namespace fs = std::filesystem;
-using ::testing::ElementsAre;
 using ::testing::HasSubstr;
 using ::testing::IsEmpty;
 
@@ -33,15 +32,6 @@ std::string message_of(const std::string& bytes) {
     return e.what();
   }
   return "(no error)";
-}
-
-TEST(JobBundle, RanksShareAPlanRoundRobinAndEveryJobOnce) {
-  EXPECT_THAT(jobs_of_rank(7, 0, 3), ElementsAre(0u, 3u, 6u));
-  EXPECT_THAT(jobs_of_rank(7, 1, 3), ElementsAre(1u, 4u));
-  EXPECT_THAT(jobs_of_rank(7, 2, 3), ElementsAre(2u, 5u));
-  EXPECT_THAT(jobs_of_rank(1, 1, 2), IsEmpty());   // more ranks than jobs: the rest run nothing
-  EXPECT_THROW(jobs_of_rank(4, 2, 2), std::invalid_argument);
-  EXPECT_THROW(jobs_of_rank(4, -1, 2), std::invalid_argument);
 }
 
 TEST(JobBundle, AFoldersFilesAndTheResultComeBackUnchanged) {

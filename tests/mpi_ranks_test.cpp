@@ -40,6 +40,21 @@ std::string mpirun(const fs::path& tmp, int ranks) {
          "ASAN_OPTIONS=detect_leaks=0 " SPUDSIM_MPIEXEC " -np " + std::to_string(ranks) + " ";
 }
 
+// The number between `before` and `after` in a rank's closing line; -1 (and a failure) when it is not there.
+int ranks_count(const std::string& output, const std::string& before, const std::string& after) {
+  const std::size_t at = output.find(before);
+  if (at == std::string::npos) {
+    ADD_FAILURE() << "no '" << before << "' in:\n" << output;
+    return -1;
+  }
+  const std::size_t from = at + before.size(), to = output.find(after, from);
+  if (to == std::string::npos) {
+    ADD_FAILURE() << "no '" << after << "' after '" << before << "' in:\n" << output;
+    return -1;
+  }
+  return std::stoi(output.substr(from, to - from));
+}
+
 std::string sweep_arguments(const std::string& scene, const fs::path& out) {
   return std::string(" sweep '") + scene +
          "' --param interactions[0].rolling_friction --values 0.01,0.12 --replicates 2 --first-seed 3 --jobs 1 --out '" +
@@ -56,11 +71,13 @@ TEST(MpiRanks, TwoRanksShareASweepAndRankZeroGathersEveryRunAsOneMachineWritesIt
   ASSERT_EQ(alone.status, 0) << alone.output;
   const Shell spread = shell(dir, mpirun(tmp, 2) + SPUDSIM_EXECUTABLE + sweep_arguments(scene, dir / "spread"));
   ASSERT_EQ(spread.status, 0) << spread.output;
-  EXPECT_THAT(spread.output, HasSubstr("rank 1 of 2: ran and sent 2 of 4 runs"));
-  EXPECT_THAT(spread.output, HasSubstr("rank 0 of 2: gathered 2 runs from 1 rank"));
+  // Rank 0's queue hands each run to whichever rank has a slot free, so the split may vary; what rank 1 sent
+  // is what rank 0 gathered.
+  const int sent = ranks_count(spread.output, "rank 1 of 2: ran and sent ", " of 4 runs");
+  EXPECT_EQ(ranks_count(spread.output, "rank 0 of 2: gathered ", " runs from 1 rank"), sent);
 
-  // Every run, the two that rank 1 ran included (jobs 1 and 3: seed 4 of each value), is in its planned
-  // folder with the same results as on one machine: the same seed gives the same bytes.
+  // Every run, those rank 1 ran included, is in its planned folder with the same results as on one
+  // machine: the same seed gives the same bytes.
   for (const char* value : {"rolling_friction=0.01", "rolling_friction=0.12"})
     for (const char* seed : {"seed3", "seed4"}) {
       SCOPED_TRACE(std::string(value) + "/" + seed);
@@ -74,6 +91,31 @@ TEST(MpiRanks, TwoRanksShareASweepAndRankZeroGathersEveryRunAsOneMachineWritesIt
   EXPECT_THAT(csv, HasSubstr(",0.12,4,1,ok,0,"));
   EXPECT_THAT(csv, ::testing::Not(HasSubstr("failed")));
   // Rank 1's scratch folder is gone.
+  for (const fs::directory_entry& e : fs::directory_iterator(tmp))
+    EXPECT_THAT(e.path().filename().string(), ::testing::Not(HasSubstr("spudsim-rank"))) << e.path();
+}
+
+TEST(MpiRanks, ThreeRanksDrawFromOneQueueAndEveryRunArrivesOnce) {
+  const fs::path dir = temp_dir();
+  const fs::path tmp = dir / "tmp";
+  fs::create_directories(tmp);
+  const std::string scene = write_file(dir, "tiny.yaml", kThreeBallsScene);
+  const Shell s = shell(dir, mpirun(tmp, 3) + SPUDSIM_EXECUTABLE + " sweep '" + scene +
+                                 "' --param interactions[0].rolling_friction --values 0.01,0.06,0.12 --replicates 2"
+                                 " --first-seed 3 --jobs 1 --out '" + (dir / "spread").string() + "'");
+  ASSERT_EQ(s.status, 0) << s.output;
+  const int one = ranks_count(s.output, "rank 1 of 3: ran and sent ", " of 6 runs");
+  const int two = ranks_count(s.output, "rank 2 of 3: ran and sent ", " of 6 runs");
+  const int gathered = ranks_count(s.output, "rank 0 of 3: gathered ", " runs from 2 ranks");
+  EXPECT_EQ(gathered, one + two);
+  EXPECT_LE(gathered, 6);
+  const std::string csv = file_text(dir / "spread" / "sweep.csv");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 7);
+  EXPECT_THAT(csv, ::testing::Not(HasSubstr("failed")));
+  EXPECT_THAT(csv, ::testing::Not(HasSubstr("not_run")));
+  for (const char* value : {"rolling_friction=0.01", "rolling_friction=0.06", "rolling_friction=0.12"})
+    for (const char* seed : {"seed3", "seed4"})
+      EXPECT_TRUE(fs::exists(dir / "spread" / value / seed / "checkpoint.bin")) << value << "/" << seed;
   for (const fs::directory_entry& e : fs::directory_iterator(tmp))
     EXPECT_THAT(e.path().filename().string(), ::testing::Not(HasSubstr("spudsim-rank"))) << e.path();
 }

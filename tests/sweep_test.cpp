@@ -287,6 +287,46 @@ TEST(SweepExecute, AStopIsForwardedToTheRunningChildrenAndNoNewJobStarts) {
   }
 }
 
+// A job source (as an MPI rank's queue): the jobs start in the order it gives, none after it says no more,
+// and the wait loop is polled while children run; a job it gives outside the plan is refused.
+TEST(SweepExecute, JobsComeFromTheSourceInItsOrderAndTheLoopIsPolled) {
+  const fs::path dir = temp_dir();
+  const std::string script = write_file(dir, "child.sh", "#!/bin/sh\nsleep 0.1\nexit 0\n");
+  ::chmod(script.c_str(), 0755);
+  SweepSpec spec = spec_3x2(dir / "out");
+  const std::vector<SweepJob> plan = plan_sweep(spec);
+  SweepRunOptions options;
+  options.executable = script;
+  const std::vector<std::size_t> order{4, 1, 5};
+  std::size_t given = 0, asked = 0, polls = 0;
+  options.next_job = [&](std::size_t& job) {
+    ++asked;
+    if (given == order.size()) return false;
+    job = order[given++];
+    return true;
+  };
+  options.on_poll = [&] { ++polls; };
+  std::vector<std::size_t> started;
+  options.on_start = [&](const SweepJob& job) { started.push_back(job.index); };
+  const std::vector<JobResult> results = execute_jobs(spec.scene, plan, 1, options);
+  EXPECT_THAT(started, ElementsAre(4u, 1u, 5u));
+  EXPECT_EQ(asked, 4u);   // asked once more, told no more, not asked again
+  EXPECT_GE(polls, 3u);   // three children of 0.1 s at 20 ms a pass
+  for (std::size_t i = 0; i < plan.size(); ++i)
+    EXPECT_EQ(results[i].status, i == 1 || i == 4 || i == 5 ? JobStatus::kOk : JobStatus::kNotRun) << i;
+
+  options.next_job = [](std::size_t& job) {
+    job = 6;
+    return true;
+  };
+  try {
+    execute_jobs(spec.scene, plan, 1, options);
+    ADD_FAILURE() << "a job outside the plan was started";
+  } catch (const std::logic_error& e) {
+    EXPECT_THAT(e.what(), HasSubstr("next_job gave job 6 of a plan of 6"));
+  }
+}
+
 // validate_sweep, then run_sweep with the real executable as the children.
 SweepOutcome run_through_the_executable(const SweepSpec& spec) {
   EXPECT_NO_THROW(validate_sweep(spec));

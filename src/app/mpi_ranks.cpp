@@ -2,11 +2,14 @@
 
 #include <unistd.h>
 
+#include <chrono>
 #include <cstdint>
 #include <cstdlib>
+#include <exception>
 #include <filesystem>
 #include <iostream>
 #include <stdexcept>
+#include <thread>
 #include <vector>
 
 #ifdef SPUDSIM_HAVE_MPI
@@ -59,67 +62,183 @@ std::string receive_bytes(int from) {
   return bytes;
 }
 
+// The queue (mpi_ranks.h). Messages: a worker's request for a job (kRequestTag), rank 0's answer (kAssignTag:
+// a plan index, or kNoJob), a finished job's bundle (kSizeTag + kChunkTag), and a worker's last message
+// (kDoneTag: how many bundles it sent, since MPI orders messages per tag only).
+constexpr int kRequestTag = 3, kAssignTag = 4, kDoneTag = 5;
+constexpr long long kNoJob = -1;
+
+// Rank 0's side: hands out the plan in order to itself and to the workers as each has a free slot, and
+// writes every job a worker sends back into its planned folder.
+class Dispatcher {
+ public:
+  Dispatcher(const std::vector<SweepJob>& plan, int size, const SweepRunOptions& options)
+      : plan_(plan), options_(options), results_(plan.size()), owner_(plan.size(), -1),
+        sent_(std::size_t(size), -1), received_(std::size_t(size), 0) {}
+
+  bool take(std::size_t& job, int rank) {
+    if (next_ == plan_.size() || (options_.stop != nullptr && *options_.stop != 0)) return false;
+    job = next_++;
+    owner_[job] = rank;
+    return true;
+  }
+
+  // The result of a job that ended (here or on a worker): kept, and counted in the progress over the plan.
+  void ended(std::size_t job, const JobResult& result) {
+    results_[job] = result;
+    ++ended_;
+    if (options_.on_end) options_.on_end(plan_[job], result, ended_, plan_.size());
+  }
+
+  // Answers every waiting request and takes every bundle and last message that has arrived.
+  void serve() {
+    int flag = 0;
+    MPI_Status status;
+    for (MPI_Iprobe(MPI_ANY_SOURCE, kRequestTag, MPI_COMM_WORLD, &flag, &status); flag;
+         MPI_Iprobe(MPI_ANY_SOURCE, kRequestTag, MPI_COMM_WORLD, &flag, &status)) {
+      long long ignored = 0;
+      MPI_Recv(&ignored, 1, MPI_LONG_LONG, status.MPI_SOURCE, kRequestTag, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+      std::size_t job = 0;
+      const long long answer = take(job, status.MPI_SOURCE) ? static_cast<long long>(job) : kNoJob;
+      MPI_Send(&answer, 1, MPI_LONG_LONG, status.MPI_SOURCE, kAssignTag, MPI_COMM_WORLD);
+    }
+    for (MPI_Iprobe(MPI_ANY_SOURCE, kSizeTag, MPI_COMM_WORLD, &flag, &status); flag;
+         MPI_Iprobe(MPI_ANY_SOURCE, kSizeTag, MPI_COMM_WORLD, &flag, &status)) {
+      const int from = status.MPI_SOURCE;
+      JobBundle b = unpack_job(receive_bytes(from));
+      if (b.index >= plan_.size() || owner_[b.index] != from)
+        throw std::runtime_error("rank " + std::to_string(from) + " sent job " + std::to_string(b.index) +
+                                 ", which it was not given");
+      write_job_files(b, plan_[b.index].out_dir);
+      ++received_[std::size_t(from)];
+      ++gathered_;
+      ended(b.index, b.result);
+    }
+    for (MPI_Iprobe(MPI_ANY_SOURCE, kDoneTag, MPI_COMM_WORLD, &flag, &status); flag;
+         MPI_Iprobe(MPI_ANY_SOURCE, kDoneTag, MPI_COMM_WORLD, &flag, &status)) {
+      long long count = 0;
+      MPI_Recv(&count, 1, MPI_LONG_LONG, status.MPI_SOURCE, kDoneTag, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+      sent_[std::size_t(status.MPI_SOURCE)] = count;
+    }
+  }
+
+  // Every worker has said it is done and everything it sent has arrived.
+  bool done() const {
+    for (std::size_t r = 1; r < sent_.size(); ++r)
+      if (sent_[r] < 0 || received_[r] != sent_[r]) return false;
+    return true;
+  }
+
+  std::vector<JobResult>& results() { return results_; }
+  std::size_t gathered() const { return gathered_; }
+
+ private:
+  const std::vector<SweepJob>& plan_;
+  const SweepRunOptions& options_;
+  std::vector<JobResult> results_;
+  std::vector<int> owner_;                 // the rank each job was given to, -1 before
+  std::vector<long long> sent_, received_;   // per worker: bundles it says it sent (-1: not done), arrived
+  std::size_t next_ = 0, ended_ = 0, gathered_ = 0;
+};
+
+std::vector<JobResult> run_rank_zero(int size, const std::string& scene, const std::vector<SweepJob>& plan, int jobs,
+                                     const SweepRunOptions& options) {
+  Dispatcher dispatcher(plan, size, options);
+  // A bundle that cannot be read or written ends the command (and, through MpiRanks::finish, the MPI job),
+  // once this rank's own children have ended.
+  std::exception_ptr failure;
+  SweepRunOptions here = options;
+  here.next_job = [&](std::size_t& job) { return !failure && dispatcher.take(job, 0); };
+  here.on_poll = [&] {
+    if (failure) return;
+    try {
+      dispatcher.serve();
+    } catch (...) {
+      failure = std::current_exception();
+    }
+  };
+  here.on_end = [&](const SweepJob& job, const JobResult& result, std::size_t, std::size_t) {
+    dispatcher.ended(std::size_t(&job - plan.data()), result);
+  };
+  try {
+    execute_jobs(scene, plan, jobs, here);
+  } catch (const std::runtime_error& e) {   // cannot start any child here: the workers run the plan
+    std::cerr << "rank 0: " << e.what() << "; the other ranks run every job" << std::endl;
+  }
+  if (failure) std::rethrow_exception(failure);
+  while (!dispatcher.done()) {
+    dispatcher.serve();
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  std::cout << "rank 0 of " << size << ": gathered " << dispatcher.gathered() << " runs from " << size - 1
+            << (size == 2 ? " rank" : " ranks") << std::endl;
+  g_share_sent = true;
+  return std::move(dispatcher.results());
+}
+
+// A worker: asks rank 0 for a job whenever a slot is free, runs it into a scratch folder of its own (the
+// planned folders may not exist on its machine, and on a shared file system rank 0's copy would race with
+// it), sends it back as soon as it ends, and ends with RankShareSent.
+[[noreturn]] void run_worker(int rank, int size, const std::string& scene, const std::vector<SweepJob>& plan, int jobs,
+                             const SweepRunOptions& options) {
+  const fs::path scratch =
+      fs::temp_directory_path() / ("spudsim-rank" + std::to_string(rank) + "-" + std::to_string(::getpid()));
+  std::vector<SweepJob> local = plan;
+  for (std::size_t i = 0; i < local.size(); ++i) {
+    local[i].out_dir = (scratch / ("job" + std::to_string(i))).string();
+    local[i].log_path = local[i].out_dir + "/log.txt";
+  }
+  long long sent = 0;
+  auto send = [&](std::size_t index, const JobResult& result) {
+    std::string bytes;
+    try {
+      bytes = pack_job(index, result, local[index].out_dir);
+    } catch (const std::exception& e) {   // an unreadable file: the job is sent as failed, without files
+      JobResult failed = result;
+      failed.status = JobStatus::kFailed;
+      failed.error = "rank " + std::to_string(rank) + ": " + e.what();
+      bytes = pack_job(index, failed, "");
+    }
+    send_bytes(bytes, 0);
+    ++sent;
+    std::error_code ec;
+    fs::remove_all(local[index].out_dir, ec);
+  };
+  SweepRunOptions here = options;
+  here.on_start = nullptr;   // rank 0 shows the progress of the whole plan
+  here.next_job = [](std::size_t& job) {
+    const long long request = 0;
+    long long answer = kNoJob;
+    MPI_Send(&request, 1, MPI_LONG_LONG, 0, kRequestTag, MPI_COMM_WORLD);
+    MPI_Recv(&answer, 1, MPI_LONG_LONG, 0, kAssignTag, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+    if (answer < 0) return false;
+    job = std::size_t(answer);
+    return true;
+  };
+  here.on_end = [&](const SweepJob& job, const JobResult& result, std::size_t, std::size_t) {
+    send(std::size_t(&job - local.data()), result);
+  };
+  try {
+    execute_jobs(scene, local, jobs, here);
+  } catch (const std::runtime_error& e) {   // cannot start any child: every job it is given fails, and says why
+    std::size_t job = 0;
+    while (here.next_job(job))
+      send(job, JobResult{JobStatus::kFailed, -1, 0, 0.0, "rank " + std::to_string(rank) + ": " + e.what()});
+  }
+  MPI_Send(&sent, 1, MPI_LONG_LONG, 0, kDoneTag, MPI_COMM_WORLD);
+  std::error_code ec;
+  fs::remove_all(scratch, ec);
+  std::cout << "rank " << rank << " of " << size << ": ran and sent " << sent << " of " << plan.size() << " runs"
+            << std::endl;
+  g_share_sent = true;
+  throw RankShareSent{};
+}
+
 // The executor of SweepRunOptions on rank `rank` of `size`.
 std::vector<JobResult> run_share(int rank, int size, const std::string& scene, const std::vector<SweepJob>& plan,
                                  int jobs, const SweepRunOptions& options) {
-  const std::vector<std::size_t> mine = jobs_of_rank(plan.size(), rank, size);
-  // Ranks > 0 run into a scratch folder of their own: the planned folders may not exist on their machine,
-  // and on a shared file system rank 0's copy would race with them.
-  const fs::path scratch = rank == 0 ? fs::path()
-                                     : fs::temp_directory_path() / ("spudsim-rank" + std::to_string(rank) + "-" +
-                                                                    std::to_string(::getpid()));
-  std::vector<SweepJob> local;
-  for (std::size_t i : mine) {
-    SweepJob job = plan[i];
-    if (rank != 0) {
-      job.out_dir = (scratch / ("job" + std::to_string(i))).string();
-      job.log_path = job.out_dir + "/log.txt";
-    }
-    local.push_back(std::move(job));
-  }
-  std::vector<JobResult> ran(local.size());
-  try {
-    ran = execute_jobs(scene, local, jobs, options);
-  } catch (const std::exception& e) {   // cannot start any child: every job of the share failed, and says why
-    for (JobResult& r : ran) r = JobResult{JobStatus::kFailed, -1, 0, 0.0, std::string("rank ") + std::to_string(rank) + ": " + e.what()};
-  }
-
-  if (rank != 0) {
-    for (std::size_t k = 0; k < local.size(); ++k) {
-      std::string bytes;
-      try {
-        bytes = pack_job(mine[k], ran[k], local[k].out_dir);
-      } catch (const std::exception& e) {   // an unreadable file: the job is sent as failed, without files
-        JobResult failed = ran[k];
-        failed.status = JobStatus::kFailed;
-        failed.error = "rank " + std::to_string(rank) + ": " + e.what();
-        bytes = pack_job(mine[k], failed, "");
-      }
-      send_bytes(bytes, 0);
-    }
-    std::error_code ec;
-    fs::remove_all(scratch, ec);
-    std::cout << "rank " << rank << " of " << size << ": ran and sent " << local.size() << " of " << plan.size()
-              << " runs" << std::endl;
-    g_share_sent = true;
-    throw RankShareSent{};
-  }
-
-  std::vector<JobResult> results(plan.size());
-  for (std::size_t k = 0; k < mine.size(); ++k) results[mine[k]] = ran[k];
-  for (int from = 1; from < size; ++from)
-    for (std::size_t i : jobs_of_rank(plan.size(), from, size)) {
-      JobBundle b = unpack_job(receive_bytes(from));
-      if (b.index != i)
-        throw std::runtime_error("rank " + std::to_string(from) + " sent job " + std::to_string(b.index) +
-                                 " where job " + std::to_string(i) + " was expected");
-      write_job_files(b, plan[i].out_dir);
-      results[i] = b.result;
-    }
-  std::cout << "rank 0 of " << size << ": gathered " << plan.size() - mine.size() << " runs from " << size - 1
-            << (size == 2 ? " rank" : " ranks") << std::endl;
-  g_share_sent = true;
-  return results;
+  if (rank != 0) run_worker(rank, size, scene, plan, jobs, options);
+  return run_rank_zero(size, scene, plan, jobs, options);
 }
 #endif
 

@@ -1,11 +1,14 @@
 #pragma once
 // Ensembles across machines (issue #6): `mpirun -np N spudsim sweep|calibrate DEVICE|diagnose|synthetic-bench`.
-// Every rank plans the same ensemble from the same arguments, runs its share of the independent runs
-// (experiments/job_bundle.h: round robin) as the usual child processes, `--jobs` at a time, in a scratch
-// folder of its own, and sends each finished job (result and files) to rank 0, which writes them into the
-// planned folders and does everything after the runs (tables, ANOVA, diagnosis report). Ranks > 0 end
-// after sending. No shared file system is needed for the results; every machine needs spudsim and the
-// scene's files at the same paths.
+// Every rank plans the same ensemble from the same arguments. Rank 0 holds the queue: it hands out the
+// plan's runs in order, one whenever a rank (itself included) has one of its `--jobs` slots free, so a
+// faster machine or a shorter run takes more and no rank idles while runs are left. Each rank runs them as
+// the usual child processes; ranks > 0 run into a scratch folder of their own and send each finished job
+// (result and files, experiments/job_bundle.h) to rank 0 as it ends, which writes it into the planned
+// folder, shows the progress of the whole plan and does everything after the runs (tables, ANOVA,
+// diagnosis report). Ranks > 0 end after their last send. Which rank ran a job never changes its result
+// (its seed is in the plan). No shared file system is needed for the results; every machine needs spudsim
+// and the scene's files at the same paths.
 //
 // Started without an MPI launcher, nothing of MPI is touched (MPI_Init is not called), so one machine needs
 // no MPI at all; a build without MPI (no libopenmpi-dev) refuses to run under a launcher with several ranks.

@@ -66,14 +66,6 @@ bool safe_relative(const std::string& path) {
 
 }  // namespace
 
-std::vector<std::size_t> jobs_of_rank(std::size_t jobs, int rank, int ranks) {
-  if (ranks < 1 || rank < 0 || rank >= ranks)
-    throw std::invalid_argument("jobs_of_rank: rank " + std::to_string(rank) + " of " + std::to_string(ranks));
-  std::vector<std::size_t> mine;
-  for (std::size_t i = std::size_t(rank); i < jobs; i += std::size_t(ranks)) mine.push_back(i);
-  return mine;
-}
-
 std::string pack_job(std::size_t index, const JobResult& result, const std::string& folder) {
   std::string out;
   put(out, kMagic);

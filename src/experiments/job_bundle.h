@@ -3,8 +3,6 @@
 // another machine (an MPI rank: app/mpi_ranks.h) is written back into the folder its plan gave it on the
 // machine that analyses the ensemble. No shared file system is assumed.
 //
-//   jobs_of_rank     which jobs of a plan a rank runs: round robin (job i on rank i mod ranks), so every
-//                    rank gets every value of a sweep, and ranks finish at about the same time
 //   pack_job         the job's index, result and files (paths relative to its folder) -> bytes
 //   unpack_job       bytes -> JobBundle; a truncated or corrupt bundle throws, naming what was wrong
 //   write_job_files  the bundle's files into a folder (created); a path leaving the folder is refused
@@ -16,10 +14,6 @@
 #include "experiments/sweep.h"
 
 namespace spudsim {
-
-// The indices (ascending) of the jobs of a plan of `jobs` that rank `rank` of `ranks` runs. Throws
-// std::invalid_argument unless 0 <= rank < ranks.
-std::vector<std::size_t> jobs_of_rank(std::size_t jobs, int rank, int ranks);
 
 struct JobFile {
   std::string path;      // relative to the job's folder, '/'-separated

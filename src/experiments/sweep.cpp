@@ -223,22 +223,38 @@ std::vector<JobResult> execute_jobs(const std::string& scene, const std::vector<
   std::vector<JobResult> results(plan.size());
   std::vector<Child> running;
   std::size_t next = 0, ended = 0;
-  bool stopping = false;
+  bool stopping = false, exhausted = plan.empty();
+  const auto take = [&](std::size_t& job) {
+    if (options.next_job) {
+      if (!options.next_job(job)) return false;
+      if (job >= plan.size())
+        throw std::logic_error("sweep: next_job gave job " + std::to_string(job) + " of a plan of " + std::to_string(plan.size()));
+      return true;
+    }
+    if (next == plan.size()) return false;
+    job = next++;
+    return true;
+  };
 
   const auto finish = [&](std::size_t job) {
     ++ended;
     if (options.on_end) options.on_end(plan[job], results[job], ended, plan.size());
   };
 
-  while (!running.empty() || (!stopping && next < plan.size())) {
+  while (!running.empty() || (!stopping && !exhausted)) {
+    if (options.on_poll) options.on_poll();
     if (!stopping && options.stop != nullptr && *options.stop != 0) {
       stopping = true;
       const int requested = int(*options.stop);
       const int signal = requested == SIGINT || requested == SIGTERM || requested == SIGHUP ? requested : SIGINT;
       for (const Child& c : running) forward(c.pid, signal);
     }
-    while (!stopping && running.size() < limit && next < plan.size()) {
-      const std::size_t job = next++;
+    while (!stopping && running.size() < limit && !exhausted) {
+      std::size_t job = 0;
+      if (!take(job)) {
+        exhausted = true;
+        break;
+      }
       if (options.on_start) options.on_start(plan[job]);
       std::string error;
       const pid_t pid = spawn_job(executable, scene, plan[job], error);

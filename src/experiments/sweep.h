@@ -92,6 +92,12 @@ struct SweepRunOptions {
   std::function<void(const SweepJob&)> on_start;
   // After each job ends: the job, its result, how many have ended (1-based) and the plan's size.
   std::function<void(const SweepJob&, const JobResult&, std::size_t ended, std::size_t total)> on_end;
+  // Where execute_jobs takes its next job from, when a slot is free: set, the plan index it writes (true),
+  // or none more (false, asked no more), so that processes can share one plan (app/mpi_ranks.h: a queue
+  // on rank 0); unset, the plan in order. Jobs never taken stay kNotRun.
+  std::function<bool(std::size_t& job)> next_job;
+  // Called on every pass of execute_jobs' wait loop, about every 20 ms while children run.
+  std::function<void()> on_poll;
   // Empty: run_jobs runs the plan here (execute_jobs). The executor gets these options with this field empty.
   JobExecutor executor;
 };
