@@ -115,7 +115,7 @@ struct EffectRanking {
 EffectRanking rank_effects(const std::vector<RunCounts>& bench, const std::vector<RunCounts>& base,
                            const std::vector<EffectEnsemble>& candidates, const EffectRankingOptions& options = {});
 
-// The verdict of a ranking at another naming threshold (no refit): kind, named, alternative, verdict.
+// The verdict of a ranking at another naming threshold (no refit): kind, named, alternative, verdict, caveats.
 EffectRanking with_naming_threshold(EffectRanking ranking, double threshold);
 
 // ---- threshold calibration ----
