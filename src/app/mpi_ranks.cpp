@@ -68,6 +68,16 @@ std::string receive_bytes(int from) {
 constexpr int kRequestTag = 3, kAssignTag = 4, kDoneTag = 5;
 constexpr long long kNoJob = -1;
 
+// Calls take(source) for each message with `tag` that has arrived, until none is waiting; take receives it.
+template <typename Take>
+void for_each_waiting(int tag, Take take) {
+  int flag = 0;
+  MPI_Status status;
+  for (MPI_Iprobe(MPI_ANY_SOURCE, tag, MPI_COMM_WORLD, &flag, &status); flag;
+       MPI_Iprobe(MPI_ANY_SOURCE, tag, MPI_COMM_WORLD, &flag, &status))
+    take(status.MPI_SOURCE);
+}
+
 // Rank 0's side: hands out the plan in order to itself and to the workers as each has a free slot, and
 // writes every job a worker sends back into its planned folder.
 class Dispatcher {
@@ -92,19 +102,14 @@ class Dispatcher {
 
   // Answers every waiting request and takes every bundle and last message that has arrived.
   void serve() {
-    int flag = 0;
-    MPI_Status status;
-    for (MPI_Iprobe(MPI_ANY_SOURCE, kRequestTag, MPI_COMM_WORLD, &flag, &status); flag;
-         MPI_Iprobe(MPI_ANY_SOURCE, kRequestTag, MPI_COMM_WORLD, &flag, &status)) {
+    for_each_waiting(kRequestTag, [&](int from) {
       long long ignored = 0;
-      MPI_Recv(&ignored, 1, MPI_LONG_LONG, status.MPI_SOURCE, kRequestTag, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+      MPI_Recv(&ignored, 1, MPI_LONG_LONG, from, kRequestTag, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
       std::size_t job = 0;
-      const long long answer = take(job, status.MPI_SOURCE) ? static_cast<long long>(job) : kNoJob;
-      MPI_Send(&answer, 1, MPI_LONG_LONG, status.MPI_SOURCE, kAssignTag, MPI_COMM_WORLD);
-    }
-    for (MPI_Iprobe(MPI_ANY_SOURCE, kSizeTag, MPI_COMM_WORLD, &flag, &status); flag;
-         MPI_Iprobe(MPI_ANY_SOURCE, kSizeTag, MPI_COMM_WORLD, &flag, &status)) {
-      const int from = status.MPI_SOURCE;
+      const long long answer = take(job, from) ? static_cast<long long>(job) : kNoJob;
+      MPI_Send(&answer, 1, MPI_LONG_LONG, from, kAssignTag, MPI_COMM_WORLD);
+    });
+    for_each_waiting(kSizeTag, [&](int from) {
       JobBundle b = unpack_job(receive_bytes(from));
       if (b.index >= plan_.size() || owner_[b.index] != from)
         throw std::runtime_error("rank " + std::to_string(from) + " sent job " + std::to_string(b.index) +
@@ -113,13 +118,12 @@ class Dispatcher {
       ++received_[std::size_t(from)];
       ++gathered_;
       ended(b.index, b.result);
-    }
-    for (MPI_Iprobe(MPI_ANY_SOURCE, kDoneTag, MPI_COMM_WORLD, &flag, &status); flag;
-         MPI_Iprobe(MPI_ANY_SOURCE, kDoneTag, MPI_COMM_WORLD, &flag, &status)) {
+    });
+    for_each_waiting(kDoneTag, [&](int from) {
       long long count = 0;
-      MPI_Recv(&count, 1, MPI_LONG_LONG, status.MPI_SOURCE, kDoneTag, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
-      sent_[std::size_t(status.MPI_SOURCE)] = count;
-    }
+      MPI_Recv(&count, 1, MPI_LONG_LONG, from, kDoneTag, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+      sent_[std::size_t(from)] = count;
+    });
   }
 
   // Every worker has said it is done and everything it sent has arrived.
