@@ -8,6 +8,7 @@
 #include <exception>
 #include <filesystem>
 #include <iostream>
+#include <numeric>
 #include <stdexcept>
 #include <thread>
 #include <vector>
@@ -116,7 +117,6 @@ class Dispatcher {
                                  ", which it was not given");
       write_job_files(b, plan_[b.index].out_dir);
       ++received_[std::size_t(from)];
-      ++gathered_;
       ended(b.index, b.result);
     });
     for_each_waiting(kDoneTag, [&](int from) {
@@ -134,7 +134,8 @@ class Dispatcher {
   }
 
   std::vector<JobResult>& results() { return results_; }
-  std::size_t gathered() const { return gathered_; }
+  // The jobs the workers sent back.
+  long long gathered() const { return std::accumulate(received_.begin(), received_.end(), 0LL); }
 
  private:
   const std::vector<SweepJob>& plan_;
@@ -142,7 +143,7 @@ class Dispatcher {
   std::vector<JobResult> results_;
   std::vector<int> owner_;                 // the rank each job was given to, -1 before
   std::vector<long long> sent_, received_;   // per worker: bundles it says it sent (-1: not done), arrived
-  std::size_t next_ = 0, ended_ = 0, gathered_ = 0;
+  std::size_t next_ = 0, ended_ = 0;
 };
 
 std::vector<JobResult> run_rank_zero(int size, const std::string& scene, const std::vector<SweepJob>& plan, int jobs,
