@@ -39,10 +39,48 @@ if(SPUDSIM_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-# ---- the library: one folder per layer (core -> device -> experiments, io -> app); see README "Layout" ----
-file(GLOB_RECURSE SPUDSIM_SOURCES CONFIGURE_DEPENDS src/core/*.cpp src/device/*.cpp src/experiments/*.cpp
-     src/io/*.cpp src/verify/*.cpp)
-add_library(spudsim_lib STATIC ${SPUDSIM_SOURCES})
+# ---- the layers: one static library per folder, each linking only the layers below it ----
+#   stats      statistics: special functions, quantiles (no spudsim dependency)
+#   core       the engine: contact law, clump templates, the Bullet-backed World, parts, integrator
+#   device     the metering device: geometry, chain, sensors, indices              (core, stats)
+#   io         formats: scenes, meshes, checkpoints, results files                 (device)
+#   run        the run: Simulation, its step and observers, the run loop           (io)
+#   verify     checks of the engine                                                (core)
+#   experiments  sweeps, calibration, diagnosis                                    (run, verify)
+#   render     pictures from results files                                         (io)
+#   app        the command line                                                    (everything)
+# A layer sees the headers of the layers it links and no others: each has an include root of its own
+# (build/layers/<name>/<name> -> the layer's folder) that it passes on only to what links it, so an
+# include of a layer above fails to compile ("io/scene.h: No such file or directory").
+# tools/check_layers.sh (a test) also refuses `#include "../..."` paths around the roots.
+function(spudsim_layer name dir)
+  set(root ${PROJECT_BINARY_DIR}/layers/${name})
+  file(MAKE_DIRECTORY ${root})
+  file(CREATE_LINK ${PROJECT_SOURCE_DIR}/${dir} ${root}/${name} SYMBOLIC)
+  file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/${dir}/*.cpp)
+  add_library(spudsim_${name} STATIC ${sources})
+  target_include_directories(spudsim_${name} PUBLIC ${root})
+endfunction()
+
+spudsim_layer(stats src/stats)
+
+spudsim_layer(core src/core)
+target_link_libraries(spudsim_core PUBLIC PkgConfig::BULLET Eigen3::Eigen)
+
+spudsim_layer(device src/device)
+target_link_libraries(spudsim_device PUBLIC spudsim_core spudsim_stats)
+
+spudsim_layer(io src/io)
+target_include_directories(spudsim_io PUBLIC ${HDF5_INCLUDE_DIRS})
+target_compile_definitions(spudsim_io PUBLIC SPUDSIM_VERSION="${PROJECT_VERSION}")   # io/version.h
+target_link_libraries(spudsim_io PUBLIC spudsim_device yaml-cpp ${HDF5_C_LIBRARIES} PkgConfig::ASSIMP
+                      nlohmann_json::nlohmann_json)
+
+spudsim_layer(run src/run)
+target_link_libraries(spudsim_run PUBLIC spudsim_io)
+
+spudsim_layer(verify src/verify)
+target_link_libraries(spudsim_verify PUBLIC spudsim_core)
 # The LIGGGHTS oblique-impact reference, compiled in so `spudsim verify` needs no source tree.
 file(READ ${PROJECT_SOURCE_DIR}/tests/reference/liggghts/oblique_impact.csv SPUDSIM_LIGGGHTS_CSV)
 file(WRITE ${PROJECT_BINARY_DIR}/generated/liggghts_oblique_csv.h.in
@@ -50,52 +88,58 @@ file(WRITE ${PROJECT_BINARY_DIR}/generated/liggghts_oblique_csv.h.in
 configure_file(${PROJECT_BINARY_DIR}/generated/liggghts_oblique_csv.h.in
                ${PROJECT_BINARY_DIR}/generated/liggghts_oblique_csv.h @ONLY)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS tests/reference/liggghts/oblique_impact.csv)
-target_include_directories(spudsim_lib PUBLIC src ${HDF5_INCLUDE_DIRS} PRIVATE ${PROJECT_BINARY_DIR}/generated)
-target_link_libraries(spudsim_lib PUBLIC PkgConfig::BULLET Eigen3::Eigen yaml-cpp ${HDF5_C_LIBRARIES} PkgConfig::ASSIMP)
-target_link_libraries(spudsim_lib PUBLIC nlohmann_json::nlohmann_json)
+target_include_directories(spudsim_verify PRIVATE ${PROJECT_BINARY_DIR}/generated)
 
-target_compile_definitions(spudsim_lib PUBLIC SPUDSIM_VERSION="${PROJECT_VERSION}")
+spudsim_layer(experiments src/experiments)
+target_link_libraries(spudsim_experiments PUBLIC spudsim_run spudsim_verify nlohmann_json::nlohmann_json)
 
-# ---- render/: PNG frames drawn off-screen from results files (the rendering issue). A library of its
-# own on top of spudsim_lib, at the top level: it reads results.h5 only and never reaches into the step,
-# so nothing in src/ may depend on it. OSMesa (Mesa's software OpenGL: no display, no GPU) and libpng. ----
+# render/: PNG frames drawn off-screen from results files. It reads results.h5 (through io) and never
+# reaches into the step. OSMesa (Mesa's software OpenGL: no display, no GPU) and libpng.
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 find_package(PNG REQUIRED)
-file(GLOB SPUDSIM_RENDER_SOURCES CONFIGURE_DEPENDS render/*.cpp)
-add_library(spudsim_render STATIC ${SPUDSIM_RENDER_SOURCES})
-target_include_directories(spudsim_render PUBLIC ${PROJECT_SOURCE_DIR})   # #include "render/xxx.h"
-target_link_libraries(spudsim_render PUBLIC spudsim_lib PkgConfig::OSMESA PNG::PNG)
+spudsim_layer(render render)
+target_link_libraries(spudsim_render PUBLIC spudsim_io PkgConfig::OSMESA PNG::PNG)
 
-file(GLOB SPUDSIM_APP_SOURCES CONFIGURE_DEPENDS src/app/*.cpp)
-add_executable(spudsim ${SPUDSIM_APP_SOURCES})
-target_link_libraries(spudsim PRIVATE spudsim_lib spudsim_render)
+# app: the command line. A library (every command, main.cpp aside) so the tests can call the commands'
+# parts, and the executable over it.
+spudsim_layer(app src/app)
+get_target_property(SPUDSIM_APP_SOURCES spudsim_app SOURCES)
+list(FILTER SPUDSIM_APP_SOURCES EXCLUDE REGEX "/main\\.cpp$")
+set_target_properties(spudsim_app PROPERTIES SOURCES "${SPUDSIM_APP_SOURCES}")
+target_link_libraries(spudsim_app PUBLIC spudsim_experiments spudsim_render)
+add_executable(spudsim src/app/main.cpp)
+target_link_libraries(spudsim PRIVATE spudsim_app)
 # Optional: Open MPI spreads an ensemble's runs over machines (src/app/mpi_ranks.h). Only the executable
 # links it, and only under an MPI launcher does it call MPI_Init; without it spudsim builds and runs alike.
 find_package(MPI COMPONENTS C QUIET)
 if(MPI_C_FOUND)
-  target_link_libraries(spudsim PRIVATE MPI::MPI_C)
-  target_compile_definitions(spudsim PRIVATE SPUDSIM_HAVE_MPI=1)
+  target_link_libraries(spudsim_app PUBLIC MPI::MPI_C)
+  target_compile_definitions(spudsim_app PUBLIC SPUDSIM_HAVE_MPI=1)
 endif()
 
 file(GLOB SPUDSIM_BENCH_SOURCES CONFIGURE_DEPENDS bench/*.cpp)
 if(SPUDSIM_BENCH_SOURCES)
   add_executable(spudsim_bench ${SPUDSIM_BENCH_SOURCES})
-  target_link_libraries(spudsim_bench PRIVATE spudsim_lib)
+  target_link_libraries(spudsim_bench PRIVATE spudsim_verify)
 endif()
 
 if(SPUDSIM_BUILD_TESTS AND CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
   enable_testing()
   find_package(GTest REQUIRED)
-  file(GLOB SPUDSIM_TEST_SOURCES CONFIGURE_DEPENDS tests/*.cpp)
+  # One folder per layer under test (tests/core, tests/device, ...); the shared fixtures at the top.
+  file(GLOB_RECURSE SPUDSIM_TEST_SOURCES CONFIGURE_DEPENDS tests/*.cpp)
   add_executable(spudsim_tests ${SPUDSIM_TEST_SOURCES})
-  target_link_libraries(spudsim_tests PRIVATE spudsim_lib spudsim_render GTest::gmock GTest::gtest GTest::gtest_main)
+  target_link_libraries(spudsim_tests PRIVATE spudsim_app GTest::gmock GTest::gtest GTest::gtest_main)
+  target_include_directories(spudsim_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)   # "test_support.h"
   target_compile_definitions(spudsim_tests PRIVATE SPUDSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   # The sweep test runs the real executable as its child processes.
   target_compile_definitions(spudsim_tests PRIVATE SPUDSIM_EXECUTABLE="$<TARGET_FILE:spudsim>")
-  if(MPI_C_FOUND AND MPIEXEC_EXECUTABLE)   # tests/mpi_ranks_test.cpp runs the executable under it
+  if(MPI_C_FOUND AND MPIEXEC_EXECUTABLE)   # tests/app/mpi_ranks_test.cpp runs the executable under it
     target_compile_definitions(spudsim_tests PRIVATE SPUDSIM_MPIEXEC="${MPIEXEC_EXECUTABLE}")
   endif()
   add_dependencies(spudsim_tests spudsim)
+  # An include up the layers, or around them with "../", fails this test (the build refuses the first).
+  add_test(NAME LayerIncludes COMMAND ${PROJECT_SOURCE_DIR}/tools/check_layers.sh)
   include(GoogleTest)
   gtest_discover_tests(spudsim_tests DISCOVERY_TIMEOUT 60)
 endif()

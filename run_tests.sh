@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # The test command (README, .ci/run): installs dependencies, builds, and runs the whole suite twice,
 # once optimised and once under AddressSanitizer + UndefinedBehaviorSanitizer. The seed-count regression
-# runs of the full device (tests/metering_regression_test.cpp, minutes of simulation) run in the optimised
+# runs of the full device (tests/run/metering_regression_test.cpp, minutes of simulation) run in the optimised
 # build only: under the sanitizers they would take most of an hour and check no memory use the short
-# device tests (tests/device_run_test.cpp) do not.
+# device tests (tests/run/device_run_test.cpp) do not.
 #   ./run_tests.sh              both builds
 #   ./run_tests.sh --fast       the optimised build only
 set -euo pipefail

@@ -7,8 +7,8 @@
 #include <iterator>
 #include <string>
 
-#include "io/runner.h"
-#include "render/image.h"
+#include "run/runner.h"
+#include "render/frames/image.h"
 #include "render/render_error.h"
 #include "test_support.h"
 

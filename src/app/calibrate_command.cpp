@@ -16,7 +16,7 @@
 #include "experiments/calibration/incline_calibration.h"
 #include "experiments/calibration/repose_calibration.h"
 #include "experiments/calibration/slide_calibration.h"
-#include "render/calibration_plot.h"
+#include "render/plots/calibration_plot.h"
 #include "io/scene_error.h"
 
 namespace spudsim {

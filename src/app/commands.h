@@ -189,7 +189,7 @@ CLI::App* add_synthetic_bench_subcommand(CLI::App& app, SyntheticBenchArguments&
 int synthetic_bench_command(const SyntheticBenchArguments& args);
 // Adds `plot` and its options (plot_command.cpp) to the command line, filling `args`.
 CLI::App* add_plot_subcommand(CLI::App& app, PlotArguments& args);
-// The paper's time series as PNG figures through gnuplot (render/plots.h); 0 on success, 1 on any error.
+// The paper's time series as PNG figures through gnuplot (render/plots/plots.h); 0 on success, 1 on any error.
 int plot_command(const PlotArguments& args);
 // Writes the default device meshes into FOLDER/device and the potato shapes into FOLDER/potatoes; 0 on success.
 int generate_models_command(const std::string& folder);

@@ -14,7 +14,7 @@
 #include "experiments/diagnosis/diagnosis_run.h"
 #include "experiments/diagnosis/effect_library.h"
 #include "io/scene_error.h"
-#include "render/diagnosis_plot.h"
+#include "render/plots/diagnosis_plot.h"
 
 namespace spudsim {
 

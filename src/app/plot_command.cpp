@@ -1,15 +1,15 @@
 // `spudsim plot RESULTS.h5 [RESULTS2.h5 ...] --out DIR [--labels "RF 0.01,RF 0.06"] [--size 900x560]`
 // or `spudsim plot SWEEP_DIR --out DIR`: the paper's time series (Figs 11, 13, 15-18) of metering runs as
-// PNG figures, drawn by gnuplot from the runs' exported CSV series (render/plots.h).
+// PNG figures, drawn by gnuplot from the runs' exported CSV series (render/plots/plots.h).
 #include <CLI/CLI.hpp>
 
 #include <iostream>
 #include <sstream>
 
 #include "app/commands.h"
-#include "render/plots.h"
+#include "render/plots/plots.h"
 #include "render/render_error.h"
-#include "render/render_job.h"
+#include "render/frames/render_job.h"
 
 namespace spudsim {
 

@@ -12,12 +12,12 @@
 
 #include "app/commands.h"
 #include "app/progress.h"
-#include "render/frame_selection.h"
+#include "render/frames/frame_selection.h"
 #include "render/render_error.h"
-#include "render/render_job.h"
-#include "render/scene_preview.h"
-#include "render/stream_display.h"
-#include "render/video_job.h"
+#include "render/frames/render_job.h"
+#include "app/scene_preview.h"
+#include "render/frames/stream_display.h"
+#include "render/video/video_job.h"
 
 namespace spudsim {
 

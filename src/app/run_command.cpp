@@ -6,7 +6,7 @@
 #include "app/progress.h"
 #include "app/run_report.h"
 #include "app/stop_signal.h"
-#include "io/runner.h"
+#include "run/runner.h"
 #include "io/scene_error.h"
 
 namespace spudsim {

@@ -34,7 +34,7 @@ struct ClumpTemplate {
 // How the mass properties of overlapping spheres are integrated.
 struct MassPropertiesOptions {
   // Grid cells per smallest sphere radius for the voxel integration used when spheres overlap; the
-  // error falls roughly as the square of the cell size (see tests/clump_template_test.cpp).
+  // error falls roughly as the square of the cell size (see tests/core/clump_template_test.cpp).
   int cells_per_min_radius = 24;
 };
 

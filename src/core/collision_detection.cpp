@@ -7,6 +7,7 @@
 #include <map>
 
 #include "core/bullet_double.h"
+#include "core/contact_key.h"
 #include "core/sphere_triangle.h"
 
 namespace spudsim {
@@ -111,8 +112,6 @@ struct CollisionDetection::Bullet {
 };
 
 namespace {
-
-std::uint64_t pair_key(int a, int b) { return (std::uint64_t(a) << 32) | std::uint32_t(b); }
 
 // Largest displacement of any point of a mesh (within `reach` of its frame origin) from pose p0 to p1.
 double max_mesh_displacement(const Pose& p0, const Pose& p1, double reach) {
@@ -283,10 +282,10 @@ void CollisionDetection::rebuild_moved_clumps(const ParticleState& particles, co
   }
   near_pairs_.erase(std::remove_if(near_pairs_.begin(), near_pairs_.end(),
                                    [&](std::uint64_t key) {
-                                     return is_moved[spheres.body[key >> 32]] || is_moved[spheres.body[key & 0xffffffffu]];
+                                     return is_moved[spheres.body[key_high(key)]] || is_moved[spheres.body[key_low(key)]];
                                    }),
                     near_pairs_.end());
-  drop_walls_if([&](const NearWall& wall) { return is_moved[spheres.body[wall.key >> 32]] != 0; });
+  drop_walls_if([&](const NearWall& wall) { return is_moved[spheres.body[key_high(wall.key)]] != 0; });
   const std::size_t kept_pairs = near_pairs_.size(), kept_walls = near_walls_.size();
 
   // Only the moved clumps' and the parts' boxes are brought up to date: every other clump's box, taken at
@@ -342,7 +341,7 @@ void CollisionDetection::refresh_moved_parts(const ParticleState& particles, con
   if (moved.empty()) return;
   std::vector<char> is_moved(parts.size(), 0);
   for (int i : moved) is_moved[i] = 1;
-  drop_walls_if([&](const NearWall& wall) { return is_moved[wall.key & 0xffffffffu] != 0; });
+  drop_walls_if([&](const NearWall& wall) { return is_moved[key_low(wall.key)] != 0; });
   const std::size_t kept_walls = near_walls_.size();
   const double reach = 1.5 * skin_;
   for (int i : moved) {
@@ -409,7 +408,7 @@ void CollisionDetection::detect(const ParticleState& particles, const SphereArra
     rebuild_moved_clumps(particles, spheres, templates, parts);   // only the clumps that moved
     refresh_moved_parts(particles, spheres, templates, parts);    // only the machine parts that moved
   }
-  for (const std::uint64_t key : near_pairs_) sphere_sphere(int(key >> 32), int(key & 0xffffffffu), spheres, out);
+  for (const std::uint64_t key : near_pairs_) sphere_sphere(int(key_high(key)), int(key_low(key)), spheres, out);
   for (const NearWall& wall : near_walls_) sphere_part(wall, spheres, parts, out);
   counters_.sphere_pair_tests += near_pairs_.size();
   counters_.wall_pair_tests += near_walls_.size();
@@ -480,8 +479,8 @@ void CollisionDetection::sphere_sphere(int i, int j, const SphereArrays& spheres
 
 void CollisionDetection::sphere_part(const NearWall& wall, const SphereArrays& spheres,
                                      const std::vector<PartState>& parts, ContactList& out) {
-  const int s = int(wall.key >> 32);
-  const int part = int(wall.key & 0xffffffffu);
+  const int s = int(key_high(wall.key));
+  const int part = int(key_low(wall.key));
   const PartShape& ps = bullet_->parts[part];
   const PartState& part_state = parts[part];
   auto& candidates = bullet_->scratch;

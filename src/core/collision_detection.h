@@ -70,7 +70,7 @@ class CollisionDetection {
   // surface has.
   // A (sphere, part) pair with its triangles closer than the skin: wall_triangles_[first, first + count).
   struct NearWall {
-    std::uint64_t key;   // sphere << 32 | part
+    std::uint64_t key;   // pair_key(sphere, part)
     std::uint32_t first;
     std::uint32_t count;
   };

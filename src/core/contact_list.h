@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/contact_key.h"
 #include "core/math_types.h"
 
 namespace spudsim {
@@ -14,7 +15,7 @@ struct SphereSphereContact {
   double overlap = 0; // m, r_a + r_b - |c_a - c_b| > 0
   Vec3 point;         // m, the middle of the overlap, on the line of centres
 
-  std::uint64_t key() const { return (std::uint64_t(sphere_a) << 32) | std::uint32_t(sphere_b); }
+  std::uint64_t key() const { return pair_key(std::uint64_t(sphere_a), std::uint64_t(sphere_b)); }
 };
 
 // A sphere overlapping a part's surface (two-sided: either face of a triangle pushes the sphere away).
@@ -24,7 +25,7 @@ struct SphereWallContact {
   double overlap = 0; // m, r - distance from centre to surface > 0
   Vec3 point;         // m, middle of the overlap: surface point - normal * overlap / 2
 
-  std::uint64_t key() const { return (std::uint64_t(sphere) << 32) | std::uint32_t(part); }
+  std::uint64_t key() const { return pair_key(std::uint64_t(sphere), std::uint64_t(part)); }
 };
 
 struct ContactList {

@@ -98,15 +98,17 @@ Quat uniform_random_rotation(std::mt19937_64& rng) {
   return Quat(/*w=*/x1, /*x=*/x2, /*y=*/x3 * f, /*z=*/x4 * f).normalized();
 }
 
-std::vector<ClumpInit> random_packing(const World& world, const PackingRequest& request, std::mt19937_64& rng) {
-  const std::vector<ClumpTemplate>& templates = world.model().templates;
+namespace {
+
+// The templates a candidate can take (the mix's, or the one template), checked against the model; with a
+// mix, `cumulative` gets the running sums of its weights.
+std::vector<int> template_choices(const std::vector<ClumpTemplate>& templates, const PackingRequest& request,
+                                  std::vector<double>& cumulative) {
   const bool mixed = !request.mix_templates.empty();
-  // The templates a candidate can take.
   const std::vector<int> choices = mixed ? request.mix_templates : std::vector<int>{request.template_id};
   for (const int id : choices)
     if (id < 0 || std::size_t(id) >= templates.size())
       throw std::out_of_range("random_packing: no template " + std::to_string(id));
-  std::vector<double> cumulative;   // of the mix weights
   if (mixed) {
     if (request.mix_weights.size() != choices.size())
       throw std::invalid_argument("random_packing: " + std::to_string(request.mix_weights.size()) + " weights for " +
@@ -118,6 +120,68 @@ std::vector<ClumpInit> random_packing(const World& world, const PackingRequest& 
     }
     if (!std::isfinite(sum)) throw std::invalid_argument("random_packing: mix weights sum to infinity");
   }
+  return choices;
+}
+
+// Whether a clump at x with bounding radius r can reach the request's region.
+bool reaches_region(const PackingRequest& request, const Vec3& x, double r) {
+  return ((x - request.region_lo).array() > -r).all() && ((x - request.region_hi).array() < r).all();
+}
+
+// The largest radius the grid will hold: of the candidates' templates, and of the existing clumps
+// (bounding spheres), or with by_spheres of the spheres of those that reach the region.
+double largest_grid_radius(const World& world, const PackingRequest& request, const std::vector<int>& choices) {
+  const std::vector<ClumpTemplate>& templates = world.model().templates;
+  const ParticleState& p = world.particles();
+  const bool by_spheres = request.overlap_by_spheres;
+  double max_entry = 0.0;
+  for (const int id : choices) {
+    const ClumpTemplate& t = templates[std::size_t(id)];
+    if (!by_spheres) max_entry = std::max(max_entry, t.bounding_radius);
+    else
+      for (const Sphere& s : t.spheres) max_entry = std::max(max_entry, s.radius);
+  }
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const ClumpTemplate& t = templates[p.template_id[i]];
+    if (!by_spheres) max_entry = std::max(max_entry, t.bounding_radius);
+    else if (reaches_region(request, p.position[i], t.bounding_radius))
+      for (const Sphere& s : t.spheres) max_entry = std::max(max_entry, s.radius);
+  }
+  return max_entry;
+}
+
+// The grid of what candidates must keep clear of: the bounding spheres, or (by_spheres) the clumps' own
+// spheres, of the existing clumps that can reach the region.
+SphereGrid occupied_grid(const World& world, const PackingRequest& request, double max_entry) {
+  const std::vector<ClumpTemplate>& templates = world.model().templates;
+  const ParticleState& p = world.particles();
+  const bool by_spheres = request.overlap_by_spheres;
+  const Vec3 margin = Vec3::Constant(by_spheres ? 2.0 * max_entry : max_entry);
+  SphereGrid grid(request.region_lo - margin, request.region_hi + margin, 2.0 * max_entry);
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const ClumpTemplate& t = templates[p.template_id[i]];
+    if (!reaches_region(request, p.position[i], t.bounding_radius)) continue;
+    if (!by_spheres) {
+      grid.insert(p.position[i], t.bounding_radius);
+    } else {
+      // From the pose, not World::spheres(), whose centres are those of the start of the last step.
+      const Mat3 R = p.orientation[i].toRotationMatrix();
+      for (const Sphere& s : t.spheres) grid.insert(p.position[i] + R * s.centre, s.radius);
+    }
+  }
+  return grid;
+}
+
+}  // namespace
+
+// The stages: the templates a candidate can take; the grid of what is there (existing clumps reaching
+// the region, then each accepted one) and the parts' triangles; then candidates at uniform random centres
+// (and orientations) until `count` are placed or `max_attempts` are spent.
+std::vector<ClumpInit> random_packing(const World& world, const PackingRequest& request, std::mt19937_64& rng) {
+  const std::vector<ClumpTemplate>& templates = world.model().templates;
+  const bool mixed = !request.mix_templates.empty();
+  std::vector<double> cumulative;   // of the mix weights
+  const std::vector<int> choices = template_choices(templates, request, cumulative);
   std::vector<ClumpInit> out;
   if (request.count <= 0) return out;
 
@@ -132,39 +196,8 @@ std::vector<ClumpInit> random_packing(const World& world, const PackingRequest& 
     if (!centre_range(templates[std::size_t(request.template_id)].bounding_radius, lo, hi)) return out;
   }
   const bool by_spheres = request.overlap_by_spheres;
-
-  // The grid holds bounding spheres, or (by_spheres) the clumps' own spheres, of existing clumps that can
-  // reach the region (those within their bounding radius of it) and of the accepted new ones.
-  const ParticleState& p = world.particles();
-  const auto reaches_region = [&](const Vec3& x, double r) {
-    return ((x - request.region_lo).array() > -r).all() && ((x - request.region_hi).array() < r).all();
-  };
-  double max_entry = 0.0;   // largest radius stored in the grid
-  for (const int id : choices) {
-    const ClumpTemplate& t = templates[std::size_t(id)];
-    if (!by_spheres) max_entry = std::max(max_entry, t.bounding_radius);
-    else
-      for (const Sphere& s : t.spheres) max_entry = std::max(max_entry, s.radius);
-  }
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    const ClumpTemplate& t = templates[p.template_id[i]];
-    if (!by_spheres) max_entry = std::max(max_entry, t.bounding_radius);
-    else if (reaches_region(p.position[i], t.bounding_radius))
-      for (const Sphere& s : t.spheres) max_entry = std::max(max_entry, s.radius);
-  }
-  const Vec3 margin = Vec3::Constant(by_spheres ? 2.0 * max_entry : max_entry);
-  SphereGrid grid(request.region_lo - margin, request.region_hi + margin, 2.0 * max_entry);
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    const ClumpTemplate& t = templates[p.template_id[i]];
-    if (!reaches_region(p.position[i], t.bounding_radius)) continue;
-    if (!by_spheres) {
-      grid.insert(p.position[i], t.bounding_radius);
-    } else {
-      // From the pose, not World::spheres(), whose centres are those of the start of the last step.
-      const Mat3 R = p.orientation[i].toRotationMatrix();
-      for (const Sphere& s : t.spheres) grid.insert(p.position[i] + R * s.centre, s.radius);
-    }
-  }
+  const double max_entry = largest_grid_radius(world, request, choices);
+  SphereGrid grid = occupied_grid(world, request, max_entry);
 
   // Candidates' spheres all lie inside the region, so only triangles reaching into it matter.
   std::optional<PartClearance> walls;

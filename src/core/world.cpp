@@ -2,7 +2,9 @@
 
 #include <chrono>
 #include <stdexcept>
+#include <type_traits>
 
+#include "core/contact_key.h"
 #include "core/integrator.h"
 #include "core/timestep.h"
 
@@ -23,22 +25,32 @@ World::World(Model model)
   move_parts();
 }
 
+namespace {
+
+template <typename T>
+void push_zero(std::vector<T>& v) {
+  if constexpr (std::is_same_v<T, Quat>) v.push_back(Quat::Identity());
+  else if constexpr (std::is_arithmetic_v<T>) v.push_back(T(0));
+  else v.push_back(T::Zero());
+}
+
+}  // namespace
+
 int World::add_clump(const ClumpInit& init) {
   if (init.template_id < 0 || std::size_t(init.template_id) >= model_.templates.size())
     throw std::out_of_range("add_clump: no template " + std::to_string(init.template_id));
   const ClumpTemplate& t = model_.templates[init.template_id];
   const Quat q = init.pose.orientation.normalized();
-  particles_.template_id.push_back(init.template_id);
-  particles_.id.push_back(next_id_++);
-  particles_.position.push_back(init.pose.position);
-  particles_.orientation.push_back(q);
-  particles_.velocity.push_back(init.velocity);
-  particles_.angular_momentum.push_back(angular_momentum_from_velocity(t, q, init.angular_velocity));
-  particles_.angular_velocity.push_back(init.angular_velocity);
-  particles_.force.push_back(Vec3::Zero());
-  particles_.torque.push_back(Vec3::Zero());
-  particles_.rolling_torque.push_back(Vec3::Zero());
-  particles_.rolling_resistance.push_back(0.0);
+  // A zero entry in every field, then the state of this clump (the accumulators stay zero).
+  for_each_clump_field([&](const ClumpField&, auto member) { push_zero(particles_.*member); });
+  const std::size_t c = particles_.size() - 1;
+  particles_.template_id[c] = init.template_id;
+  particles_.id[c] = next_id_++;
+  particles_.position[c] = init.pose.position;
+  particles_.orientation[c] = q;
+  particles_.velocity[c] = init.velocity;
+  particles_.angular_momentum[c] = angular_momentum_from_velocity(t, q, init.angular_velocity);
+  particles_.angular_velocity[c] = init.angular_velocity;
   const int clump = int(particles_.size()) - 1;
   for (const Sphere& s : t.spheres) {
     spheres_.body.push_back(clump);
@@ -60,7 +72,7 @@ void keep_only(std::vector<T>& v, const std::vector<bool>& keep) {
   v.resize(out);
 }
 
-// Renumbers the spheres of contact history keys (sphere << 32 | other); drops the removed. The renumbering
+// Renumbers the spheres of contact history keys (pair_key(sphere, other)); drops the removed. The renumbering
 // is monotone, so the lists stay sorted.
 template <typename History, typename Remap>
 void remap_history(std::vector<History>& entries, Remap remap_key) {
@@ -92,24 +104,14 @@ void World::remove_clumps(const std::vector<int>& indices) {
     for (int s = spheres_.first_sphere[c]; s < spheres_.first_sphere[c + 1]; ++s)
       if (keep[c]) { new_sphere[s] = next++; keep_sphere[s] = true; }
   remap_history(history_.pairs, [&](std::uint64_t key) -> std::int64_t {
-    const std::int64_t a = new_sphere[key >> 32], b = new_sphere[key & 0xffffffffu];
-    return (a < 0 || b < 0) ? -1 : (a << 32) | b;
+    const std::int64_t a = new_sphere[key_high(key)], b = new_sphere[key_low(key)];
+    return (a < 0 || b < 0) ? -1 : std::int64_t(pair_key(std::uint64_t(a), std::uint64_t(b)));
   });
   remap_history(history_.walls, [&](std::uint64_t key) -> std::int64_t {
-    const std::int64_t a = new_sphere[key >> 32];
-    return a < 0 ? -1 : (a << 32) | std::int64_t(key & 0xffffffffu);
+    const std::int64_t a = new_sphere[key_high(key)];
+    return a < 0 ? -1 : std::int64_t(pair_key(std::uint64_t(a), key_low(key)));
   });
-  keep_only(particles_.template_id, keep);
-  keep_only(particles_.id, keep);
-  keep_only(particles_.position, keep);
-  keep_only(particles_.orientation, keep);
-  keep_only(particles_.velocity, keep);
-  keep_only(particles_.angular_momentum, keep);
-  keep_only(particles_.angular_velocity, keep);
-  keep_only(particles_.force, keep);
-  keep_only(particles_.torque, keep);
-  keep_only(particles_.rolling_torque, keep);
-  keep_only(particles_.rolling_resistance, keep);
+  for_each_clump_field([&](const ClumpField&, auto member) { keep_only(particles_.*member, keep); });
   keep_only(spheres_.radius, keep_sphere);
   keep_only(spheres_.centre, keep_sphere);
   spheres_.body.clear();

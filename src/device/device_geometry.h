@@ -38,7 +38,7 @@ struct SpoonAssemblyDims {
   // Choice (not in the paper): a plate closing the large spoon's outer end, reaching `end_plate_lip`
   // past its rim plane. Over sprocket I the spoon turns at ~6 rad/s and a seed slides outward along it
   // (centripetal acceleration beats the slope); without the plate it leaves the tip and never reaches
-  // the small spoon (tests/device_geometry_test.cpp follows one seed over the sprocket). 0 disables.
+  // the small spoon (tests/device/device_geometry_test.cpp follows one seed over the sprocket). 0 disables.
   double end_plate_lip = 0.030;          // m
   int resolution = 16;                   // segments round the small spoon; the rest scales with it
 };

@@ -31,7 +31,7 @@ struct ChainSpec {
   // is 5 m/s^2 < g (a 12-tooth sprocket would give 18 m/s^2 and throw every seed off). III has 15.
   // II stands 0.12 m above I, so the top run rises forward at 29 deg: the large spoon then leans back and
   // its hollow holds the seed while it slides down into the small spoon (on a level run the seed
-  // topples forward off the upright spoon: tests/device_run_test.cpp follows one seed).
+  // topples forward off the upright spoon: tests/run/device_run_test.cpp follows one seed).
   std::vector<Sprocket> sprockets = {{"III", Vec2(0.0, 0.15), 15}, {"I", Vec2(-0.05, 0.74), 24},
                                      {"II", Vec2(0.17, 0.86), 24}};
   // The take-up: this sprocket moves along `direction` until the loop is exactly links * pitch long.

@@ -7,7 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "core/statistics.h"
+#include "stats/statistics.h"
 
 namespace spudsim {
 namespace {

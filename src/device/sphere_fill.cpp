@@ -229,9 +229,8 @@ std::vector<double> squared_distance_transform(const Grid& g, const std::vector<
 // toward it, and whose sphere is at most a sliver (0.1 x 1.7 cells thick) short of the neighbour's.
 constexpr double kDominance = 0.9;
 
-}  // namespace
-
-SphereFill fill_with_spheres(const TriangleMesh& mesh, int sphere_count, const SphereFillOptions& options) {
+// The checks of fill_with_spheres' arguments; the mesh's own mass properties when they pass.
+MeshMassProperties checked_mesh(const TriangleMesh& mesh, int sphere_count, const SphereFillOptions& options) {
   if (sphere_count < 1)
     throw std::invalid_argument("fill_with_spheres: sphere count must be >= 1, got " + std::to_string(sphere_count));
   if (!(options.radius_scale > 0.0) || !std::isfinite(options.radius_scale))
@@ -249,16 +248,19 @@ SphereFill fill_with_spheres(const TriangleMesh& mesh, int sphere_count, const S
   if (!(mesh_mp.volume > 0.0))
     throw std::invalid_argument("fill_with_spheres: mesh encloses volume " + std::to_string(mesh_mp.volume) +
                                 " m^3: it is inward-wound or flat (expected outward winding, volume > 0)");
+  return mesh_mp;
+}
 
+// The grid over the mesh's box with one voxel to spare on every side, so its outer layer is outside.
+Grid grid_around(const TriangleMesh& mesh, double cell) {
   Vec3 lo = mesh.vertices.front(), hi = mesh.vertices.front();
   for (const Vec3& v : mesh.vertices) {
     lo = lo.cwiseMin(v);
     hi = hi.cwiseMax(v);
   }
   const Vec3 extent = hi - lo;
-  // The grid covers the box with one voxel to spare on every side, so its outer layer is outside.
   Grid g;
-  g.h = options.cell > 0.0 ? options.cell : extent.minCoeff() / 40.0;
+  g.h = cell > 0.0 ? cell : extent.minCoeff() / 40.0;
   const double cells = std::ceil(extent.x() / g.h + 2.0) * std::ceil(extent.y() / g.h + 2.0) *
                        std::ceil(extent.z() / g.h + 2.0);
   if (!(cells <= 2e7))
@@ -268,11 +270,13 @@ SphereFill fill_with_spheres(const TriangleMesh& mesh, int sphere_count, const S
   g.ny = int(std::ceil(extent.y() / g.h)) + 2;
   g.nz = int(std::ceil(extent.z() / g.h)) + 2;
   g.start = 0.5 * (lo + hi) - 0.5 * g.h * Vec3(g.nx, g.ny, g.nz) + Vec3::Constant(0.5 * g.h);
-  const std::int64_t voxel_count = std::int64_t(g.nx) * g.ny * g.nz;
+  return g;
+}
 
-  // Interior voxels, a column along x at a time: the winding number of the crossings beyond each centre.
-  std::vector<unsigned char> open(std::size_t(voxel_count), 0);   // interior and not yet covered
-  std::vector<unsigned char> outside(std::size_t(voxel_count), 1);
+// Which voxels are inside the mesh: `open` (interior and not yet covered) and `outside`, a column along x
+// at a time by the winding number of the crossings beyond each centre. Returns the interior count.
+int mark_interior(const TriangleMesh& mesh, const Grid& g, std::vector<unsigned char>& open,
+                  std::vector<unsigned char>& outside) {
   int interior = 0;
   for (int k = 0; k < g.nz; ++k)
     for (int j = 0; j < g.ny; ++j) {
@@ -292,15 +296,15 @@ SphereFill fill_with_spheres(const TriangleMesh& mesh, int sphere_count, const S
         ++interior;
       }
     }
-  if (interior == 0)
-    throw std::invalid_argument("fill_with_spheres: no voxel centre of cell " + std::to_string(g.h) +
-                                " m lies inside the mesh: use a smaller cell");
+  return interior;
+}
 
-  // Candidate centres: interior voxels not dominated by a neighbour (kDominance), judged on the distance
-  // to the nearest outside voxel centre (the distance transform: an upper bound of the distance to the
-  // surface, within about a cell of it). Only the candidates get exact distances (the tree, bounded by
-  // the transform's value), so every radius is radius_scale x the exact distance to the surface.
-  const std::vector<double> edt2 = squared_distance_transform(g, outside);   // cells^2
+// Interior voxels not dominated by a neighbour (kDominance), judged on the distance transform `edt2`
+// (cells^2, to the nearest outside voxel centre: an upper bound of the distance to the surface, within
+// about a cell of it).
+std::vector<std::int64_t> undominated_voxels(const Grid& g, const std::vector<unsigned char>& open,
+                                             const std::vector<unsigned char>& outside,
+                                             const std::vector<double>& edt2) {
   std::vector<std::int64_t> candidates;
   for (int k = 1; k < g.nz - 1; ++k)
     for (int j = 1; j < g.ny - 1; ++j)
@@ -319,7 +323,13 @@ SphereFill fill_with_spheres(const TriangleMesh& mesh, int sphere_count, const S
             }
         if (!dominated) candidates.push_back(v);
       }
-  const DistanceTree tree(mesh);
+  return candidates;
+}
+
+// Each candidate's radius: radius_scale x its exact distance to the surface (the tree, bounded by the
+// transform's value).
+std::vector<double> exact_radii(const Grid& g, const std::vector<std::int64_t>& candidates,
+                                const std::vector<double>& edt2, const DistanceTree& tree, double radius_scale) {
   std::vector<double> radius(candidates.size());   // m
   for (std::size_t c = 0; c < candidates.size(); ++c) {
     int i, j, k;
@@ -327,35 +337,46 @@ SphereFill fill_with_spheres(const TriangleMesh& mesh, int sphere_count, const S
     const double bound = g.h * std::sqrt(edt2[std::size_t(candidates[c])]) * (1.0 + 1e-9) + 1e-12;
     double d2 = tree.nearest2(g.centre(i, j, k), bound * bound);
     if (!(d2 < bound * bound)) d2 = tree.nearest2(g.centre(i, j, k), 1e300);   // the bound was not an upper one
-    radius[c] = options.radius_scale * std::sqrt(d2);
+    radius[c] = radius_scale * std::sqrt(d2);
   }
-  // Then the same test among the candidates on their exact radii (the transform's distances come in
-  // steps, which lets many voxels off the medial axis through the first test).
-  {
-    std::vector<int> candidate_at(std::size_t(voxel_count), -1);
-    for (std::size_t c = 0; c < candidates.size(); ++c) candidate_at[std::size_t(candidates[c])] = int(c);
-    std::vector<std::int64_t> kept_voxels;
-    std::vector<double> kept_radii;
-    for (std::size_t c = 0; c < candidates.size(); ++c) {
-      int i, j, k;
-      g.coords(candidates[c], i, j, k);
-      bool dominated = false;
-      for (int dk = -1; dk <= 1 && !dominated; ++dk)
-        for (int dj = -1; dj <= 1 && !dominated; ++dj)
-          for (int di = -1; di <= 1 && !dominated; ++di) {
-            if ((di | dj | dk) == 0) continue;
-            const int q = candidate_at[std::size_t(g.index(i + di, j + dj, k + dk))];
-            dominated = q >= 0 && radius[std::size_t(q)] >= radius[c] + kDominance * g.h *
-                                                                   std::sqrt(double(di * di + dj * dj + dk * dk));
-          }
-      if (dominated) continue;
-      kept_voxels.push_back(candidates[c]);
-      kept_radii.push_back(radius[c]);
-    }
-    candidates.swap(kept_voxels);
-    radius.swap(kept_radii);
-  }
+  return radius;
+}
 
+// The dominance test again among the candidates, on their exact radii (the transform's distances come in
+// steps, which lets many voxels off the medial axis through the first test). Keeps the survivors.
+void drop_dominated_candidates(const Grid& g, std::vector<std::int64_t>& candidates, std::vector<double>& radius) {
+  const std::int64_t voxel_count = std::int64_t(g.nx) * g.ny * g.nz;
+  std::vector<int> candidate_at(std::size_t(voxel_count), -1);
+  for (std::size_t c = 0; c < candidates.size(); ++c) candidate_at[std::size_t(candidates[c])] = int(c);
+  std::vector<std::int64_t> kept_voxels;
+  std::vector<double> kept_radii;
+  for (std::size_t c = 0; c < candidates.size(); ++c) {
+    int i, j, k;
+    g.coords(candidates[c], i, j, k);
+    bool dominated = false;
+    for (int dk = -1; dk <= 1 && !dominated; ++dk)
+      for (int dj = -1; dj <= 1 && !dominated; ++dj)
+        for (int di = -1; di <= 1 && !dominated; ++di) {
+          if ((di | dj | dk) == 0) continue;
+          const int q = candidate_at[std::size_t(g.index(i + di, j + dj, k + dk))];
+          dominated = q >= 0 && radius[std::size_t(q)] >= radius[c] + kDominance * g.h *
+                                                                 std::sqrt(double(di * di + dj * dj + dk * dk));
+        }
+    if (dominated) continue;
+    kept_voxels.push_back(candidates[c]);
+    kept_radii.push_back(radius[c]);
+  }
+  candidates.swap(kept_voxels);
+  radius.swap(kept_radii);
+}
+
+// Greedy maximum coverage of the `open` voxels by up to sphere_count candidate spheres, lazily: a
+// candidate's gain (open voxels in its sphere) only falls as spheres are chosen, so a stale gain is an
+// upper bound; the top of the queue is re-evaluated until its gain is current. Ties: the lower voxel
+// index. Clears the covered voxels of `open`; adds the voxels covered to `covered`.
+std::vector<Sphere> greedy_cover(const Grid& g, std::vector<unsigned char>& open,
+                                 const std::vector<std::int64_t>& candidates, const std::vector<double>& radius,
+                                 int sphere_count, std::int64_t& covered) {
   // Open voxels per row as prefix counts (row (j, k): open_before[row * (nx + 1) + i] = open voxels of the
   // row before i), so a sphere's gain is a sum over its rows.
   std::vector<int> open_before(std::size_t(g.ny) * std::size_t(g.nz) * std::size_t(g.nx + 1), 0);
@@ -377,9 +398,6 @@ SphereFill fill_with_spheres(const TriangleMesh& mesh, int sphere_count, const S
     return n;
   };
 
-  // Greedy maximum coverage, lazily: a candidate's gain (open voxels in its sphere) only falls as spheres
-  // are chosen, so a stale gain is an upper bound; the top of the queue is re-evaluated until its gain is
-  // current. Ties: the lower voxel index.
   struct Entry {
     std::int64_t gain;
     std::int64_t voxel;
@@ -392,52 +410,44 @@ SphereFill fill_with_spheres(const TriangleMesh& mesh, int sphere_count, const S
     const std::int64_t gain = gain_of(c);
     if (gain > 0) queue.push({gain, candidates[c], c, 0});
   }
-  SphereFill fill;
-  std::int64_t covered = 0;
-  while (int(fill.spheres.size()) < sphere_count && !queue.empty()) {
+  std::vector<Sphere> spheres;
+  while (int(spheres.size()) < sphere_count && !queue.empty()) {
     Entry top = queue.top();
     queue.pop();
-    if (top.stamp != int(fill.spheres.size())) {
+    if (top.stamp != int(spheres.size())) {
       top.gain = gain_of(top.candidate);
-      top.stamp = int(fill.spheres.size());
+      top.stamp = int(spheres.size());
       if (top.gain > 0) queue.push(top);
       continue;
     }
     int ci, cj, ck;
     g.coords(top.voxel, ci, cj, ck);
-    fill.spheres.push_back(Sphere{g.centre(ci, cj, ck), radius[top.candidate]});
+    spheres.push_back(Sphere{g.centre(ci, cj, ck), radius[top.candidate]});
     for_each_row_in_ball(g, ci, cj, ck, radius[top.candidate] / g.h, [&](int j, int k, int i0, int i1) {
       std::fill(open.begin() + g.index(i0, j, k), open.begin() + g.index(i1, j, k) + 1, 0);
       recount_row(j, k);
     });
     covered += top.gain;
   }
+  return spheres;
+}
 
-  // The report.
-  SphereFillReport& r = fill.report;
-  r.cell = g.h;
-  r.interior_voxels = interior;
-  r.candidates = int(candidates.size());
-  r.covered_fraction = double(covered) / interior;
-  r.min_radius = 1e300;
-  for (const Sphere& s : fill.spheres) {
-    r.min_radius = std::min(r.min_radius, s.radius);
-    r.max_protrusion = std::max(r.max_protrusion, s.radius - tree.distance(s.centre));   // centres are inside
-  }
+// The fill's volume and inertia against the mesh's. Union integration: cells_per_min_radius as asked,
+// lowered (not below 4) so that its grid has at most options.max_mass_grid cells along the fill's longest
+// side. Needs r.min_radius.
+void compare_mass_properties(const std::vector<Sphere>& spheres, const MeshMassProperties& mesh_mp,
+                             const SphereFillOptions& options, SphereFillReport& r) {
   r.mesh_volume = mesh_mp.volume;
   r.mesh_principal_inertia = principal_moments(mesh_mp.inertia_per_density);
-
-  // Union integration: cells_per_min_radius as asked, lowered (not below 4) so that its grid has at most
-  // options.max_mass_grid cells along the fill's longest side.
   Vec3 flo = Vec3::Constant(1e300), fhi = Vec3::Constant(-1e300);
-  for (const Sphere& s : fill.spheres) {
+  for (const Sphere& s : spheres) {
     flo = flo.cwiseMin(s.centre - Vec3::Constant(s.radius));
     fhi = fhi.cwiseMax(s.centre + Vec3::Constant(s.radius));
   }
   MassPropertiesOptions mass = options.mass_options;
   const int affordable = int(std::floor(options.max_mass_grid * r.min_radius / (fhi - flo).maxCoeff()));
   mass.cells_per_min_radius = std::max(std::min(mass.cells_per_min_radius, affordable), 4);
-  const MassProperties fill_mp = union_mass_properties(fill.spheres, mass);
+  const MassProperties fill_mp = union_mass_properties(spheres, mass);
   r.fill_volume = fill_mp.volume;
   r.volume_error = (r.fill_volume - r.mesh_volume) / r.mesh_volume;
   r.fill_principal_inertia = principal_moments(fill_mp.inertia_per_density);
@@ -448,6 +458,44 @@ SphereFill fill_with_spheres(const TriangleMesh& mesh, int sphere_count, const S
     r.max_inertia_error_mass_matched = std::max(r.max_inertia_error_mass_matched, std::abs(r.density_scale * f - m) / m);
   }
   r.centroid_offset = (fill_mp.centre_of_mass - mesh_mp.centroid).norm();
+}
+
+}  // namespace
+
+// The stages in order: the interior voxels; candidate centres on the medial axis with exact radii; the
+// greedy cover; the report.
+SphereFill fill_with_spheres(const TriangleMesh& mesh, int sphere_count, const SphereFillOptions& options) {
+  const MeshMassProperties mesh_mp = checked_mesh(mesh, sphere_count, options);
+  const Grid g = grid_around(mesh, options.cell);
+  const std::int64_t voxel_count = std::int64_t(g.nx) * g.ny * g.nz;
+  std::vector<unsigned char> open(std::size_t(voxel_count), 0);   // interior and not yet covered
+  std::vector<unsigned char> outside(std::size_t(voxel_count), 1);
+  const int interior = mark_interior(mesh, g, open, outside);
+  if (interior == 0)
+    throw std::invalid_argument("fill_with_spheres: no voxel centre of cell " + std::to_string(g.h) +
+                                " m lies inside the mesh: use a smaller cell");
+
+  const std::vector<double> edt2 = squared_distance_transform(g, outside);   // cells^2
+  std::vector<std::int64_t> candidates = undominated_voxels(g, open, outside, edt2);
+  const DistanceTree tree(mesh);
+  std::vector<double> radius = exact_radii(g, candidates, edt2, tree, options.radius_scale);
+  drop_dominated_candidates(g, candidates, radius);
+
+  SphereFill fill;
+  std::int64_t covered = 0;
+  fill.spheres = greedy_cover(g, open, candidates, radius, sphere_count, covered);
+
+  SphereFillReport& r = fill.report;
+  r.cell = g.h;
+  r.interior_voxels = interior;
+  r.candidates = int(candidates.size());
+  r.covered_fraction = double(covered) / interior;
+  r.min_radius = 1e300;
+  for (const Sphere& s : fill.spheres) {
+    r.min_radius = std::min(r.min_radius, s.radius);
+    r.max_protrusion = std::max(r.max_protrusion, s.radius - tree.distance(s.centre));   // centres are inside
+  }
+  compare_mass_properties(fill.spheres, mesh_mp, options, r);
   return fill;
 }
 

@@ -1,29 +1,24 @@
 #include "experiments/sweep.h"
 
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
-#include <cerrno>
 #include <charconv>
 #include <chrono>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <memory>
+#include <optional>
 #include <set>
 #include <stdexcept>
 #include <thread>
 
 #include "experiments/sweep_anova.h"
 #include "io/checkpoint.h"
+#include "io/child_process.h"
 #include "io/scene.h"
-
-extern char** environ;
 
 namespace spudsim {
 
@@ -37,11 +32,6 @@ std::string override_key(const std::string& override_text) { return override_tex
 [[noreturn]] void bad_spec(const std::string& what) { throw std::invalid_argument("sweep: " + what); }
 
 }  // namespace
-
-std::string parameter_leaf(const std::string& parameter) {
-  const auto dot = parameter.rfind('.');
-  return dot == std::string::npos ? parameter : parameter.substr(dot + 1);
-}
 
 std::vector<SweepJob> plan_sweep(const SweepSpec& spec) {
   if (spec.scene.empty()) bad_spec("no scene file");
@@ -70,7 +60,6 @@ std::vector<SweepJob> plan_sweep(const SweepSpec& spec) {
     if (!seen.insert(value).second) bad_spec("value '" + value + "' is given twice");
   }
 
-  const std::string leaf = parameter_leaf(spec.parameter);
   std::vector<SweepJob> plan;
   plan.reserve(spec.values.size() * std::size_t(spec.replicates));
   for (const std::string& value : spec.values) {
@@ -82,7 +71,7 @@ std::vector<SweepJob> plan_sweep(const SweepSpec& spec) {
       job.seed = spec.first_seed + std::uint64_t(r);
       job.overrides = {spec.parameter + "=" + value, seed_key + "=" + std::to_string(job.seed)};
       job.overrides.insert(job.overrides.end(), spec.extra_overrides.begin(), spec.extra_overrides.end());
-      const fs::path dir = fs::path(spec.out_dir) / (leaf + "=" + value) / ("seed" + std::to_string(job.seed));
+      const fs::path dir = sweep_run_folder(spec.out_dir, spec.parameter, value, job.seed);
       job.out_dir = dir.string();
       job.restart = spec.restart;
       job.log_path = (dir / "log.txt").string();
@@ -153,60 +142,37 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 struct Child {
-  pid_t pid;
+  std::unique_ptr<ChildProcess> process;
   std::size_t job;   // index into the plan
   Clock::time_point start;
 };
 
-// Starts one job; returns its pid, or -1 with `error` set.
-pid_t spawn_job(const std::string& executable, const std::string& scene, const SweepJob& job, std::string& error) {
+// Starts one job: stdin /dev/null, stdout and stderr its log, its own process group (a terminal's
+// Ctrl-C reaches only the sweep, which forwards it exactly once), an empty signal mask and default
+// dispositions. Returns nothing with `error` set when it cannot start.
+std::unique_ptr<ChildProcess> spawn_job(const std::string& executable, const std::string& scene, const SweepJob& job,
+                                        std::string& error) {
   std::error_code ec;
   fs::create_directories(job.out_dir, ec);
   if (ec) {
     error = "cannot create " + job.out_dir + ": " + ec.message();
-    return -1;
+    return nullptr;
   }
   // A summary.json left by an earlier sweep into the same folder must not pass for this run's.
   fs::remove(fs::path(job.out_dir) / "summary.json", ec);
 
-  const std::vector<std::string> args = job_command(executable, scene, job);
-  std::vector<char*> argv;
-  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
-
-  posix_spawn_file_actions_t files;
-  posix_spawn_file_actions_init(&files);
-  posix_spawn_file_actions_addopen(&files, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
-  posix_spawn_file_actions_addopen(&files, STDOUT_FILENO, job.log_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_adddup2(&files, STDOUT_FILENO, STDERR_FILENO);
-
-  posix_spawnattr_t attr;
-  posix_spawnattr_init(&attr);
-  // Own process group: a terminal's Ctrl-C reaches only the sweep, which forwards it exactly once.
-  posix_spawnattr_setpgroup(&attr, 0);
-  sigset_t none, defaults;
-  sigemptyset(&none);
-  posix_spawnattr_setsigmask(&attr, &none);
-  sigemptyset(&defaults);
-  sigaddset(&defaults, SIGINT);
-  sigaddset(&defaults, SIGTERM);
-  sigaddset(&defaults, SIGPIPE);
-  posix_spawnattr_setsigdefault(&attr, &defaults);
-  posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETPGROUP | POSIX_SPAWN_SETSIGMASK | POSIX_SPAWN_SETSIGDEF);
-
-  pid_t pid = -1;
-  const int rc = posix_spawn(&pid, executable.c_str(), &files, &attr, argv.data(), environ);
-  posix_spawnattr_destroy(&attr);
-  posix_spawn_file_actions_destroy(&files);
-  if (rc != 0) {
-    error = "cannot start " + executable + " (log " + job.log_path + "): " + std::strerror(rc);
-    return -1;
+  ChildOptions options;
+  options.search_path = false;
+  options.stdout_path = job.log_path;
+  options.stderr_to_stdout = true;
+  options.own_process_group = true;
+  options.default_signals = true;
+  try {
+    return std::make_unique<ChildProcess>(job_command(executable, scene, job), options);
+  } catch (const ChildProcessError& e) {
+    error = "cannot start " + executable + " (log " + job.log_path + "): " + std::strerror(e.error_number());
+    return nullptr;
   }
-  return pid;
-}
-
-void forward(pid_t pid, int signal) {
-  if (kill(-pid, signal) != 0) kill(pid, signal);   // the group, else the child alone
 }
 
 }  // namespace
@@ -247,7 +213,7 @@ std::vector<JobResult> execute_jobs(const std::string& scene, const std::vector<
       stopping = true;
       const int requested = int(*options.stop);
       const int signal = requested == SIGINT || requested == SIGTERM || requested == SIGHUP ? requested : SIGINT;
-      for (const Child& c : running) forward(c.pid, signal);
+      for (const Child& c : running) c.process->signal(signal);   // the group, else the child alone
     }
     while (!stopping && running.size() < limit && !exhausted) {
       std::size_t job = 0;
@@ -257,39 +223,44 @@ std::vector<JobResult> execute_jobs(const std::string& scene, const std::vector<
       }
       if (options.on_start) options.on_start(plan[job]);
       std::string error;
-      const pid_t pid = spawn_job(executable, scene, plan[job], error);
-      if (pid < 0) {
+      std::unique_ptr<ChildProcess> process = spawn_job(executable, scene, plan[job], error);
+      if (!process) {
         results[job].status = JobStatus::kFailed;
         results[job].error = error;
         finish(job);
         continue;
       }
-      running.push_back(Child{pid, job, Clock::now()});
+      running.push_back(Child{std::move(process), job, Clock::now()});
       // A stop requested from on_start (or a signal now) is seen before the next start.
       if (options.stop != nullptr && *options.stop != 0) break;
     }
 
     bool reaped = false;
     for (auto it = running.begin(); it != running.end();) {
-      int status = 0;
-      const pid_t r = waitpid(it->pid, &status, WNOHANG);
-      if (r == 0 || (r < 0 && errno == EINTR)) {
-        ++it;
-        continue;
+      std::optional<int> exit_status;
+      std::string lost;
+      try {
+        exit_status = it->process->poll();
+        if (!exit_status) {
+          ++it;
+          continue;
+        }
+      } catch (const ChildProcessError& e) {
+        lost = e.what();   // "lost the child process: <reason>"
       }
       JobResult& result = results[it->job];
       result.wall_seconds = std::chrono::duration<double>(Clock::now() - it->start).count();
-      if (r < 0) {
+      if (!exit_status) {
         result.status = JobStatus::kFailed;
-        result.error = std::string("lost the child process: ") + std::strerror(errno);
-      } else if (WIFEXITED(status)) {
-        result.exit_code = WEXITSTATUS(status);
+        result.error = lost;
+      } else if (it->process->term_signal() == 0) {
+        result.exit_code = *exit_status;
         result.status = result.exit_code == 0                       ? JobStatus::kOk
                         : stopping && result.exit_code >= 128 ? JobStatus::kInterrupted
                                                               : JobStatus::kFailed;
       } else {
-        result.term_signal = WIFSIGNALED(status) ? WTERMSIG(status) : 0;
-        result.exit_code = 128 + result.term_signal;
+        result.term_signal = it->process->term_signal();
+        result.exit_code = *exit_status;   // 128 + the signal
         result.status = stopping ? JobStatus::kInterrupted : JobStatus::kFailed;
       }
       const std::size_t job = it->job;

@@ -23,6 +23,8 @@
 #include <string>
 #include <vector>
 
+#include "io/sweep_folder.h"   // parameter_leaf, the folder layout
+
 namespace spudsim {
 
 struct Scene;
@@ -49,10 +51,6 @@ struct SweepJob {
   std::string log_path;                  // out_dir/log.txt of this job
   std::string restart;                   // --restart CHECKPOINT for the run; empty: from t = 0
 };
-
-// The last key of a path: "interactions[0].rolling_friction" -> "rolling_friction",
-// "simulation.gravity[2]" -> "gravity[2]".
-std::string parameter_leaf(const std::string& parameter);
 
 // One job per (value, replicate). Throws std::invalid_argument (saying which input) for an empty scene,
 // parameter or out_dir, no values, an empty or duplicated value or one containing '/', replicates < 1,

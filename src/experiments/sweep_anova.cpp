@@ -11,7 +11,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "io/hdf5_handle.h"
+#include "io/results_reader.h"
 
 namespace spudsim {
 
@@ -226,31 +226,25 @@ Json quantity_json(const QuantityAnova& q) {
 }  // namespace
 
 ZoneActivity read_zone_activity(const std::string& results_path, double start_time) {
-  std::error_code ec;
-  if (!fs::is_regular_file(results_path, ec)) throw Hdf5Error(results_path + ": no such file");
-  silence_hdf5_errors();
+  const ResultsReader reader(results_path);   // throws Hdf5Error naming the file
   ZoneActivity zone;
-  try {
-    const H5Id file(H5Fopen(results_path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose, "open it as HDF5");
-    if (!link_exists(file.get(), "device")) return zone;
-    zone.has_device = true;
-    const H5Id device = open_group(file.get(), "device");
-    const H5Id activity = open_group(device.get(), "activity");
-    const std::vector<double> time = read_doubles(activity.get(), "time");
-    const std::vector<double> count = read_doubles(activity.get(), "count");
-    const std::vector<double> speed = read_doubles(activity.get(), "mean_speed");
-    const std::vector<double> angular = read_doubles(activity.get(), "mean_angular_speed");
-    if (count.size() != time.size() || speed.size() != time.size() || angular.size() != time.size())
-      throw Hdf5Error("/device/activity: time, count, mean_speed and mean_angular_speed differ in length");
-    zone.samples_in_file = time.size();
-    for (std::size_t i = 0; i < time.size(); ++i)
-      if (time[i] >= start_time && count[i] > 0) {
-        zone.speed.push_back(speed[i]);
-        zone.angular_speed.push_back(angular[i]);
-      }
-  } catch (const Hdf5Error& e) {
-    throw Hdf5Error(results_path + ": " + e.what());
-  }
+  if (!reader.has_device()) return zone;
+  zone.has_device = true;
+  const ActivitySeries activity = reader.activity();
+  if (!activity.present) throw Hdf5Error(results_path + ": no /device/activity group");
+  const std::vector<double>& time = activity.time;
+  const std::vector<int>& count = activity.count;
+  const std::vector<double>& speed = activity.mean_speed;
+  const std::vector<double>& angular = activity.mean_angular_speed;
+  if (count.size() != time.size() || speed.size() != time.size() || angular.size() != time.size())
+    throw Hdf5Error(results_path +
+                    ": /device/activity: time, count, mean_speed and mean_angular_speed differ in length");
+  zone.samples_in_file = time.size();
+  for (std::size_t i = 0; i < time.size(); ++i)
+    if (time[i] >= start_time && count[i] > 0) {
+      zone.speed.push_back(speed[i]);
+      zone.angular_speed.push_back(angular[i]);
+    }
   return zone;
 }
 

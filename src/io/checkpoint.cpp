@@ -25,6 +25,25 @@ std::uint64_t checksum(const std::string& bytes, std::size_t size) {
   return h.value();
 }
 
+// One value of a saved clump field, in the file's encoding of its type.
+void put(ByteWriter& out, int v) { out.i32(v); }
+void put(ByteWriter& out, std::uint64_t v) { out.u64(v); }
+void put(ByteWriter& out, double v) { out.f64(v); }
+void put(ByteWriter& out, const Vec3& v) { out.vec3(v); }
+void put(ByteWriter& out, const Quat& q) { out.quat(q); }
+void get(ByteReader& in, const char* what, int& v) { v = in.i32(what); }
+void get(ByteReader& in, const char* what, std::uint64_t& v) { v = in.u64(what); }
+void get(ByteReader& in, const char* what, double& v) { v = in.f64(what); }
+void get(ByteReader& in, const char* what, Vec3& v) { v = in.vec3(what); }
+void get(ByteReader& in, const char* what, Quat& q) { q = in.quat(what); }
+
+// "clump angular momentum": what a truncated file's message says it was reading.
+std::string field_what(const ClumpField& f) {
+  std::string s = std::string("clump ") + f.name;
+  std::replace(s.begin(), s.end(), '_', ' ');
+  return s;
+}
+
 std::string hex(std::uint64_t v) {
   char s[24];
   std::snprintf(s, sizeof s, "%016llx", static_cast<unsigned long long>(v));
@@ -40,10 +59,9 @@ Checkpoint capture_checkpoint(const World& world, const std::mt19937_64& rng, st
   c.step = world.step_count();
   c.dt = world.model().dt;
   const ParticleState& p = world.particles();
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    c.clumps.push_back(ClumpRecord{p.template_id[i], p.id[i], p.position[i], p.orientation[i], p.velocity[i],
-                                   p.angular_momentum[i], p.angular_velocity[i]});
-  }
+  for_each_clump_field([&](const ClumpField& f, auto member) {
+    if (f.saved) c.clumps.*member = p.*member;
+  });
   c.next_id = world.next_id();
   c.history = world.history();
   std::ostringstream s;
@@ -59,15 +77,10 @@ std::string encode_checkpoint(const Checkpoint& c) {
   payload.u64(c.next_id);
   payload.f64(c.dt);
   payload.u64(c.clumps.size());
-  for (const ClumpRecord& r : c.clumps) {
-    payload.i32(r.template_id);
-    payload.u64(r.id);
-    payload.vec3(r.position);
-    payload.quat(r.orientation);
-    payload.vec3(r.velocity);
-    payload.vec3(r.angular_momentum);
-    payload.vec3(r.angular_velocity);
-  }
+  for (std::size_t i = 0; i < c.clumps.size(); ++i)   // clump by clump, the saved fields in list order
+    for_each_clump_field([&](const ClumpField& f, auto member) {
+      if (f.saved) put(payload, (c.clumps.*member)[i]);
+    });
   payload.u64(c.history.pairs.size());
   for (const PairHistory& h : c.history.pairs) {
     payload.u64(h.key);
@@ -119,16 +132,14 @@ Checkpoint decode_checkpoint(const std::string& bytes, const std::string& source
     c.step = in.u64("step");
     c.next_id = in.u64("next id");
     c.dt = in.f64("dt");
-    c.clumps.resize(std::size_t(in.count("clump count", kClumpBytes)));
-    for (ClumpRecord& r : c.clumps) {
-      r.template_id = in.i32("clump template id");
-      r.id = in.u64("clump id");
-      r.position = in.vec3("clump position");
-      r.orientation = in.quat("clump orientation");
-      r.velocity = in.vec3("clump velocity");
-      r.angular_momentum = in.vec3("clump angular momentum");
-      r.angular_velocity = in.vec3("clump angular velocity");
-    }
+    const std::size_t clumps = std::size_t(in.count("clump count", kClumpBytes));
+    for_each_clump_field([&](const ClumpField& f, auto member) {
+      if (f.saved) (c.clumps.*member).resize(clumps);
+    });
+    for (std::size_t i = 0; i < clumps; ++i)
+      for_each_clump_field([&](const ClumpField& f, auto member) {
+        if (f.saved) get(in, field_what(f).c_str(), (c.clumps.*member)[i]);
+      });
     c.history.pairs.resize(std::size_t(in.count("pair history count", kPairBytes)));
     for (PairHistory& h : c.history.pairs) {
       h.key = in.u64("pair history key");
@@ -184,31 +195,27 @@ void restore_checkpoint(const Checkpoint& c, std::uint64_t scene_hash, World& wo
     throw CheckpointError(source + ": written with dt = " + std::to_string(c.dt) + " s, the scene has " +
                           std::to_string(world.model().dt) + " s");
   if (world.particles().size() != 0) throw CheckpointError(source + ": restore needs a World without clumps");
-  for (std::size_t i = 0; i < c.clumps.size(); ++i) {
-    const ClumpRecord& r = c.clumps[i];
-    if (r.template_id < 0 || std::size_t(r.template_id) >= world.model().templates.size())
+  const ParticleState& saved = c.clumps;
+  for (std::size_t i = 0; i < saved.size(); ++i) {
+    const int template_id = saved.template_id[i];
+    if (template_id < 0 || std::size_t(template_id) >= world.model().templates.size())
       throw CheckpointError(source + ": clump " + std::to_string(i) + " has template id " +
-                            std::to_string(r.template_id) + ", the scene has " +
+                            std::to_string(template_id) + ", the scene has " +
                             std::to_string(world.model().templates.size()) + " templates");
     ClumpInit init;
-    init.template_id = r.template_id;
-    init.pose = Pose{r.position, r.orientation};
+    init.template_id = template_id;
+    init.pose = Pose{saved.position[i], saved.orientation[i]};
     world.add_clump(init);
   }
+  // Every saved field exactly as saved (add_clump normalised the orientation once more, gave new ids).
   ParticleState& p = world.mutable_particles();
-  for (std::size_t i = 0; i < c.clumps.size(); ++i) {
-    const ClumpRecord& r = c.clumps[i];
-    p.id[i] = r.id;
-    p.position[i] = r.position;
-    p.orientation[i] = r.orientation;   // exactly as saved: add_clump normalised it once more
-    p.velocity[i] = r.velocity;
-    p.angular_momentum[i] = r.angular_momentum;
-    p.angular_velocity[i] = r.angular_velocity;
-  }
-  for (std::size_t i = 0; i < c.clumps.size(); ++i)
-    if (c.clumps[i].id >= c.next_id)
+  for_each_clump_field([&](const ClumpField& f, auto member) {
+    if (f.saved) p.*member = saved.*member;
+  });
+  for (std::size_t i = 0; i < saved.size(); ++i)
+    if (saved.id[i] >= c.next_id)
       throw CheckpointError(source + ": corrupt: clump " + std::to_string(i) + " has id " +
-                            std::to_string(c.clumps[i].id) + ", not below the next id " + std::to_string(c.next_id));
+                            std::to_string(saved.id[i]) + ", not below the next id " + std::to_string(c.next_id));
   world.set_next_id(c.next_id);
   world.mutable_history() = c.history;
   world.set_clock(c.time, c.step);

@@ -1,6 +1,6 @@
 #pragma once
 // Checkpoints: the complete dynamic state of a run, so a restart continues bit for bit as if it had never
-// stopped (tests/checkpoint_restart_test.cpp proves it).
+// stopped (tests/run/checkpoint_restart_test.cpp proves it).
 //
 // File format (all little endian; doubles as IEEE-754 bit patterns):
 //   magic "SPUDCKPT" (8 bytes) | format version u32 (= 2; 1 is still read) | scene hash u64 | payload size u64 |
@@ -31,23 +31,14 @@ class CheckpointError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-struct ClumpRecord {
-  int template_id = 0;
-  std::uint64_t id = 0;
-  Vec3 position = Vec3::Zero();            // m
-  Quat orientation = Quat::Identity();     // body (principal) frame -> world
-  Vec3 velocity = Vec3::Zero();            // m/s
-  Vec3 angular_momentum = Vec3::Zero();    // kg m^2/s, world frame
-  Vec3 angular_velocity = Vec3::Zero();    // rad/s, world frame
-};
-
 struct Checkpoint {
   std::uint64_t scene_hash = 0;   // Scene::state_hash of the scene that wrote it
   double time = 0.0;              // s
   std::uint64_t step = 0;
   std::uint64_t next_id = 0;      // persistent id the next added clump gets
   double dt = 0.0;                // s, a cross-check of the scene
-  std::vector<ClumpRecord> clumps;
+  // The saved fields of every clump (ClumpField::saved, core/particle_state.h); the accumulators are empty.
+  ParticleState clumps;
   ContactHistory history;
   std::string rng_state;          // std::mt19937_64 written with operator<<
   // Clumps inserted so far by each `fill:` entry. Version 1 files lack them (has_fill_counts false):

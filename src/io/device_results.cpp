@@ -12,6 +12,7 @@
 #include "device/spacing_indices.h"
 #include "io/hdf5_handle.h"
 #include "io/impact_results.h"
+#include "io/results_reader.h"
 #include "io/version.h"
 
 namespace spudsim {
@@ -130,7 +131,7 @@ void write_device_group(hid_t file, const MeteringSensors& sensors) {
 }
 
 void write_summary_json(const std::string& path, const Scene& scene, const MeteringSensors& sensors,
-                        const RunTotals& totals, const ImpactRecorder* impacts) {
+                        const RunTotals& totals, const ImpactReport* impacts) {
   nlohmann::ordered_json j;
   j["scene"] = scene.file;
   j["seed"] = scene.run.seed;
@@ -186,7 +187,7 @@ void write_summary_json(const std::string& path, const Scene& scene, const Meter
   j["deliveries"] = sensors.deliveries().size();
   j["lost"] = sensors.lost();
   if (impacts != nullptr)
-    j["impacts"] = impact_summary_json(summarize_impacts(impacts->totals()), impacts->speed_floor());
+    j["impacts"] = impact_summary_json(summarize_impacts(impacts->totals), impacts->speed_floor);
 
   const std::vector<int> seeds = sensors.delivered_per_passage();
   j["seeds_per_passage"] = seeds;
@@ -221,32 +222,32 @@ void write_summary_json(const std::string& path, const Scene& scene, const Meter
 }
 
 void write_xdmf(const std::string& xdmf_path, const std::string& results_path) {
-  silence_hdf5_errors();
-  const H5Id file(H5Fopen(results_path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose, "open " + results_path);
-  const H5Id frames = open_group(file.get(), "frames");
+  const ResultsReader reader(results_path);
+  if (!reader.has_frames()) throw Hdf5Error(results_path + ": no /frames group");
   const std::string h5 = std::filesystem::path(results_path).filename().string();
   std::ostringstream x;
   x << "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n <Domain>\n"
        "  <Grid Name=\"particles\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
-  for (const std::string& name : member_names(frames.get())) {
-    const H5Id frame = open_group(frames.get(), name);
-    const double time = read_doubles(frame.get(), "time").at(0);
-    const std::size_t n = std::size_t(dataset_dims(frame.get(), "position").at(0));
-    const std::string at = h5 + ":/frames/" + name + "/";
+  for (std::size_t k = 0; k < reader.frame_count(); ++k) {
+    const std::string& name = reader.frame_name(k);
+    const double time = reader.frame_time(k);
+    const std::size_t n = reader.frame_clumps(k);
+    const auto at = [&](FrameFields field) { return h5 + ":" + reader.frame_dataset(k, field); };
     x << "   <Grid Name=\"frame " << name << "\" GridType=\"Uniform\">\n"
       << "    <Time Value=\"" << time << "\"/>\n"
       << "    <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << n << "\"/>\n"
       << "    <Geometry GeometryType=\"XYZ\"><DataItem Dimensions=\"" << n << " 3\" Format=\"HDF\" NumberType=\"Float\" "
-         "Precision=\"8\">" << at << "position</DataItem></Geometry>\n";
-    const auto attribute = [&](const char* key, const char* type, int width, const char* number, int precision) {
+         "Precision=\"8\">" << at(kFramePosition) << "</DataItem></Geometry>\n";
+    const auto attribute = [&](const char* key, FrameFields field, const char* type, int width, const char* number,
+                               int precision) {
       x << "    <Attribute Name=\"" << key << "\" AttributeType=\"" << type << "\" Center=\"Node\"><DataItem Dimensions=\""
         << n << (width > 1 ? " " + std::to_string(width) : std::string()) << "\" Format=\"HDF\" NumberType=\"" << number
-        << "\" Precision=\"" << precision << "\">" << at << key << "</DataItem></Attribute>\n";
+        << "\" Precision=\"" << precision << "\">" << at(field) << "</DataItem></Attribute>\n";
     };
-    attribute("velocity", "Vector", 3, "Float", 8);
-    attribute("angular_velocity", "Vector", 3, "Float", 8);
-    attribute("id", "Scalar", 1, "UInt", 8);
-    attribute("template_id", "Scalar", 1, "Int", 4);
+    attribute("velocity", kFrameVelocity, "Vector", 3, "Float", 8);
+    attribute("angular_velocity", kFrameAngularVelocity, "Vector", 3, "Float", 8);
+    attribute("id", kFrameId, "Scalar", 1, "UInt", 8);
+    attribute("template_id", kFrameTemplateId, "Scalar", 1, "Int", 4);
     x << "   </Grid>\n";
   }
   x << "  </Grid>\n </Domain>\n</Xdmf>\n";

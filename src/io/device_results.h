@@ -17,7 +17,7 @@
 
 #include <hdf5.h>
 
-#include "core/impact_recorder.h"
+#include "io/impact_results.h"
 #include "device/metering_sensors.h"
 #include "io/scene.h"
 
@@ -40,7 +40,7 @@ struct RunTotals {
 // at t = 1 s; the ISO 7256-1 spacing indices of the landing positions; with `impacts`, the distribution
 // of the impact energies the potatoes received (impact_results.h).
 void write_summary_json(const std::string& path, const Scene& scene, const MeteringSensors& sensors,
-                        const RunTotals& totals, const ImpactRecorder* impacts = nullptr);
+                        const RunTotals& totals, const ImpactReport* impacts = nullptr);
 
 // results.xdmf next to results.h5: a temporal collection of the frames' particle positions, with
 // velocity, angular velocity, id and template id as attributes.

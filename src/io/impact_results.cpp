@@ -21,12 +21,12 @@ double quantile(std::vector<double> v, double q) {
 
 }  // namespace
 
-void write_impacts_group(hid_t file, const ImpactRecorder& recorder) {
+void write_impacts_group(hid_t file, const ImpactReport& report) {
   if (link_exists(file, "impacts") && H5Ldelete(file, "impacts", H5P_DEFAULT) < 0)
     throw Hdf5Error("HDF5: cannot replace the impacts group");
   const H5Id g = create_group(file, "impacts");
-  write_attribute(g.get(), "speed_floor", recorder.speed_floor());
-  const std::vector<ImpactTotals> t = recorder.totals();
+  write_attribute(g.get(), "speed_floor", report.speed_floor);
+  const std::vector<ImpactTotals>& t = report.totals;
   const hsize_t n = t.size();
   std::vector<std::uint64_t> id;
   std::vector<std::int32_t> impacts, part_impacts;

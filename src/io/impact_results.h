@@ -1,5 +1,5 @@
 #pragma once
-// What a run reports of its impacts (core/impact_recorder.h), for bruising.
+// What a run reports of its impacts (counted by run/impact_recorder.h), for bruising.
 //
 // results.h5 /impacts (every run; written at the end, replaced by a restart, which restarts the recorder):
 //   attribute speed_floor (m/s); one row per clump seen in contact, in id order:
@@ -9,11 +9,29 @@
 #include <hdf5.h>
 #include <nlohmann/json_fwd.hpp>
 
-#include "core/impact_recorder.h"
+#include <cstdint>
+#include <vector>
 
 namespace spudsim {
 
-void write_impacts_group(hid_t file, const ImpactRecorder& recorder);
+struct ImpactTotals {
+  std::uint64_t id = 0;               // persistent clump id
+  int impacts = 0;                    // with v_n >= speed_floor
+  int part_impacts = 0;               // of which against a part
+  double max_energy = 0.0;            // J, largest single impact
+  double total_energy = 0.0;          // J, sum over impacts
+  double part_energy = 0.0;           // J, of which against parts
+  double max_speed = 0.0;             // m/s, largest normal approach speed
+};
+
+// A run's impacts as recorded: every clump seen in contact, in id order, and the floor below which a
+// contact's onset was not counted as an impact.
+struct ImpactReport {
+  double speed_floor = 0.0;           // m/s
+  std::vector<ImpactTotals> totals;
+};
+
+void write_impacts_group(hid_t file, const ImpactReport& report);
 
 struct ImpactSummary {
   std::size_t potatoes = 0;              // clumps that had at least one impact

@@ -2,6 +2,7 @@
 
 #include "io/device_results.h"
 #include "io/impact_results.h"
+#include "io/results_reader.h"
 
 #include <cstdio>
 
@@ -11,7 +12,6 @@ namespace spudsim {
 
 namespace {
 
-constexpr std::uint64_t kFormatVersion = 1;
 
 // File access with the HDF5 1.8 format as the oldest: its dense attribute storage lets the scene_text
 // attribute exceed the 64 KiB limit of the original format (a scene listing many clumps).
@@ -53,11 +53,27 @@ void write_quats(hid_t parent, const std::string& name, const std::vector<Quat>&
   write_attribute(set.get(), "layout", std::string("w, x, y, z: unit quaternion, body frame -> world"));
 }
 
+// A per-clump field of a frame, one row per clump, as its dataset type.
+void write_clump_field(hid_t frame, const ClumpField& f, const std::vector<int>& v) {
+  const std::vector<std::int32_t> narrow(v.begin(), v.end());
+  write_int32s(frame, f.name, narrow.data(), {v.size()}, f.unit);
+}
+void write_clump_field(hid_t frame, const ClumpField& f, const std::vector<std::uint64_t>& v) {
+  write_uint64s(frame, f.name, v.data(), {v.size()}, f.unit);
+}
+void write_clump_field(hid_t frame, const ClumpField& f, const std::vector<double>& v) {
+  write_doubles(frame, f.name, v.data(), {v.size()}, f.unit);
+}
+void write_clump_field(hid_t frame, const ClumpField& f, const std::vector<Vec3>& v) {
+  write_vec3s(frame, f.name, v, f.unit);
+}
+void write_clump_field(hid_t frame, const ClumpField& f, const std::vector<Quat>& v) { write_quats(frame, f.name, v); }
+
 void write_header(hid_t file, const Scene& scene) {
   std::string overrides;
   for (const std::string& o : scene.overrides) overrides += o + "\n";
   write_attribute(file, "format", std::string("spudsim-results"));
-  write_attribute(file, "format_version", kFormatVersion);
+  write_attribute(file, "format_version", kResultsLayoutVersion);
   write_attribute(file, "scene_file", scene.file);
   write_attribute(file, "scene_name", scene.name);
   write_attribute(file, "scene_text", scene.text);
@@ -131,6 +147,13 @@ ResultsWriter ResultsWriter::reopen(const std::string& path, const Scene& scene,
   H5Id file(H5Fopen(path.c_str(), H5F_ACC_RDWR, fapl.get()), H5Fclose, "open " + path + " to continue it");
   if (read_uint64_attribute(file.get(), "scene_hash") != scene.hash)
     throw Hdf5Error(path + " holds results of a different scene (scene hash differs); choose another --out");
+  // The file keeps its format_version (none: version 1); frames of this layout are not added to a newer one.
+  if (H5Aexists(file.get(), "format_version") > 0) {
+    const std::uint64_t version = read_uint64_attribute(file.get(), "format_version");
+    if (version > kResultsLayoutVersion)
+      throw Hdf5Error(path + ": results layout version " + std::to_string(version) + "; this spudsim reads up to " +
+                      std::to_string(kResultsLayoutVersion));
+  }
   std::size_t kept = 0;
   if (link_exists(file.get(), "frames")) {
     const H5Id frames = open_group(file.get(), "frames");
@@ -153,13 +176,9 @@ void ResultsWriter::write_frame(const World& world) {
   const double time = world.time();
   const std::uint64_t step = world.step_count();
   write_doubles(frame.get(), "time", &time, {}, "s");
-  write_uint64s(frame.get(), "id", p.id.data(), {p.size()}, "-");
-  std::vector<std::int32_t> template_id(p.template_id.begin(), p.template_id.end());
-  write_int32s(frame.get(), "template_id", template_id.data(), {p.size()}, "-");
-  write_vec3s(frame.get(), "position", p.position, "m");
-  write_quats(frame.get(), "orientation", p.orientation);
-  write_vec3s(frame.get(), "velocity", p.velocity, "m/s");
-  write_vec3s(frame.get(), "angular_velocity", p.angular_velocity, "rad/s");
+  for_each_clump_field([&](const ClumpField& f, auto member) {
+    if (f.in_frames) write_clump_field(frame.get(), f, p.*member);
+  });
 
   const H5Id parts = create_group(frame.get(), "parts");
   std::vector<Vec3> position, force, torque;
@@ -186,7 +205,7 @@ void ResultsWriter::write_device(const MeteringSensors& sensors) {
   H5Fflush(file_.get(), H5F_SCOPE_GLOBAL);
 }
 
-void ResultsWriter::write_impacts(const ImpactRecorder& impacts) {
+void ResultsWriter::write_impacts(const ImpactReport& impacts) {
   if (!file_.valid()) throw Hdf5Error("HDF5: " + path_ + " is closed");
   write_impacts_group(file_.get(), impacts);
   H5Fflush(file_.get(), H5F_SCOPE_GLOBAL);

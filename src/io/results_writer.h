@@ -2,9 +2,10 @@
 // Results files (HDF5): the scene, the templates and part meshes once, then one group per output frame.
 //
 // Layout (every dataset has a "units" string attribute; "-" means dimensionless):
-//   /                      attributes: format "spudsim-results", format_version, scene_file, scene_name,
-//                          scene_text (the file as read), overrides (the --set list, one per line),
-//                          spudsim_version, scene_hash, dt (s), seed, duration (s), output_interval (s)
+//   /                      attributes: format "spudsim-results", format_version (below),
+//                          scene_file, scene_name, scene_text (the file as read), overrides (the --set list,
+//                          one per line), spudsim_version, scene_hash, dt (s), seed, duration (s),
+//                          output_interval (s)
 //   /templates/<k>         k = template id; attributes name, material; datasets radius (s) m,
 //                          offset (s x 3) m in the principal body frame, mass kg, volume m^3,
 //                          principal_inertia (3) kg m^2
@@ -19,6 +20,12 @@
 //   /impacts               every run, at its end: the impacts each clump received (impact_results.h)
 //   /device                metering runs, at their end: sensors and stage table (device_results.h)
 //
+// format_version (uint64) is the version of this layout, kResultsLayoutVersion (io/results_reader.h): 1 is
+// the layout above. A change that a reader of the old layout would misread (a dataset renamed, moved or given
+// other units or shape) raises it, and this comment says what each version changed; ResultsReader refuses a
+// file of a newer version than it knows. A file without the attribute (written before it came) is version 1.
+// ResultsReader (io/results_reader.h) is the one reader of this layout: read the file through it.
+//
 // Why a group per frame rather than extendible datasets: the number of particles will change during a run
 // (fill, sinks), which extendible (frames x n x 3) datasets cannot hold without an offsets index; a group
 // per frame is self-describing, and a run stopped part way leaves only whole frames (each frame is written,
@@ -29,7 +36,7 @@
 #include <cstdint>
 #include <string>
 
-#include "core/impact_recorder.h"
+#include "io/impact_results.h"
 #include "core/world.h"
 #include "device/metering_sensors.h"
 #include "io/hdf5_handle.h"
@@ -56,7 +63,7 @@ class ResultsWriter {
   // Writes (or replaces) the /device group of a metering run (device_results.h) and flushes.
   void write_device(const MeteringSensors& sensors);
   // Writes (or replaces) the /impacts group (impact_results.h) and flushes.
-  void write_impacts(const ImpactRecorder& impacts);
+  void write_impacts(const ImpactReport& impacts);
   const std::string& path() const { return path_; }
   // Closes the file; later writes throw. Idempotent.
   void close();

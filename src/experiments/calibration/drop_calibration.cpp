@@ -21,22 +21,11 @@ DropCalibrationSpec default_drop_spec(const std::string& scene, const std::strin
 
 DropCalibration measure_drop(const DropCalibrationSpec& spec, const std::vector<SweepRecord>& records) {
   DropCalibration c;
-  for (const SweepRecord& rec : records) {
-    DropRun r;
-    r.value = rec.value;
-    r.seed = rec.seed;
-    const std::string results = finished_results(rec, r.error);
-    if (!results.empty()) {
-      try {
-        r.rebound = drop_rebound(results);
-        r.measured = r.rebound.rebounded;
-        if (!r.measured) r.error = "no rebound peak before the run ended";
-      } catch (const std::exception& e) {
-        r.error = e.what();
-      }
-    }
-    c.runs.push_back(r);
-  }
+  c.runs = measure_runs<DropRun>(records, [](const std::string& results, DropRun& r) {
+    r.rebound = drop_rebound(results);
+    r.measured = r.rebound.rebounded;
+    if (!r.measured) r.error = "no rebound peak before the run ended";
+  });
   for (const std::string& value : spec.sweep.values) {
     DropLevel level;
     level.value = value;
@@ -51,10 +40,8 @@ DropCalibration measure_drop(const DropCalibrationSpec& spec, const std::vector<
 }
 
 DropCalibration calibrate_drop(const DropCalibrationSpec& spec, const SweepRunOptions& options) {
-  const SweepOutcome outcome = run_sweep(spec.sweep, options);
-  DropCalibration c = measure_drop(spec, outcome.records);
-  c.stopped = outcome.stopped;
-  return c;
+  return calibrate_by_sweep(spec.sweep, options,
+                            [&](const std::vector<SweepRecord>& records) { return measure_drop(spec, records); });
 }
 
 std::vector<std::string> write_drop_report(const DropCalibrationSpec& spec, const DropCalibration& c) {
@@ -71,7 +58,6 @@ std::vector<std::string> write_drop_report(const DropCalibrationSpec& spec, cons
     if (!r.error.empty()) j["error"] = r.error;
     runs.push_back(j);
   }
-  write_report_text(files.csv, t.str());
   const int pct = int(std::lround(100 * spec.level));
   std::ostringstream m;
   m << "# Drop test: measured restitution against the pair restitution given\n\nScene " << spec.sweep.scene << "; "
@@ -94,11 +80,9 @@ std::vector<std::string> write_drop_report(const DropCalibrationSpec& spec, cons
   m << "\nThe measured e is below the given one by what an off-centre impact turns into spin; a single sphere "
        "would give it back exactly.\n";
   if (c.stopped) m << "\nStopped before every run finished.\n";
-  write_report_text(files.md, m.str());
   const nlohmann::json j = {{"scene", spec.sweep.scene}, {"parameter", spec.sweep.parameter}, {"levels", levels},
                             {"runs", runs}, {"stopped", c.stopped}};
-  write_report_text(files.json, j.dump(2) + "\n");
-  return {files.csv, files.md, files.json};
+  return write_report(files, t.str(), m.str(), j);
 }
 
 }  // namespace spudsim

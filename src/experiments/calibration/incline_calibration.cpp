@@ -32,21 +32,10 @@ InclineCalibrationSpec default_incline_spec(const std::string& scene, const std:
 
 InclineCalibration measure_incline(const InclineCalibrationSpec& spec, const std::vector<SweepRecord>& records) {
   InclineCalibration c;
-  for (const SweepRecord& rec : records) {
-    InclineRun r;
-    r.value = rec.value;
-    r.seed = rec.seed;
-    const std::string results = finished_results(rec, r.error);
-    if (!results.empty()) {
-      try {
-        r.onset = incline_onset(results, spec.settings);
-        r.measured = true;
-      } catch (const std::exception& e) {
-        r.error = e.what();
-      }
-    }
-    c.runs.push_back(r);
-  }
+  c.runs = measure_runs<InclineRun>(records, [&](const std::string& results, InclineRun& r) {
+    r.onset = incline_onset(results, spec.settings);
+    r.measured = true;
+  });
   for (const std::string& value : spec.sweep.values) {
     InclineLevel level;
     level.value = value;
@@ -68,10 +57,8 @@ InclineCalibration measure_incline(const InclineCalibrationSpec& spec, const std
 }
 
 InclineCalibration calibrate_incline(const InclineCalibrationSpec& spec, const SweepRunOptions& options) {
-  const SweepOutcome outcome = run_sweep(spec.sweep, options);
-  InclineCalibration c = measure_incline(spec, outcome.records);
-  c.stopped = outcome.stopped;
-  return c;
+  return calibrate_by_sweep(spec.sweep, options,
+                            [&](const std::vector<SweepRecord>& records) { return measure_incline(spec, records); });
 }
 
 std::vector<std::string> write_incline_report(const InclineCalibrationSpec& spec, const InclineCalibration& c) {
@@ -88,7 +75,6 @@ std::vector<std::string> write_incline_report(const InclineCalibrationSpec& spec
     if (!r.error.empty()) j["error"] = r.error;
     runs.push_back(j);
   }
-  write_report_text(files.csv, t.str());
   const int pct = int(std::lround(100 * spec.level));
   std::ostringstream m;
   m << "# Inclined plane: onset of rolling\n\nScene " << spec.sweep.scene << "; " << spec.sweep.parameter
@@ -117,11 +103,9 @@ std::vector<std::string> write_incline_report(const InclineCalibrationSpec& spec
   m << "\nA run at rolling friction 0 shows what the potato's shape alone holds; the difference to the run at "
        "the scene's value is the contact law's share. A potato that never moved held to the end of the tilt.\n";
   if (c.stopped) m << "\nStopped before every run finished.\n";
-  write_report_text(files.md, m.str());
   const nlohmann::json j = {{"scene", spec.sweep.scene}, {"parameter", spec.sweep.parameter}, {"levels", levels},
                             {"runs", runs}, {"stopped", c.stopped}};
-  write_report_text(files.json, j.dump(2) + "\n");
-  return {files.csv, files.md, files.json};
+  return write_report(files, t.str(), m.str(), j);
 }
 
 }  // namespace spudsim

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <limits>
 
-#include "core/statistics.h"
+#include "stats/statistics.h"
 
 namespace spudsim {
 

@@ -7,6 +7,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include <nlohmann/json.hpp>
+
 namespace spudsim {
 namespace fs = std::filesystem;
 
@@ -21,6 +23,14 @@ void write_report_text(const std::string& path, const std::string& text) {
   out << text;
   out.close();
   if (!out) throw std::runtime_error(path + ": cannot write");
+}
+
+std::vector<std::string> write_report(const ReportFiles& files, const std::string& csv, const std::string& md,
+                                      const nlohmann::json& json) {
+  write_report_text(files.csv, csv);
+  write_report_text(files.md, md);
+  write_report_text(files.json, json.dump(2) + "\n");
+  return {files.csv, files.md, files.json};
 }
 
 std::string report_number(double v, int digits) {

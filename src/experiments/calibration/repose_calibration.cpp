@@ -133,10 +133,8 @@ ReposeCalibration measure_and_fit(const ReposeCalibrationSpec& spec, const std::
 }
 
 ReposeCalibration calibrate_repose(const ReposeCalibrationSpec& spec, const SweepRunOptions& options) {
-  const SweepOutcome outcome = run_sweep(spec.sweep, options);
-  ReposeCalibration c = measure_and_fit(spec, outcome.records);
-  c.stopped = outcome.stopped;
-  return c;
+  return calibrate_by_sweep(spec.sweep, options,
+                            [&](const std::vector<SweepRecord>& records) { return measure_and_fit(spec, records); });
 }
 
 std::vector<std::string> write_repose_report(const ReposeCalibrationSpec& spec, const ReposeCalibration& c) {
@@ -182,7 +180,6 @@ std::vector<std::string> write_repose_report(const ReposeCalibrationSpec& spec, 
     }
     runs.push_back(j);
   }
-  write_report_text(files.csv, t.str());
 
   std::ostringstream m;
   m << "# Repose-angle calibration of " << spec.sweep.parameter << "\n\n"
@@ -196,15 +193,13 @@ std::vector<std::string> write_repose_report(const ReposeCalibrationSpec& spec, 
     << table.str() << "\n## Fits (runs as units)\n\n"
     << describe(c.paper, spec, "Paper method") << describe(c.envelope, spec, "Surface envelope (all azimuths)");
   if (c.stopped) m << "Stopped before every run finished: the fits use the runs that did.\n";
-  write_report_text(files.md, m.str());
 
   const nlohmann::json j = {{"scene", spec.sweep.scene},       {"parameter", spec.sweep.parameter},
                             {"measured_angle_deg", spec.measured_angle}, {"measured_count", spec.measured_count},
                             {"level", spec.level},              {"runs", runs},
                             {"paper_method", fit_json(c.paper)}, {"envelope_method", fit_json(c.envelope)},
                             {"stopped", c.stopped}};
-  write_report_text(files.json, j.dump(2) + "\n");
-  return {files.csv, files.md, files.json};
+  return write_report(files, t.str(), m.str(), j);
 }
 
 }  // namespace spudsim

@@ -39,27 +39,17 @@ SlideSettings slide_settings(const SlideCalibrationSpec& spec) {
 SlideCalibration measure_slide(const SlideCalibrationSpec& spec, const SlideSettings& settings,
                                const std::vector<SweepRecord>& records) {
   SlideCalibration c;
-  std::vector<double> given, measured;
-  for (const SweepRecord& rec : records) {
-    SlideRun r;
-    r.value = rec.value;
-    r.seed = rec.seed;
-    const std::string results = finished_results(rec, r.error);
-    if (!results.empty()) {
-      try {
-        r.onset = slide_onset(results, settings);
-        r.measured = r.onset.moved;
-        if (!r.measured) r.error = "the potato did not move before the run ended (pull too weak or run too short)";
-      } catch (const std::exception& e) {
-        r.error = e.what();
-      }
-    }
+  c.runs = measure_runs<SlideRun>(records, [&](const std::string& results, SlideRun& r) {
+    r.onset = slide_onset(results, settings);
+    r.measured = r.onset.moved;
+    if (!r.measured) r.error = "the potato did not move before the run ended (pull too weak or run too short)";
+  });
+  std::vector<double> given, measured;   // the line's points: the runs that slid and came to rest
+  for (const SlideRun& r : c.runs)
     if (r.measured && !r.onset.rolled && r.onset.at_rest) {
       given.push_back(std::stod(r.value));
       measured.push_back(r.onset.friction);
     }
-    c.runs.push_back(r);
-  }
   for (const std::string& value : spec.sweep.values) {
     SlideLevel level;
     level.value = value;
@@ -91,10 +81,8 @@ SlideCalibration measure_slide(const SlideCalibrationSpec& spec, const SlideSett
 
 SlideCalibration calibrate_slide(const SlideCalibrationSpec& spec, const SweepRunOptions& options) {
   const SlideSettings settings = slide_settings(spec);
-  const SweepOutcome outcome = run_sweep(spec.sweep, options);
-  SlideCalibration c = measure_slide(spec, settings, outcome.records);
-  c.stopped = outcome.stopped;
-  return c;
+  return calibrate_by_sweep(spec.sweep, options,
+                            [&](const std::vector<SweepRecord>& records) { return measure_slide(spec, settings, records); });
 }
 
 std::vector<std::string> write_slide_report(const SlideCalibrationSpec& spec, const SlideCalibration& c) {
@@ -118,7 +106,6 @@ std::vector<std::string> write_slide_report(const SlideCalibrationSpec& spec, co
     if (!r.error.empty()) j["error"] = r.error;
     runs.push_back(j);
   }
-  write_report_text(files.csv, t.str());
   const int pct = int(std::lround(100 * spec.level));
   std::ostringstream m;
   m << "# Sliding friction: Eq 17 measured against the pair static friction given\n\nScene " << spec.sweep.scene
@@ -169,11 +156,9 @@ std::vector<std::string> write_slide_report(const SlideCalibrationSpec& spec, co
     fit["error"] = c.fit_error;
   }
   if (c.stopped) m << "\nStopped before every run finished.\n";
-  write_report_text(files.md, m.str());
   const nlohmann::json j = {{"scene", spec.sweep.scene}, {"parameter", spec.sweep.parameter}, {"levels", levels},
                             {"fit", fit}, {"runs", runs}, {"stopped", c.stopped}};
-  write_report_text(files.json, j.dump(2) + "\n");
-  return {files.csv, files.md, files.json};
+  return write_report(files, t.str(), m.str(), j);
 }
 
 }  // namespace spudsim

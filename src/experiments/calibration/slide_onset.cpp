@@ -2,63 +2,60 @@
 
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
 #include <limits>
 #include <stdexcept>
 
-#include "io/hdf5_handle.h"
+#include "io/results_reader.h"
 
 namespace spudsim {
 
 namespace {
 
-// The mass of template `k` (kg), from /templates/<k>/mass.
-double template_mass(hid_t file, std::uint64_t k) {
-  const H5Id templates = open_group(file, "templates");
-  const H5Id t = open_group(templates.get(), std::to_string(k));
-  return read_doubles(t.get(), "mass").at(0);
+// The mass of template `k` (kg), from the file's templates.
+double template_mass(const ResultsReader& reader, int k) {
+  const std::vector<ResultsTemplate> templates = reader.templates();
+  if (k < 0 || std::size_t(k) >= templates.size())
+    throw std::runtime_error(reader.path() + ": template " + std::to_string(k) + " is not in /templates");
+  const double mass = templates[std::size_t(k)].mass;
+  if (std::isnan(mass)) throw std::runtime_error(reader.path() + ": /templates/" + std::to_string(k) + " has no mass");
+  return mass;
 }
 
 }  // namespace
 
 SlideOnset slide_onset(const std::string& results_path, const SlideSettings& settings) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(results_path, ec)) throw std::runtime_error(results_path + ": no such file");
-  silence_hdf5_errors();
-  if (H5Fis_hdf5(results_path.c_str()) <= 0) throw std::runtime_error(results_path + ": not an HDF5 file");
   const double nan = std::numeric_limits<double>::quiet_NaN();
   SlideOnset onset;
   onset.time = onset.friction = nan;
   try {
-    const H5Id file(H5Fopen(results_path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose, "open " + results_path);
-    if (!link_exists(file.get(), "frames")) throw std::runtime_error(results_path + ": no /frames");
-    const H5Id frames = open_group(file.get(), "frames");
+    const ResultsReader reader(results_path);
+    if (!reader.has_frames()) throw std::runtime_error(results_path + ": no /frames");
     bool started = false;
     Vec3 start = Vec3::Zero();
     Quat start_orientation = Quat::Identity();
     bool have_before = false;
     Vec3 before = Vec3::Zero();     // the clump's centre in the last frame before the pull
     double before_time = 0.0;
-    for (const std::string& name : member_names(frames.get())) {
-      const H5Id frame = open_group(frames.get(), name);
-      const double time = read_doubles(frame.get(), "time").at(0);
-      const std::vector<std::uint64_t> ids = read_uint64s(frame.get(), "id");
+    for (std::size_t k = 0; k < reader.frame_count(); ++k) {
+      const ClumpFrame frame =
+          reader.frame(k, kFrameId | kFrameTemplateId | kFramePosition | kFrameOrientation);
+      const double time = frame.time;
+      const std::vector<std::uint64_t>& ids = frame.id;
       const auto it = std::find(ids.begin(), ids.end(), settings.load.clump_id);
       if (it == ids.end()) continue;
       const std::size_t i = std::size_t(it - ids.begin());
-      const std::vector<double> x = read_doubles(frame.get(), "position");
-      const Vec3 position(x[3 * i], x[3 * i + 1], x[3 * i + 2]);
+      if (frame.position.size() <= i || frame.orientation.size() <= i || frame.template_id.size() <= i)
+        throw std::runtime_error(results_path + ": frame " + reader.frame_name(k) + ": datasets of different lengths");
+      const Vec3 position = frame.position[i];
       if (time < settings.load.from) {
         before = position;
         before_time = time;
         have_before = true;
         continue;
       }
-      const std::vector<double> q = read_doubles(frame.get(), "orientation");
-      const Quat orientation(q[4 * i], q[4 * i + 1], q[4 * i + 2], q[4 * i + 3]);
+      const Quat orientation = frame.orientation[i];
       if (!started) {
-        const std::vector<std::uint64_t> template_ids = read_uint64s(frame.get(), "template_id");
-        onset.weight = template_mass(file.get(), template_ids.at(i)) * settings.gravity;
+        onset.weight = template_mass(reader, frame.template_id[i]) * settings.gravity;
         start = position;
         onset.lever = position.z() - settings.plate_z;
         if (have_before && time > before_time) onset.start_speed = (position - before).norm() / (time - before_time);
@@ -82,7 +79,7 @@ SlideOnset slide_onset(const std::string& results_path, const SlideSettings& set
                                " at or after the pull's start (" + std::to_string(settings.load.from) + " s)");
     return onset;
   } catch (const Hdf5Error& e) {
-    throw std::runtime_error(results_path + ": " + e.what());
+    throw std::runtime_error(e.what());   // the reader's messages name the file
   }
 }
 

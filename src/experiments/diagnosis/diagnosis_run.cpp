@@ -296,13 +296,13 @@ Diagnosis run_diagnosis(const DiagnosisSpec& spec, const Measurements& measured,
   return d;
 }
 
-std::vector<std::string> write_diagnosis_report(const DiagnosisSpec& spec, const Measurements& measured,
-                                                const Diagnosis& d) {
-  fs::create_directories(spec.out_dir);
-  const std::string md_path = (fs::path(spec.out_dir) / "diagnosis.md").string();
-  const std::string json_path = (fs::path(spec.out_dir) / "diagnosis.json").string();
-  std::ostringstream m;
-  nlohmann::ordered_json j;
+namespace {
+
+using Json = nlohmann::ordered_json;   // keys in the order written, for people reading diagnosis.json
+
+// The report's opening: the bench, the simulation and the runs.
+void write_report_header(std::ostream& m, Json& j, const DiagnosisSpec& spec, const Measurements& measured,
+                         const Diagnosis& d) {
   j["measured"] = measured.file;
   j["scene"] = spec.scene;
   j["replicates"] = spec.replicates;
@@ -320,180 +320,220 @@ std::vector<std::string> write_diagnosis_report(const DiagnosisSpec& spec, const
   m << "; " << d.runs << " runs, " << d.failed << " failed. Method: docs/diagnosis.md. Figures: "
     << "`profiles_K.png`, each effect's profile deviance per analysed condition K (`spudsim diagnose` draws them).\n";
   if (d.stopped) m << "\n**Stopped before every run finished: the numbers below use the runs that did.**\n";
-  nlohmann::ordered_json conditions = nlohmann::ordered_json::array();
-  for (const ConditionDiagnosis& c : d.conditions) {
-    nlohmann::ordered_json jc;
-    jc["name"] = c.name;
-    jc["failed_runs"] = c.failed_runs;
-    jc["capped_counts"] = c.capped_counts;
-    jc["problems"] = c.problems;
-    m << "\n## Condition " << c.name << "\n\n";
-    for (const std::string& p : c.problems) m << "- failed: " << p << "\n";
-    if (!c.analysed) {
-      m << "Not analysed: " << c.error << ".\n";
-      jc["analysed"] = false;
-      jc["error"] = c.error;
-      conditions.push_back(jc);
-      continue;
+}
+
+// What the best effect leaves, span by span (Holm over the spans); the spans as JSON.
+Json write_residual(std::ostream& m, const EffectRanking& r) {
+  Json residual_spans = Json::array();
+  if (r.best >= 0 && !r.residual.empty()) {
+    m << "- What " << r.ranking[std::size_t(r.best)].effect << " leaves (Holm over the spans):";
+    for (const ResidualSpan& s : r.residual) {
+      m << " " << s.name << " F = " << number(s.statistic, 3) << " on " << s.df << " df, Holm p = " << number(s.p_holm, 3)
+        << (s.significant ? " (significant)" : "") << ";";
+      residual_spans.push_back({{"span", s.name}, {"statistic", s.statistic}, {"df", s.df}, {"p", s.p_value},
+                                {"p_holm", s.p_holm}, {"significant", s.significant}});
     }
-    const EffectRanking& r = c.ranking;
-    m << "**Verdict: " << r.verdict << "**\n\n";
-    for (const std::string& caveat : r.caveats) m << "- Caveat: " << caveat << ".\n";
-    m << "- Is there a gap? " << r.global.summary << "\n";
-    m << "- Where? " << c.localisation.summary << "\n";
-    nlohmann::ordered_json residual_spans = nlohmann::ordered_json::array();
-    if (r.best >= 0 && !r.residual.empty()) {
-      m << "- What " << r.ranking[std::size_t(r.best)].effect << " leaves (Holm over the spans):";
-      for (const ResidualSpan& s : r.residual) {
-        m << " " << s.name << " F = " << number(s.statistic, 3) << " on " << s.df << " df, Holm p = " << number(s.p_holm, 3)
-          << (s.significant ? " (significant)" : "") << ";";
-        residual_spans.push_back({{"span", s.name}, {"statistic", s.statistic}, {"df", s.df}, {"p", s.p_value},
-                                  {"p_holm", s.p_holm}, {"significant", s.significant}});
+    m << "\n";
+    if (!r.residual_summary.empty()) m << "  - From outlet counts, " << r.residual_summary << ".\n";
+  }
+  return residual_spans;
+}
+
+// The ranking table: every model's QAIC gain and magnitude interval; the models as JSON.
+Json write_ranking(std::ostream& m, const EffectRanking& r, double level) {
+  m << "\n| model | QAIC gain | magnitude [" << number(100 * level, 3) << " % interval] | note |\n|---|---|---|---|\n";
+  Json ranking = Json::array();
+  for (const RankedEffect& e : r.ranking) {
+    m << "| " << e.effect << " | " << number(e.qaic_gain, 3) << " | ";
+    Json je = {{"effect", e.effect}, {"qaic_gain", e.qaic_gain}};
+    if (e.candidate >= 0) {
+      m << number(e.estimate.magnitude, 3) << " [" << (e.estimate.lower_bounded ? number(e.estimate.lower, 3) : "0")
+        << ", " << (e.estimate.upper_bounded ? number(e.estimate.upper, 3) : ">" + number(e.estimate.upper, 3)) << "]";
+      je["magnitude"] = e.estimate.magnitude;
+      je["interval"] = {e.estimate.lower, e.estimate.upper};
+      je["lower_bounded"] = e.estimate.lower_bounded;
+      je["upper_bounded"] = e.estimate.upper_bounded;
+      je["likelihood_ratio"] = e.estimate.likelihood_ratio;
+      je["dispersion"] = e.estimate.dispersion;
+      je["interval_dispersion"] = e.estimate.interval_dispersion;
+      je["interval_dispersion_df"] = e.estimate.interval_dispersion_df;
+      je["critical"] = e.estimate.critical;   // on profile x dispersion / interval_dispersion
+      Json profile = Json::array();
+      for (const auto& [mag, dev] : e.estimate.profile) profile.push_back({mag, dev});
+      je["profile"] = profile;   // (m, 2 (l(m_hat) - l(m))) on the fit's grid, phi's scale
+    } else {
+      m << "-";
+    }
+    m << " | " << e.estimate.note << " |\n";
+    ranking.push_back(je);
+  }
+  return ranking;
+}
+
+// How far the gap shrinks, model by model; the rows as JSON.
+Json write_gaps(std::ostream& m, const ConditionDiagnosis& c) {
+  m << "\nHow far the gap shrinks (bench minus simulation, percentage points):\n\n"
+    << "| simulation | D | M1 | multiple | gap in D | gap in M1 | gap in multiple |\n|---|---|---|---|---|---|---|\n";
+  Json gaps = Json::array();
+  for (const GapRow& g : c.gaps) {
+    m << "| " << g.model << " | " << percent(g.simulated.single) << " | " << percent(g.simulated.missing) << " | "
+      << percent(g.simulated.multiple) << " | " << percent(g.single_gap) << " | " << percent(g.missing_gap) << " | "
+      << percent(g.multiple_gap) << " |\n";
+    gaps.push_back({{"model", g.model}, {"single", g.simulated.single}, {"missing", g.simulated.missing},
+                    {"multiple", g.simulated.multiple}, {"single_gap", g.single_gap}, {"missing_gap", g.missing_gap},
+                    {"multiple_gap", g.multiple_gap}});
+  }
+  return gaps;
+}
+
+// The other measurements (run means) against the base model and the best effect; the rows as JSON.
+Json write_secondary(std::ostream& m, const ConditionDiagnosis& c) {
+  Json secondary = Json::array();
+  if (!c.secondary_base.empty()) {
+    const std::string best_model = c.gaps.size() > 1 ? c.gaps[1].model : "";
+    m << "\nOther measurements (run means, the run the unit; not used in the verdict; Holm over the quantities):\n\n"
+      << "| quantity | bench (runs) | base model mean (SD, runs) | test | Holm p |"
+      << (best_model.empty() ? "" : " " + best_model + " mean | Holm p |") << "\n|---|---|---|---|---|"
+      << (best_model.empty() ? "" : "---|---|") << "\n";
+    for (std::size_t q = 0; q < c.secondary_base.size(); ++q) {
+      const MeasureComparison& a = c.secondary_base[q];
+      m << "| " << a.quantity << " | " << number(a.bench_mean, 4) << " (" << a.bench_runs << ") | "
+        << number(a.simulated_mean, 4) << " (" << number(a.simulated_sd, 3) << ", " << a.simulated_runs << ") | "
+        << (a.tested ? a.method + ": t = " + number(a.statistic, 3) + " on " + number(a.df, 3) + " df" : a.method)
+        << " | " << (a.tested ? number(a.p_holm, 3) + (a.significant ? " (significant)" : "") : "-") << " |";
+      Json jq = {{"quantity", a.quantity}, {"bench_mean", a.bench_mean}, {"bench_runs", a.bench_runs},
+                                   {"base_mean", a.simulated_mean}, {"base_sd", a.simulated_sd},
+                                   {"base_runs", a.simulated_runs}, {"tested", a.tested}, {"method", a.method},
+                                   {"statistic", a.statistic}, {"df", a.df}, {"p", a.p_value}, {"p_holm", a.p_holm},
+                                   {"significant", a.significant}};
+      if (!best_model.empty()) {
+        const MeasureComparison* e = nullptr;
+        for (const MeasureComparison& x : c.secondary_best)
+          if (x.quantity == a.quantity) e = &x;
+        if (e != nullptr) {
+          m << " " << number(e->simulated_mean, 4) << " | " << (e->tested ? number(e->p_holm, 3) : "-") << " |";
+          jq["best_effect"] = {{"model", best_model}, {"mean", e->simulated_mean}, {"sd", e->simulated_sd},
+                               {"tested", e->tested}, {"p_holm", e->p_holm}, {"significant", e->significant}};
+        } else {
+          m << " - | - |";
+        }
       }
       m << "\n";
-      if (!r.residual_summary.empty()) m << "  - From outlet counts, " << r.residual_summary << ".\n";
+      secondary.push_back(jq);
     }
-    std::vector<std::string> possible;
-    for (const int k : r.residual_stages_possible) possible.push_back(stage_name(k));
-    if (c.capped_counts > 0)
-      m << "- " << c.capped_counts << " simulated stage counts were capped at the previous stage's (a seed "
-        << "gained after collecting, simulated_run.h).\n";
-    m << "\n| model | QAIC gain | magnitude [" << number(100 * spec.ranking.fit.level, 3) << " % interval] | note |\n|---|---|---|---|\n";
-    nlohmann::ordered_json ranking = nlohmann::ordered_json::array();
-    for (const RankedEffect& e : r.ranking) {
-      m << "| " << e.effect << " | " << number(e.qaic_gain, 3) << " | ";
-      nlohmann::ordered_json je = {{"effect", e.effect}, {"qaic_gain", e.qaic_gain}};
-      if (e.candidate >= 0) {
-        m << number(e.estimate.magnitude, 3) << " [" << (e.estimate.lower_bounded ? number(e.estimate.lower, 3) : "0")
-          << ", " << (e.estimate.upper_bounded ? number(e.estimate.upper, 3) : ">" + number(e.estimate.upper, 3)) << "]";
-        je["magnitude"] = e.estimate.magnitude;
-        je["interval"] = {e.estimate.lower, e.estimate.upper};
-        je["lower_bounded"] = e.estimate.lower_bounded;
-        je["upper_bounded"] = e.estimate.upper_bounded;
-        je["likelihood_ratio"] = e.estimate.likelihood_ratio;
-        je["dispersion"] = e.estimate.dispersion;
-        je["interval_dispersion"] = e.estimate.interval_dispersion;
-        je["interval_dispersion_df"] = e.estimate.interval_dispersion_df;
-        je["critical"] = e.estimate.critical;   // on profile x dispersion / interval_dispersion
-        nlohmann::ordered_json profile = nlohmann::ordered_json::array();
-        for (const auto& [mag, dev] : e.estimate.profile) profile.push_back({mag, dev});
-        je["profile"] = profile;   // (m, 2 (l(m_hat) - l(m))) on the fit's grid, phi's scale
-      } else {
-        m << "-";
-      }
-      m << " | " << e.estimate.note << " |\n";
-      ranking.push_back(je);
-    }
-    m << "\nHow far the gap shrinks (bench minus simulation, percentage points):\n\n"
-      << "| simulation | D | M1 | multiple | gap in D | gap in M1 | gap in multiple |\n|---|---|---|---|---|---|---|\n";
-    nlohmann::ordered_json gaps = nlohmann::ordered_json::array();
-    for (const GapRow& g : c.gaps) {
-      m << "| " << g.model << " | " << percent(g.simulated.single) << " | " << percent(g.simulated.missing) << " | "
-        << percent(g.simulated.multiple) << " | " << percent(g.single_gap) << " | " << percent(g.missing_gap) << " | "
-        << percent(g.multiple_gap) << " |\n";
-      gaps.push_back({{"model", g.model}, {"single", g.simulated.single}, {"missing", g.simulated.missing},
-                      {"multiple", g.simulated.multiple}, {"single_gap", g.single_gap}, {"missing_gap", g.missing_gap},
-                      {"multiple_gap", g.multiple_gap}});
-    }
-    nlohmann::ordered_json secondary = nlohmann::ordered_json::array();
-    if (!c.secondary_base.empty()) {
-      const std::string best_model = c.gaps.size() > 1 ? c.gaps[1].model : "";
-      m << "\nOther measurements (run means, the run the unit; not used in the verdict; Holm over the quantities):\n\n"
-        << "| quantity | bench (runs) | base model mean (SD, runs) | test | Holm p |"
-        << (best_model.empty() ? "" : " " + best_model + " mean | Holm p |") << "\n|---|---|---|---|---|"
-        << (best_model.empty() ? "" : "---|---|") << "\n";
-      for (std::size_t q = 0; q < c.secondary_base.size(); ++q) {
-        const MeasureComparison& a = c.secondary_base[q];
-        m << "| " << a.quantity << " | " << number(a.bench_mean, 4) << " (" << a.bench_runs << ") | "
-          << number(a.simulated_mean, 4) << " (" << number(a.simulated_sd, 3) << ", " << a.simulated_runs << ") | "
-          << (a.tested ? a.method + ": t = " + number(a.statistic, 3) + " on " + number(a.df, 3) + " df" : a.method)
-          << " | " << (a.tested ? number(a.p_holm, 3) + (a.significant ? " (significant)" : "") : "-") << " |";
-        nlohmann::ordered_json jq = {{"quantity", a.quantity}, {"bench_mean", a.bench_mean}, {"bench_runs", a.bench_runs},
-                                     {"base_mean", a.simulated_mean}, {"base_sd", a.simulated_sd},
-                                     {"base_runs", a.simulated_runs}, {"tested", a.tested}, {"method", a.method},
-                                     {"statistic", a.statistic}, {"df", a.df}, {"p", a.p_value}, {"p_holm", a.p_holm},
-                                     {"significant", a.significant}};
-        if (!best_model.empty()) {
-          const MeasureComparison* e = nullptr;
-          for (const MeasureComparison& x : c.secondary_best)
-            if (x.quantity == a.quantity) e = &x;
-          if (e != nullptr) {
-            m << " " << number(e->simulated_mean, 4) << " | " << (e->tested ? number(e->p_holm, 3) : "-") << " |";
-            jq["best_effect"] = {{"model", best_model}, {"mean", e->simulated_mean}, {"sd", e->simulated_sd},
-                                 {"tested", e->tested}, {"p_holm", e->p_holm}, {"significant", e->significant}};
-          } else {
-            m << " - | - |";
-          }
-        }
-        m << "\n";
-        secondary.push_back(jq);
-      }
-    }
-    const OutletRates bench = outlet_rates(sum_outlet_counts(c.bench));
-    m << "\nBench: D " << percent(bench.single) << " %, M1 " << percent(bench.missing) << " %, multiple "
-      << percent(bench.multiple) << " % over " << c.bench.size() << " runs.\n";
-    jc["analysed"] = true;
-    jc["verdict"] = r.verdict;
-    jc["caveats"] = r.caveats;
-    jc["verdict_kind"] = int(r.kind);
-    jc["named"] = r.named;
-    jc["alternative"] = r.alternative;
-    jc["global"] = {{"outlet_statistic", r.global.statistic}, {"outlet_df", r.global.df}, {"p", r.global.p_value},
-                    {"dispersion", r.global.dispersion}, {"rao_scott_spread", r.global.spread}, {"significant", r.global.significant},
-                    {"outlet_p", r.global.outlet_p_value}, {"stage_counts", r.global.stage_counts},
-                    {"combined_statistic", r.global.combined_statistic}, {"combined_df", r.global.combined_df},
-                    {"detectable_missing_gap", r.global.detectable_missing_gap},
-                    {"detectable_multiple_gap", r.global.detectable_multiple_gap}, {"summary", r.global.summary}};
-    jc["localisation"] = {{"summary", c.localisation.summary}, {"located", c.localisation.located}};
-    jc["residual"] = {{"significant", r.residual_significant},
-                      {"stage", r.residual_stage >= 0 ? nlohmann::ordered_json(stage_name(r.residual_stage)) : nullptr},
-                      {"spans", residual_spans}, {"stages_possible", possible}, {"summary", r.residual_summary}};
-    jc["ranking"] = ranking;
-    jc["gaps"] = gaps;
-    jc["secondary_measures"] = secondary;
-    jc["bench"] = {{"single", bench.single}, {"missing", bench.missing}, {"multiple", bench.multiple}, {"runs", c.bench.size()}};
-    conditions.push_back(jc);
   }
+  return secondary;
+}
+
+// One condition's section: the verdict, where the gap is, the ranking, the gaps and the secondary measures.
+Json write_condition(std::ostream& m, const ConditionDiagnosis& c, const DiagnosisSpec& spec) {
+  Json jc;
+  jc["name"] = c.name;
+  jc["failed_runs"] = c.failed_runs;
+  jc["capped_counts"] = c.capped_counts;
+  jc["problems"] = c.problems;
+  m << "\n## Condition " << c.name << "\n\n";
+  for (const std::string& p : c.problems) m << "- failed: " << p << "\n";
+  if (!c.analysed) {
+    m << "Not analysed: " << c.error << ".\n";
+    jc["analysed"] = false;
+    jc["error"] = c.error;
+    return jc;
+  }
+  const EffectRanking& r = c.ranking;
+  m << "**Verdict: " << r.verdict << "**\n\n";
+  for (const std::string& caveat : r.caveats) m << "- Caveat: " << caveat << ".\n";
+  m << "- Is there a gap? " << r.global.summary << "\n";
+  m << "- Where? " << c.localisation.summary << "\n";
+  const Json residual_spans = write_residual(m, r);
+  std::vector<std::string> possible;
+  for (const int k : r.residual_stages_possible) possible.push_back(stage_name(k));
+  if (c.capped_counts > 0)
+    m << "- " << c.capped_counts << " simulated stage counts were capped at the previous stage's (a seed "
+      << "gained after collecting, simulated_run.h).\n";
+  const Json ranking = write_ranking(m, r, spec.ranking.fit.level);
+  const Json gaps = write_gaps(m, c);
+  const Json secondary = write_secondary(m, c);
+  const OutletRates bench = outlet_rates(sum_outlet_counts(c.bench));
+  m << "\nBench: D " << percent(bench.single) << " %, M1 " << percent(bench.missing) << " %, multiple "
+    << percent(bench.multiple) << " % over " << c.bench.size() << " runs.\n";
+  jc["analysed"] = true;
+  jc["verdict"] = r.verdict;
+  jc["caveats"] = r.caveats;
+  jc["verdict_kind"] = int(r.kind);
+  jc["named"] = r.named;
+  jc["alternative"] = r.alternative;
+  jc["global"] = {{"outlet_statistic", r.global.statistic}, {"outlet_df", r.global.df}, {"p", r.global.p_value},
+                  {"dispersion", r.global.dispersion}, {"rao_scott_spread", r.global.spread}, {"significant", r.global.significant},
+                  {"outlet_p", r.global.outlet_p_value}, {"stage_counts", r.global.stage_counts},
+                  {"combined_statistic", r.global.combined_statistic}, {"combined_df", r.global.combined_df},
+                  {"detectable_missing_gap", r.global.detectable_missing_gap},
+                  {"detectable_multiple_gap", r.global.detectable_multiple_gap}, {"summary", r.global.summary}};
+  jc["localisation"] = {{"summary", c.localisation.summary}, {"located", c.localisation.located}};
+  jc["residual"] = {{"significant", r.residual_significant},
+                    {"stage", r.residual_stage >= 0 ? Json(stage_name(r.residual_stage)) : nullptr},
+                    {"spans", residual_spans}, {"stages_possible", possible}, {"summary", r.residual_summary}};
+  jc["ranking"] = ranking;
+  jc["gaps"] = gaps;
+  jc["secondary_measures"] = secondary;
+  jc["bench"] = {{"single", bench.single}, {"missing", bench.missing}, {"multiple", bench.multiple}, {"runs", c.bench.size()}};
+  return jc;
+}
+
+// The held-out check: the joint fit and what it does on the condition that took no part in it.
+Json write_held_out(std::ostream& m, const HeldOutCheck& h) {
+  m << "\n## Held-out condition " << h.held_out << "\n\n";
+  Json jh = {{"held_out", h.held_out}, {"done", h.done}};
+  if (!h.done) {
+    m << "Not checked: " << h.error << ".\n";
+    jh["error"] = h.error;
+  } else {
+    m << "Magnitudes fitted jointly on";
+    for (const std::string& c : h.fitted_on) m << " " << c;
+    m << " (one magnitude for all; joint_fit.h):\n\n| effect | joint QAIC gain | magnitude [interval] |\n|---|---|---|\n";
+    Json joint = Json::array();
+    for (const JointMagnitude& e : h.joint) {
+      m << "| " << e.effect << " | " << number(e.qaic_gain, 3) << " | " << number(e.magnitude, 3) << " ["
+        << number(e.lower, 3) << ", " << number(e.upper, 3) << "] |\n";
+      joint.push_back({{"effect", e.effect}, {"qaic_gain", e.qaic_gain}, {"magnitude", e.magnitude},
+                       {"interval", {e.lower, e.upper}}, {"lower_bounded", e.lower_bounded},
+                       {"upper_bounded", e.upper_bounded}});
+    }
+    m << "\nOn " << h.held_out << ", which took no part in that fit (bench minus simulation, percentage points):\n\n"
+      << "| simulation | gap in D | gap in M1 | gap in multiple |\n|---|---|---|---|\n";
+    for (const GapRow* g : {&h.before, &h.after})
+      m << "| " << g->model << " | " << percent(g->single_gap) << " | " << percent(g->missing_gap) << " | "
+        << percent(g->multiple_gap) << " |\n";
+    m << "\nIts own profile deviance: " << number(h.deviance_at_zero, 4) << " without the effect, "
+      << number(h.deviance_at_joint, 4) << " at the joint magnitude: the effect "
+      << (h.shrinks ? "explains part of the held-out gap" : "does not improve the held-out fit") << ".\n";
+    jh["fitted_on"] = h.fitted_on;
+    jh["joint"] = joint;
+    jh["before"] = {{"single_gap", h.before.single_gap}, {"missing_gap", h.before.missing_gap},
+                    {"multiple_gap", h.before.multiple_gap}};
+    jh["after"] = {{"model", h.after.model}, {"single_gap", h.after.single_gap}, {"missing_gap", h.after.missing_gap},
+                   {"multiple_gap", h.after.multiple_gap}};
+    jh["deviance_at_zero"] = h.deviance_at_zero;
+    jh["deviance_at_joint"] = h.deviance_at_joint;
+    jh["shrinks"] = h.shrinks;
+  }
+  return jh;
+}
+
+}  // namespace
+
+std::vector<std::string> write_diagnosis_report(const DiagnosisSpec& spec, const Measurements& measured,
+                                                const Diagnosis& d) {
+  fs::create_directories(spec.out_dir);
+  const std::string md_path = (fs::path(spec.out_dir) / "diagnosis.md").string();
+  const std::string json_path = (fs::path(spec.out_dir) / "diagnosis.json").string();
+  std::ostringstream m;
+  Json j;
+  write_report_header(m, j, spec, measured, d);
+  Json conditions = Json::array();
+  for (const ConditionDiagnosis& c : d.conditions) conditions.push_back(write_condition(m, c, spec));
   j["conditions"] = conditions;
-  if (!spec.hold_out.empty()) {
-    const HeldOutCheck& h = d.held_out;
-    m << "\n## Held-out condition " << h.held_out << "\n\n";
-    nlohmann::ordered_json jh = {{"held_out", h.held_out}, {"done", h.done}};
-    if (!h.done) {
-      m << "Not checked: " << h.error << ".\n";
-      jh["error"] = h.error;
-    } else {
-      m << "Magnitudes fitted jointly on";
-      for (const std::string& c : h.fitted_on) m << " " << c;
-      m << " (one magnitude for all; joint_fit.h):\n\n| effect | joint QAIC gain | magnitude [interval] |\n|---|---|---|\n";
-      nlohmann::ordered_json joint = nlohmann::ordered_json::array();
-      for (const JointMagnitude& e : h.joint) {
-        m << "| " << e.effect << " | " << number(e.qaic_gain, 3) << " | " << number(e.magnitude, 3) << " ["
-          << number(e.lower, 3) << ", " << number(e.upper, 3) << "] |\n";
-        joint.push_back({{"effect", e.effect}, {"qaic_gain", e.qaic_gain}, {"magnitude", e.magnitude},
-                         {"interval", {e.lower, e.upper}}, {"lower_bounded", e.lower_bounded},
-                         {"upper_bounded", e.upper_bounded}});
-      }
-      m << "\nOn " << h.held_out << ", which took no part in that fit (bench minus simulation, percentage points):\n\n"
-        << "| simulation | gap in D | gap in M1 | gap in multiple |\n|---|---|---|---|\n";
-      for (const GapRow* g : {&h.before, &h.after})
-        m << "| " << g->model << " | " << percent(g->single_gap) << " | " << percent(g->missing_gap) << " | "
-          << percent(g->multiple_gap) << " |\n";
-      m << "\nIts own profile deviance: " << number(h.deviance_at_zero, 4) << " without the effect, "
-        << number(h.deviance_at_joint, 4) << " at the joint magnitude: the effect "
-        << (h.shrinks ? "explains part of the held-out gap" : "does not improve the held-out fit") << ".\n";
-      jh["fitted_on"] = h.fitted_on;
-      jh["joint"] = joint;
-      jh["before"] = {{"single_gap", h.before.single_gap}, {"missing_gap", h.before.missing_gap},
-                      {"multiple_gap", h.before.multiple_gap}};
-      jh["after"] = {{"model", h.after.model}, {"single_gap", h.after.single_gap}, {"missing_gap", h.after.missing_gap},
-                     {"multiple_gap", h.after.multiple_gap}};
-      jh["deviance_at_zero"] = h.deviance_at_zero;
-      jh["deviance_at_joint"] = h.deviance_at_joint;
-      jh["shrinks"] = h.shrinks;
-    }
-    j["held_out"] = jh;
-  }
+  if (!spec.hold_out.empty()) j["held_out"] = write_held_out(m, d.held_out);
   for (const auto& [path, text] : {std::pair<std::string, std::string>{md_path, m.str()}, {json_path, j.dump(2) + "\n"}}) {
     std::ofstream out(path);
     out << text;

@@ -89,7 +89,7 @@ const std::vector<LibraryEffect>& effect_library() {
       {"size_variation", "- (relative SD)", "I collecting", {0.05, 0.10}, size_variation},
       {"friction_variability", "- (cv)", "I collecting, II bridging", {0.10, 0.20}, friction_variability},
       // I as well: on the device, 6 mm shakes the seeds off the large spoons as they leave the bed
-      // (tests/diagnosis_end_to_end_regression_test.cpp).
+      // (tests/experiments/diagnosis_end_to_end_regression_test.cpp).
       {"chain_vibration", "m (amplitude at 20 Hz)", "I collecting, II bridging, III carrying", {0.002, 0.004}, chain_vibration},
       {"soil_adhesion", "J/m^3", "II bridging and clearing", {5000.0, 10000.0}, soil_adhesion},
       {"shape_mix", "- (added share of the rarest shape)", "I collecting, II bridging", {0.10, 0.20}, shape_mix},

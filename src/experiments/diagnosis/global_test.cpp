@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <stdexcept>
 
-#include "core/statistics.h"
+#include "stats/statistics.h"
 #include "experiments/diagnosis/quasi_multinomial.h"
 
 namespace spudsim {

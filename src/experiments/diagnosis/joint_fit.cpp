@@ -4,7 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "core/statistics.h"
+#include "stats/statistics.h"
 
 namespace spudsim {
 

@@ -4,7 +4,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "core/statistics.h"
+#include "stats/statistics.h"
 
 namespace spudsim {
 namespace {

@@ -7,7 +7,7 @@
 
 #include <Eigen/Dense>
 
-#include "core/statistics.h"
+#include "stats/statistics.h"
 
 namespace spudsim {
 

@@ -6,7 +6,7 @@
 #include <limits>
 #include <stdexcept>
 
-#include "core/statistics.h"
+#include "stats/statistics.h"
 #include "experiments/diagnosis/quasi_multinomial.h"
 
 namespace spudsim {

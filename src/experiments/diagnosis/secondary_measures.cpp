@@ -4,7 +4,7 @@
 #include <functional>
 #include <optional>
 
-#include "core/statistics.h"
+#include "stats/statistics.h"
 #include "device/spacing_indices.h"
 #include "experiments/calibration/level_stats.h"
 #include "experiments/diagnosis/stage_localisation.h"

@@ -1,0 +1,44 @@
+#pragma once
+// What is printed over a frame, drawn in software into the Image after the 3-D pass with the built-in
+// 5 x 7 font (bitmap_font.h), scaled by whole pixels so it stays crisp: the simulated time at the top
+// left ("t = 3.00 s") and, at the top right, the colour bar of the speed map with its max and min
+// labels and the unit, or the legend of a categorical colouring. Each sits on a light panel so it reads
+// over parts and potatoes alike.
+#include <string>
+#include <vector>
+
+#include "render/frames/colour_map.h"
+#include "render/frames/image.h"
+
+namespace spudsim {
+
+struct LegendEntry {
+  std::string label;
+  Rgb colour;
+};
+
+struct Overlay {
+  double time = 0.0;                 // s, of the frame shown
+  std::string label;                 // shown instead of the time when not empty (a stream's window)
+  bool colour_bar = false;           // the speed map from lo (bottom) to hi (top)
+  double lo = 0.0, hi = 1.0;         // in `unit`
+  std::string quantity = "speed";
+  std::string unit = "m/s";
+  std::vector<LegendEntry> legend;   // shown instead when there is no colour bar (and it is not empty)
+  std::string caption;               // one extra line under the legend, e.g. "colour: seed id"; may be empty
+};
+
+// "t = 3.00 s": the time to 10 ms (frames come every 0.1 s or so).
+std::string time_label(double time);
+// A min/max label of the colour bar, to three significant figures of the range.
+std::string bar_label(double value, double lo, double hi);
+
+// The pixel scale of the font for an image: 1 below 240 rows, 3 at 720.
+int text_scale(const Image& image);
+int text_width(const std::string& text, int scale);
+// Writes `text` with its top-left corner at (x, y), clipped to the image.
+void draw_text(Image& image, int x, int y, const std::string& text, const Rgb& colour, int scale);
+
+void draw_overlay(Image& image, const Overlay& overlay);
+
+}  // namespace spudsim

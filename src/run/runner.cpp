@@ -1,0 +1,103 @@
+#include "run/runner.h"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+
+#include "io/device_results.h"
+#include "io/results_writer.h"
+#include "run/simulation.h"
+
+namespace spudsim {
+
+namespace {
+
+std::uint64_t steps_for(double seconds, double dt) {
+  return std::max<std::uint64_t>(1, std::uint64_t(std::llround(seconds / dt)));
+}
+
+void print_message(const RunOptions& options, const std::string& line) {
+  if (options.on_message) {
+    options.on_message(line);
+    return;
+  }
+  static const bool terminal = isatty(STDOUT_FILENO) != 0;
+  std::cout << (terminal ? "\r\033[K" : "") << line << std::endl;
+}
+
+}  // namespace
+
+Schedule make_schedule(const Scene& scene) {
+  const double dt = scene.model.dt;
+  Schedule s;
+  s.total_steps = steps_for(scene.run.duration, dt);
+  s.steps_per_output = steps_for(scene.run.output_interval, dt);
+  if (scene.run.checkpoint_interval) s.steps_per_checkpoint = steps_for(*scene.run.checkpoint_interval, dt);
+  return s;
+}
+
+RunSummary run_scene(const Scene& scene, const RunOptions& options) {
+  const Schedule schedule = make_schedule(scene);
+  std::filesystem::create_directories(options.out_dir);
+  RunSummary summary;
+  summary.results_path = (std::filesystem::path(options.out_dir) / "results.h5").string();
+  summary.checkpoint_path = (std::filesystem::path(options.out_dir) / "checkpoint.bin").string();
+  summary.total_steps = schedule.total_steps;
+
+  const bool restart = !options.restart.empty();
+  const FillLog log = [&options](const FillEvent& e) { print_message(options, fill_line(e)); };
+  Simulation sim = restart ? Simulation::from_checkpoint(scene, options.restart, log)
+                           : Simulation::from_scene(scene, log);
+  World& world = sim.world();
+  summary.first_step = world.step_count();
+  if (restart)
+    print_message(options, "restart from " + options.restart + " at t = " + std::to_string(world.time()) + " s" +
+                               (scene.run.restart_jitter > 0.0 ? ", velocities kicked by simulation.restart_jitter" : ""));
+  // A restart appends to this folder's results if they exist (dropping frames past the checkpoint, which
+  // the continued run rewrites); otherwise it starts a results file whose first frame is the restored state.
+  const bool append = restart && std::filesystem::exists(summary.results_path);
+  ResultsWriter results = append ? ResultsWriter::reopen(summary.results_path, scene, world.step_count())
+                                 : ResultsWriter::create(summary.results_path, scene);
+  if (!append) results.write_frame(world);
+
+  const auto start = std::chrono::steady_clock::now();
+  while (world.step_count() < schedule.total_steps) {
+    if (options.stop != nullptr && *options.stop != 0) {
+      summary.interrupted = true;
+      break;
+    }
+    sim.step();   // World::step(), then the fill passes due
+    const std::uint64_t step = world.step_count();
+    if (step % schedule.steps_per_output == 0 || step == schedule.total_steps) results.write_frame(world);
+    if (schedule.steps_per_checkpoint != 0 && step % schedule.steps_per_checkpoint == 0 &&
+        step != schedule.total_steps)
+      sim.write_checkpoint(summary.checkpoint_path);
+    if (options.on_step) options.on_step(RunProgress{world, summary.first_step, schedule.total_steps});
+  }
+  summary.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  sim.write_checkpoint(summary.checkpoint_path);   // at the end, or where a stop request left the run
+  summary.last_step = world.step_count();
+  summary.frames = results.frames();
+  const ImpactReport impacts = sim.impacts().report();
+  results.write_impacts(impacts);
+  if (const MeteringSensors* sensors = sim.sensors()) {
+    // The outputs a metering run adds; written also when a stop request ended the run early.
+    results.write_device(*sensors);
+    summary.summary_path = (std::filesystem::path(options.out_dir) / "summary.json").string();
+    write_summary_json(summary.summary_path, scene, *sensors,
+                       RunTotals{summary.wall_seconds, world.stage_times(), world.collision_counters(),
+                                 summary.last_step - summary.first_step, summary.interrupted},
+                       &impacts);
+  }
+  results.close();
+  if (sim.sensors()) {
+    summary.xdmf_path = (std::filesystem::path(options.out_dir) / "results.xdmf").string();
+    write_xdmf(summary.xdmf_path, summary.results_path);
+  }
+  return summary;
+}
+
+}  // namespace spudsim
