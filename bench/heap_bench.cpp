@@ -22,20 +22,20 @@ namespace spudsim::bench {
 namespace {
 
 struct HeapOptions {
-  double settle = 1.5;       // s simulated, insertion included (heap_ms.in: NSETTLE 13514 steps)
-  double time = 1.0;         // s simulated, timed (heap_ms.in: NTIME 9009 steps)
+  double settle = 1.5;  // s simulated, insertion included (heap_ms.in: NSETTLE 13514 steps)
+  double time = 1.0;    // s simulated, timed (heap_ms.in: NTIME 9009 steps)
   bool json = false;
-  std::uint64_t seed = 32452867;   // heap_ms.in's insert/pack seed (the generators differ, so only a label)
-  double margin = -1.0;      // broadphase margin (m); < 0: Model's default
-  bool insert_by_spheres = true;   // overlap check on the clumps' spheres, as LIGGGHTS' multisphere insert/pack
+  std::uint64_t seed = 32452867;  // heap_ms.in's insert/pack seed (the generators differ, so only a label)
+  double margin = -1.0;           // broadphase margin (m); < 0: Model's default
+  bool insert_by_spheres = true;  // overlap check on the clumps' spheres, as LIGGGHTS' multisphere insert/pack
 };
 
-constexpr double kDt = 1.11e-4;              // s
+constexpr double kDt = 1.11e-4;  // s
 constexpr int kTargetClumps = 310;
-constexpr int kInsertEvery = 900;            // steps (insert_every 900)
-constexpr int kMaxAttemptsPerClump = 500;    // maxattempt 500
-constexpr double kHalfWidth = 0.2;           // m, box -0.2 .. 0.2 in x and y
-constexpr double kHeight = 1.0;              // m, box and insertion region z 0 .. 1
+constexpr int kInsertEvery = 900;          // steps (insert_every 900)
+constexpr int kMaxAttemptsPerClump = 500;  // maxattempt 500
+constexpr double kHalfWidth = 0.2;         // m, box -0.2 .. 0.2 in x and y
+constexpr double kHeight = 1.0;            // m, box and insertion region z 0 .. 1
 
 double parse_double(const std::vector<std::string>& args, std::size_t& i) {
   if (i + 1 >= args.size()) throw std::invalid_argument(args[i] + " needs a value");
@@ -45,13 +45,20 @@ double parse_double(const std::vector<std::string>& args, std::size_t& i) {
 HeapOptions parse(const std::vector<std::string>& args) {
   HeapOptions o;
   for (std::size_t i = 0; i < args.size(); ++i) {
-    if (args[i] == "--settle") o.settle = parse_double(args, i);
-    else if (args[i] == "--time") o.time = parse_double(args, i);
-    else if (args[i] == "--json") o.json = true;
-    else if (args[i] == "--seed") o.seed = std::uint64_t(parse_double(args, i));
-    else if (args[i] == "--margin") o.margin = parse_double(args, i);
-    else if (args[i] == "--insert-bounding") o.insert_by_spheres = false;
-    else throw std::invalid_argument("unknown option '" + args[i] + "'");
+    if (args[i] == "--settle")
+      o.settle = parse_double(args, i);
+    else if (args[i] == "--time")
+      o.time = parse_double(args, i);
+    else if (args[i] == "--json")
+      o.json = true;
+    else if (args[i] == "--seed")
+      o.seed = std::uint64_t(parse_double(args, i));
+    else if (args[i] == "--margin")
+      o.margin = parse_double(args, i);
+    else if (args[i] == "--insert-bounding")
+      o.insert_by_spheres = false;
+    else
+      throw std::invalid_argument("unknown option '" + args[i] + "'");
   }
   if (!(o.settle >= 0.0) || !(o.time > 0.0)) throw std::invalid_argument("--settle must be >= 0 and --time > 0");
   return o;
@@ -79,8 +86,8 @@ Model heap_model(const HeapOptions& o) {
   m.templates.push_back(make_clump_template("heap_ms", reference_potato_spheres(), 1048.0, potato));
 
   // Steel box: floor z = 0 and four side walls, as flat two-triangle rectangles (LIGGGHTS: primitive planes).
-  const Quat about_y(Eigen::AngleAxisd(M_PI / 2, Vec3::UnitY()));    // local z -> world x, local x -> world -z
-  const Quat about_x(Eigen::AngleAxisd(-M_PI / 2, Vec3::UnitX()));   // local z -> world y, local y -> world -z
+  const Quat about_y(Eigen::AngleAxisd(M_PI / 2, Vec3::UnitY()));   // local z -> world x, local x -> world -z
+  const Quat about_x(Eigen::AngleAxisd(-M_PI / 2, Vec3::UnitX()));  // local z -> world y, local y -> world -z
   const double w = 2.0 * kHalfWidth;
   m.parts.push_back(wall("floor", w, w, Pose{Vec3(0, 0, 0), Quat::Identity()}, steel));
   m.parts.push_back(wall("x-", kHeight, w, Pose{Vec3(-kHalfWidth, 0, kHeight / 2), about_y}, steel));
@@ -136,8 +143,8 @@ int heap_main(const std::vector<std::string>& args) {
   const HeapOptions o = parse(args);
   World world(heap_model(o));
   std::mt19937_64 rng(o.seed);
-  const long settle_steps = std::lround(o.settle / kDt);   // 1.5 s -> 13514, as NSETTLE
-  const long timed_steps = std::lround(o.time / kDt);      // 1.0 s -> 9009, as NTIME
+  const long settle_steps = std::lround(o.settle / kDt);  // 1.5 s -> 13514, as NSETTLE
+  const long timed_steps = std::lround(o.time / kDt);     // 1.0 s -> 9009, as NTIME
 
   // ---- settle: insert/pack every 900 steps up to 310 clumps in the region, then let it rest ----
   const auto settle_start = std::chrono::steady_clock::now();
@@ -190,24 +197,28 @@ int heap_main(const std::vector<std::string>& args) {
   const std::uint64_t hash = state_hash(p);
   const std::size_t ss = world.contacts().sphere_sphere.size(), sw = world.contacts().sphere_wall.size();
   const double ms_per_step = 1e3 * timed_wall / double(timed_steps);
-  const struct { const char* name; double seconds; } stages[4] = {
-      {"kinematics", after.kinematics - before.kinematics},
-      {"collision", after.collision - before.collision},
-      {"contact_law", after.contact_law - before.contact_law},
-      {"integration", after.integration - before.integration}};
+  const struct {
+    const char* name;
+    double seconds;
+  } stages[4] = {{"kinematics", after.kinematics - before.kinematics},
+                 {"collision", after.collision - before.collision},
+                 {"contact_law", after.contact_law - before.contact_law},
+                 {"integration", after.integration - before.integration}};
   double stage_sum = 0.0;
   for (const auto& s : stages) stage_sum += s.seconds;
 
   if (o.json) {
-    std::printf("{\"bench\": \"heap\", \"clumps\": %zu, \"spheres\": %zu, \"dt\": %.6g, \"settle_steps\": %ld, "
-                "\"timed_steps\": %ld, \"insertions\": %d, \"first_insertion\": %d, \"last_insert_step\": %ld, \"settle_wall_s\": %.4f, "
-                "\"timed_wall_s\": %.4f, \"ms_per_step\": %.5f, \"sphere_sphere_contacts\": %zu, "
-                "\"sphere_wall_contacts\": %zu, \"ke_translational_J\": %.6e, \"ke_rotational_J\": %.6e, "
-                "\"max_speed_m_s\": %.4e, \"mean_z_m\": %.5f, \"top_z_m\": %.5f, \"state_hash\": \"%016llx\", "
-                "\"stages_ms_per_step\": {",
-                p.size(), world.spheres().size(), kDt, settle_steps, timed_steps, insertions, first_insert, last_insert_step,
-                settle_wall, timed_wall, ms_per_step, ss, sw, ke_trans, ke_rot, max_speed, mean_z, top_z,
-                (unsigned long long)hash);
+    std::printf(
+        "{\"bench\": \"heap\", \"clumps\": %zu, \"spheres\": %zu, \"dt\": %.6g, \"settle_steps\": %ld, "
+        "\"timed_steps\": %ld, \"insertions\": %d, \"first_insertion\": %d, \"last_insert_step\": %ld, "
+        "\"settle_wall_s\": %.4f, "
+        "\"timed_wall_s\": %.4f, \"ms_per_step\": %.5f, \"sphere_sphere_contacts\": %zu, "
+        "\"sphere_wall_contacts\": %zu, \"ke_translational_J\": %.6e, \"ke_rotational_J\": %.6e, "
+        "\"max_speed_m_s\": %.4e, \"mean_z_m\": %.5f, \"top_z_m\": %.5f, \"state_hash\": \"%016llx\", "
+        "\"stages_ms_per_step\": {",
+        p.size(), world.spheres().size(), kDt, settle_steps, timed_steps, insertions, first_insert, last_insert_step,
+        settle_wall, timed_wall, ms_per_step, ss, sw, ke_trans, ke_rot, max_speed, mean_z, top_z,
+        (unsigned long long)hash);
     for (int i = 0; i < 4; ++i)
       std::printf("%s\"%s\": %.5f", i ? ", " : "", stages[i].name, 1e3 * stages[i].seconds / double(timed_steps));
     std::printf("}}\n");

@@ -7,9 +7,9 @@
 #include <iterator>
 #include <string>
 
-#include "run/runner.h"
 #include "render/frames/image.h"
 #include "render/render_error.h"
+#include "run/runner.h"
 #include "test_support.h"
 
 namespace spudsim {

@@ -19,9 +19,8 @@ namespace spudsim {
 // A new, empty folder named after the running test (and the process, so parallel ctest runs differ).
 inline std::filesystem::path temp_dir() {
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const auto dir = std::filesystem::temp_directory_path() /
-                   ("spudsim_" + std::string(info->test_suite_name()) + "_" + info->name() + "_" +
-                    std::to_string(getpid()));
+  const auto dir = std::filesystem::temp_directory_path() / ("spudsim_" + std::string(info->test_suite_name()) + "_" +
+                                                             info->name() + "_" + std::to_string(getpid()));
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;
@@ -62,8 +61,8 @@ simulation:
 
 // A scene file written from `text` and the SceneError loading it raised.
 struct SceneFailure {
-  std::string file;      // the scene file written
-  std::string message;   // SceneError::what()
+  std::string file;     // the scene file written
+  std::string message;  // SceneError::what()
 };
 
 // Writes `text` as a scene file and returns the SceneError it raises (fails the test if none).
@@ -94,8 +93,9 @@ inline std::string pulled_sphere_scene(double sf, double rf, const std::string& 
                                        const std::string& simulation_extra = "") {
   return "materials: {builtin: paper_table4}\n"
          "interactions:\n"
-         "  - {pair: [potato, steel], restitution: 0.3, static_friction: " + std::to_string(sf) +
-         ", rolling_friction: " + std::to_string(rf) + "}\n"
+         "  - {pair: [potato, steel], restitution: 0.3, static_friction: " +
+         std::to_string(sf) + ", rolling_friction: " + std::to_string(rf) +
+         "}\n"
          "templates:\n"
          "  ball: {material: potato, spheres: [[0, 0, 0, 0.02]]}\n"
          "parts:\n"
@@ -103,18 +103,19 @@ inline std::string pulled_sphere_scene(double sf, double rf, const std::string& 
          "particles:\n"
          "  - {template: ball, position: [0, 0, 0.0199]}\n"
          "loads:\n"
-         "  - {clump: 0, direction: [1, 0, 0], rate: 0.1, from: 0.2, " + where + "}\n"
-         "simulation: {dt: 1.0e-4, duration: " + std::to_string(duration) + ", output_interval: 0.005" +
-         simulation_extra + "}\n";
+         "  - {clump: 0, direction: [1, 0, 0], rate: 0.1, from: 0.2, " +
+         where +
+         "}\n"
+         "simulation: {dt: 1.0e-4, duration: " +
+         std::to_string(duration) + ", output_interval: 0.005" + simulation_extra + "}\n";
 }
 
 // Every verification case passes; a failure prints the case, its numbers and its conventions.
 inline void expect_all_pass(const CaseResults& results) {
   ASSERT_FALSE(results.empty());
   for (const CaseResult& r : results)
-    EXPECT_TRUE(r.passed()) << r.name << ": " << r.quantity << " measured " << r.measured << " expected "
-                            << r.expected << " error " << r.error() << " > " << r.tolerance << " ("
-                            << r.convention << ")";
+    EXPECT_TRUE(r.passed()) << r.name << ": " << r.quantity << " measured " << r.measured << " expected " << r.expected
+                            << " error " << r.error() << " > " << r.tolerance << " (" << r.convention << ")";
 }
 
 }  // namespace spudsim

@@ -12,14 +12,17 @@ namespace spudsim {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-constexpr double kMargin = 1.06;   // the framed box fills 1/1.06 of the image's limiting dimension
+constexpr double kMargin = 1.06;  // the framed box fills 1/1.06 of the image's limiting dimension
 
 // Unit vector from the target towards the eye for each preset.
 Vec3 eye_direction(View view) {
   switch (view) {
-    case View::kMain: return Vec3(0, -1, 0);
-    case View::kSide: return Vec3(1, 0, 0);
-    case View::kLeft: return Vec3(-0.5, -1.0, 0.6).normalized();
+    case View::kMain:
+      return Vec3(0, -1, 0);
+    case View::kSide:
+      return Vec3(1, 0, 0);
+    case View::kLeft:
+      return Vec3(-0.5, -1.0, 0.6).normalized();
   }
   return Vec3(0, -1, 0);
 }
@@ -44,8 +47,8 @@ Vec3 parse_vec3(const std::string& text, const std::string& field, const std::st
   std::istringstream in(text);
   Vec3 v;
   char comma1 = 0, comma2 = 0;
-  if (!(in >> v.x() >> comma1 >> v.y() >> comma2 >> v.z()) || comma1 != ',' || comma2 != ',' || !(in >> std::ws).eof() ||
-      !v.allFinite())
+  if (!(in >> v.x() >> comma1 >> v.y() >> comma2 >> v.z()) || comma1 != ',' || comma2 != ',' ||
+      !(in >> std::ws).eof() || !v.allFinite())
     throw RenderError("--camera \"" + whole + "\": " + field + " expects x,y,z (m), got \"" + text + "\"");
   return v;
 }
@@ -78,7 +81,7 @@ Camera framed_camera(View view, const Eigen::AlignedBox3d& box, double aspect, b
   c.orthographic = orthographic;
   c.target = box.center();
   const Vec3 back = eye_direction(view);
-  c.eye = c.target + back;   // provisional: fixes the basis; the distance follows
+  c.eye = c.target + back;  // provisional: fixes the basis; the distance follows
   const Basis b = basis(c);
   const double tan_v = std::tan(0.5 * c.fov * kPi / 180.0);
   const double tan_h = tan_v * aspect;
@@ -122,7 +125,8 @@ Camera parse_camera(const std::string& text) {
       c.orthographic = true;
       c.ortho_height = parse_number(value, key, text);
     } else {
-      throw RenderError("--camera \"" + text + "\": unknown field \"" + key + "\"; expected eye, target, up, fov or ortho");
+      throw RenderError("--camera \"" + text + "\": unknown field \"" + key +
+                        "\"; expected eye, target, up, fov or ortho");
     }
   }
   if (!eye || !target) throw RenderError("--camera \"" + text + "\": expected at least eye=x,y,z;target=x,y,z");
@@ -188,7 +192,7 @@ double pixels_per_metre(const Camera& camera, int height, const Vec3& p) {
 Eigen::Vector2d project_to_pixel(const Camera& camera, const ClipRange& clip, int width, int height, const Vec3& p) {
   const Eigen::Vector4d c =
       projection_matrix(camera, double(width) / height, clip) * view_matrix(camera) * p.homogeneous();
-  const double x = c.x() / c.w(), y = c.y() / c.w();   // normalised device coordinates, -1..1, y up
+  const double x = c.x() / c.w(), y = c.y() / c.w();  // normalised device coordinates, -1..1, y up
   return {0.5 * (x + 1.0) * width, 0.5 * (1.0 - y) * height};
 }
 

@@ -21,12 +21,12 @@ namespace spudsim {
 using Mat4 = Eigen::Matrix4d;
 
 struct Camera {
-  Vec3 eye = Vec3(0, -1, 0);      // m
-  Vec3 target = Vec3::Zero();     // m, the point at the image centre
-  Vec3 up = Vec3::UnitZ();        // projected to the image's up direction; must not be parallel to the view
-  double fov = 30.0;              // deg, vertical field of view (perspective)
+  Vec3 eye = Vec3(0, -1, 0);   // m
+  Vec3 target = Vec3::Zero();  // m, the point at the image centre
+  Vec3 up = Vec3::UnitZ();     // projected to the image's up direction; must not be parallel to the view
+  double fov = 30.0;           // deg, vertical field of view (perspective)
   bool orthographic = false;
-  double ortho_height = 1.0;      // m, the visible height when orthographic
+  double ortho_height = 1.0;  // m, the visible height when orthographic
 };
 
 enum class View { kMain, kSide, kLeft };

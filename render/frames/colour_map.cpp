@@ -30,9 +30,15 @@ Rgb speed_map(double value, double lo, double hi) { return speed_map((value - lo
 
 Rgb categorical(std::size_t k) {
   // Tableau 10 (Tableau Software's default categorical palette, 2016 revision).
-  static constexpr std::array<std::array<int, 3>, 10> kPalette = {{{78, 121, 167}, {242, 142, 43}, {225, 87, 89},
-                                                                   {118, 183, 178}, {89, 161, 79}, {237, 201, 72},
-                                                                   {176, 122, 161}, {255, 157, 167}, {156, 117, 95},
+  static constexpr std::array<std::array<int, 3>, 10> kPalette = {{{78, 121, 167},
+                                                                   {242, 142, 43},
+                                                                   {225, 87, 89},
+                                                                   {118, 183, 178},
+                                                                   {89, 161, 79},
+                                                                   {237, 201, 72},
+                                                                   {176, 122, 161},
+                                                                   {255, 157, 167},
+                                                                   {156, 117, 95},
                                                                    {186, 176, 172}}};
   const auto& c = kPalette[k % kPalette.size()];
   return {c[0] / 255.0, c[1] / 255.0, c[2] / 255.0};

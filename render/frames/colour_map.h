@@ -10,7 +10,7 @@
 namespace spudsim {
 
 struct Rgb {
-  double r = 0.0, g = 0.0, b = 0.0;   // each in [0, 1]
+  double r = 0.0, g = 0.0, b = 0.0;  // each in [0, 1]
 };
 
 enum class ColourBy { kSpeed, kShape, kId };

@@ -7,9 +7,15 @@ std::vector<Rgb> clump_colours(const FrameState& frame, const RenderStyle& style
   out.reserve(frame.position.size());
   for (std::size_t i = 0; i < frame.position.size(); ++i) {
     switch (style.colour_by) {
-      case ColourBy::kSpeed: out.push_back(speed_map(frame.velocity[i].norm(), style.speed_lo, style.speed_hi)); break;
-      case ColourBy::kShape: out.push_back(categorical(std::size_t(frame.template_id[i]))); break;
-      case ColourBy::kId: out.push_back(id_colour(frame.id[i])); break;
+      case ColourBy::kSpeed:
+        out.push_back(speed_map(frame.velocity[i].norm(), style.speed_lo, style.speed_hi));
+        break;
+      case ColourBy::kShape:
+        out.push_back(categorical(std::size_t(frame.template_id[i])));
+        break;
+      case ColourBy::kId:
+        out.push_back(id_colour(frame.id[i]));
+        break;
     }
   }
   return out;
@@ -31,7 +37,9 @@ Overlay overlay_for(const ResultsGeometry& geometry, const FrameState& frame, co
       for (std::size_t k = 0; k < geometry.templates.size(); ++k)
         o.legend.push_back({geometry.templates[k].name, categorical(k)});
       break;
-    case ColourBy::kId: o.caption = "colour: seed id"; break;
+    case ColourBy::kId:
+      o.caption = "colour: seed id";
+      break;
   }
   o.legend.insert(o.legend.end(), style.legend.begin(), style.legend.end());
   return o;

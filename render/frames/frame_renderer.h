@@ -19,11 +19,11 @@ namespace spudsim {
 
 struct RenderStyle {
   ColourBy colour_by = ColourBy::kSpeed;
-  double speed_lo = 0.0, speed_hi = 2.0;   // m/s, the ends of the speed map (hi > lo)
+  double speed_lo = 0.0, speed_hi = 2.0;  // m/s, the ends of the speed map (hi > lo)
   DrawStyle draw;
-  bool overlay = true;                     // time label and colour bar / legend
-  std::string label;                       // replaces the time label when not empty
-  std::vector<LegendEntry> legend;         // further legend rows, after the templates' (--color shape)
+  bool overlay = true;              // time label and colour bar / legend
+  std::string label;                // replaces the time label when not empty
+  std::vector<LegendEntry> legend;  // further legend rows, after the templates' (--color shape)
 };
 
 // Colour of each clump of `frame` under `style` (one per clump, in frame order).
@@ -40,7 +40,7 @@ class FrameRenderer {
                const RenderStyle& style, const std::vector<Polyline>& lines = {}) const;
 
  private:
-  OsmesaContext context_;   // first: the drawer's display lists live in it
+  OsmesaContext context_;  // first: the drawer's display lists live in it
   const ResultsGeometry& geometry_;
   SceneDrawer drawer_;
 };

@@ -9,10 +9,10 @@
 namespace spudsim {
 
 struct FrameChoice {
-  double requested = 0.0;   // s, as asked
-  std::size_t index = 0;    // into the frame times
-  double time = 0.0;        // s, of that frame
-  bool far = false;         // |time - requested| > interval / 2
+  double requested = 0.0;  // s, as asked
+  std::size_t index = 0;   // into the frame times
+  double time = 0.0;       // s, of that frame
+  bool far = false;        // |time - requested| > interval / 2
 };
 
 // The paper's Fig 9: the device at 1, 3, 6, 9, 12 and 15 s.

@@ -8,8 +8,8 @@
 namespace spudsim {
 
 struct Image {
-  int width = 0, height = 0;         // pixels
-  std::vector<std::uint8_t> rgba;    // width * height * 4 bytes, row-major from the top-left pixel
+  int width = 0, height = 0;       // pixels
+  std::vector<std::uint8_t> rgba;  // width * height * 4 bytes, row-major from the top-left pixel
 
   Image() = default;
   Image(int w, int h) : width(w), height(h), rgba(std::size_t(w) * std::size_t(h) * 4, 0) {}

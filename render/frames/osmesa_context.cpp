@@ -22,7 +22,8 @@ OsmesaContext::OsmesaContext(int width, int height) : width_(width), height_(hei
   if (width < 1 || height < 1) throw RenderError("OSMesa: cannot make a " + size + " image (size must be positive)");
   // 24-bit depth, no stencil or accumulation buffer, no shared display lists.
   context_ = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, nullptr);
-  if (context_ == nullptr) throw RenderError("OSMesa: cannot create an off-screen RGBA context (OSMesaCreateContextExt failed)");
+  if (context_ == nullptr)
+    throw RenderError("OSMesa: cannot create an off-screen RGBA context (OSMesaCreateContextExt failed)");
   buffer_.assign(std::size_t(width) * std::size_t(height) * 4, 0);
   if (!OSMesaMakeCurrent(context_, buffer_.data(), GL_UNSIGNED_BYTE, width, height)) {
     OSMesaDestroyContext(context_);

@@ -29,7 +29,7 @@ class OsmesaContext {
  private:
   int width_, height_;
   OSMesaContext context_ = nullptr;
-  std::vector<std::uint8_t> buffer_;   // width * height * 4, bottom row first (OSMesa's default, Y up)
+  std::vector<std::uint8_t> buffer_;  // width * height * 4, bottom row first (OSMesa's default, Y up)
 };
 
 }  // namespace spudsim

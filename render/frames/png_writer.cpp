@@ -30,7 +30,7 @@ void write_png(const std::string& path, const Image& image) {
   const bool written = png_image_write_to_stdio(&png, file, 0, rgb.data(), 0, nullptr) != 0;
   const std::string libpng_message = png.message;
   png_image_free(&png);
-  const bool closed = std::fclose(file) == 0;   // a full disk shows here, when the last block is flushed
+  const bool closed = std::fclose(file) == 0;  // a full disk shows here, when the last block is flushed
   if (!written || !closed) {
     const std::string reason = !written ? "libpng: " + libpng_message : std::string(std::strerror(errno));
     std::remove(temp.c_str());

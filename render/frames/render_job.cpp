@@ -32,8 +32,7 @@ std::string frame_file_name(double time) {
 }
 
 RenderStyle request_style(const RenderRequest& request) {
-  if (!(request.speed_hi > request.speed_lo))
-    throw RenderError("--speed-range: expected lo,hi with hi > lo (m/s)");
+  if (!(request.speed_hi > request.speed_lo)) throw RenderError("--speed-range: expected lo,hi with hi > lo (m/s)");
   RenderStyle style;
   style.colour_by = parse_colour_by(request.colour);
   style.speed_lo = request.speed_lo;
@@ -41,12 +40,12 @@ RenderStyle request_style(const RenderRequest& request) {
   if (!(request.part_opacity >= 0.0 && request.part_opacity <= 1.0))
     throw RenderError("--part-opacity: expected a number from 0 (edges only) to 1 (opaque)");
   style.draw.part_opacity = request.part_opacity;
-  style.draw.line_width = std::max(1, request.height / 360);   // 2 pixels at 720 rows: trajectories read
+  style.draw.line_width = std::max(1, request.height / 360);  // 2 pixels at 720 rows: trajectories read
   return style;
 }
 
 Camera request_camera(const RenderRequest& request, const Eigen::AlignedBox3d& bounds) {
-  const View view = parse_view(request.view);   // checked even with a free camera: a typo is still an error
+  const View view = parse_view(request.view);  // checked even with a free camera: a typo is still an error
   const double aspect = double(request.width) / request.height;
   return request.camera.empty() ? framed_camera(view, bounds, aspect, request.orthographic)
                                 : parse_camera(request.camera);
@@ -78,8 +77,7 @@ std::vector<RenderedFrame> render_frames(const RenderRequest& request,
   const RenderStyle style = request_style(request);
   parse_view(request.view);
   const PotatoLook look = parse_potato_look(request.potatoes);
-  const std::vector<FrameChoice> choices =
-      choose_frames(results.times(), results.output_interval(), request.times);
+  const std::vector<FrameChoice> choices = choose_frames(results.times(), results.output_interval(), request.times);
   const SceneExtras extras = scene_extras(results, look, on_message);
   const ChosenFrames chosen = read_chosen_frames(results, extras.geometry, choices);
   const std::vector<FrameState>& frames = chosen.frames;

@@ -19,24 +19,24 @@
 namespace spudsim {
 
 struct RenderRequest {
-  std::string results;                 // results.h5, opened read-only
-  std::string out_dir;                 // created if missing
-  std::vector<double> times;           // s; empty: every saved frame
-  std::string view = "main";           // main, side or left (camera.h); ignored when `camera` is set
-  std::string camera;                  // free camera, "eye=x,y,z;target=x,y,z;fov=30" (camera.h)
-  bool orthographic = false;           // the preset views without perspective
-  std::string colour = "speed";        // speed, shape or id
-  double speed_lo = 0.0, speed_hi = 2.0;   // m/s
-  double part_opacity = 0.35;          // 0 (edges only) to 1 (opaque)
-  int width = 1280, height = 720;      // pixels
-  std::string potatoes = "spheres";    // spheres, or mesh: each potato as its surface (scene_extras.h)
+  std::string results;                    // results.h5, opened read-only
+  std::string out_dir;                    // created if missing
+  std::vector<double> times;              // s; empty: every saved frame
+  std::string view = "main";              // main, side or left (camera.h); ignored when `camera` is set
+  std::string camera;                     // free camera, "eye=x,y,z;target=x,y,z;fov=30" (camera.h)
+  bool orthographic = false;              // the preset views without perspective
+  std::string colour = "speed";           // speed, shape or id
+  double speed_lo = 0.0, speed_hi = 2.0;  // m/s
+  double part_opacity = 0.35;             // 0 (edges only) to 1 (opaque)
+  int width = 1280, height = 720;         // pixels
+  std::string potatoes = "spheres";       // spheres, or mesh: each potato as its surface (scene_extras.h)
 };
 
 struct RenderedFrame {
-  double requested = 0.0;   // s
-  double time = 0.0;        // s, of the frame drawn
-  std::string path;         // the PNG written
-  double seconds = 0.0;     // wall time to draw it and write the file
+  double requested = 0.0;  // s
+  double time = 0.0;       // s, of the frame drawn
+  std::string path;        // the PNG written
+  double seconds = 0.0;    // wall time to draw it and write the file
 };
 
 // "1280x720" -> width, height; RenderError naming the text otherwise.
@@ -55,7 +55,7 @@ void make_output_folder(const std::string& dir);
 // `geometry`: the file's, or with surfaces), so one camera and clip range serve the whole sequence.
 // Throws RenderError when that box is empty.
 struct ChosenFrames {
-  std::vector<FrameState> frames;   // one per choice, in order
+  std::vector<FrameState> frames;  // one per choice, in order
   Eigen::AlignedBox3d bounds;
 };
 ChosenFrames read_chosen_frames(const ResultsFrames& results, const ResultsGeometry& geometry,

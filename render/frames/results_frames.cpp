@@ -64,7 +64,7 @@ ResultsFrames::ResultsFrames(const std::string& path) : path_(path), reader_(ope
                                    first.parts[k].orientation.coeffs() == last.parts[k].orientation.coeffs());
     interval_ = header.output_interval ? *header.output_interval : median_spacing(times_);
   } catch (const Hdf5Error& e) {
-    throw RenderError(e.what());   // the reader's messages name the file (and the group)
+    throw RenderError(e.what());  // the reader's messages name the file (and the group)
   }
 }
 
@@ -94,16 +94,16 @@ FrameState ResultsFrames::frame(std::size_t index) const {
       if (parts->orientation.size() != p) throw RenderError(where + "/parts/orientation: expected " + rows(p, 4));
       for (std::size_t j = 0; j < p; ++j) f.parts.push_back({parts->position[j], parts->orientation[j].normalized()});
     } else {
-      f.parts.assign(p, Pose{});   // a file of static parts only: the parts' own frames
+      f.parts.assign(p, Pose{});  // a file of static parts only: the parts' own frames
     }
     return f;
   } catch (const Hdf5Error& e) {
-    throw RenderError(e.what());   // "<path>: /frames/NNNNNN: ...", from the reader
+    throw RenderError(e.what());  // "<path>: /frames/NNNNNN: ...", from the reader
   }
 }
 
 Eigen::AlignedBox3d frame_bounds(const ResultsGeometry& geometry, const FrameState& frame) {
-  Eigen::AlignedBox3d box;   // empty
+  Eigen::AlignedBox3d box;  // empty
   for (std::size_t k = 0; k < geometry.parts.size() && k < frame.parts.size(); ++k)
     for (const Vec3& v : geometry.parts[k].mesh.vertices) box.extend(frame.parts[k].to_world(v));
   for (std::size_t i = 0; i < frame.position.size(); ++i) {

@@ -2,10 +2,10 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <unistd.h>
 #include <atomic>
 #include <filesystem>
 #include <fstream>
-#include <unistd.h>
 
 #include "io/scene_overrides.h"
 #include "render/render_error.h"
@@ -23,7 +23,7 @@ void make_files_absolute(YAML::Node node, const fs::path& folder) {
     for (YAML::Node child : node) make_files_absolute(child, folder);
   } else if (node.IsMap()) {
     for (auto entry : node) {
-      YAML::Node value = entry.second;   // a handle: assigning to it changes the document
+      YAML::Node value = entry.second;  // a handle: assigning to it changes the document
       if (entry.first.IsScalar() && entry.first.Scalar() == "file" && value.IsScalar()) {
         if (fs::path(value.Scalar()).is_relative()) value = (folder / value.Scalar()).lexically_normal().string();
       } else {
@@ -38,8 +38,8 @@ class TemporaryFolder {
  public:
   TemporaryFolder() {
     static std::atomic<int> count{0};
-    path_ = fs::temp_directory_path() /
-            ("spudsim_render_" + std::to_string(::getpid()) + "_" + std::to_string(count++));
+    path_ =
+        fs::temp_directory_path() / ("spudsim_render_" + std::to_string(::getpid()) + "_" + std::to_string(count++));
     fs::create_directories(path_);
   }
   ~TemporaryFolder() {
@@ -76,7 +76,7 @@ bool has_device_section(const StoredScene& stored) {
 Scene rebuild_scene(const StoredScene& stored) {
   const std::string name = stored.file.empty() ? std::string("the run's scene") : stored.file;
   if (stored.text.empty()) throw RenderError(name + ": the results file keeps no scene text (scene_text)");
-  std::string copy;   // the temporary copy's path, once there is one
+  std::string copy;  // the temporary copy's path, once there is one
   try {
     const TemporaryFolder folder;
     // Named as the original, so the rebuilt scene's name (its file stem) is the run's.
@@ -89,7 +89,7 @@ Scene rebuild_scene(const StoredScene& stored) {
     make_files_absolute(root, dir.empty() ? fs::current_path() : fs::absolute(dir));
     std::ofstream(copy) << YAML::Dump(root) << "\n";
     return load_scene(copy);
-  } catch (const std::exception& e) {   // SceneError, YAML's, the file system's
+  } catch (const std::exception& e) {  // SceneError, YAML's, the file system's
     const std::string what = copy.empty() ? std::string(e.what()) : replaced(e.what(), copy, name);
     // The likeliest cause of a missing mesh with a relative scene_file: rendering from another folder.
     const std::string hint = fs::path(stored.file).is_relative()

@@ -17,7 +17,7 @@ namespace {
 // angle an edge subtends: 0.038 r (s = 1), 0.0095 r (2), 0.0024 r (3). Up to these radii on screen
 // (pixels) that is under 0.8 pixel, about the jag of an outline drawn without antialiasing:
 constexpr double kLevel1MaxPixels = 20.0, kLevel2MaxPixels = 80.0;
-constexpr double kFeatureEdgeCos = 0.866;       // edges whose faces meet at more than 30 degrees are drawn
+constexpr double kFeatureEdgeCos = 0.866;  // edges whose faces meet at more than 30 degrees are drawn
 
 Vec3 face_normal(const TriangleMesh& m, const std::array<int, 3>& t) {
   const Vec3& a = m.vertices[std::size_t(t[0])];
@@ -34,7 +34,7 @@ unsigned compile_sphere(int subdivisions) {
   for (const auto& t : s.triangles)
     for (const int i : t) {
       const Vec3& v = s.vertices[std::size_t(i)];
-      glNormal3d(v.x(), v.y(), v.z());   // on a unit sphere the normal is the position
+      glNormal3d(v.x(), v.y(), v.z());  // on a unit sphere the normal is the position
       glVertex3d(v.x(), v.y(), v.z());
     }
   glEnd();
@@ -47,7 +47,7 @@ unsigned compile_faces(const TriangleMesh& m) {
   glNewList(list, GL_COMPILE);
   glBegin(GL_TRIANGLES);
   for (const auto& t : m.triangles) {
-    const Vec3 n = face_normal(m, t);   // flat: the parts are sheets and boxes, not smooth surfaces
+    const Vec3 n = face_normal(m, t);  // flat: the parts are sheets and boxes, not smooth surfaces
     glNormal3d(n.x(), n.y(), n.z());
     for (const int i : t) glVertex3dv(m.vertices[std::size_t(i)].data());
   }
@@ -69,7 +69,7 @@ unsigned compile_surface(const TriangleMesh& m) {
   glBegin(GL_TRIANGLES);
   for (const auto& t : m.triangles)
     for (const int i : t) {
-      glNormal3dv(normals[std::size_t(i)].data());   // GL_NORMALIZE makes it unit
+      glNormal3dv(normals[std::size_t(i)].data());  // GL_NORMALIZE makes it unit
       glVertex3dv(m.vertices[std::size_t(i)].data());
     }
   glEnd();
@@ -79,10 +79,9 @@ unsigned compile_surface(const TriangleMesh& m) {
 
 // Boundary edges and edges between faces meeting at a crease: the outline a drawing of the part shows.
 unsigned compile_edges(const TriangleMesh& m) {
-  std::map<std::pair<int, int>, std::vector<Vec3>> faces_of_edge;   // std::map: a fixed drawing order
+  std::map<std::pair<int, int>, std::vector<Vec3>> faces_of_edge;  // std::map: a fixed drawing order
   for (const auto& t : m.triangles)
-    for (std::size_t k = 0; k < 3; ++k)
-      faces_of_edge[std::minmax(t[k], t[(k + 1) % 3])].push_back(face_normal(m, t));
+    for (std::size_t k = 0; k < 3; ++k) faces_of_edge[std::minmax(t[k], t[(k + 1) % 3])].push_back(face_normal(m, t));
   const unsigned list = glGenLists(1);
   glNewList(list, GL_COMPILE);
   glBegin(GL_LINES);
@@ -128,7 +127,7 @@ void set_lights() {
   glLightfv(GL_LIGHT1, GL_SPECULAR, none);
   glLightfv(GL_LIGHT1, GL_AMBIENT, none);
   glLightModelfv(GL_LIGHT_MODEL_AMBIENT, ambient);
-  glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_TRUE);   // mesh windings vary; a sheet is lit from either side
+  glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, GL_TRUE);  // mesh windings vary; a sheet is lit from either side
   glEnable(GL_LIGHT0);
   glEnable(GL_LIGHT1);
 }
@@ -171,11 +170,11 @@ void SceneDrawer::set_up_view(const Camera& camera, const ClipRange& clip, int w
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
-  glShadeModel(GL_SMOOTH);   // Gouraud
+  glShadeModel(GL_SMOOTH);  // Gouraud
   glDisable(GL_CULL_FACE);
   glMatrixMode(GL_PROJECTION);
   const Mat4 projection = projection_matrix(camera, aspect, clip);
-  glLoadMatrixd(projection.data());   // Eigen stores column-major, as OpenGL expects
+  glLoadMatrixd(projection.data());  // Eigen stores column-major, as OpenGL expects
   set_lights();
   glMatrixMode(GL_MODELVIEW);
   const Mat4 view = view_matrix(camera);
@@ -239,7 +238,7 @@ void SceneDrawer::draw_parts(const FrameState& frame, const DrawStyle& style) co
   glColor4d(style.edge_colour.r, style.edge_colour.g, style.edge_colour.b, 1.0);
   each_part(edge_lists_, kAll);
 
-  if (style.part_opacity > 0.0) {   // 0: edges only, for every part
+  if (style.part_opacity > 0.0) {  // 0: edges only, for every part
     glEnable(GL_LIGHTING);
     glEnable(GL_POLYGON_OFFSET_FILL);
     glPolygonOffset(1.0f, 1.0f);

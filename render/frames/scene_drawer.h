@@ -27,13 +27,13 @@ struct DrawStyle {
   Rgb background{1.0, 1.0, 1.0};
   Rgb part_colour{0.70, 0.72, 0.76};
   Rgb edge_colour{0.25, 0.27, 0.30};
-  double part_opacity = 0.35;   // 1: opaque parts; below 1 blended over the potatoes; 0: edges only
+  double part_opacity = 0.35;  // 1: opaque parts; below 1 blended over the potatoes; 0: edges only
   // Moving parts (the spoons) are small and carry the seeds: drawn darker and nearly opaque so they read
   // against the see-through boxes behind them.
   Rgb moving_part_colour{0.45, 0.50, 0.62};
   double moving_part_opacity = 0.85;
-  double edge_width = 1.0;      // pixels
-  double line_width = 2.0;      // pixels, of the polylines
+  double edge_width = 1.0;  // pixels
+  double line_width = 2.0;  // pixels, of the polylines
 };
 
 // A line through `points` (m, world), coloured colours[i] at points[i] and blended linearly between
@@ -41,7 +41,7 @@ struct DrawStyle {
 struct Polyline {
   std::vector<Vec3> points;
   std::vector<Rgb> colours;
-  double dot_size = 0.0;   // pixels: > 0 draws a square dot of this side at every point, in its colour
+  double dot_size = 0.0;  // pixels: > 0 draws a square dot of this side at every point, in its colour
 };
 
 class SceneDrawer {
@@ -65,9 +65,9 @@ class SceneDrawer {
   void draw_parts(const FrameState& frame, const DrawStyle& style) const;
   void draw_lines(const std::vector<Polyline>& lines, const DrawStyle& style) const;
   const ResultsGeometry& geometry_;
-  std::vector<unsigned> sphere_lists_;              // unit spheres of subdivision 1, 2, 3
-  std::vector<unsigned> surface_lists_;             // one per template; 0 where it has no surface
-  std::vector<unsigned> face_lists_, edge_lists_;   // one per part
+  std::vector<unsigned> sphere_lists_;             // unit spheres of subdivision 1, 2, 3
+  std::vector<unsigned> surface_lists_;            // one per template; 0 where it has no surface
+  std::vector<unsigned> face_lists_, edge_lists_;  // one per part
 };
 
 }  // namespace spudsim

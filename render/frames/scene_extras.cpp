@@ -4,9 +4,9 @@
 #include <sstream>
 
 #include "render/frames/chain_lines.h"
-#include "render/render_error.h"
 #include "render/frames/results_scene.h"
 #include "render/frames/template_surfaces.h"
+#include "render/render_error.h"
 
 namespace spudsim {
 
@@ -23,7 +23,7 @@ void warn(const MessageSink& on_message, const std::string& line) {
 // templates it applies to (a run's size variants usually share one).
 void attach_surfaces(ResultsGeometry& geometry, const std::vector<TemplateSurface>& surfaces,
                      const MessageSink& on_message) {
-  std::map<std::string, std::string> names_by_reason;   // std::map: the lines in a fixed order
+  std::map<std::string, std::string> names_by_reason;  // std::map: the lines in a fixed order
   for (std::size_t k = 0; k < surfaces.size(); ++k) {
     if (surfaces[k].missing.empty()) {
       geometry.templates[k].surface = surfaces[k].mesh;
@@ -60,20 +60,21 @@ std::string spoon_mismatch(const MeteringDevice& device, const Model& model, con
 PotatoLook parse_potato_look(const std::string& word) {
   if (word == "spheres") return PotatoLook::kSpheres;
   if (word == "mesh") return PotatoLook::kMesh;
-  throw RenderError("--potatoes " + word + ": expected spheres (each potato as its template's spheres) or mesh (as "
+  throw RenderError("--potatoes " + word +
+                    ": expected spheres (each potato as its template's spheres) or mesh (as "
                     "its surface mesh)");
 }
 
 std::vector<Polyline> SceneExtras::chain_at(double t, const DrawStyle& style) const {
   if (!device) return {};
-  return {chain_polyline(*device, t, 2.0 * style.line_width + 1.0)};   // 5-pixel dots on 2-pixel lines at 720 rows
+  return {chain_polyline(*device, t, 2.0 * style.line_width + 1.0)};  // 5-pixel dots on 2-pixel lines at 720 rows
 }
 
 SceneExtras scene_extras(const ResultsFrames& results, PotatoLook look, const MessageSink& on_message) {
   SceneExtras out;
   out.geometry = results.geometry();
   const bool chain = has_device_section(results.scene());
-  if (look == PotatoLook::kSpheres && !chain) return out;   // nothing needs the scene
+  if (look == PotatoLook::kSpheres && !chain) return out;  // nothing needs the scene
   std::optional<Scene> scene;
   std::string failure;
   try {

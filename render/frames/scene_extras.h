@@ -21,8 +21,8 @@ enum class PotatoLook { kSpheres, kMesh };
 PotatoLook parse_potato_look(const std::string& word);
 
 struct SceneExtras {
-  ResultsGeometry geometry;               // the file's, with each template's surface where it was rebuilt
-  std::optional<MeteringDevice> device;   // the chain, where the scene has one and it could be rebuilt
+  ResultsGeometry geometry;              // the file's, with each template's surface where it was rebuilt
+  std::optional<MeteringDevice> device;  // the chain, where the scene has one and it could be rebuilt
   // The chain at time t (s) in `style`'s line width, its joints dotted; none without a device.
   std::vector<Polyline> chain_at(double t, const DrawStyle& style) const;
 };

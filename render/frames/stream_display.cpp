@@ -32,8 +32,8 @@ std::vector<std::size_t> window_frames(const std::vector<double>& times, double 
     if (times[i] >= window.t0 - slack && times[i] <= window.t1 + slack) out.push_back(i);
   if (out.empty()) {
     std::ostringstream m;
-    m << w.str() << ": no saved frame in this window; the run's frames span " << times.front() << " to "
-      << times.back() << " s, every " << interval << " s";
+    m << w.str() << ": no saved frame in this window; the run's frames span " << times.front() << " to " << times.back()
+      << " s, every " << interval << " s";
     throw RenderError(m.str());
   }
   return out;
@@ -42,7 +42,7 @@ std::vector<std::size_t> window_frames(const std::vector<double>& times, double 
 std::vector<Trajectory> collect_trajectories(const ResultsFrames& results, const std::vector<std::size_t>& frames,
                                              const std::optional<Eigen::AlignedBox3d>& zone) {
   std::vector<Trajectory> out;
-  std::map<std::uint64_t, std::size_t> slot;   // seed id -> index in out
+  std::map<std::uint64_t, std::size_t> slot;  // seed id -> index in out
   for (std::size_t k = 0; k < frames.size(); ++k) {
     const FrameState f = results.frame(frames[k]);
     for (std::size_t i = 0; i < f.id.size(); ++i) {
@@ -82,23 +82,24 @@ StreamResult render_stream(const RenderRequest& request, const StreamWindow& win
                            const std::function<void(const std::string&)>& on_message) {
   const auto start = std::chrono::steady_clock::now();
   const ResultsFrames results(request.results);
-  RenderRequest speed = request;   // the lines are coloured by speed, whatever --color says
+  RenderRequest speed = request;  // the lines are coloured by speed, whatever --color says
   speed.colour = "speed";
   RenderStyle style = request_style(speed);
   parse_view(request.view);
-  parse_potato_look(request.potatoes);   // checked, though the potatoes are not drawn: a typo is still an error
+  parse_potato_look(request.potatoes);  // checked, though the potatoes are not drawn: a typo is still an error
   const std::vector<std::size_t> frames = window_frames(results.times(), results.output_interval(), window);
   const std::vector<Trajectory> paths = collect_trajectories(results, frames, window.zone);
   if (window.zone && paths.empty()) {
     std::ostringstream m;
-    m << "--stream-zone " << box_text(*window.zone) << ": no potato's centre is inside it at the window's first frame (t = "
-      << results.times()[frames.front()] << " s)";
+    m << "--stream-zone " << box_text(*window.zone)
+      << ": no potato's centre is inside it at the window's first frame (t = " << results.times()[frames.front()]
+      << " s)";
     throw RenderError(m.str());
   }
 
   // The device at the window's last frame, without its potatoes: the lines stand for them.
   FrameState device = results.frame(frames.back());
-  Eigen::AlignedBox3d bounds = frame_bounds(results.geometry(), device);   // parts and the potatoes there
+  Eigen::AlignedBox3d bounds = frame_bounds(results.geometry(), device);  // parts and the potatoes there
   for (const Trajectory& t : paths)
     for (const Vec3& p : t.points) bounds.extend(p);
   if (bounds.isEmpty()) throw RenderError(request.results + ": the window holds no parts and no potatoes");
@@ -111,11 +112,12 @@ StreamResult render_stream(const RenderRequest& request, const StreamWindow& win
   make_output_folder(request.out_dir);
 
   char label[96];
-  std::snprintf(label, sizeof label, "t = %.2f - %.2f s", results.times()[frames.front()], results.times()[frames.back()]);
+  std::snprintf(label, sizeof label, "t = %.2f - %.2f s", results.times()[frames.front()],
+                results.times()[frames.back()]);
   style.label = label;
   // The potatoes are not drawn, so their look does not matter: spheres (no scene rebuilt for surfaces).
   const SceneExtras extras = scene_extras(results, PotatoLook::kSpheres, on_message);
-  std::vector<Polyline> lines = extras.chain_at(device.time, style.draw);   // first: the paths are drawn over it
+  std::vector<Polyline> lines = extras.chain_at(device.time, style.draw);  // first: the paths are drawn over it
   const std::vector<Polyline> trajectories = speed_polylines(paths, style.speed_lo, style.speed_hi);
   lines.insert(lines.end(), trajectories.begin(), trajectories.end());
   const FrameRenderer renderer(request.width, request.height, extras.geometry);

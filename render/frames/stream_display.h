@@ -22,16 +22,16 @@
 namespace spudsim {
 
 struct StreamWindow {
-  double t0 = 0.0, t1 = 0.0;                  // s, t1 > t0
+  double t0 = 0.0, t1 = 0.0;  // s, t1 > t0
   // Only the potatoes whose centre is inside this box (m, world) at the window's first frame; none:
   // every potato.
   std::optional<Eigen::AlignedBox3d> zone;
 };
 
 struct Trajectory {
-  std::uint64_t id = 0;           // seed id
-  std::vector<Vec3> points;       // m, centre of mass at each frame it is in, in time order
-  std::vector<double> speeds;     // m/s, one per point
+  std::uint64_t id = 0;        // seed id
+  std::vector<Vec3> points;    // m, centre of mass at each frame it is in, in time order
+  std::vector<double> speeds;  // m/s, one per point
 };
 
 // Indices of the frames whose times lie in [t0, t1], each end widened by 1 % of `interval` (frame times
@@ -52,10 +52,10 @@ std::vector<Polyline> speed_polylines(const std::vector<Trajectory>& paths, doub
 std::string stream_file_name(double t0, double t1);
 
 struct StreamResult {
-  std::string path;               // the PNG written
-  std::size_t frames = 0;         // saved frames in the window
-  std::size_t trajectories = 0;   // potatoes drawn
-  double seconds = 0.0;           // wall time, reading the frames included
+  std::string path;              // the PNG written
+  std::size_t frames = 0;        // saved frames in the window
+  std::size_t trajectories = 0;  // potatoes drawn
+  double seconds = 0.0;          // wall time, reading the frames included
 };
 
 // Writes request.out_dir/stream_file_name(t0, t1) from request.results (request.times and colour are

@@ -33,7 +33,7 @@ TriangleMesh given_mesh(const Field& f, const std::string& scene_file) {
       const Vec3 v = dims->vec3();
       d = PotatoDimensions{v.x(), v.y(), v.z()};
     }
-    const int resolution = f.has("resolution") ? int(f.at("resolution").integer()) : 10;   // scene_templates.cpp's
+    const int resolution = f.has("resolution") ? int(f.at("resolution").integer()) : 10;  // scene_templates.cpp's
     return make_potato_mesh(shape, d, resolution);
   }
   const Field mesh = f.at("mesh");
@@ -59,7 +59,7 @@ TemplateSurface surface_of(const Scene& scene, const Field& templates, const Tem
   if (clump == nullptr) return {{}, "the scene has no template of that name"};
   if (!same_spheres(clump->spheres, shape.spheres))
     return {{}, "the scene gives it other spheres than the results file"};
-  const Field f = templates.at(shape.name.substr(0, shape.name.find('#')));   // NAME#k: a variant of NAME
+  const Field f = templates.at(shape.name.substr(0, shape.name.find('#')));  // NAME#k: a variant of NAME
   if (f.has("spheres")) return {{}, "given as spheres, it has no surface"};
   TemplateSurface out;
   try {

@@ -16,8 +16,8 @@
 namespace spudsim {
 
 struct TemplateSurface {
-  TriangleMesh mesh;     // m, in the body frame; empty when it cannot be rebuilt
-  std::string missing;   // why not, e.g. "given as spheres"; "" when `mesh` holds the surface
+  TriangleMesh mesh;    // m, in the body frame; empty when it cannot be rebuilt
+  std::string missing;  // why not, e.g. "given as spheres"; "" when `mesh` holds the surface
 };
 
 // One per entry of `templates` (a results file's, matched by name), from `scene` (rebuilt by

@@ -11,7 +11,6 @@
 namespace spudsim {
 namespace fs = std::filesystem;
 
-
 std::string calibration_plot_script(const std::string& csv, const std::string& png, int width, int height) {
   // Columns of calibration.csv: 1 device, 2 plate, 5 bench, 6 bench_sd, 10 reading_at_middle, 11-12 its
   // interval. "-" cells are not numbers, so gnuplot leaves those points out.
@@ -29,7 +28,8 @@ std::string calibration_plot_script(const std::string& csv, const std::string& p
     << "plot " << gnuplot_quoted(csv)
     << " using ($0 - 0.1):($10 / $5):($11 / $5):($12 / $5):xtic(stringcolumn(1).' '.stringcolumn(2)) "
        "with yerrorbars pt 7 ps 1.2 lc rgb '#d62728' title 'simulated, 95 % interval', \\\n     "
-    << gnuplot_quoted(csv) << " using ($0 + 0.1):(1):(1 - $6 / $5):(1 + $6 / $5) with yerrorbars pt 5 ps 1 lc rgb '#1f77b4' "
+    << gnuplot_quoted(csv)
+    << " using ($0 + 0.1):(1):(1 - $6 / $5):(1 + $6 / $5) with yerrorbars pt 5 ps 1 lc rgb '#1f77b4' "
        "title 'bench +- SD'\n";
   return s.str();
 }

@@ -13,7 +13,6 @@
 namespace spudsim {
 namespace fs = std::filesystem;
 
-
 std::vector<std::string> plot_diagnosis_profiles(const std::string& diagnosis_json, const std::string& out_dir,
                                                  const std::string& gnuplot) {
   std::ifstream in(diagnosis_json);
@@ -29,7 +28,8 @@ std::vector<std::string> plot_diagnosis_profiles(const std::string& diagnosis_js
   std::ostringstream script;
   // noenhanced: effect names have underscores, which gnuplot's enhanced text would take for subscripts.
   script << "set terminal pngcairo noenhanced size 900,560 font 'sans,10'\nset grid\nset key top left\n"
-         << "set xlabel 'magnitude / largest simulated magnitude (-)'\nset ylabel 'profile deviance 2 (l(m_hat) - l(m)) phi / phi_m (-)'\n";
+         << "set xlabel 'magnitude / largest simulated magnitude (-)'\nset ylabel 'profile deviance 2 (l(m_hat) - "
+            "l(m)) phi / phi_m (-)'\n";
   std::vector<std::string> pngs;
   int k = 0;
   for (const auto& c : doc.value("conditions", nlohmann::json::array())) {
@@ -43,11 +43,13 @@ std::vector<std::string> plot_diagnosis_profiles(const std::string& diagnosis_js
       if (!e.contains("profile") || e["profile"].empty()) continue;
       const double m_max = e["profile"].back()[0].get<double>();
       // The interval's scale (response_fit.h): the profile is on phi's, the critical value on phi_m's.
-      const double to_interval = e.value("dispersion", 1.0) / e.value("interval_dispersion", e.value("dispersion", 1.0));
+      const double to_interval =
+          e.value("dispersion", 1.0) / e.value("interval_dispersion", e.value("dispersion", 1.0));
       out << "# " << e["effect"].get<std::string>() << "\n";
       for (const auto& point : e["profile"])
-        out << (m_max > 0 ? point[0].get<double>() / m_max : 0.0) << " " << point[1].get<double>() * to_interval << "\n";
-      out << "\n\n";   // a gnuplot data block per effect
+        out << (m_max > 0 ? point[0].get<double>() / m_max : 0.0) << " " << point[1].get<double>() * to_interval
+            << "\n";
+      out << "\n\n";  // a gnuplot data block per effect
       std::ostringstream title;
       title << e["effect"].get<std::string>() << " (largest " << m_max << ")";
       titles.push_back(title.str());
@@ -55,10 +57,11 @@ std::vector<std::string> plot_diagnosis_profiles(const std::string& diagnosis_js
     }
     if (!out) throw RenderError(data.string() + ": cannot write");
     if (titles.empty()) continue;
-    script << "set output " << gnuplot_quoted(png.string()) << "\nset title " << gnuplot_quoted("Condition " + c.value("name", std::string()))
-           << "\nplot ";
+    script << "set output " << gnuplot_quoted(png.string()) << "\nset title "
+           << gnuplot_quoted("Condition " + c.value("name", std::string())) << "\nplot ";
     for (std::size_t i = 0; i < titles.size(); ++i)
-      script << gnuplot_quoted(data.string()) << " index " << i << " using 1:2 with lines lw 2 title " << gnuplot_quoted(titles[i]) << ", ";
+      script << gnuplot_quoted(data.string()) << " index " << i << " using 1:2 with lines lw 2 title "
+             << gnuplot_quoted(titles[i]) << ", ";
     script << critical << " with lines dt 2 lc rgb '#666666' title 'interval level'\n";
     pngs.push_back(png.string());
     ++k;

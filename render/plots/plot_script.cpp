@@ -50,7 +50,7 @@ std::string gnuplot_script(const std::vector<PlotFigure>& figures, const std::ve
     << "set terminal pngcairo size " << width << "," << height << " noenhanced font 'sans,11'\n"
     << "set datafile separator ','\n"
     << "set grid\n"
-    << "set yrange [0:*]\n"   // every series is a speed or a count: the axis starts at zero
+    << "set yrange [0:*]\n"  // every series is a speed or a count: the axis starts at zero
     << "set key outside right top\n";
   for (std::size_t f = 0; f < figures.size() && f < lines_of.size(); ++f) {
     const PlotFigure& fig = figures[f];

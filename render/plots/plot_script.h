@@ -13,13 +13,13 @@ std::string gnuplot_quoted(const std::string& text);
 
 // One figure: a CSV file of each run, the columns plotted, and the text around them.
 struct PlotFigure {
-  std::string file;     // PNG name in the output folder
+  std::string file;  // PNG name in the output folder
   std::string title;
-  std::string xlabel, ylabel;   // with units
-  std::string csv;      // activity.csv, passages.csv or clearing.csv
-  std::string columns;   // gnuplot `using` columns, e.g. "1:3"
-  std::string style;    // gnuplot `with`, e.g. "lines lw 2"
-  int y_column = 0;     // 1-based CSV column that must hold a value >= 0 for a row to count as data
+  std::string xlabel, ylabel;  // with units
+  std::string csv;             // activity.csv, passages.csv or clearing.csv
+  std::string columns;         // gnuplot `using` columns, e.g. "1:3"
+  std::string style;           // gnuplot `with`, e.g. "lines lw 2"
+  int y_column = 0;            // 1-based CSV column that must hold a value >= 0 for a row to count as data
 };
 
 // zone_velocity.png and zone_angular_velocity.png (Figs 11, 16), seeds_per_large_spoon.png (stage I
@@ -28,9 +28,9 @@ std::vector<PlotFigure> paper_figures();
 
 // One line of a figure: a run's CSV folder, its legend entry and colour.
 struct PlotLine {
-  std::string data_dir;   // absolute: the script runs from any folder
-  std::string label;      // legend title; empty: no entry (a further replicate of a sweep level)
-  int colour = 0;         // palette index (colour_map.h categorical): one per results file or level
+  std::string data_dir;  // absolute: the script runs from any folder
+  std::string label;     // legend title; empty: no entry (a further replicate of a sweep level)
+  int colour = 0;        // palette index (colour_map.h categorical): one per results file or level
 };
 
 // The script: pngcairo at width x height, each figure f with lines_of[f] (not empty) into

@@ -10,9 +10,9 @@
 #include "io/child_process.h"
 #include "io/csv_export.h"
 #include "io/sweep_folder.h"
+#include "render/frames/render_job.h"
 #include "render/plots/plot_script.h"
 #include "render/render_error.h"
-#include "render/frames/render_job.h"
 
 namespace spudsim {
 
@@ -25,7 +25,7 @@ namespace {
 std::size_t data_rows(const fs::path& csv, int column) {
   std::ifstream in(csv);
   std::string line;
-  std::getline(in, line);   // header
+  std::getline(in, line);  // header
   std::size_t n = 0;
   while (std::getline(in, line)) {
     std::istringstream cells(line);
@@ -120,12 +120,13 @@ std::vector<std::string> render_plots(const PlotRequest& request,
   for (const PlotFigure& f : paper_figures()) {
     std::vector<PlotLine> lines;
     for (std::size_t k = 0; k < inputs.size(); ++k)
-      if (data_rows(fs::path(data[k]) / f.csv, f.y_column) > 0) lines.push_back({data[k], inputs[k].label, inputs[k].colour});
+      if (data_rows(fs::path(data[k]) / f.csv, f.y_column) > 0)
+        lines.push_back({data[k], inputs[k].label, inputs[k].colour});
     if (lines.empty()) {
       on_message(f.file + ": not drawn, no run has data in " + f.csv);
       continue;
     }
-    fs::remove(out / f.file);   // so a figure gnuplot failed to write is not an old one
+    fs::remove(out / f.file);  // so a figure gnuplot failed to write is not an old one
     figures.push_back(f);
     lines_of.push_back(lines);
   }
@@ -154,7 +155,8 @@ std::vector<std::string> render_plots(const PlotRequest& request,
   std::vector<std::string> written;
   for (const PlotFigure& f : figures) {
     const fs::path png = out / f.file;
-    if (!fs::exists(png)) throw RenderError(request.gnuplot + " did not write " + png.string() + ":\n" + gnuplot.stderr_tail());
+    if (!fs::exists(png))
+      throw RenderError(request.gnuplot + " did not write " + png.string() + ":\n" + gnuplot.stderr_tail());
     written.push_back(png.string());
     on_message(f.file + " -> " + png.string());
   }

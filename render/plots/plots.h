@@ -13,17 +13,17 @@ struct PlotRequest {
   // results.h5 files of metering runs (or run folders holding one), or a single sweep folder (holding
   // sweep.json from `spudsim sweep`), whose finished runs are plotted by level.
   std::vector<std::string> inputs;
-  std::vector<std::string> labels;   // one per results file, or per sweep level; empty: defaults
-  std::string out_dir;               // created if missing
-  int width = 900, height = 560;     // pixels
-  std::string gnuplot = "gnuplot";   // the command (on PATH, or a path)
+  std::vector<std::string> labels;  // one per results file, or per sweep level; empty: defaults
+  std::string out_dir;              // created if missing
+  int width = 900, height = 560;    // pixels
+  std::string gnuplot = "gnuplot";  // the command (on PATH, or a path)
 };
 
 // A run to plot, its legend entry and its colour.
 struct PlotInput {
-  std::string results;   // results.h5
-  std::string label;     // empty: the same level as an earlier input (no second legend entry)
-  int colour = 0;        // one per results file, or per sweep level
+  std::string results;  // results.h5
+  std::string label;    // empty: the same level as an earlier input (no second legend entry)
+  int colour = 0;       // one per results file, or per sweep level
 };
 
 // The runs of a request, in order. Results files get the labels given or their folder's name; a sweep
@@ -36,6 +36,7 @@ std::vector<PlotInput> plot_inputs(const PlotRequest& request);
 // passage) is left out, with a line to `on_message`. Throws RenderError: a results file without /device
 // (or missing, or not HDF5), gnuplot not found (naming the Debian package), gnuplot failing (its
 // messages), a figure it did not write.
-std::vector<std::string> render_plots(const PlotRequest& request, const std::function<void(const std::string&)>& on_message);
+std::vector<std::string> render_plots(const PlotRequest& request,
+                                      const std::function<void(const std::string&)>& on_message);
 
 }  // namespace spudsim

@@ -8,7 +8,7 @@
 namespace spudsim {
 
 constexpr int kGlyphWidth = 5, kGlyphHeight = 7;
-constexpr int kGlyphAdvance = 6;   // pixels from one glyph to the next at scale 1 (one blank column)
+constexpr int kGlyphAdvance = 6;  // pixels from one glyph to the next at scale 1 (one blank column)
 
 // The glyph of `c`; characters outside ' '..'~' show as '?'.
 const std::array<std::uint8_t, 5>& glyph(char c);

@@ -57,7 +57,8 @@ void draw_text(Image& image, int x, int y, const std::string& text, const Rgb& c
     for (int col = 0; col < kGlyphWidth; ++col)
       for (int row = 0; row < kGlyphHeight; ++row)
         if (g[std::size_t(col)] & (1u << row))
-          fill_rect(image, left + col * scale, y + row * scale, left + (col + 1) * scale, y + (row + 1) * scale, colour);
+          fill_rect(image, left + col * scale, y + row * scale, left + (col + 1) * scale, y + (row + 1) * scale,
+                    colour);
   }
 }
 
@@ -71,15 +72,16 @@ void draw_overlay(Image& image, const Overlay& overlay) {
             kPanelOpacity);
   draw_text(image, margin + pad, margin + pad, t, kInk, s);
 
-  const int right = image.width - margin;   // everything at the top right ends here
+  const int right = image.width - margin;  // everything at the top right ends here
   if (overlay.colour_bar) {
     // "speed (m/s)" over a vertical bar, hi at its top, lo at its bottom, the labels to its right.
     const std::string title = overlay.quantity + " (" + overlay.unit + ")";
-    const std::string hi = bar_label(overlay.hi, overlay.lo, overlay.hi), lo = bar_label(overlay.lo, overlay.lo, overlay.hi);
+    const std::string hi = bar_label(overlay.hi, overlay.lo, overlay.hi),
+                      lo = bar_label(overlay.lo, overlay.lo, overlay.hi);
     const int bar_w = 5 * s, bar_h = std::max(image.height * 2 / 5, 8);
     const int labels_w = std::max(text_width(hi, s), text_width(lo, s));
     const int width = std::max(text_width(title, s), bar_w + 2 * s + labels_w);
-    const int half_glyph = kGlyphHeight * s / 2;   // the labels are centred on the bar's ends
+    const int half_glyph = kGlyphHeight * s / 2;  // the labels are centred on the bar's ends
     const int x0 = right - width - 2 * pad, y0 = margin;
     const int bar_x = x0 + pad, bar_y = y0 + pad + line + half_glyph;
     fill_rect(image, x0, y0, right, bar_y + bar_h + half_glyph + pad, kPanel, kPanelOpacity);

@@ -18,14 +18,14 @@ struct LegendEntry {
 };
 
 struct Overlay {
-  double time = 0.0;                 // s, of the frame shown
-  std::string label;                 // shown instead of the time when not empty (a stream's window)
-  bool colour_bar = false;           // the speed map from lo (bottom) to hi (top)
-  double lo = 0.0, hi = 1.0;         // in `unit`
+  double time = 0.0;          // s, of the frame shown
+  std::string label;          // shown instead of the time when not empty (a stream's window)
+  bool colour_bar = false;    // the speed map from lo (bottom) to hi (top)
+  double lo = 0.0, hi = 1.0;  // in `unit`
   std::string quantity = "speed";
   std::string unit = "m/s";
-  std::vector<LegendEntry> legend;   // shown instead when there is no colour bar (and it is not empty)
-  std::string caption;               // one extra line under the legend, e.g. "colour: seed id"; may be empty
+  std::vector<LegendEntry> legend;  // shown instead when there is no colour bar (and it is not empty)
+  std::string caption;              // one extra line under the legend, e.g. "colour: seed id"; may be empty
 };
 
 // "t = 3.00 s": the time to 10 ms (frames come every 0.1 s or so).

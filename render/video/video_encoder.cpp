@@ -23,7 +23,8 @@ VideoEncoder::VideoEncoder(const std::string& path, int width, int height, doubl
   if (width < 2 || height < 2 || width % 2 != 0 || height % 2 != 0)
     throw RenderError("--size " + size + ": a video needs an even width and height (H.264 in yuv420p)");
   if (!(fps > 0.0 && std::isfinite(fps))) throw RenderError("--fps: expected frames per second > 0");
-  if (fs::is_directory(path)) throw RenderError("cannot write " + path + ": it is a folder; give the video's file name");
+  if (fs::is_directory(path))
+    throw RenderError("cannot write " + path + ": it is a folder; give the video's file name");
   const fs::path folder = fs::path(path).parent_path();
   std::error_code ec;
   if (!folder.empty()) fs::create_directories(folder, ec);
@@ -42,8 +43,8 @@ VideoEncoder::VideoEncoder(const std::string& path, int width, int height, doubl
       // input: raw RGB frames on stdin
       "-f", "rawvideo", "-pix_fmt", "rgb24", "-s", size, "-framerate", rate.str(), "-i", "pipe:0",
       // output: H.264 in an MP4, moov atom first so players start before the whole file is read
-      "-an", "-c:v", "libx264", "-preset", "fast", "-crf", "20", "-pix_fmt", "yuv420p", "-movflags", "+faststart",
-      "-f", "mp4", temp_};
+      "-an", "-c:v", "libx264", "-preset", "fast", "-crf", "20", "-pix_fmt", "yuv420p", "-movflags", "+faststart", "-f",
+      "mp4", temp_};
   ChildOptions options;
   options.pipe_stdin = true;
   options.missing_hint =
@@ -61,13 +62,14 @@ VideoEncoder::VideoEncoder(const std::string& path, int width, int height, doubl
 }
 
 VideoEncoder::~VideoEncoder() {
-  ffmpeg_.reset();   // stops ffmpeg if it is still running
+  ffmpeg_.reset();  // stops ffmpeg if it is still running
   if (!finished_) std::remove(temp_.c_str());
 }
 
 void VideoEncoder::fail(const std::string& what) {
   const int status = ffmpeg_->finish();
-  std::string message = "ffmpeg failed to write " + path_ + " (" + what + ", exit status " + std::to_string(status) + ")";
+  std::string message =
+      "ffmpeg failed to write " + path_ + " (" + what + ", exit status " + std::to_string(status) + ")";
   const std::string tail = ffmpeg_->stderr_tail();
   message += tail.empty() ? std::string(", no message") : ":\n" + tail;
   finished_ = true;

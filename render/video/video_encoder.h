@@ -21,7 +21,7 @@ class VideoEncoder {
   // Throws RenderError naming the problem: the size, the path and why it cannot be written, or ffmpeg
   // missing (naming the command and the Debian package).
   VideoEncoder(const std::string& path, int width, int height, double fps, const std::string& ffmpeg = "ffmpeg");
-  ~VideoEncoder();   // unfinished: ffmpeg is stopped and the temporary file removed
+  ~VideoEncoder();  // unfinished: ffmpeg is stopped and the temporary file removed
   VideoEncoder(const VideoEncoder&) = delete;
   VideoEncoder& operator=(const VideoEncoder&) = delete;
 

@@ -10,17 +10,17 @@
 namespace spudsim {
 
 struct VideoOptions {
-  std::string path;                // FILE.mp4; its folder is created if missing
-  double fps = 25.0;               // frames per second of the video
-  int step = 1;                    // every step-th saved frame (>= 1); not used when times are requested
-  std::string ffmpeg = "ffmpeg";   // the encoder command (on PATH, or a path)
+  std::string path;               // FILE.mp4; its folder is created if missing
+  double fps = 25.0;              // frames per second of the video
+  int step = 1;                   // every step-th saved frame (>= 1); not used when times are requested
+  std::string ffmpeg = "ffmpeg";  // the encoder command (on PATH, or a path)
 };
 
 struct VideoResult {
   std::string path;
   std::size_t frames = 0;
-  double seconds = 0.0;          // wall time, all of it
-  double render_seconds = 0.0;   // of which drawing the frames (the rest: reading, and waiting on ffmpeg)
+  double seconds = 0.0;         // wall time, all of it
+  double render_seconds = 0.0;  // of which drawing the frames (the rest: reading, and waiting on ffmpeg)
 };
 
 // Progress after each frame: frames done, of total, the simulated time (s) of the frame just sent and

@@ -16,8 +16,8 @@
 #include "experiments/calibration/incline_calibration.h"
 #include "experiments/calibration/repose_calibration.h"
 #include "experiments/calibration/slide_calibration.h"
-#include "render/plots/calibration_plot.h"
 #include "io/scene_error.h"
+#include "render/plots/calibration_plot.h"
 
 namespace spudsim {
 
@@ -46,10 +46,11 @@ CLI::App* add_calibrate_subcommand(CLI::App& app, CalibrateArgumentSet& set) {
   InclineArguments& incline_args = set.incline;
   CLI::App* calibrate = app.add_subcommand("calibrate", "the paper's calibration experiments as virtual devices");
   calibrate->require_subcommand(1);
-  CLI::App* repose = add_device(
-      calibrate, "repose", "repose angle of a drum heap over rolling friction values: fit angle = a + b RF, invert it",
-      args);
-  repose->add_option("--measured", args.measured_angle, "angle to invert, degrees (paper bench: 24.72)")->capture_default_str();
+  CLI::App* repose =
+      add_device(calibrate, "repose",
+                 "repose angle of a drum heap over rolling friction values: fit angle = a + b RF, invert it", args);
+  repose->add_option("--measured", args.measured_angle, "angle to invert, degrees (paper bench: 24.72)")
+      ->capture_default_str();
   repose->add_option("--measured-count", args.measured_count, "angles averaged into --measured (0: exact)")
       ->capture_default_str();
   repose->add_option("--axis", args.axis, "the heap's vertical axis x,y (m)")->delimiter(',')->capture_default_str();
@@ -57,10 +58,12 @@ CLI::App* add_calibrate_subcommand(CLI::App& app, CalibrateArgumentSet& set) {
   repose->add_option("--ceiling", args.ceiling_z, "spheres above this z (m) are not heap: still in the lifted drum")
       ->capture_default_str();
 
-  CLI::App* incline = add_device(
-      calibrate, "incline", "onset of rolling on a tilting plate, with the pair's rolling friction and without it",
-      incline_args);
-  incline->add_option("--speed-threshold", incline_args.speed_threshold, "speed over the plate (m/s) that counts as the onset")
+  CLI::App* incline =
+      add_device(calibrate, "incline",
+                 "onset of rolling on a tilting plate, with the pair's rolling friction and without it", incline_args);
+  incline
+      ->add_option("--speed-threshold", incline_args.speed_threshold,
+                   "speed over the plate (m/s) that counts as the onset")
       ->capture_default_str();
   incline->add_option("--settle", incline_args.settle, "time (s) by which the dropped potato has settled")
       ->capture_default_str();
@@ -69,15 +72,18 @@ CLI::App* add_calibrate_subcommand(CLI::App& app, CalibrateArgumentSet& set) {
              set.drop);
 
   SlideArguments& slide = set.slide;
-  CLI::App* slide_cmd = add_device(
-      calibrate, "slide", "force at which a pulled potato slides (Eq 17), for values of the pair static friction given",
-      slide);
-  slide_cmd->add_option("--bench", slide.bench, "bench SF to invert (Table 1; steel washed 0.455)")->capture_default_str();
-  slide_cmd->add_option("--bench-count", slide.bench_count, "measurements averaged into --bench")->capture_default_str();
+  CLI::App* slide_cmd =
+      add_device(calibrate, "slide",
+                 "force at which a pulled potato slides (Eq 17), for values of the pair static friction given", slide);
+  slide_cmd->add_option("--bench", slide.bench, "bench SF to invert (Table 1; steel washed 0.455)")
+      ->capture_default_str();
+  slide_cmd->add_option("--bench-count", slide.bench_count, "measurements averaged into --bench")
+      ->capture_default_str();
   slide_cmd->add_option("--threshold-mm", slide.threshold_mm, "travel along the pull (mm) that marks the onset")
       ->capture_default_str();
-  slide_cmd->add_option("--rolled-share", slide.rolled_share,
-                        "share of the travel explained by rotation beyond which the potato rolled, not slid")
+  slide_cmd
+      ->add_option("--rolled-share", slide.rolled_share,
+                   "share of the travel explained by rotation beyond which the potato rolled, not slid")
       ->capture_default_str();
 
   CalibrateAllArguments& all = set.all;
@@ -86,7 +92,8 @@ CLI::App* add_calibrate_subcommand(CLI::App& app, CalibrateArgumentSet& set) {
   all_cmd->add_option("--scenes", all.scenes, "folder of the device scenes")->capture_default_str();
   all_cmd->add_option("--scale", all.scale, "replicates x this (at least 2 per value)")->capture_default_str();
   all_cmd->add_option("--jobs", all.jobs, "runs at a time (0: all cores)")->capture_default_str();
-  all_cmd->add_option("--out", all.out, "folder of the table, the plot and each device's report")->capture_default_str();
+  all_cmd->add_option("--out", all.out, "folder of the table, the plot and each device's report")
+      ->capture_default_str();
   return calibrate;
 }
 
@@ -95,7 +102,7 @@ namespace {
 SweepRunOptions progress_options() {
   SweepRunOptions options;
   options.stop = &g_stop_signal;
-  spread_over_ranks(options);   // under mpirun: this rank's share of the runs (app/mpi_ranks.h)
+  spread_over_ranks(options);  // under mpirun: this rank's share of the runs (app/mpi_ranks.h)
   options.on_end = [](const SweepJob& job, const JobResult& r, std::size_t ended, std::size_t all) {
     std::cout << "[" << ended << "/" << all << "] " << job.value << " seed " << job.seed << ": " << to_string(r.status)
               << " in " << r.wall_seconds << " s" << std::endl;
@@ -114,9 +121,9 @@ void set_sweep(SweepSpec& sweep, const Arguments& args, const std::string& devic
   sweep.first_seed = args.first_seed;
   sweep.extra_overrides = args.overrides;
   sweep.jobs = args.jobs;
-  sweep.out_dir = !args.out.empty() ? args.out
-                                    : "out/" + std::filesystem::path(args.scene).stem().string() + "_" + device +
-                                          "_calibration";
+  sweep.out_dir = !args.out.empty()
+                      ? args.out
+                      : "out/" + std::filesystem::path(args.scene).stem().string() + "_" + device + "_calibration";
 }
 
 // Every input error before a run starts: SceneError names the file and key, invalid_argument the input.

@@ -22,7 +22,8 @@ CLI::App* add_diagnose_subcommand(CLI::App& app, DiagnoseArguments& args) {
   std::string names;
   for (const LibraryEffect& e : effect_library()) names += (names.empty() ? "" : ", ") + e.name;
   CLI::App* d = app.add_subcommand(
-      "diagnose", "where a simulation departs from bench measurements, which unmodelled effect explains it, by how much");
+      "diagnose",
+      "where a simulation departs from bench measurements, which unmodelled effect explains it, by how much");
   d->add_option("--measured", args.measured, "measurements file (YAML; docs/diagnosis.md)")->required();
   d->add_option("--scene", args.scene, "the device scene simulated")->required();
   d->add_option("--effects", args.effects, "candidate effects, comma-separated (default all: " + names + ")")
@@ -32,7 +33,8 @@ CLI::App* add_diagnose_subcommand(CLI::App& app, DiagnoseArguments& args) {
   d->add_option("--first-seed", args.first_seed, "simulation.seed of the first replicate")->capture_default_str();
   d->add_option("--set", args.overrides, "override a scene value in every run, e.g. simulation.duration=6");
   d->add_option("--jobs", args.jobs, "runs at a time (0: all cores)")->capture_default_str();
-  d->add_option("--naming-threshold", args.naming_threshold, "QAIC lead needed to name an effect")->capture_default_str();
+  d->add_option("--naming-threshold", args.naming_threshold, "QAIC lead needed to name an effect")
+      ->capture_default_str();
   d->add_option("--hold-out", args.hold_out,
                 "a condition left out of the joint magnitude fit, to check that the best effect shrinks its gap");
   d->add_option("--out", args.out, "folder (default out/<scene name>_diagnosis/)");
@@ -81,7 +83,8 @@ int diagnose_command(const DiagnoseArguments& args) {
   spec.ranking.naming_threshold = args.naming_threshold;
   spec.hold_out = args.hold_out;
   spec.restart = args.restart;
-  spec.out_dir = !args.out.empty() ? args.out : "out/" + std::filesystem::path(args.scene).stem().string() + "_diagnosis";
+  spec.out_dir =
+      !args.out.empty() ? args.out : "out/" + std::filesystem::path(args.scene).stem().string() + "_diagnosis";
   Measurements measured;
   std::vector<DiagnosisJob> plan;
   try {
@@ -95,7 +98,7 @@ int diagnose_command(const DiagnoseArguments& args) {
             << " conditions), " << effective_jobs(spec.jobs) << " at a time, into " << spec.out_dir << "/" << std::endl;
   SweepRunOptions options;
   options.stop = &g_stop_signal;
-  spread_over_ranks(options);   // under mpirun: this rank's share of the runs (app/mpi_ranks.h)
+  spread_over_ranks(options);  // under mpirun: this rank's share of the runs (app/mpi_ranks.h)
   options.on_end = [](const SweepJob& job, const JobResult& r, std::size_t ended, std::size_t all) {
     const int width = 30, filled = int(width * ended / all);
     std::printf("[%s%s] %zu/%zu  %s seed %llu: %s in %.1f s\n", std::string(std::size_t(filled), '#').c_str(),
@@ -109,11 +112,13 @@ int diagnose_command(const DiagnoseArguments& args) {
     for (const DiagnosisJob& j : plan) jobs.push_back(j.job);
     const std::vector<JobResult> results = run_jobs(spec.scene, jobs, spec.jobs, options);
     Diagnosis d = analyse_diagnosis(spec, measured, plan, results);
-    for (const JobResult& r : results) d.stopped = d.stopped || r.status == JobStatus::kInterrupted || r.status == JobStatus::kNotRun;
+    for (const JobResult& r : results)
+      d.stopped = d.stopped || r.status == JobStatus::kInterrupted || r.status == JobStatus::kNotRun;
     const std::vector<std::string> reports = write_diagnosis_report(spec, measured, d);
     for (const std::string& path : reports) std::cout << "report " << path << "\n";
     try {
-      for (const std::string& png : plot_diagnosis_profiles(reports.back(), spec.out_dir)) std::cout << "plot " << png << "\n";
+      for (const std::string& png : plot_diagnosis_profiles(reports.back(), spec.out_dir))
+        std::cout << "plot " << png << "\n";
     } catch (const std::exception& e) {
       std::cerr << "warning: no plots: " << e.what() << "\n";
     }

@@ -11,7 +11,7 @@ namespace spudsim {
 int generate_models_command(const std::string& folder) {
   try {
     write_device_models(folder + "/device");
-    write_potato_models(folder + "/potatoes", 10);   // resolution 10: the committed files
+    write_potato_models(folder + "/potatoes", 10);  // resolution 10: the committed files
     std::cout << "wrote " << folder << "/device/*.obj and " << folder << "/potatoes/*.obj\n";
     return 0;
   } catch (const std::exception& e) {

@@ -26,9 +26,12 @@ int main(int argc, char** argv) {
   CLI::App* verify = app.add_subcommand("verify", "run the built-in verification cases");
 
   spudsim::SweepArguments sweep_args;
-  CLI::App* sweep = app.add_subcommand("sweep", "run a scene for each value of one parameter and several seeds, in parallel");
+  CLI::App* sweep =
+      app.add_subcommand("sweep", "run a scene for each value of one parameter and several seeds, in parallel");
   sweep->add_option("scene", sweep_args.scene, "scene file (YAML)")->required();
-  sweep->add_option("--param", sweep_args.parameter, "the --set key path to sweep, e.g. interactions[0].rolling_friction")
+  sweep
+      ->add_option("--param", sweep_args.parameter,
+                   "the --set key path to sweep, e.g. interactions[0].rolling_friction")
       ->required();
   sweep->add_option("--values", sweep_args.values, "its values, comma-separated, e.g. 0.01,0.06,0.12")
       ->required()
@@ -43,8 +46,9 @@ int main(int argc, char** argv) {
   sweep->add_option("--jobs", sweep_args.jobs, "runs at a time (0: all cores)")->capture_default_str();
   sweep->add_option("--out", sweep_args.out, "sweep folder (default out/<scene name>_<parameter>_sweep/)");
   sweep->add_option("--restart", sweep_args.restart, spudsim::kRestartHelp);
-  sweep->add_option("--anova-start", sweep_args.anova_start,
-                    "s: the ANOVA (anova.md) leaves out activity samples before this time")
+  sweep
+      ->add_option("--anova-start", sweep_args.anova_start,
+                   "s: the ANOVA (anova.md) leaves out activity samples before this time")
       ->capture_default_str();
 
   spudsim::ExportArguments export_args;
@@ -57,7 +61,8 @@ int main(int argc, char** argv) {
   generate->add_option("--out", models_out, "folder: device/ and potatoes/ are written inside")->capture_default_str();
 
   spudsim::ZoneArguments zone_args;
-  CLI::App* zone = app.add_subcommand("zone", "count and average the potatoes in a box, frame by frame, from saved states");
+  CLI::App* zone =
+      app.add_subcommand("zone", "count and average the potatoes in a box, frame by frame, from saved states");
   zone->add_option("results", zone_args.results, "results.h5 of any run")->required();
   zone->add_option("--lo", zone_args.lo, "box corner x,y,z (m)")->required()->delimiter(',');
   zone->add_option("--hi", zone_args.hi, "box corner x,y,z (m)")->required()->delimiter(',');
@@ -105,7 +110,7 @@ int main(int argc, char** argv) {
   };
   try {
     return ranks.finish(dispatch());
-  } catch (const spudsim::RankShareSent&) {   // a rank > 0 sent its share of the runs to rank 0
+  } catch (const spudsim::RankShareSent&) {  // a rank > 0 sent its share of the runs to rank 0
     return ranks.finish(0);
   }
 }

@@ -14,7 +14,7 @@
 #include <vector>
 
 #ifdef SPUDSIM_HAVE_MPI
-#define OMPI_SKIP_MPICXX 1   // the C API only: the deprecated C++ bindings need libmpi_cxx
+#define OMPI_SKIP_MPICXX 1  // the C API only: the deprecated C++ bindings need libmpi_cxx
 #define MPICH_SKIP_MPICXX 1
 #include <mpi.h>
 #endif
@@ -41,7 +41,7 @@ int env_int(const char* name) {
 
 #ifdef SPUDSIM_HAVE_MPI
 constexpr int kSizeTag = 1, kChunkTag = 2;
-constexpr std::size_t kChunk = std::size_t(1) << 30;   // MPI counts are int: send a bundle in 1 GiB pieces
+constexpr std::size_t kChunk = std::size_t(1) << 30;  // MPI counts are int: send a bundle in 1 GiB pieces
 
 void send_bytes(const std::string& bytes, int to) {
   const std::uint64_t n = bytes.size();
@@ -84,8 +84,12 @@ void for_each_waiting(int tag, Take take) {
 class Dispatcher {
  public:
   Dispatcher(const std::vector<SweepJob>& plan, int size, const SweepRunOptions& options)
-      : plan_(plan), options_(options), results_(plan.size()), owner_(plan.size(), -1),
-        sent_(std::size_t(size), -1), received_(std::size_t(size), 0) {}
+      : plan_(plan),
+        options_(options),
+        results_(plan.size()),
+        owner_(plan.size(), -1),
+        sent_(std::size_t(size), -1),
+        received_(std::size_t(size), 0) {}
 
   bool take(std::size_t& job, int rank) {
     if (next_ == plan_.size() || (options_.stop != nullptr && *options_.stop != 0)) return false;
@@ -141,8 +145,8 @@ class Dispatcher {
   const std::vector<SweepJob>& plan_;
   const SweepRunOptions& options_;
   std::vector<JobResult> results_;
-  std::vector<int> owner_;                 // the rank each job was given to, -1 before
-  std::vector<long long> sent_, received_;   // per worker: bundles it says it sent (-1: not done), arrived
+  std::vector<int> owner_;                  // the rank each job was given to, -1 before
+  std::vector<long long> sent_, received_;  // per worker: bundles it says it sent (-1: not done), arrived
   std::size_t next_ = 0, ended_ = 0;
 };
 
@@ -167,7 +171,7 @@ std::vector<JobResult> run_rank_zero(int size, const std::string& scene, const s
   };
   try {
     execute_jobs(scene, plan, jobs, here);
-  } catch (const std::runtime_error& e) {   // cannot start any child here: the workers run the plan
+  } catch (const std::runtime_error& e) {  // cannot start any child here: the workers run the plan
     std::cerr << "rank 0: " << e.what() << "; the other ranks run every job" << std::endl;
   }
   if (failure) std::rethrow_exception(failure);
@@ -198,7 +202,7 @@ std::vector<JobResult> run_rank_zero(int size, const std::string& scene, const s
     std::string bytes;
     try {
       bytes = pack_job(index, result, local[index].out_dir);
-    } catch (const std::exception& e) {   // an unreadable file: the job is sent as failed, without files
+    } catch (const std::exception& e) {  // an unreadable file: the job is sent as failed, without files
       JobResult failed = result;
       failed.status = JobStatus::kFailed;
       failed.error = "rank " + std::to_string(rank) + ": " + e.what();
@@ -210,7 +214,7 @@ std::vector<JobResult> run_rank_zero(int size, const std::string& scene, const s
     fs::remove_all(local[index].out_dir, ec);
   };
   SweepRunOptions here = options;
-  here.on_start = nullptr;   // rank 0 shows the progress of the whole plan
+  here.on_start = nullptr;  // rank 0 shows the progress of the whole plan
   here.next_job = [](std::size_t& job) {
     const long long request = 0;
     long long answer = kNoJob;
@@ -225,7 +229,7 @@ std::vector<JobResult> run_rank_zero(int size, const std::string& scene, const s
   };
   try {
     execute_jobs(scene, local, jobs, here);
-  } catch (const std::runtime_error& e) {   // cannot start any child: every job it is given fails, and says why
+  } catch (const std::runtime_error& e) {  // cannot start any child: every job it is given fails, and says why
     std::size_t job = 0;
     while (here.next_job(job))
       send(job, JobResult{JobStatus::kFailed, -1, 0, 0.0, "rank " + std::to_string(rank) + ": " + e.what()});
@@ -251,7 +255,7 @@ std::vector<JobResult> run_share(int rank, int size, const std::string& scene, c
 
 int launcher_ranks() {
   if (std::getenv(kChildMarker) != nullptr) return 1;
-  const int n = std::max(env_int("OMPI_COMM_WORLD_SIZE"), env_int("PMI_SIZE"));   // Open MPI; MPICH, Slurm
+  const int n = std::max(env_int("OMPI_COMM_WORLD_SIZE"), env_int("PMI_SIZE"));  // Open MPI; MPICH, Slurm
   return std::max(n, 1);
 }
 

@@ -35,7 +35,7 @@ void ProgressReporter::update(double time, double duration, std::uint64_t step, 
     start_step_ = step;
   }
   const double fraction = total_steps > 0 ? double(step) / double(total_steps) : 1.0;
-  const double elapsed = std::chrono::duration<double>(now - start_).count();   // s
+  const double elapsed = std::chrono::duration<double>(now - start_).count();      // s
   const double rate = elapsed > 0.0 ? double(step - start_step_) / elapsed : 0.0;  // steps/s
   const double left = rate > 0.0 ? double(total_steps - step) / rate : -1.0;       // s
   char line[160];
@@ -61,7 +61,7 @@ void ProgressReporter::update(double time, double duration, std::uint64_t step, 
 void ProgressReporter::message(const std::string& line) {
   if (mode_ == Mode::kBar && drawn_) out_ << "\r\033[K";
   out_ << line << "\n" << std::flush;
-  drawn_ = false;   // redraw at the next update, whatever the time since the last draw
+  drawn_ = false;  // redraw at the next update, whatever the time since the last draw
 }
 
 void ProgressReporter::finish() {

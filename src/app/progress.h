@@ -2,9 +2,9 @@
 // Progress of a run on stderr: a bar redrawn at most 5 times a second on a terminal, or, when stderr is
 // not a terminal (a log file, CI) or with --quiet, one line at every further 10 % of the run.
 #include <chrono>
-#include <string>
 #include <cstdint>
 #include <ostream>
+#include <string>
 
 namespace spudsim {
 
@@ -29,7 +29,7 @@ class ProgressReporter {
   Clock::time_point start_{};
   std::uint64_t start_step_ = 0;
   Clock::time_point last_draw_{};
-  int next_decile_ = 1;   // kLines: the next 10 % mark to print
+  int next_decile_ = 1;  // kLines: the next 10 % mark to print
   bool drawn_ = false;
 };
 

@@ -12,52 +12,61 @@
 
 #include "app/commands.h"
 #include "app/progress.h"
-#include "render/frames/frame_selection.h"
-#include "render/render_error.h"
-#include "render/frames/render_job.h"
 #include "app/scene_preview.h"
+#include "render/frames/frame_selection.h"
+#include "render/frames/render_job.h"
 #include "render/frames/stream_display.h"
+#include "render/render_error.h"
 #include "render/video/video_job.h"
 
 namespace spudsim {
 
 CLI::App* add_render_subcommand(CLI::App& app, RenderArguments& args) {
-  CLI::App* render = app.add_subcommand("render", "draw PNG frames, a stream display, an MP4 or a scene preview off-screen");
+  CLI::App* render =
+      app.add_subcommand("render", "draw PNG frames, a stream display, an MP4 or a scene preview off-screen");
   CLI::Option* results = render->add_option("results", args.results, "results.h5 of any run (read only)");
   render->add_option("--out", args.out, "folder for frame_tSS.SSSs.png, stream_t...s.png or preview.png (created)");
-  CLI::Option* times = render->add_option("--times", args.times, "times to draw (s), e.g. 1,3,6; default every frame")
-                           ->delimiter(',');
+  CLI::Option* times =
+      render->add_option("--times", args.times, "times to draw (s), e.g. 1,3,6; default every frame")->delimiter(',');
   CLI::Option* preset =
-      render->add_option("--preset", args.preset, "fig9: the paper's Fig 9 times, 1, 3, 6, 9, 12 and 15 s")->excludes(times);
+      render->add_option("--preset", args.preset, "fig9: the paper's Fig 9 times, 1, 3, 6, 9, 12 and 15 s")
+          ->excludes(times);
   CLI::Option* view =
       render->add_option("--view", args.view, "main (the chain's x-z plane face on), side (along x) or left (oblique)")
           ->capture_default_str();
-  render->add_option("--camera", args.camera, "free camera \"eye=x,y,z;target=x,y,z[;up=x,y,z][;fov=deg|;ortho=height]\" (m)")
+  render
+      ->add_option("--camera", args.camera,
+                   "free camera \"eye=x,y,z;target=x,y,z[;up=x,y,z][;fov=deg|;ortho=height]\" (m)")
       ->excludes(view);
   render->add_flag("--ortho", args.orthographic, "orthographic projection for the --view presets");
-  render->add_option("--color", args.colour, "colour the potatoes by speed, shape (template) or id")->capture_default_str();
+  render->add_option("--color", args.colour, "colour the potatoes by speed, shape (template) or id")
+      ->capture_default_str();
   render->add_option("--speed-range", args.speed_range, "speed map ends lo,hi (m/s): blue at lo, red at hi")
       ->delimiter(',')
       ->expected(2)
       ->capture_default_str();
-  render->add_option("--part-opacity", args.part_opacity, "parts from 0 (edges only) to 1 (opaque)")->capture_default_str();
+  render->add_option("--part-opacity", args.part_opacity, "parts from 0 (edges only) to 1 (opaque)")
+      ->capture_default_str();
   render->add_option("--size", args.size, "image size WIDTHxHEIGHT (pixels)")->capture_default_str();
-  render->add_option("--potatoes", args.potatoes,
-                     "spheres (each potato as its template's spheres) or mesh (as its surface, from the run's scene)")
+  render
+      ->add_option("--potatoes", args.potatoes,
+                   "spheres (each potato as its template's spheres) or mesh (as its surface, from the run's scene)")
       ->capture_default_str();
 
-  CLI::Option* stream = render->add_option("--stream", args.stream,
-                                           "stream display of the window T0,T1 (s): every potato's path, coloured by speed")
-                            ->delimiter(',')
-                            ->expected(2)
-                            ->excludes(times)
-                            ->excludes(preset);
+  CLI::Option* stream =
+      render
+          ->add_option("--stream", args.stream,
+                       "stream display of the window T0,T1 (s): every potato's path, coloured by speed")
+          ->delimiter(',')
+          ->expected(2)
+          ->excludes(times)
+          ->excludes(preset);
   render->add_option("--stream-zone", args.stream_zone, "with --stream: only potatoes in the box x,y,z,x,y,z (m) at T0")
       ->delimiter(',')
       ->expected(6)
       ->needs(stream);
-  CLI::Option* video = render->add_option("--video", args.video, "write an MP4 (H.264) of the frames through ffmpeg")
-                           ->excludes(stream);
+  CLI::Option* video =
+      render->add_option("--video", args.video, "write an MP4 (H.264) of the frames through ffmpeg")->excludes(stream);
   render->add_option("--fps", args.fps, "with --video: frames per second")->capture_default_str()->needs(video);
   render->add_option("--step", args.step, "with --video: every N-th saved frame (without --times)")
       ->capture_default_str()
@@ -95,7 +104,8 @@ RenderRequest request_of(const RenderArguments& args) {
   parse_size(args.size, r.width, r.height);
   if (args.preview.empty() && r.results.empty())
     throw RenderError("spudsim render: give a results file (or --preview SCENE.yaml)");
-  if (args.video.empty() && r.out_dir.empty()) throw RenderError("spudsim render: --out DIR is required (except with --video)");
+  if (args.video.empty() && r.out_dir.empty())
+    throw RenderError("spudsim render: --out DIR is required (except with --video)");
   return r;
 }
 
@@ -124,7 +134,7 @@ int video_command(const RenderArguments& args, const RenderRequest& r) {
   const VideoResult out = render_video(
       r, v,
       [&](std::size_t done, std::size_t total, double time, double end) { progress.update(time, end, done, total); },
-      [](const std::string& line) { std::cerr << line << "\n"; });   // before the bar starts: scene_extras' warnings
+      [](const std::string& line) { std::cerr << line << "\n"; });  // before the bar starts: scene_extras' warnings
   progress.finish();
   std::cout << out.frames << " frames at " << v.fps << " frames/s -> " << out.path << " (" << out.seconds << " s, "
             << out.render_seconds << " s drawing)\n";

@@ -6,8 +6,8 @@
 #include "app/progress.h"
 #include "app/run_report.h"
 #include "app/stop_signal.h"
-#include "run/runner.h"
 #include "io/scene_error.h"
+#include "run/runner.h"
 
 namespace spudsim {
 

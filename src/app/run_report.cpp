@@ -9,9 +9,7 @@ namespace spudsim {
 
 namespace {
 
-std::string count(std::size_t n, const char* noun) {
-  return std::to_string(n) + " " + noun + (n == 1 ? "" : "s");
-}
+std::string count(std::size_t n, const char* noun) { return std::to_string(n) + " " + noun + (n == 1 ? "" : "s"); }
 
 std::string vec(const Vec3& v) {
   char s[96];
@@ -70,8 +68,8 @@ void print_scene_report(std::ostream& out, const Scene& scene) {
       hi = hi.cwiseMax(w);
     }
     out << "part '" << r.part << "' (" << r.source << "): " << r.vertices << " vertices, " << r.triangles
-        << " triangles, bounding box " << vec(r.lo) << " .. " << vec(r.hi) << " m; at t = 0 in the world "
-        << vec(lo) << " .. " << vec(hi) << " m\n";
+        << " triangles, bounding box " << vec(r.lo) << " .. " << vec(r.hi) << " m; at t = 0 in the world " << vec(lo)
+        << " .. " << vec(hi) << " m\n";
   }
 
   // Templates filled from a mesh or shape: how far the spheres are from the solid they stand for.

@@ -5,10 +5,10 @@
 #include <sstream>
 
 #include "io/scene.h"
-#include "run/simulation.h"
 #include "render/frames/png_writer.h"
-#include "render/render_error.h"
 #include "render/frames/world_snapshot.h"
+#include "render/render_error.h"
+#include "run/simulation.h"
 
 namespace spudsim {
 
@@ -28,10 +28,13 @@ std::vector<ZoneBox> sensor_zones(const SensorSpec& spec) {
 
 std::vector<Polyline> box_edges(const Eigen::AlignedBox3d& box, const Rgb& colour) {
   const Vec3 a = box.min(), b = box.max();
-  const auto corner = [&](bool x, bool y, bool z) { return Vec3(x ? b.x() : a.x(), y ? b.y() : a.y(), z ? b.z() : a.z()); };
+  const auto corner = [&](bool x, bool y, bool z) {
+    return Vec3(x ? b.x() : a.x(), y ? b.y() : a.y(), z ? b.z() : a.z());
+  };
   std::vector<Polyline> out;
   for (const bool top : {false, true})
-    out.push_back({{corner(0, 0, top), corner(1, 0, top), corner(1, 1, top), corner(0, 1, top), corner(0, 0, top)}, {}});
+    out.push_back(
+        {{corner(0, 0, top), corner(1, 0, top), corner(1, 1, top), corner(0, 1, top), corner(0, 0, top)}, {}});
   for (const bool x : {false, true})
     for (const bool y : {false, true}) out.push_back({{corner(x, y, false), corner(x, y, true)}, {}});
   for (Polyline& l : out) l.colours.assign(l.points.size(), colour);
@@ -44,7 +47,7 @@ PreviewResult render_preview(const std::string& scene_path, const RenderRequest&
                              const std::function<void(const std::string&)>& on_message) {
   const auto start = std::chrono::steady_clock::now();
   RenderRequest look = request;
-  look.colour = "shape";   // at t = 0 nearly everything is at rest: the templates tell more than speeds
+  look.colour = "shape";  // at t = 0 nearly everything is at rest: the templates tell more than speeds
   RenderStyle style = request_style(look);
   parse_view(request.view);
   const PotatoLook potatoes = parse_potato_look(request.potatoes);
@@ -61,7 +64,7 @@ PreviewResult render_preview(const std::string& scene_path, const RenderRequest&
       throw named(e);
     }
   }();
-  const Simulation sim = [&] {   // refers to `scene`, which outlives it
+  const Simulation sim = [&] {  // refers to `scene`, which outlives it
     try {
       return Simulation::from_scene(scene);
     } catch (const std::exception& e) {
@@ -69,15 +72,14 @@ PreviewResult render_preview(const std::string& scene_path, const RenderRequest&
     }
   }();
 
-  const SceneExtras extras = scene_extras(scene, world_geometry(sim.world().model()),
-                                          potatoes, on_message);
+  const SceneExtras extras = scene_extras(scene, world_geometry(sim.world().model()), potatoes, on_message);
   const ResultsGeometry& geometry = extras.geometry;
   const FrameState frame = world_frame(sim.world());
   PreviewResult out;
   out.parts = geometry.parts.size();
   out.clumps = frame.position.size();
   if (sim.sensors() != nullptr) out.zones = sensor_zones(sim.sensors()->spec());
-  std::vector<Polyline> lines = extras.chain_at(frame.time, style.draw);   // first: the zones' wires are drawn over it
+  std::vector<Polyline> lines = extras.chain_at(frame.time, style.draw);  // first: the zones' wires are drawn over it
   Eigen::AlignedBox3d bounds = frame_bounds(geometry, frame);
   for (const ZoneBox& z : out.zones) {
     const std::vector<Polyline> edges = box_edges(z.box, z.colour);
@@ -94,8 +96,8 @@ PreviewResult render_preview(const std::string& scene_path, const RenderRequest&
   write_png(out.path, renderer.render(frame, camera, bounds, style, lines));
   std::ostringstream m;
   m << "preview of " << scene_path << ": " << out.parts << " parts, " << out.clumps << " clumps, " << out.zones.size()
-    << " zones -> " << out.path << " (" << std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()
-    << " s)";
+    << " zones -> " << out.path << " ("
+    << std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() << " s)";
   on_message(m.str());
   return out;
 }

@@ -16,8 +16,8 @@
 namespace spudsim {
 
 struct ZoneBox {
-  std::string name;            // legend text
-  Eigen::AlignedBox3d box;     // m, world
+  std::string name;         // legend text
+  Eigen::AlignedBox3d box;  // m, world
   Rgb colour;
 };
 
@@ -31,9 +31,9 @@ std::vector<Polyline> box_edges(const Eigen::AlignedBox3d& box, const Rgb& colou
 const char* preview_file_name();
 
 struct PreviewResult {
-  std::string path;             // the PNG written
+  std::string path;  // the PNG written
   std::size_t parts = 0, clumps = 0;
-  std::vector<ZoneBox> zones;   // drawn (none without a `device:` section)
+  std::vector<ZoneBox> zones;  // drawn (none without a `device:` section)
 };
 
 // Loads `scene` (SceneError, FillError and the World's checks come back as RenderError naming the file),

@@ -70,9 +70,8 @@ int sweep_command(const SweepArguments& args) {
   spec.jobs = args.jobs;
   spec.restart = args.restart;
   const std::string leaf = parameter_leaf(args.parameter);
-  spec.out_dir = !args.out.empty()
-                     ? args.out
-                     : "out/" + std::filesystem::path(args.scene).stem().string() + "_" + leaf + "_sweep";
+  spec.out_dir =
+      !args.out.empty() ? args.out : "out/" + std::filesystem::path(args.scene).stem().string() + "_" + leaf + "_sweep";
 
   // Everything that can be wrong with the input is found here, before a single run starts.
   if (!std::isfinite(args.anova_start)) {
@@ -87,7 +86,7 @@ int sweep_command(const SweepArguments& args) {
   } catch (const std::invalid_argument& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 2;
-  } catch (const std::runtime_error& e) {   // CheckpointError: the --restart file
+  } catch (const std::runtime_error& e) {  // CheckpointError: the --restart file
     std::cerr << "error: " << e.what() << "\n";
     return 2;
   }
@@ -100,7 +99,7 @@ int sweep_command(const SweepArguments& args) {
 
   SweepRunOptions options;
   options.stop = &g_stop_signal;
-  spread_over_ranks(options);   // under mpirun: this rank's share of the runs (app/mpi_ranks.h)
+  spread_over_ranks(options);  // under mpirun: this rank's share of the runs (app/mpi_ranks.h)
   options.on_end = [&](const SweepJob& job, const JobResult& r, std::size_t ended, std::size_t all) {
     std::cout << "[" << ended << "/" << all << "] " << job_name(leaf, job) << ": " << outcome_text(r, job.log_path)
               << std::endl;

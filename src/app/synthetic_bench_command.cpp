@@ -16,8 +16,8 @@
 namespace spudsim {
 
 CLI::App* add_synthetic_bench_subcommand(CLI::App& app, SyntheticBenchArguments& args) {
-  CLI::App* s = app.add_subcommand("synthetic-bench",
-                                   "bench measurements simulated with a withheld effect, as a file for spudsim diagnose");
+  CLI::App* s = app.add_subcommand(
+      "synthetic-bench", "bench measurements simulated with a withheld effect, as a file for spudsim diagnose");
   s->add_option("--scene", args.scene, "the device scene")->required();
   s->add_option("--out", args.out, "the measurements file to write (YAML)")->required();
   s->add_option("--conditions", args.conditions, "NAME=CHAIN_SPEED (m/s), comma-separated")->delimiter(',')->required();
@@ -67,14 +67,15 @@ int synthetic_bench_command(const SyntheticBenchArguments& args) {
   }
   try {
     const std::size_t runs = plan_synthetic_bench(spec).size();
-    std::cout << "synthetic-bench: " << runs << " runs of " << spec.scene << " into " << spec.out_dir << "/" << std::endl;
+    std::cout << "synthetic-bench: " << runs << " runs of " << spec.scene << " into " << spec.out_dir << "/"
+              << std::endl;
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 2;
   }
   SweepRunOptions options;
   options.stop = &g_stop_signal;
-  spread_over_ranks(options);   // under mpirun: this rank's share of the runs (app/mpi_ranks.h)
+  spread_over_ranks(options);  // under mpirun: this rank's share of the runs (app/mpi_ranks.h)
   options.on_end = [](const SweepJob& job, const JobResult& r, std::size_t ended, std::size_t all) {
     std::printf("[%zu/%zu] %s run %d: %s in %.1f s\n", ended, all, job.value.c_str(), job.replicate + 1,
                 to_string(r.status), r.wall_seconds);
@@ -85,7 +86,8 @@ int synthetic_bench_command(const SyntheticBenchArguments& args) {
     const Measurements m = generate_synthetic_bench(spec, options);
     // The file says how it was made only in a comment the reader ignores; keep it out of a blind check.
     const std::string note = "Synthetic bench data from spudsim synthetic-bench (scene " + spec.scene + ", " +
-                             std::to_string(spec.runs) + " runs per condition). The effect and seed are not recorded here.";
+                             std::to_string(spec.runs) +
+                             " runs per condition). The effect and seed are not recorded here.";
     std::ofstream out(args.out);
     out << measurements_yaml(m, spec.stage_counts, note);
     if (!out) throw std::runtime_error(args.out + ": cannot write");

@@ -16,7 +16,7 @@ int verify_command() {
   return run_verification(std::cout);
 #else
   std::cout << "verification cases not built in\n";
-  return 1;   // nothing was verified: do not let a script read this as a pass
+  return 1;  // nothing was verified: do not let a script read this as a pass
 #endif
 }
 

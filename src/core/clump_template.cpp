@@ -31,7 +31,7 @@ MassProperties disjoint_spheres(const std::vector<Sphere>& spheres) {
   mp.centre_of_mass /= mp.volume;
   for (const Sphere& s : spheres) {
     const double v = 4.0 / 3.0 * M_PI * std::pow(s.radius, 3);
-    const Mat3 own = (0.4 * v * s.radius * s.radius) * Mat3::Identity();   // solid sphere: 2/5 m r^2
+    const Mat3 own = (0.4 * v * s.radius * s.radius) * Mat3::Identity();             // solid sphere: 2/5 m r^2
     mp.inertia_per_density += own + point_inertia(s.centre - mp.centre_of_mass, v);  // parallel axes
   }
   return mp;
@@ -55,14 +55,17 @@ MassProperties voxel_union(const std::vector<Sphere>& spheres, const MassPropert
 
   double volume = 0.0;
   Vec3 first = Vec3::Zero();
-  Mat3 second = Mat3::Zero();   // integral of r r^T about `mid`
+  Mat3 second = Mat3::Zero();  // integral of r r^T about `mid`
   for (int i = 0; i < cells.x(); ++i) {
     for (int j = 0; j < cells.y(); ++j) {
       for (int k = 0; k < cells.z(); ++k) {
         const Vec3 p = start + h * Vec3(i, j, k);
         bool inside = false;
         for (const Sphere& s : spheres)
-          if ((p - s.centre).squaredNorm() <= s.radius * s.radius) { inside = true; break; }
+          if ((p - s.centre).squaredNorm() <= s.radius * s.radius) {
+            inside = true;
+            break;
+          }
         if (!inside) continue;
         const Vec3 r = p - mid;
         volume += cell_volume;
@@ -92,17 +95,15 @@ ClumpTemplate make_clump_template(const std::string& name, const std::vector<Sph
     throw std::invalid_argument("clump template '" + name + "': needs at least one sphere");
   for (std::size_t i = 0; i < spheres_in_input_frame.size(); ++i)
     if (!(spheres_in_input_frame[i].radius > 0.0))
-      throw std::invalid_argument("clump template '" + name + "': sphere " + std::to_string(i) +
-                                  " has radius " + std::to_string(spheres_in_input_frame[i].radius) +
-                                  ", expected > 0");
-  if (!(density > 0.0))
-    throw std::invalid_argument("clump template '" + name + "': density must be > 0");
+      throw std::invalid_argument("clump template '" + name + "': sphere " + std::to_string(i) + " has radius " +
+                                  std::to_string(spheres_in_input_frame[i].radius) + ", expected > 0");
+  if (!(density > 0.0)) throw std::invalid_argument("clump template '" + name + "': density must be > 0");
   if (options.cells_per_min_radius < 2)
     throw std::invalid_argument("clump template '" + name + "': cells_per_min_radius must be >= 2");
 
   const MassProperties mp = union_mass_properties(spheres_in_input_frame, options);
   Eigen::SelfAdjointEigenSolver<Mat3> eig(mp.inertia_per_density);
-  Mat3 axes = eig.eigenvectors();                       // columns: principal axes in the input frame
+  Mat3 axes = eig.eigenvectors();                          // columns: principal axes in the input frame
   if (axes.determinant() < 0) axes.col(2) = -axes.col(2);  // keep it a rotation
 
   ClumpTemplate t;

@@ -15,19 +15,20 @@ struct Sphere {
 
 struct ClumpTemplate {
   std::string name;
-  int material = 0;                 // index into the MaterialTable
-  std::vector<Sphere> spheres;      // centres in the body frame: origin at the centre of mass, axes principal
-  double mass = 0.0;                // kg
-  double volume = 0.0;              // m^3, of the union of the spheres
+  int material = 0;                       // index into the MaterialTable
+  std::vector<Sphere> spheres;            // centres in the body frame: origin at the centre of mass, axes principal
+  double mass = 0.0;                      // kg
+  double volume = 0.0;                    // m^3, of the union of the spheres
   Vec3 principal_inertia = Vec3::Zero();  // kg m^2, diagonal of the inertia tensor in the body frame
-  double bounding_radius = 0.0;     // m, max over spheres of |centre| + radius
+  double bounding_radius = 0.0;           // m, max over spheres of |centre| + radius
   // The frame the spheres were given in, relative to the body frame: input_point = input_from_body * body
   // point. Lets a user place a clump by the frame they described it in.
   Pose input_from_body;
 
   // The pose of the body (centre of mass, principal axes) when the input frame is placed at `input`.
   Pose body_pose(const Pose& input) const {
-    return Pose{input.to_world(input_from_body.position), (input.orientation * input_from_body.orientation).normalized()};
+    return Pose{input.to_world(input_from_body.position),
+                (input.orientation * input_from_body.orientation).normalized()};
   }
 };
 
@@ -46,8 +47,8 @@ ClumpTemplate make_clump_template(const std::string& name, const std::vector<Sph
 
 // Mass properties of a union of spheres in the given frame (not moved to principal axes).
 struct MassProperties {
-  double volume = 0.0;                 // m^3
-  Vec3 centre_of_mass = Vec3::Zero();  // m
+  double volume = 0.0;                      // m^3
+  Vec3 centre_of_mass = Vec3::Zero();       // m
   Mat3 inertia_per_density = Mat3::Zero();  // m^5, about the centre of mass; multiply by density
 };
 MassProperties union_mass_properties(const std::vector<Sphere>& spheres, const MassPropertiesOptions& options);

@@ -23,9 +23,9 @@ struct PartShape {
   std::unique_ptr<btTriangleMesh> mesh;
   std::unique_ptr<btBvhTriangleMeshShape> shape;
   std::unique_ptr<btCollisionObject> object;
-  std::vector<std::array<Vec3, 3>> triangles;   // the mesh's triangles in the part's frame, by index
-  Vec3 local_lo, local_hi;   // AABB of the mesh in the part's frame
-  double reach = 0.0;        // largest distance of a vertex from the part's frame origin
+  std::vector<std::array<Vec3, 3>> triangles;  // the mesh's triangles in the part's frame, by index
+  Vec3 local_lo, local_hi;                     // AABB of the mesh in the part's frame
+  double reach = 0.0;                          // largest distance of a vertex from the part's frame origin
 };
 
 // A candidate contact between one sphere and one triangle of a part, in the part's frame.
@@ -48,9 +48,9 @@ void add_if_touching(const Vec3& centre, double radius, const Vec3& a, const Vec
   const double dist = std::sqrt(dist2);
   Vec3 normal;
   if (dist > 1e-12 * radius) {
-    normal = d / dist;            // two-sided: push the centre away from whichever side it is on
+    normal = d / dist;  // two-sided: push the centre away from whichever side it is on
   } else {
-    normal = (b - a).cross(c - a).normalized();   // centre on the surface: fall back to the face normal
+    normal = (b - a).cross(c - a).normalized();  // centre on the surface: fall back to the face normal
   }
   out.push_back(TriangleCandidate{cp.point, normal, dist, triangle, {a, b, c}});
 }
@@ -104,8 +104,8 @@ struct CollisionDetection::Bullet {
   btCollisionDispatcher dispatcher{&configuration};
   btDbvtBroadphase broadphase;
   btCollisionWorld world{&dispatcher, &broadphase, &configuration};
-  std::map<int, std::unique_ptr<btCompoundShape>> template_shapes;   // one compound of spheres per template
-  std::vector<std::unique_ptr<btSphereShape>> sphere_shapes;         // the compounds' children
+  std::map<int, std::unique_ptr<btCompoundShape>> template_shapes;  // one compound of spheres per template
+  std::vector<std::unique_ptr<btSphereShape>> sphere_shapes;        // the compounds' children
   std::vector<std::unique_ptr<btCollisionObject>> clumps;
   std::vector<PartShape> parts;
   std::vector<TriangleCandidate> scratch;
@@ -153,7 +153,7 @@ void CollisionDetection::add_clump(const ClumpTemplate& shape, int template_id) 
   }
   auto object = std::make_unique<btCollisionObject>();
   object->setCollisionShape(bound.get());
-  object->setActivationState(DISABLE_DEACTIVATION);   // a DEM bed never sleeps
+  object->setActivationState(DISABLE_DEACTIVATION);  // a DEM bed never sleeps
   object->setUserIndex(int(bullet_->clumps.size()));
   object->setUserIndex2(kKindClump);
   bullet_->world.addCollisionObject(object.get(), kClumpGroup, kClumpGroup | kPartGroup);
@@ -189,8 +189,8 @@ void CollisionDetection::add_part(const TriangleMesh& mesh) {
   p.mesh = std::make_unique<btTriangleMesh>(true, true);
   for (const auto& t : mesh.triangles) {
     p.triangles.push_back({mesh.vertices.at(t[0]), mesh.vertices.at(t[1]), mesh.vertices.at(t[2])});
-    p.mesh->addTriangle(to_bt(mesh.vertices.at(t[0])), to_bt(mesh.vertices.at(t[1])),
-                        to_bt(mesh.vertices.at(t[2])), /*removeDuplicateVertices=*/false);
+    p.mesh->addTriangle(to_bt(mesh.vertices.at(t[0])), to_bt(mesh.vertices.at(t[1])), to_bt(mesh.vertices.at(t[2])),
+                        /*removeDuplicateVertices=*/false);
   }
   p.shape = std::make_unique<btBvhTriangleMeshShape>(p.mesh.get(), /*useQuantizedAabbCompression=*/true);
   // The part's broadphase box is grown by half the skin, like the clumps' (the sum covers the skin).
@@ -261,7 +261,7 @@ void CollisionDetection::rebuild_moved_clumps(const ParticleState& particles, co
   for (std::size_t s = 0; s < spheres.size(); ++s) {
     const double d2 = (spheres.centre[s] - reference_centres_[s]).squaredNorm();
     double& m = moved_by[spheres.body[s]];
-    if (!(d2 <= m) && !std::isnan(m)) m = d2;   // a NaN stays: the clump counts as moved
+    if (!(d2 <= m) && !std::isnan(m)) m = d2;  // a NaN stays: the clump counts as moved
   }
   std::vector<int> moved;
   for (std::size_t c = 0; c < n; ++c) {
@@ -278,11 +278,13 @@ void CollisionDetection::rebuild_moved_clumps(const ParticleState& particles, co
   for (int c : moved) {
     is_moved[c] = 1;
     moved_by[c] = 0.0;
-    for (int s = spheres.first_sphere[c]; s < spheres.first_sphere[c + 1]; ++s) reference_centres_[s] = spheres.centre[s];
+    for (int s = spheres.first_sphere[c]; s < spheres.first_sphere[c + 1]; ++s)
+      reference_centres_[s] = spheres.centre[s];
   }
   near_pairs_.erase(std::remove_if(near_pairs_.begin(), near_pairs_.end(),
                                    [&](std::uint64_t key) {
-                                     return is_moved[spheres.body[key_high(key)]] || is_moved[spheres.body[key_low(key)]];
+                                     return is_moved[spheres.body[key_high(key)]] ||
+                                            is_moved[spheres.body[key_low(key)]];
                                    }),
                     near_pairs_.end());
   drop_walls_if([&](const NearWall& wall) { return is_moved[spheres.body[key_high(wall.key)]] != 0; });
@@ -314,7 +316,7 @@ void CollisionDetection::rebuild_moved_clumps(const ParticleState& particles, co
       const int other = o->getUserIndex();
       if (o->getUserIndex2() == kKindPart) {
         near_clump_part(c, other, spheres, parts[other], skin_ + part_moved_by[other]);
-      } else if (other != c && !(is_moved[other] && other < c)) {   // a moved pair once, from its lower clump
+      } else if (other != c && !(is_moved[other] && other < c)) {  // a moved pair once, from its lower clump
         near_clump_clump(c, other, particles, spheres, templates, skin_ + moved_by[other]);
       }
     }
@@ -405,8 +407,8 @@ void CollisionDetection::detect(const ParticleState& particles, const SphereArra
   if (!lists_match(spheres, parts.size())) {
     rebuild_lists(particles, spheres, templates, parts);
   } else {
-    rebuild_moved_clumps(particles, spheres, templates, parts);   // only the clumps that moved
-    refresh_moved_parts(particles, spheres, templates, parts);    // only the machine parts that moved
+    rebuild_moved_clumps(particles, spheres, templates, parts);  // only the clumps that moved
+    refresh_moved_parts(particles, spheres, templates, parts);   // only the machine parts that moved
   }
   for (const std::uint64_t key : near_pairs_) sphere_sphere(int(key_high(key)), int(key_low(key)), spheres, out);
   for (const NearWall& wall : near_walls_) sphere_part(wall, spheres, parts, out);
@@ -443,8 +445,8 @@ void CollisionDetection::near_clump_clump(int a, int b, const ParticleState& par
 // Every sphere of the clump closer than `skin` to the part's mesh, as (sphere, part) keys, each with the
 // triangles closer than `skin` (surface to surface): until the lists are rebuilt no other triangle can
 // touch the sphere, so each step tests those without walking the part's BVH.
-void CollisionDetection::near_clump_part(int clump, int part, const SphereArrays& spheres,
-                                         const PartState& part_state, double skin) {
+void CollisionDetection::near_clump_part(int clump, int part, const SphereArrays& spheres, const PartState& part_state,
+                                         double skin) {
   const PartShape& ps = bullet_->parts[part];
   auto& candidates = bullet_->scratch;
   for (int s = spheres.first_sphere[clump]; s < spheres.first_sphere[clump + 1]; ++s) {
@@ -454,10 +456,11 @@ void CollisionDetection::near_clump_part(int clump, int part, const SphereArrays
       continue;
     candidates.clear();
     TriangleCollector collector(local, reach, candidates);
-    ps.shape->processAllTriangles(&collector, to_bt(local - Vec3::Constant(reach)), to_bt(local + Vec3::Constant(reach)));
+    ps.shape->processAllTriangles(&collector, to_bt(local - Vec3::Constant(reach)),
+                                  to_bt(local + Vec3::Constant(reach)));
     if (candidates.empty()) continue;
-    near_walls_.push_back(NearWall{pair_key(s, part), std::uint32_t(wall_triangles_.size()),
-                                   std::uint32_t(candidates.size())});
+    near_walls_.push_back(
+        NearWall{pair_key(s, part), std::uint32_t(wall_triangles_.size()), std::uint32_t(candidates.size())});
     for (const TriangleCandidate& c : candidates) wall_triangles_.push_back(c.triangle);
   }
 }

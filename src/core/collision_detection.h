@@ -31,13 +31,13 @@ namespace spudsim {
 // What the collision stage did, summed since construction (LIGGGHTS prints the first as "Neighbor list
 // builds"). For benchmarks and tests: the work per step is the tests, the work per rebuild is Bullet's.
 struct CollisionCounters {
-  std::uint64_t rebuilds = 0;            // full rebuilds of the candidate lists
-  std::uint64_t partial_rebuilds = 0;    // rebuilds of only the moved clumps' lists
-  std::uint64_t clumps_rebuilt = 0;      // clumps whose lists those rebuilt
-  std::uint64_t part_refreshes = 0;      // rebuilds of only the moved parts' (sphere, part) lists
-  std::uint64_t sphere_pair_tests = 0;   // sphere pairs tested, over all steps
-  std::uint64_t wall_pair_tests = 0;     // (sphere, part) pairs tested, over all steps
-  std::uint64_t triangle_tests = 0;      // (sphere, triangle) closest-point tests, over all steps
+  std::uint64_t rebuilds = 0;           // full rebuilds of the candidate lists
+  std::uint64_t partial_rebuilds = 0;   // rebuilds of only the moved clumps' lists
+  std::uint64_t clumps_rebuilt = 0;     // clumps whose lists those rebuilt
+  std::uint64_t part_refreshes = 0;     // rebuilds of only the moved parts' (sphere, part) lists
+  std::uint64_t sphere_pair_tests = 0;  // sphere pairs tested, over all steps
+  std::uint64_t wall_pair_tests = 0;    // (sphere, part) pairs tested, over all steps
+  std::uint64_t triangle_tests = 0;     // (sphere, triangle) closest-point tests, over all steps
 };
 
 class CollisionDetection {
@@ -55,9 +55,8 @@ class CollisionDetection {
   void remove_clumps(const std::vector<bool>& keep);
 
   // Finds all contacts at the current poses. `out` is cleared and refilled, sorted by key.
-  void detect(const ParticleState& particles, const SphereArrays& spheres,
-              const std::vector<ClumpTemplate>& templates, const std::vector<PartState>& parts,
-              ContactList& out);
+  void detect(const ParticleState& particles, const SphereArrays& spheres, const std::vector<ClumpTemplate>& templates,
+              const std::vector<PartState>& parts, ContactList& out);
 
   const CollisionCounters& counters() const { return counters_; }
 
@@ -70,12 +69,12 @@ class CollisionDetection {
   // surface has.
   // A (sphere, part) pair with its triangles closer than the skin: wall_triangles_[first, first + count).
   struct NearWall {
-    std::uint64_t key;   // pair_key(sphere, part)
+    std::uint64_t key;  // pair_key(sphere, part)
     std::uint32_t first;
     std::uint32_t count;
   };
   std::vector<std::uint64_t> near_pairs_;
-  std::vector<NearWall> near_walls_;      // sorted by key
+  std::vector<NearWall> near_walls_;  // sorted by key
   std::vector<int> wall_triangles_;
   std::vector<Vec3> reference_centres_;     // each clump's spheres at its last rebuild
   std::vector<double> clump_displacement_;  // scratch: each clump's largest sphere displacement since then

@@ -38,7 +38,7 @@ Vec3 relative_rolling_torque(double rolling_friction, double normal_spring, doub
 
 void reset_accumulators(const ContactForceInputs& in, ParticleState& p, std::vector<PartState>& parts) {
   for (std::size_t i = 0; i < p.size(); ++i) {
-    p.force[i] = in.templates[p.template_id[i]].mass * in.gravity;   // Eq 4: + m g
+    p.force[i] = in.templates[p.template_id[i]].mass * in.gravity;  // Eq 4: + m g
     p.torque[i].setZero();
     p.rolling_torque[i].setZero();
     p.rolling_resistance[i] = 0.0;
@@ -77,8 +77,8 @@ void sphere_sphere_forces(const ContactForceInputs& in, const ContactList& conta
     ContactKinematics k;
     k.overlap = c.overlap;
     k.normal = c.normal;
-    k.relative_velocity = (p.velocity[a] + p.angular_velocity[a].cross(lever_a)) -
-                          (p.velocity[b] + p.angular_velocity[b].cross(lever_b));
+    k.relative_velocity =
+        (p.velocity[a] + p.angular_velocity[a].cross(lever_a)) - (p.velocity[b] + p.angular_velocity[b].cross(lever_b));
     const double ra = spheres.radius[c.sphere_a], rb = spheres.radius[c.sphere_b];
     k.effective_radius = ra * rb / (ra + rb);                    // Eq 5
     k.effective_mass = ta.mass * tb.mass / (ta.mass + tb.mass);  // Eq 15
@@ -104,8 +104,7 @@ void sphere_sphere_forces(const ContactForceInputs& in, const ContactList& conta
       const Vec3 axis = w_norm > 0.0 ? Vec3(w / w_norm) : Vec3::UnitZ();
       const Vec3 t = relative_rolling_torque(
           coeff.rolling_friction, f.normal_spring, k.effective_radius, w,
-          inverse_inertia_about(ta, p.orientation[a], axis) + inverse_inertia_about(tb, p.orientation[b], axis),
-          in.dt);
+          inverse_inertia_about(ta, p.orientation[a], axis) + inverse_inertia_about(tb, p.orientation[b], axis), in.dt);
       p.rolling_torque[a] += t;
       p.rolling_torque[b] -= t;
     }
@@ -139,9 +138,15 @@ void sphere_wall_forces(const ContactForceInputs& in, const ContactList& contact
       double best_dot = 0.5;
       for (std::size_t h = cursor; h < old_end; ++h) {
         const double d = old[h].normal.dot(c.normal);
-        if (!used[h - cursor] && d > best_dot) { best_dot = d; best = int(h); }
+        if (!used[h - cursor] && d > best_dot) {
+          best_dot = d;
+          best = int(h);
+        }
       }
-      if (best >= 0) { used[best - cursor] = true; xi = old[best].displacement; }
+      if (best >= 0) {
+        used[best - cursor] = true;
+        xi = old[best].displacement;
+      }
 
       const int body = spheres.body[c.sphere];
       const ClumpTemplate& t = in.templates[p.template_id[body]];
@@ -151,12 +156,11 @@ void sphere_wall_forces(const ContactForceInputs& in, const ContactList& contact
       ContactKinematics k;
       k.overlap = c.overlap;
       k.normal = c.normal;
-      k.relative_velocity =
-          p.velocity[body] + p.angular_velocity[body].cross(lever) - ps.twist.velocity_at(c.point);
-      k.effective_radius = spheres.radius[c.sphere];   // wall: infinite radius
-      k.effective_mass = t.mass;                        // kinematic wall: infinite mass
-      const PairCoefficients coeff =
-          factors ? varied(in.pairs.at(t.material, part.material), *factors, body, -1) : in.pairs.at(t.material, part.material);
+      k.relative_velocity = p.velocity[body] + p.angular_velocity[body].cross(lever) - ps.twist.velocity_at(c.point);
+      k.effective_radius = spheres.radius[c.sphere];  // wall: infinite radius
+      k.effective_mass = t.mass;                      // kinematic wall: infinite mass
+      const PairCoefficients coeff = factors ? varied(in.pairs.at(t.material, part.material), *factors, body, -1)
+                                             : in.pairs.at(t.material, part.material);
       const ContactForce f = hertz_mindlin(k, coeff, in.options, in.dt, xi);
       next.push_back(WallHistory{key, c.normal, xi});
 
@@ -165,7 +169,7 @@ void sphere_wall_forces(const ContactForceInputs& in, const ContactList& contact
       ps.force -= f.force_on_a;
       ps.torque -= (c.point - ps.pose.position).cross(f.force_on_a);
       if (in.options.rolling_model == RollingModel::kEdemOwnAngularVelocity) {
-        p.rolling_resistance[body] += coeff.rolling_friction * f.normal_spring * lever.norm();   // Eq 6
+        p.rolling_resistance[body] += coeff.rolling_friction * f.normal_spring * lever.norm();  // Eq 6
       } else {
         const Vec3 w = p.angular_velocity[body] - ps.twist.angular;
         const double w_norm = w.norm();

@@ -27,8 +27,8 @@ struct ContactForceInputs {
   const std::vector<KinematicPart>& parts;
   const PairTable& pairs;
   const ContactLawOptions& options;
-  Vec3 gravity;      // m/s^2
-  double dt;         // s
+  Vec3 gravity;  // m/s^2
+  double dt;     // s
   // Per-clump factors on the pairs' friction, in clump order (friction_variability.h); nullptr: off.
   const FrictionFactors* friction_factors;
 };

@@ -14,19 +14,19 @@
 namespace spudsim {
 
 struct PairHistory {
-  std::uint64_t key = 0;          // SphereSphereContact::key()
+  std::uint64_t key = 0;             // SphereSphereContact::key()
   Vec3 displacement = Vec3::Zero();  // m, xi of Eq 12
 };
 
 struct WallHistory {
-  std::uint64_t key = 0;          // SphereWallContact::key()
-  Vec3 normal = Vec3::UnitZ();    // contact normal when last seen, to match several contacts of one key
+  std::uint64_t key = 0;             // SphereWallContact::key()
+  Vec3 normal = Vec3::UnitZ();       // contact normal when last seen, to match several contacts of one key
   Vec3 displacement = Vec3::Zero();  // m
 };
 
 struct ContactHistory {
-  std::vector<PairHistory> pairs;   // sorted by key
-  std::vector<WallHistory> walls;   // sorted by key
+  std::vector<PairHistory> pairs;  // sorted by key
+  std::vector<WallHistory> walls;  // sorted by key
 };
 
 }  // namespace spudsim

@@ -6,9 +6,7 @@
 
 namespace spudsim {
 
-constexpr std::uint64_t pair_key(std::uint64_t high, std::uint64_t low) {
-  return (high << 32) | std::uint32_t(low);
-}
+constexpr std::uint64_t pair_key(std::uint64_t high, std::uint64_t low) { return (high << 32) | std::uint32_t(low); }
 constexpr std::uint32_t key_high(std::uint64_t key) { return std::uint32_t(key >> 32); }
 constexpr std::uint32_t key_low(std::uint64_t key) { return std::uint32_t(key); }
 

@@ -13,23 +13,23 @@ const double kDampingPrefactor = 2.0 * std::sqrt(5.0 / 6.0);
 PairCoefficients PairCoefficients::from(const Material& a, const Material& b, const Interaction& pair) {
   PairCoefficients p;
   const double Ea = a.youngs_modulus(), Eb = b.youngs_modulus();
-  p.effective_youngs = 1.0 / ((1.0 - a.poisson_ratio * a.poisson_ratio) / Ea +
-                              (1.0 - b.poisson_ratio * b.poisson_ratio) / Eb);                 // Eq 11
-  p.effective_shear = 1.0 / ((2.0 - a.poisson_ratio) / a.shear_modulus +
-                             (2.0 - b.poisson_ratio) / b.shear_modulus);                       // Eq 13
+  p.effective_youngs =
+      1.0 / ((1.0 - a.poisson_ratio * a.poisson_ratio) / Ea + (1.0 - b.poisson_ratio * b.poisson_ratio) / Eb);  // Eq 11
+  p.effective_shear =
+      1.0 / ((2.0 - a.poisson_ratio) / a.shear_modulus + (2.0 - b.poisson_ratio) / b.shear_modulus);  // Eq 13
   const double log_e = std::log(pair.restitution);
-  p.damping_ratio = log_e / std::sqrt(log_e * log_e + M_PI * M_PI);                            // Eq 15
+  p.damping_ratio = log_e / std::sqrt(log_e * log_e + M_PI * M_PI);  // Eq 15
   p.static_friction = pair.static_friction;
   p.rolling_friction = pair.rolling_friction;
   p.cohesion_energy_density = pair.cohesion_energy_density;
   return p;
 }
 
-ContactForce hertz_mindlin(const ContactKinematics& c, const PairCoefficients& p, const ContactLawOptions& o,
-                           double dt, Vec3& xi) {
+ContactForce hertz_mindlin(const ContactKinematics& c, const PairCoefficients& p, const ContactLawOptions& o, double dt,
+                           Vec3& xi) {
   ContactForce out;
   const Vec3& n = c.normal;
-  const double radius_overlap = std::sqrt(c.effective_radius * c.overlap);   // sqrt(R* dn)
+  const double radius_overlap = std::sqrt(c.effective_radius * c.overlap);  // sqrt(R* dn)
 
   // Normal: spring (Eq 10 in its dimensionally correct form F = 4/3 E* sqrt(R*) dn^1.5) and damper
   // (Eq 14) with the tangent stiffness S_n = 2 E* sqrt(R* dn) (Eq 11).
@@ -37,19 +37,19 @@ ContactForce hertz_mindlin(const ContactKinematics& c, const PairCoefficients& p
   const double normal_spring = (4.0 / 3.0) * p.effective_youngs * radius_overlap * c.overlap;  // N
   const double normal_speed = c.relative_velocity.dot(n);                                      // < 0 closing
   const double normal_damping_coeff =
-      -kDampingPrefactor * p.damping_ratio * std::sqrt(normal_stiffness * c.effective_mass);   // >= 0
+      -kDampingPrefactor * p.damping_ratio * std::sqrt(normal_stiffness * c.effective_mass);  // >= 0
   double normal_total = normal_spring - normal_damping_coeff * normal_speed;
   if (o.clip_attractive_normal) normal_total = std::max(normal_total, 0.0);
 
   // Tangential: spring on the displacement history (Eqs 12-13, S_t = 8 G* sqrt(R* dn)) and damper (Eq 15).
   const Vec3 tangential_velocity = c.relative_velocity - normal_speed * n;
   const double xi_norm_before = xi.norm();
-  xi -= xi.dot(n) * n;                                   // rotate into the current tangent plane ...
+  xi -= xi.dot(n) * n;  // rotate into the current tangent plane ...
   const double xi_norm_projected = xi.norm();
-  if (xi_norm_projected > 0.0) xi *= xi_norm_before / xi_norm_projected;   // ... keeping its length
+  if (xi_norm_projected > 0.0) xi *= xi_norm_before / xi_norm_projected;  // ... keeping its length
   xi += tangential_velocity * dt;
 
-  const double tangential_stiffness = 8.0 * p.effective_shear * radius_overlap;                // S_t, N/m
+  const double tangential_stiffness = 8.0 * p.effective_shear * radius_overlap;  // S_t, N/m
   const double tangential_damping_coeff =
       -kDampingPrefactor * p.damping_ratio * std::sqrt(tangential_stiffness * c.effective_mass);
   const Vec3 spring = -tangential_stiffness * xi;
@@ -65,7 +65,7 @@ ContactForce hertz_mindlin(const ContactKinematics& c, const PairCoefficients& p
     if (spring_norm > limit) {
       out.sliding = true;
       tangential = spring_norm > 0.0 ? Vec3(spring * (limit / spring_norm)) : Vec3::Zero();
-      xi = -tangential / tangential_stiffness;           // rescale the stored displacement to the limit
+      xi = -tangential / tangential_stiffness;  // rescale the stored displacement to the limit
     } else {
       tangential = spring + damper;
     }
@@ -83,17 +83,16 @@ ContactForce hertz_mindlin(const ContactKinematics& c, const PairCoefficients& p
 
   out.force_on_a = normal_total * n + tangential;
   if (p.cohesion_energy_density > 0.0)
-    out.force_on_a -= p.cohesion_energy_density * (2.0 * M_PI * c.effective_radius * c.overlap) * n;   // SJKR
+    out.force_on_a -= p.cohesion_energy_density * (2.0 * M_PI * c.effective_radius * c.overlap) * n;  // SJKR
   out.normal_spring = normal_spring;
   out.normal_total = normal_total;
   return out;
 }
 
-Vec3 rolling_resistance_torque(double rolling_friction, double normal_spring, double lever_arm,
-                               const Vec3& omega) {
+Vec3 rolling_resistance_torque(double rolling_friction, double normal_spring, double lever_arm, const Vec3& omega) {
   const double omega_norm = omega.norm();
   if (omega_norm == 0.0 || rolling_friction == 0.0) return Vec3::Zero();
-  return (-rolling_friction * normal_spring * lever_arm / omega_norm) * omega;                // Eq 6
+  return (-rolling_friction * normal_spring * lever_arm / omega_norm) * omega;  // Eq 6
 }
 
 }  // namespace spudsim

@@ -23,9 +23,9 @@ enum class RollingModel {
 
 // Which normal force loads the Coulomb limit.
 enum class FrictionLoad {
-  kCompressiveOnly,   // default: mu * max(Fn, 0); no friction while the normal force is attractive
-  kAbsoluteNormal,    // LIGGGHTS 3.8: mu * |Fn|, so an attractive damper force near separation still loads
-                      // friction (about 7 % of the tangential impulse at grazing impacts)
+  kCompressiveOnly,  // default: mu * max(Fn, 0); no friction while the normal force is attractive
+  kAbsoluteNormal,   // LIGGGHTS 3.8: mu * |Fn|, so an attractive damper force near separation still loads
+                     // friction (about 7 % of the tangential impulse at grazing impacts)
 };
 
 struct ContactLawOptions {
@@ -39,23 +39,23 @@ struct ContactLawOptions {
 
 // Constants of one material pair, derived once (not per step).
 struct PairCoefficients {
-  double effective_youngs = 0.0;   // Pa, E* (Eq 11): 1/E* = (1 - nu_a^2)/E_a + (1 - nu_b^2)/E_b
-  double effective_shear = 0.0;    // Pa, G* (Eq 13): 1/G* = (2 - nu_a)/G_a + (2 - nu_b)/G_b
-  double damping_ratio = 0.0;      // -, beta = ln e / sqrt(ln^2 e + pi^2) (Eq 15, <= 0)
-  double static_friction = 0.0;    // -, mu_s
-  double rolling_friction = 0.0;   // -, mu_r
-  double cohesion_energy_density = 0.0;   // J/m^3, k (Interaction); 0: no cohesion
+  double effective_youngs = 0.0;         // Pa, E* (Eq 11): 1/E* = (1 - nu_a^2)/E_a + (1 - nu_b^2)/E_b
+  double effective_shear = 0.0;          // Pa, G* (Eq 13): 1/G* = (2 - nu_a)/G_a + (2 - nu_b)/G_b
+  double damping_ratio = 0.0;            // -, beta = ln e / sqrt(ln^2 e + pi^2) (Eq 15, <= 0)
+  double static_friction = 0.0;          // -, mu_s
+  double rolling_friction = 0.0;         // -, mu_r
+  double cohesion_energy_density = 0.0;  // J/m^3, k (Interaction); 0: no cohesion
 
   static PairCoefficients from(const Material& a, const Material& b, const Interaction& pair);
 };
 
 // The geometry and relative motion of one contact, as seen by body a.
 struct ContactKinematics {
-  double overlap = 0.0;                       // m, delta_n > 0
-  Vec3 normal = Vec3::UnitZ();                // unit, pointing from b towards a
-  Vec3 relative_velocity = Vec3::Zero();      // m/s, velocity of a's material minus b's at the contact point
-  double effective_radius = 0.0;              // m, R* (Eq 5); a wall counts as infinite radius
-  double effective_mass = 0.0;                // kg, m* (Eq 15); a kinematic wall counts as infinite mass
+  double overlap = 0.0;                   // m, delta_n > 0
+  Vec3 normal = Vec3::UnitZ();            // unit, pointing from b towards a
+  Vec3 relative_velocity = Vec3::Zero();  // m/s, velocity of a's material minus b's at the contact point
+  double effective_radius = 0.0;          // m, R* (Eq 5); a wall counts as infinite radius
+  double effective_mass = 0.0;            // kg, m* (Eq 15); a kinematic wall counts as infinite mass
 };
 
 struct ContactForce {
@@ -75,14 +75,13 @@ struct ContactForce {
 // one step of length dt (s). `xi` is the history of this contact: zero when the contact is new.
 // Every step it is first rotated into the current tangent plane (magnitude kept), then incremented by
 // the tangential relative velocity times dt.
-ContactForce hertz_mindlin(const ContactKinematics& c, const PairCoefficients& p, const ContactLawOptions& o,
-                           double dt, Vec3& xi);
+ContactForce hertz_mindlin(const ContactKinematics& c, const PairCoefficients& p, const ContactLawOptions& o, double dt,
+                           Vec3& xi);
 
 // Eq 6: M_r = -mu_r * F_n^s * r * omega_hat; returns the torque (N m) on the body whose relevant angular
 // velocity is `omega` (rad/s). Zero when omega is zero. The limiter that keeps the torque from reversing
 // a body's rotation within a step acts per body in the integrator (see integrator.h), since it needs the
 // sum over all of that body's contacts.
-Vec3 rolling_resistance_torque(double rolling_friction, double normal_spring, double lever_arm,
-                               const Vec3& omega);
+Vec3 rolling_resistance_torque(double rolling_friction, double normal_spring, double lever_arm, const Vec3& omega);
 
 }  // namespace spudsim

@@ -33,8 +33,10 @@ FrictionFactors friction_factors(const FrictionVariability& v, const std::vector
   f.static_factor.assign(ids.size(), 1.0);
   f.rolling_factor.assign(ids.size(), 1.0);
   for (std::size_t i = 0; i < ids.size(); ++i) {
-    if (v.static_cv > 0.0) f.static_factor[i] = std::max(0.0, 1.0 + v.static_cv * variability_normal(ids[i], v.seed, 1));
-    if (v.rolling_cv > 0.0) f.rolling_factor[i] = std::max(0.0, 1.0 + v.rolling_cv * variability_normal(ids[i], v.seed, 2));
+    if (v.static_cv > 0.0)
+      f.static_factor[i] = std::max(0.0, 1.0 + v.static_cv * variability_normal(ids[i], v.seed, 1));
+    if (v.rolling_cv > 0.0)
+      f.rolling_factor[i] = std::max(0.0, 1.0 + v.rolling_cv * variability_normal(ids[i], v.seed, 2));
   }
   return f;
 }

@@ -12,9 +12,9 @@
 namespace spudsim {
 
 struct FrictionVariability {
-  double static_cv = 0.0;    // -, SD of the static friction factor (coefficient of variation)
-  double rolling_cv = 0.0;   // -, SD of the rolling friction factor
-  std::uint64_t seed = 0;    // the lot: simulation.seed in a scene
+  double static_cv = 0.0;   // -, SD of the static friction factor (coefficient of variation)
+  double rolling_cv = 0.0;  // -, SD of the rolling friction factor
+  std::uint64_t seed = 0;   // the lot: simulation.seed in a scene
 
   bool enabled() const { return static_cv > 0.0 || rolling_cv > 0.0; }
 };

@@ -17,12 +17,12 @@ Vec3 angular_momentum_from_velocity(const ClumpTemplate& t, const Quat& orientat
 void integrate_clumps(const std::vector<ClumpTemplate>& templates, double dt, ParticleState& p) {
   for (std::size_t i = 0; i < p.size(); ++i) {
     const ClumpTemplate& t = templates[p.template_id[i]];
-    p.velocity[i] += (dt / t.mass) * p.force[i];                        // Eq 8
+    p.velocity[i] += (dt / t.mass) * p.force[i];  // Eq 8
     p.position[i] += dt * p.velocity[i];
 
     Vec3& L = p.angular_momentum[i];
-    L += dt * p.torque[i];                                              // Eq 9, world frame
-    const Vec3 omega = angular_velocity_from_momentum(t, p.orientation[i], L);   // omega_trial
+    L += dt * p.torque[i];                                                      // Eq 9, world frame
+    const Vec3 omega = angular_velocity_from_momentum(t, p.orientation[i], L);  // omega_trial
     Vec3 rolling = p.rolling_torque[i];
     const double omega_norm = omega.norm();
     if (p.rolling_resistance[i] > 0.0 && omega_norm > 0.0) rolling -= (p.rolling_resistance[i] / omega_norm) * omega;
@@ -30,7 +30,7 @@ void integrate_clumps(const std::vector<ClumpTemplate>& templates, double dt, Pa
     double scale = 1.0;
     const double delta2 = rolling_delta.squaredNorm();
     const double along = omega.dot(rolling_delta);
-    if (delta2 > 0.0 && along < 0.0) scale = std::min(1.0, -along / delta2);   // limiter, see header
+    if (delta2 > 0.0 && along < 0.0) scale = std::min(1.0, -along / delta2);  // limiter, see header
     L += (scale * dt) * rolling;
 
     const Vec3 omega_new = angular_velocity_from_momentum(t, p.orientation[i], L);

@@ -78,7 +78,7 @@ TriangleMesh make_tube_mesh(double radius, double height, int segments) {
   }
   for (int k = 0; k < segments; ++k) {
     const int b0 = 2 * k, t0 = 2 * k + 1, b1 = 2 * ((k + 1) % segments), t1 = b1 + 1;
-    m.triangles.push_back({b0, b1, t1});   // counter-clockwise seen from outside
+    m.triangles.push_back({b0, b1, t1});  // counter-clockwise seen from outside
     m.triangles.push_back({b0, t1, t0});
   }
   return m;

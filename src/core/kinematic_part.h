@@ -30,6 +30,7 @@ class StaticMotion final : public PartMotion {
   explicit StaticMotion(Pose pose) : pose_(pose) {}
   Pose pose_at(double) const override { return pose_; }
   Twist twist_at(double) const override { return Twist{}; }
+
  private:
   Pose pose_;
 };
@@ -38,15 +39,15 @@ class StaticMotion final : public PartMotion {
 // `start` before, at rest where it got to after (a drum lifted off a heap once the heap has settled).
 class LinearMotion final : public PartMotion {
  public:
-  LinearMotion(Pose start, Vec3 velocity, double from = 0.0,
-               double until = std::numeric_limits<double>::infinity());
+  LinearMotion(Pose start, Vec3 velocity, double from = 0.0, double until = std::numeric_limits<double>::infinity());
   Pose pose_at(double t) const override;
   Twist twist_at(double t) const override;
+
  private:
-  double moving_time(double t) const;   // s spent moving by time t
+  double moving_time(double t) const;  // s spent moving by time t
   Pose start_;
-  Vec3 velocity_;   // m/s
-  double from_, until_;   // s
+  Vec3 velocity_;        // m/s
+  double from_, until_;  // s
 };
 
 // Rotation at constant rate about a fixed world axis through `pivot`, from `start` at t = 0.
@@ -55,17 +56,18 @@ class RotatingMotion final : public PartMotion {
   RotatingMotion(Pose start, Vec3 pivot, Vec3 axis, double rate);
   Pose pose_at(double t) const override;
   Twist twist_at(double t) const override;
+
  private:
   Pose start_;
-  Vec3 pivot_;      // m
-  Vec3 axis_;       // unit
-  double rate_;     // rad/s
+  Vec3 pivot_;   // m
+  Vec3 axis_;    // unit
+  double rate_;  // rad/s
 };
 
 struct KinematicPart {
   std::string name;
   TriangleMesh mesh;
-  int material = 0;                        // index into the MaterialTable
+  int material = 0;  // index into the MaterialTable
   std::shared_ptr<const PartMotion> motion;
 };
 
@@ -73,8 +75,8 @@ struct KinematicPart {
 struct PartState {
   Pose pose;
   Twist twist;
-  Vec3 force = Vec3::Zero();    // N, from all particle contacts this step
-  Vec3 torque = Vec3::Zero();   // N m, about pose.position
+  Vec3 force = Vec3::Zero();   // N, from all particle contacts this step
+  Vec3 torque = Vec3::Zero();  // N m, about pose.position
 };
 
 // Axis-aligned box (from `lo` to `hi`) as 12 outward-wound triangles, and a flat rectangle in z = 0

@@ -13,8 +13,8 @@ using Quat = Eigen::Quaterniond;
 
 // A rigid placement: world_point = position + orientation * local_point.
 struct Pose {
-  Vec3 position = Vec3::Zero();             // m
-  Quat orientation = Quat::Identity();      // unit quaternion, body -> world
+  Vec3 position = Vec3::Zero();         // m
+  Quat orientation = Quat::Identity();  // unit quaternion, body -> world
 
   Vec3 to_world(const Vec3& local) const { return position + orientation * local; }
   Vec3 to_local(const Vec3& world) const { return orientation.conjugate() * (world - position); }
@@ -22,9 +22,9 @@ struct Pose {
 
 // Rigid velocity field: v(p) = linear + angular x (p - origin).
 struct Twist {
-  Vec3 linear = Vec3::Zero();    // m/s, velocity of the point `origin`
-  Vec3 angular = Vec3::Zero();   // rad/s
-  Vec3 origin = Vec3::Zero();    // m, world point the linear velocity refers to
+  Vec3 linear = Vec3::Zero();   // m/s, velocity of the point `origin`
+  Vec3 angular = Vec3::Zero();  // rad/s
+  Vec3 origin = Vec3::Zero();   // m, world point the linear velocity refers to
 
   Vec3 velocity_at(const Vec3& point) const { return linear + angular.cross(point - origin); }
 };

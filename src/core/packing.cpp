@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <array>
-#include <optional>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -115,7 +115,8 @@ std::vector<int> template_choices(const std::vector<ClumpTemplate>& templates, c
                                   std::to_string(choices.size()) + " mix templates");
     double sum = 0.0;
     for (const double w : request.mix_weights) {
-      if (!(w > 0.0) || !std::isfinite(w)) throw std::invalid_argument("random_packing: mix weights must be > 0 and finite");
+      if (!(w > 0.0) || !std::isfinite(w))
+        throw std::invalid_argument("random_packing: mix weights must be > 0 and finite");
       cumulative.push_back(sum += w);
     }
     if (!std::isfinite(sum)) throw std::invalid_argument("random_packing: mix weights sum to infinity");
@@ -137,13 +138,15 @@ double largest_grid_radius(const World& world, const PackingRequest& request, co
   double max_entry = 0.0;
   for (const int id : choices) {
     const ClumpTemplate& t = templates[std::size_t(id)];
-    if (!by_spheres) max_entry = std::max(max_entry, t.bounding_radius);
+    if (!by_spheres)
+      max_entry = std::max(max_entry, t.bounding_radius);
     else
       for (const Sphere& s : t.spheres) max_entry = std::max(max_entry, s.radius);
   }
   for (std::size_t i = 0; i < p.size(); ++i) {
     const ClumpTemplate& t = templates[p.template_id[i]];
-    if (!by_spheres) max_entry = std::max(max_entry, t.bounding_radius);
+    if (!by_spheres)
+      max_entry = std::max(max_entry, t.bounding_radius);
     else if (reaches_region(request, p.position[i], t.bounding_radius))
       for (const Sphere& s : t.spheres) max_entry = std::max(max_entry, s.radius);
   }
@@ -180,7 +183,7 @@ SphereGrid occupied_grid(const World& world, const PackingRequest& request, doub
 std::vector<ClumpInit> random_packing(const World& world, const PackingRequest& request, std::mt19937_64& rng) {
   const std::vector<ClumpTemplate>& templates = world.model().templates;
   const bool mixed = !request.mix_templates.empty();
-  std::vector<double> cumulative;   // of the mix weights
+  std::vector<double> cumulative;  // of the mix weights
   const std::vector<int> choices = template_choices(templates, request, cumulative);
   std::vector<ClumpInit> out;
   if (request.count <= 0) return out;
@@ -218,7 +221,7 @@ std::vector<ClumpInit> random_packing(const World& world, const PackingRequest& 
     const ClumpTemplate& shape = templates[std::size_t(current)];
     const double radius = shape.bounding_radius;
     Vec3 centre_lo, centre_hi;
-    if (!centre_range(radius, centre_lo, centre_hi)) {   // only a mix gets here: draw another template
+    if (!centre_range(radius, centre_lo, centre_hi)) {  // only a mix gets here: draw another template
       current = -1;
       continue;
     }
@@ -250,7 +253,7 @@ std::vector<ClumpInit> random_packing(const World& world, const PackingRequest& 
     init.pose.orientation = q;
     init.velocity = request.velocity;
     out.push_back(init);
-    if (mixed) current = -1;   // the next clump draws its template
+    if (mixed) current = -1;  // the next clump draws its template
   }
   return out;
 }

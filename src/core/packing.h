@@ -17,12 +17,12 @@ namespace spudsim {
 
 struct PackingRequest {
   int template_id = 0;
-  int count = 0;                       // clumps wanted
-  Vec3 region_lo = Vec3::Zero();       // m, axis-aligned box that must contain every bounding sphere
-  Vec3 region_hi = Vec3::Zero();       // m
-  Vec3 velocity = Vec3::Zero();        // m/s, given to every inserted clump
-  bool random_orientation = true;      // uniform random rotation; identity otherwise
-  int max_attempts = 100000;           // candidate positions tried in all, accepted or not
+  int count = 0;                   // clumps wanted
+  Vec3 region_lo = Vec3::Zero();   // m, axis-aligned box that must contain every bounding sphere
+  Vec3 region_hi = Vec3::Zero();   // m
+  Vec3 velocity = Vec3::Zero();    // m/s, given to every inserted clump
+  bool random_orientation = true;  // uniform random rotation; identity otherwise
+  int max_attempts = 100000;       // candidate positions tried in all, accepted or not
   // Overlap test on the template's own spheres (each candidate is rotated first) instead of on bounding
   // spheres, as LIGGGHTS' insert/pack does for multisphere templates: denser fills of elongated clumps
   // (heap_ms: 116 -> about 190 clumps in the first pass). The bounding sphere must still be inside.

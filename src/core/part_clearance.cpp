@@ -50,8 +50,7 @@ bool PartClearance::overlaps(const Vec3& centre, double radius) const {
 
 std::array<int, 3> PartClearance::coords(const Vec3& p) const {
   std::array<int, 3> c{};
-  for (int a = 0; a < 3; ++a)
-    c[a] = std::clamp(int(std::floor((p[a] - origin_[a]) / cell_size_[a])), 0, dims_[a] - 1);
+  for (int a = 0; a < 3; ++a) c[a] = std::clamp(int(std::floor((p[a] - origin_[a]) / cell_size_[a])), 0, dims_[a] - 1);
   return c;
 }
 

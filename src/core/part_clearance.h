@@ -28,7 +28,7 @@ class PartClearance {
   std::array<int, 3> dims_{};
   std::array<double, 3> cell_size_{};
   std::vector<std::array<Vec3, 3>> triangles_;
-  std::vector<std::vector<int>> cells_;   // triangle indices per cell
+  std::vector<std::vector<int>> cells_;  // triangle indices per cell
 };
 
 }  // namespace spudsim

@@ -10,13 +10,13 @@
 namespace spudsim {
 
 struct ParticleState {
-  std::vector<int> template_id;            // index into Model::templates
-  std::vector<std::uint64_t> id;           // persistent particle id, unique over a run
-  std::vector<Vec3> position;              // m, centre of mass
-  std::vector<Quat> orientation;           // body (principal) frame -> world
-  std::vector<Vec3> velocity;              // m/s, of the centre of mass
-  std::vector<Vec3> angular_momentum;      // kg m^2/s, world frame, about the centre of mass
-  std::vector<Vec3> angular_velocity;      // rad/s, world frame; derived: R I^-1 R^T L
+  std::vector<int> template_id;        // index into Model::templates
+  std::vector<std::uint64_t> id;       // persistent particle id, unique over a run
+  std::vector<Vec3> position;          // m, centre of mass
+  std::vector<Quat> orientation;       // body (principal) frame -> world
+  std::vector<Vec3> velocity;          // m/s, of the centre of mass
+  std::vector<Vec3> angular_momentum;  // kg m^2/s, world frame, about the centre of mass
+  std::vector<Vec3> angular_velocity;  // rad/s, world frame; derived: R I^-1 R^T L
   // Accumulators, zeroed at the start of every step's force stage.
   std::vector<Vec3> force;                 // N
   std::vector<Vec3> torque;                // N m, contact lever torques about the centre of mass
@@ -29,10 +29,10 @@ struct ParticleState {
 
 // How a field of ParticleState lives from step to step.
 struct ClumpField {
-  const char* name;      // as the checkpoint's messages and the results file's datasets name it
-  const char* unit;      // SI, "-" for none
-  bool saved;            // carried over from step to step: a checkpoint stores it; else an accumulator
-  bool in_frames;        // written to every results frame
+  const char* name;  // as the checkpoint's messages and the results file's datasets name it
+  const char* unit;  // SI, "-" for none
+  bool saved;        // carried over from step to step: a checkpoint stores it; else an accumulator
+  bool in_frames;    // written to every results frame
 };
 
 // Every per-clump field of ParticleState, once, in declaration order: add_clump, remove_clumps, the
@@ -57,10 +57,10 @@ void for_each_clump_field(Visit&& visit) {
 // World-space spheres of every clump, rebuilt each step from the clump poses. A clump's spheres are
 // contiguous: clump c owns spheres [first_sphere[c], first_sphere[c+1]).
 struct SphereArrays {
-  std::vector<int> first_sphere;           // size = clumps + 1
-  std::vector<int> body;                   // owning clump of each sphere
-  std::vector<double> radius;              // m
-  std::vector<Vec3> centre;                // m, world
+  std::vector<int> first_sphere;  // size = clumps + 1
+  std::vector<int> body;          // owning clump of each sphere
+  std::vector<double> radius;     // m
+  std::vector<Vec3> centre;       // m, world
 
   std::size_t size() const { return radius.size(); }
 };

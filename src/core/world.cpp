@@ -29,9 +29,12 @@ namespace {
 
 template <typename T>
 void push_zero(std::vector<T>& v) {
-  if constexpr (std::is_same_v<T, Quat>) v.push_back(Quat::Identity());
-  else if constexpr (std::is_arithmetic_v<T>) v.push_back(T(0));
-  else v.push_back(T::Zero());
+  if constexpr (std::is_same_v<T, Quat>)
+    v.push_back(Quat::Identity());
+  else if constexpr (std::is_arithmetic_v<T>)
+    v.push_back(T(0));
+  else
+    v.push_back(T::Zero());
 }
 
 }  // namespace
@@ -102,7 +105,10 @@ void World::remove_clumps(const std::vector<int>& indices) {
   std::int64_t next = 0;
   for (std::size_t c = 0; c < n; ++c)
     for (int s = spheres_.first_sphere[c]; s < spheres_.first_sphere[c + 1]; ++s)
-      if (keep[c]) { new_sphere[s] = next++; keep_sphere[s] = true; }
+      if (keep[c]) {
+        new_sphere[s] = next++;
+        keep_sphere[s] = true;
+      }
   remap_history(history_.pairs, [&](std::uint64_t key) -> std::int64_t {
     const std::int64_t a = new_sphere[key_high(key)], b = new_sphere[key_low(key)];
     return (a < 0 || b < 0) ? -1 : std::int64_t(pair_key(std::uint64_t(a), std::uint64_t(b)));
@@ -136,17 +142,17 @@ void World::step() {
   const auto t0 = Clock::now();
   update_sphere_centres();
   const auto t1 = Clock::now();
-  collision_.detect(particles_, spheres_, model_.templates, part_states_, contacts_);   // Bullet + spheres
+  collision_.detect(particles_, spheres_, model_.templates, part_states_, contacts_);  // Bullet + spheres
   const auto t2 = Clock::now();
   compute_contact_forces({model_.templates, model_.parts, pair_table_, model_.contact, model_.gravity, model_.dt,
                           current_friction_factors()},
-                         contacts_, spheres_, particles_, part_states_, history_);    // Eqs 1-15
-  apply_external_loads(model_.loads, time_, particles_);                               // pulls on clumps
+                         contacts_, spheres_, particles_, part_states_, history_);  // Eqs 1-15
+  apply_external_loads(model_.loads, time_, particles_);                            // pulls on clumps
   const auto t3 = Clock::now();
-  integrate_clumps(model_.templates, model_.dt, particles_);                          // Eqs 8-9
+  integrate_clumps(model_.templates, model_.dt, particles_);  // Eqs 8-9
   ++step_count_;
-  time_ = double(step_count_) * model_.dt;   // no drift from summing dt
-  move_parts();                                                                       // poses at the new time
+  time_ = double(step_count_) * model_.dt;  // no drift from summing dt
+  move_parts();                             // poses at the new time
   const auto t4 = Clock::now();
   const auto seconds = [](auto d) { return std::chrono::duration<double>(d).count(); };
   stage_times_.kinematics += seconds(t1 - t0);

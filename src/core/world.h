@@ -24,9 +24,9 @@ struct StageTimes {
 
 struct ClumpInit {
   int template_id = 0;
-  Pose pose;                              // of the centre of mass and principal frame
-  Vec3 velocity = Vec3::Zero();           // m/s
-  Vec3 angular_velocity = Vec3::Zero();   // rad/s, world frame
+  Pose pose;                             // of the centre of mass and principal frame
+  Vec3 velocity = Vec3::Zero();          // m/s
+  Vec3 angular_velocity = Vec3::Zero();  // rad/s, world frame
 };
 
 class World {
@@ -46,15 +46,15 @@ class World {
 
   const Model& model() const { return model_; }
   const ParticleState& particles() const { return particles_; }
-  ParticleState& mutable_particles() { return particles_; }   // for restarts and tests
+  ParticleState& mutable_particles() { return particles_; }  // for restarts and tests
   const SphereArrays& spheres() const { return spheres_; }
   const std::vector<PartState>& parts() const { return part_states_; }
   const ContactList& contacts() const { return contacts_; }
   const ContactHistory& history() const { return history_; }
   ContactHistory& mutable_history() { return history_; }
-  double time() const { return time_; }                       // s
+  double time() const { return time_; }  // s
   std::uint64_t step_count() const { return step_count_; }
-  double rayleigh_time() const { return rayleigh_time_; }     // s
+  double rayleigh_time() const { return rayleigh_time_; }  // s
   const StageTimes& stage_times() const { return stage_times_; }
   const CollisionCounters& collision_counters() const { return collision_.counters(); }
   // Restores time and step counter (the kinematic phase is a function of time).
@@ -64,8 +64,8 @@ class World {
   void set_next_id(std::uint64_t id) { next_id_ = id; }
 
  private:
-  void move_parts();              // kinematic parts: pose and velocity at the current time
-  void update_sphere_centres();   // clump poses -> world sphere centres
+  void move_parts();             // kinematic parts: pose and velocity at the current time
+  void update_sphere_centres();  // clump poses -> world sphere centres
   // The clumps' friction factors, drawn again only when the clumps changed (fills, sinks, restarts): a
   // draw costs a hash and a Box-Muller per clump, 12 % of a step if done every step.
   const FrictionFactors* current_friction_factors();
@@ -83,7 +83,7 @@ class World {
   std::uint64_t step_count_ = 0;
   std::uint64_t next_id_ = 0;
   StageTimes stage_times_;
-  std::vector<std::uint64_t> factor_ids_;   // the ids friction_factors_ were drawn for, in order
+  std::vector<std::uint64_t> factor_ids_;  // the ids friction_factors_ were drawn for, in order
   FrictionFactors friction_factors_;
 };
 

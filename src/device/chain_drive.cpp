@@ -23,7 +23,7 @@ double ChainDrive::chordal_phi(double t, double* whole_teeth) const {
   const double tooth = 2.0 * kPi / teeth_;
   const double theta = omega_ * t + phase_ * tooth;
   *whole_teeth = std::floor(theta / tooth);
-  return theta - *whole_teeth * tooth - 0.5 * tooth;   // in [-pi/z, pi/z)
+  return theta - *whole_teeth * tooth - 0.5 * tooth;  // in [-pi/z, pi/z)
 }
 
 double ChainDrive::chordal_coordinate(double t) const {

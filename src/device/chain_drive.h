@@ -23,11 +23,11 @@ class ChainDrive {
   // at t = 0, as a fraction of one tooth (0: a roller just engaging, slowest chain).
   ChainDrive(double mean_speed, ChainSpeedModel model, double pitch, int drive_teeth, double phase_teeth = 0.0);
 
-  double coordinate(double t) const;   // m of chain moved since t = 0
-  double speed(double t) const;        // m/s, d coordinate / dt
+  double coordinate(double t) const;  // m of chain moved since t = 0
+  double speed(double t) const;       // m/s, d coordinate / dt
   double mean_speed() const { return mean_speed_; }
   ChainSpeedModel model() const { return model_; }
-  double drive_rate() const { return omega_; }   // rad/s of the drive sprocket
+  double drive_rate() const { return omega_; }  // rad/s of the drive sprocket
 
  private:
   // Chain moved since the tooth phase origin, for the chordal model.
@@ -39,9 +39,9 @@ class ChainDrive {
   double pitch_;
   int teeth_;
   double phase_;
-  double omega_;    // rad/s
-  double radius_;   // m, pitch radius of the drive sprocket
-  double origin_;   // chordal_coordinate(0), so that coordinate(0) = 0
+  double omega_;   // rad/s
+  double radius_;  // m, pitch radius of the drive sprocket
+  double origin_;  // chordal_coordinate(0), so that coordinate(0) = 0
 };
 
 }  // namespace spudsim

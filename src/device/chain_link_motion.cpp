@@ -24,8 +24,12 @@ Vec2 outward_of(const Vec2& along, bool ccw) {
 ChainLinkMotion::ChainLinkMotion(std::shared_ptr<const ChainPath> path, std::shared_ptr<const ChainDrive> drive,
                                  double trailing_joint, ChainPathModel model, Vec3 plane_origin,
                                  ChainVibration vibration)
-    : path_(std::move(path)), drive_(std::move(drive)), trailing_joint_(trailing_joint), model_(model),
-      plane_origin_(plane_origin), vibration_(vibration) {}
+    : path_(std::move(path)),
+      drive_(std::move(drive)),
+      trailing_joint_(trailing_joint),
+      model_(model),
+      plane_origin_(plane_origin),
+      vibration_(vibration) {}
 
 double ChainLinkMotion::vibration_phase(double t) const {
   const double along = vibration_.wavelength > 0.0 ? 2.0 * M_PI * trailing_joint_at(t) / vibration_.wavelength : 0.0;
@@ -63,7 +67,8 @@ Pose ChainLinkMotion::path_pose_at(double t) const {
     const Vec2 a = path_->at(c).position, b = path_->at(c + path_->pitch()).position;
     const Vec2 along = (b - a).normalized();
     pose.position = to_world(0.5 * (a + b));
-    pose.orientation = frame_orientation(to_world_direction(along), to_world_direction(outward_of(along, path_->counter_clockwise())));
+    pose.orientation =
+        frame_orientation(to_world_direction(along), to_world_direction(outward_of(along, path_->counter_clockwise())));
   } else {
     const PathPoint p = path_->at(c + 0.5 * path_->pitch());
     pose.position = to_world(p.position);
@@ -83,7 +88,7 @@ Twist ChainLinkMotion::path_twist_at(double t) const {
     const Vec3 d = b - a;
     twist.origin = 0.5 * (a + b);
     twist.linear = 0.5 * (va + vb);
-    twist.angular = d.cross(vb - va) / d.squaredNorm();   // rigid link: the rate its chord turns
+    twist.angular = d.cross(vb - va) / d.squaredNorm();  // rigid link: the rate its chord turns
   } else {
     const double s = c + 0.5 * path_->pitch();
     const PathPoint p = path_->at(s);
@@ -92,8 +97,8 @@ Twist ChainLinkMotion::path_twist_at(double t) const {
     const ChainPath::Segment& seg = path_->segments()[p.segment];
     if (seg.kind == ChainPath::Segment::kWrap) {
       // The tangent turns by `sweep` over the wrap's chain length.
-      const double rate = sdot * seg.sweep / seg.length;   // rad/s, counter-clockwise in (u, w)
-      twist.angular = Vec3(0.0, -rate, 0.0);               // (u, w) counter-clockwise is -y in the world
+      const double rate = sdot * seg.sweep / seg.length;  // rad/s, counter-clockwise in (u, w)
+      twist.angular = Vec3(0.0, -rate, 0.0);              // (u, w) counter-clockwise is -y in the world
     }
   }
   return twist;

@@ -25,9 +25,9 @@ enum class ChainPathModel { kLinkPolygon, kSmoothArc };
 // link is displaced along its outward normal by a = A sin(2 pi f t + 2 pi c / wavelength), c the chain
 // coordinate of its rear joint (wavelength 0: every link in phase, the whole chain shaking as one).
 struct ChainVibration {
-  double amplitude = 0.0;    // m, A (0: off)
-  double frequency = 0.0;    // Hz, f
-  double wavelength = 0.0;   // m along the chain; 0: in phase
+  double amplitude = 0.0;   // m, A (0: off)
+  double frequency = 0.0;   // Hz, f
+  double wavelength = 0.0;  // m along the chain; 0: in phase
 
   bool enabled() const { return amplitude > 0.0 && frequency > 0.0; }
 };
@@ -35,8 +35,8 @@ struct ChainVibration {
 class ChainLinkMotion final : public PartMotion {
  public:
   // `trailing_joint`: chain coordinate of the link's rear joint at t = 0 (m).
-  ChainLinkMotion(std::shared_ptr<const ChainPath> path, std::shared_ptr<const ChainDrive> drive,
-                  double trailing_joint, ChainPathModel model, Vec3 plane_origin, ChainVibration vibration = {});
+  ChainLinkMotion(std::shared_ptr<const ChainPath> path, std::shared_ptr<const ChainDrive> drive, double trailing_joint,
+                  ChainPathModel model, Vec3 plane_origin, ChainVibration vibration = {});
   Pose pose_at(double t) const override;
   Twist twist_at(double t) const override;
 
@@ -44,9 +44,9 @@ class ChainLinkMotion final : public PartMotion {
   double trailing_joint_at(double t) const { return trailing_joint_ + drive_->coordinate(t); }
 
  private:
-  Pose path_pose_at(double t) const;      // on the path, without the vibration
+  Pose path_pose_at(double t) const;  // on the path, without the vibration
   Twist path_twist_at(double t) const;
-  double vibration_phase(double t) const;   // rad
+  double vibration_phase(double t) const;  // rad
   Vec3 to_world(const Vec2& p) const { return plane_origin_ + Vec3(p.x(), 0.0, p.y()); }
   static Vec3 to_world_direction(const Vec2& d) { return Vec3(d.x(), 0.0, d.y()); }
 

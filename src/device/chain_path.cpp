@@ -45,13 +45,15 @@ ChainPath::ChainPath(std::vector<Sprocket> sprockets, double pitch) : sprockets_
       const Vec2 e0 = sprockets_[(i + 1) % n].centre - sprockets_[i].centre;
       const Vec2 e1 = sprockets_[(i + 2) % n].centre - sprockets_[(i + 1) % n].centre;
       if ((cross(e0, e1) > 0.0) != ccw_)
-        throw std::invalid_argument("chain: sprockets must be listed in the order the chain meets them round a "
-                                    "convex loop; the turn at '" + sprockets_[(i + 1) % n].name + "' goes the other way");
+        throw std::invalid_argument(
+            "chain: sprockets must be listed in the order the chain meets them round a "
+            "convex loop; the turn at '" +
+            sprockets_[(i + 1) % n].name + "' goes the other way");
     }
   }
   const double sigma = ccw_ ? 1.0 : -1.0;
 
-  std::vector<Vec2> normal(n);   // outward normal of the span leaving sprocket i
+  std::vector<Vec2> normal(n);  // outward normal of the span leaving sprocket i
   for (int i = 0; i < n; ++i) {
     const int j = (i + 1) % n;
     normal[i] = span_normal(sprockets_[i].centre, pitch_radius(i), sprockets_[j].centre, pitch_radius(j), sigma);
@@ -76,7 +78,7 @@ ChainPath::ChainPath(std::vector<Sprocket> sprockets, double pitch) : sprockets_
     const double turn = std::fmod(sigma * (angle1 - wrap.angle0) + 4.0 * kPi, 2.0 * kPi);
     wrap.sweep = sigma * turn;
     wrap.start = s;
-    wrap.length = turn / (2.0 * kPi / sprockets_[j].teeth) * pitch_;   // one tooth = one pitch of chain
+    wrap.length = turn / (2.0 * kPi / sprockets_[j].teeth) * pitch_;  // one tooth = one pitch of chain
     s += wrap.length;
     segments_.push_back(wrap);
   }
@@ -89,9 +91,12 @@ double ChainPath::pitch_radius(int sprocket) const {
 
 int ChainPath::find_segment(double s) const {
   int lo = 0, hi = int(segments_.size()) - 1;
-  while (lo < hi) {   // last segment whose start <= s
+  while (lo < hi) {  // last segment whose start <= s
     const int mid = (lo + hi + 1) / 2;
-    if (segments_[mid].start <= s) lo = mid; else hi = mid - 1;
+    if (segments_[mid].start <= s)
+      lo = mid;
+    else
+      hi = mid - 1;
   }
   return lo;
 }
@@ -148,7 +153,7 @@ std::vector<Sprocket> tension_chain(std::vector<Sprocket> sprockets, double pitc
     try {
       return ChainPath(moved, pitch).length() - target;
     } catch (const std::invalid_argument&) {
-      return std::nullopt;   // this offset makes an impossible loop
+      return std::nullopt;  // this offset makes an impossible loop
     }
   };
   // Scan outward from zero for a sign change, nearest offsets first, then bisect.
@@ -166,15 +171,20 @@ std::vector<Sprocket> tension_chain(std::vector<Sprocket> sprockets, double pitc
         const double mid = 0.5 * (lo + hi);
         const std::optional<double> fm = excess(mid);
         if (!fm) break;
-        if ((*fm > 0.0) == (flo > 0.0)) { lo = mid; flo = *fm; } else { hi = mid; }
+        if ((*fm > 0.0) == (flo > 0.0)) {
+          lo = mid;
+          flo = *fm;
+        } else {
+          hi = mid;
+        }
       }
       sprockets[tensioner].centre = centre0 + 0.5 * (lo + hi) * direction;
       return sprockets;
     }
   }
-  throw std::invalid_argument("chain: no position of tensioner sprocket '" + sprockets[tensioner].name +
-                              "' within " + std::to_string(max_travel) + " m closes a chain of " +
-                              std::to_string(links) + " links of " + std::to_string(pitch) + " m");
+  throw std::invalid_argument("chain: no position of tensioner sprocket '" + sprockets[tensioner].name + "' within " +
+                              std::to_string(max_travel) + " m closes a chain of " + std::to_string(links) +
+                              " links of " + std::to_string(pitch) + " m");
 }
 
 }  // namespace spudsim

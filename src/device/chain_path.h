@@ -20,25 +20,25 @@ using Vec2 = Eigen::Vector2d;
 
 struct Sprocket {
   std::string name;
-  Vec2 centre = Vec2::Zero();   // m, in the chain plane
-  int teeth = 12;               // z >= 3; pitch radius R = p / (2 sin(pi / z))
+  Vec2 centre = Vec2::Zero();  // m, in the chain plane
+  int teeth = 12;              // z >= 3; pitch radius R = p / (2 sin(pi / z))
 };
 
 // A point of the path: where, which way the chain moves, and which way is outward (away from the
 // loop's inside: the side the spoons stand on).
 struct PathPoint {
-  Vec2 position = Vec2::Zero();   // m
-  Vec2 tangent = Vec2::Zero();    // unit, direction of travel
-  Vec2 outward = Vec2::Zero();    // unit, perpendicular to tangent, away from the loop's inside
-  int segment = 0;                // index into ChainPath::segments()
+  Vec2 position = Vec2::Zero();  // m
+  Vec2 tangent = Vec2::Zero();   // unit, direction of travel
+  Vec2 outward = Vec2::Zero();   // unit, perpendicular to tangent, away from the loop's inside
+  int segment = 0;               // index into ChainPath::segments()
 };
 
 class ChainPath {
  public:
   struct Segment {
     enum Kind { kSpan, kWrap } kind = kSpan;
-    double start = 0.0;     // chain coordinate where the segment begins, m
-    double length = 0.0;    // chain length of the segment, m
+    double start = 0.0;   // chain coordinate where the segment begins, m
+    double length = 0.0;  // chain length of the segment, m
     // Span: from `a` to `b`. Wrap: round sprocket `sprocket`, from angle `angle0` sweeping `sweep` rad
     // (positive counter-clockwise in (u, w)).
     Vec2 a = Vec2::Zero(), b = Vec2::Zero();
@@ -51,11 +51,11 @@ class ChainPath {
   // overlapping pitch circles, a non-convex order or a bad pitch or tooth count.
   ChainPath(std::vector<Sprocket> sprockets, double pitch);
 
-  double pitch() const { return pitch_; }                   // m
-  double length() const { return length_; }                 // m of chain round the loop
+  double pitch() const { return pitch_; }    // m
+  double length() const { return length_; }  // m of chain round the loop
   const std::vector<Sprocket>& sprockets() const { return sprockets_; }
   const std::vector<Segment>& segments() const { return segments_; }
-  double pitch_radius(int sprocket) const;                  // m
+  double pitch_radius(int sprocket) const;  // m
   bool counter_clockwise() const { return ccw_; }
 
   // The point at chain coordinate s (taken modulo length()); s = 0 is the start of the span leaving
@@ -82,7 +82,7 @@ class ChainPath {
 // the unit direction `direction` (a take-up, as a chain tensioner does) until the path length equals
 // links * pitch; returns the sprockets with that centre moved. Throws std::invalid_argument when no
 // offset within +-`max_travel` closes the chain.
-std::vector<Sprocket> tension_chain(std::vector<Sprocket> sprockets, double pitch, int links,
-                                    int tensioner, Vec2 direction, double max_travel = 0.5);
+std::vector<Sprocket> tension_chain(std::vector<Sprocket> sprockets, double pitch, int links, int tensioner,
+                                    Vec2 direction, double max_travel = 0.5);
 
 }  // namespace spudsim

@@ -52,8 +52,9 @@ TriangleMesh spoon_guides_mesh(const ChainPath& path, const SpoonAssemblyDims& s
                                const std::string& top_rear) {
   if (!(d.guide_clearance > 0.0 && d.guide_reach_margin >= 0.0 && d.guide_rear_drop >= 0.0 &&
         d.guide_top_run_length >= 0.0))
-    throw std::invalid_argument("device: the spoon guides need guide_clearance > 0 and non-negative "
-                                "guide_reach_margin, guide_rear_drop and guide_top_run_length");
+    throw std::invalid_argument(
+        "device: the spoon guides need guide_clearance > 0 and non-negative "
+        "guide_reach_margin, guide_rear_drop and guide_top_run_length");
   const int i = sprocket_index(path, top_rear);
   const double wrap0 = path.wrap_start(top_rear), wrap1 = wrap0 + path.wrap_length(top_rear);
   // Where the rising run passes guide_rear_drop below sprocket I's centre: walk back from the wrap.
@@ -67,9 +68,9 @@ TriangleMesh spoon_guides_mesh(const ChainPath& path, const SpoonAssemblyDims& s
   for (double sign : {-1.0, 1.0}) {
     const double y = sign * (0.5 * spoon.large_spoon_width + d.guide_clearance);
     append_mesh(mesh, grid_mesh(samples, 2, [&](double u, double v) {
-      const PathPoint p = path.at(s0 + (s1 - s0) * u);
-      return in_plane(p.position + outer * v * p.outward, y);
-    }));
+                  const PathPoint p = path.at(s0 + (s1 - s0) * u);
+                  return in_plane(p.position + outer * v * p.outward, y);
+                }));
   }
   return mesh;
 }
@@ -92,8 +93,9 @@ TriangleMesh spoon_assembly_mesh(const SpoonAssemblyDims& d) {
   if (!(d.small_spoon_diameter > d.small_spoon_hole && d.small_spoon_hole >= 0.0 && d.small_spoon_depth > 0.0 &&
         d.large_spoon_width > 0.0 && d.large_spoon_depth > 0.0 && d.large_spoon_length > 0.0 &&
         d.mount_height >= d.small_spoon_depth && d.end_plate_lip >= 0.0 && std::isfinite(d.small_spoon_offset)))
-    throw std::invalid_argument("spoon assembly: need diameter > hole >= 0, positive depths, width and length, and "
-                                "mount_height >= small spoon depth (the cup must not reach through the chain)");
+    throw std::invalid_argument(
+        "spoon assembly: need diameter > hole >= 0, positive depths, width and length, and "
+        "mount_height >= small spoon depth (the cup must not reach through the chain)");
   if (d.resolution < 6) throw std::invalid_argument("spoon assembly: resolution must be >= 6");
   TriangleMesh mesh;
   // Small spoon: a spherical cap with its rim in the plane z = mount_height, opening outward (+z),
@@ -104,10 +106,10 @@ TriangleMesh spoon_assembly_mesh(const SpoonAssemblyDims& d) {
   const double theta_hole = std::asin(0.5 * d.small_spoon_hole / rs);
   const int around = d.resolution, rings = std::max(3, d.resolution / 4);
   append_mesh(mesh, grid_mesh(around, rings, [&](double u, double v) {
-    const double phi = 2.0 * kPi * u, theta = theta_hole + (theta_rim - theta_hole) * v;
-    return Vec3(d.small_spoon_offset + rs * std::sin(theta) * std::cos(phi), rs * std::sin(theta) * std::sin(phi),
-                centre_z - rs * std::cos(theta));
-  }));
+                const double phi = 2.0 * kPi * u, theta = theta_hole + (theta_rim - theta_hole) * v;
+                return Vec3(d.small_spoon_offset + rs * std::sin(theta) * std::cos(phi),
+                            rs * std::sin(theta) * std::sin(phi), centre_z - rs * std::cos(theta));
+              }));
   // Large spoon: a cylindrical trough along z from the small spoon's rim outward, hollow towards +x
   // (the direction of travel), its rim edges in the plane x = 0, small_spoon_offset behind the cup's centre.
   const double rl = segment_radius(d.large_spoon_width, d.large_spoon_depth);
@@ -115,16 +117,17 @@ TriangleMesh spoon_assembly_mesh(const SpoonAssemblyDims& d) {
   const double psi_rim = std::asin(0.5 * d.large_spoon_width / rl);
   const int across = std::max(4, d.resolution / 2), along = std::max(4, d.resolution / 2);
   append_mesh(mesh, grid_mesh(across, along, [&](double u, double v) {
-    const double psi = -psi_rim + 2.0 * psi_rim * u;
-    return Vec3(axis_x - rl * std::cos(psi), rl * std::sin(psi), d.mount_height + d.large_spoon_length * v);
-  }));
+                const double psi = -psi_rim + 2.0 * psi_rim * u;
+                return Vec3(axis_x - rl * std::cos(psi), rl * std::sin(psi), d.mount_height + d.large_spoon_length * v);
+              }));
   if (d.end_plate_lip > 0.0) {
     // End plate at the outer end: from the trough's curved back forward to x = end_plate_lip.
     append_mesh(mesh, grid_mesh(across, 3, [&](double u, double v) {
-      const double psi = -psi_rim + 2.0 * psi_rim * u;
-      const double back = axis_x - rl * std::cos(psi);
-      return Vec3(back + (d.end_plate_lip - back) * v, rl * std::sin(psi), d.mount_height + d.large_spoon_length);
-    }));
+                  const double psi = -psi_rim + 2.0 * psi_rim * u;
+                  const double back = axis_x - rl * std::cos(psi);
+                  return Vec3(back + (d.end_plate_lip - back) * v, rl * std::sin(psi),
+                              d.mount_height + d.large_spoon_length);
+                }));
   }
   return mesh;
 }
@@ -133,7 +136,8 @@ double spoon_outward_reach(const SpoonAssemblyDims& dims) { return dims.mount_he
 
 DeviceMeshes device_meshes(const ChainPath& path, const SpoonAssemblyDims& spoon, const DeviceLayoutDims& d,
                            const std::string& bottom, const std::string& top_rear, const std::string& top_front) {
-  const int iii = sprocket_index(path, bottom), i = sprocket_index(path, top_rear), ii = sprocket_index(path, top_front);
+  const int iii = sprocket_index(path, bottom), i = sprocket_index(path, top_rear),
+            ii = sprocket_index(path, top_front);
   const ChainPath::Segment& lift = span_between(path, iii, i);
   const ChainPath::Segment& fall = span_between(path, ii, iii);
   const Vec2 c3 = path.sprockets()[iii].centre;
@@ -151,9 +155,9 @@ DeviceMeshes device_meshes(const ChainPath& path, const SpoonAssemblyDims& spoon
   // Guard: the seed box's bottom, a cylinder round sprocket III just outside the spoons' sweep.
   const double a0 = d.guard_start_deg * kPi / 180.0, a1 = d.guard_end_deg * kPi / 180.0;
   append_mesh(out.seed_box, grid_mesh(3 * n, n, [&](double u, double v) {
-    const double a = a0 + (a1 - a0) * u;
-    return in_plane(c3 + guard_radius * Vec2(std::cos(a), std::sin(a)), -half + 2.0 * half * v);
-  }));
+                const double a = a0 + (a1 - a0) * u;
+                return in_plane(c3 + guard_radius * Vec2(std::cos(a), std::sin(a)), -half + 2.0 * half * v);
+              }));
   // Floor: from the guard's rear edge up to the rear wall at floor_slope_deg.
   const Vec2 g = c3 + guard_radius * Vec2(std::cos(a0), std::sin(a0));
   if (!(d.box_rear < g.x())) throw std::invalid_argument("device: box_rear must lie behind the guard");
@@ -181,12 +185,13 @@ DeviceMeshes device_meshes(const ChainPath& path, const SpoonAssemblyDims& spoon
   const double fall_to_side = half * std::tan(d.separator_cross_slope_deg * kPi / 180.0);
   const Vec2 rack_side_top = rack_top - fall_to_side / lift_dir.y() * lift_dir;
   if (!((rack_side_top - rack_foot).dot(lift_dir) > 0.0))
-    throw std::invalid_argument("device: the separator's sides fall below the rising rack's foot (reduce "
-                                "separator_cross_slope_deg or separator_rear_drop)");
+    throw std::invalid_argument(
+        "device: the separator's sides fall below the rising rack's foot (reduce "
+        "separator_cross_slope_deg or separator_rear_drop)");
   for (double sign : {-1.0, 1.0})
-    append_mesh(out.chain_rack, quad_mesh(in_plane(rack_foot, 0.0), in_plane(rack_top, 0.0),
-                                          in_plane(rack_side_top, sign * half), in_plane(rack_foot, sign * half), n,
-                                          4 * n));
+    append_mesh(out.chain_rack,
+                quad_mesh(in_plane(rack_foot, 0.0), in_plane(rack_top, 0.0), in_plane(rack_side_top, sign * half),
+                          in_plane(rack_foot, sign * half), n, 4 * n));
   // Chain rack on the falling run: the seed carrying box's back wall, its full length.
   const Vec2 fall_out = path.at(fall.start + 0.5 * fall.length).outward;
   const Vec2 fall_dir = (fall.b - fall.a).normalized();
@@ -200,13 +205,14 @@ DeviceMeshes device_meshes(const ChainPath& path, const SpoonAssemblyDims& spoon
   const double front_z = path.sprockets()[ii].centre.y() - d.separator_front_drop;
   const Vec2 separator_front = back_top + (front_z - back_top.y()) / fall_dir.y() * fall_dir;
   if (!(front_z > rack_top.y()) || !(front_z < back_top.y()))
-    throw std::invalid_argument("device: the seed separator must rise from the rising rack's top to a point on the "
-                                "falling rack (check separator_rear_drop and separator_front_drop)");
+    throw std::invalid_argument(
+        "device: the seed separator must rise from the rising rack's top to a point on the "
+        "falling rack (check separator_rear_drop and separator_front_drop)");
   const Vec2 separator_side_front = separator_front - fall_to_side / fall_dir.y() * fall_dir;
   for (double sign : {-1.0, 1.0})
-    append_mesh(out.seed_separator, quad_mesh(in_plane(rack_top, 0.0), in_plane(separator_front, 0.0),
-                                              in_plane(separator_side_front, sign * half),
-                                              in_plane(rack_side_top, sign * half), 2 * n, n));
+    append_mesh(out.seed_separator,
+                quad_mesh(in_plane(rack_top, 0.0), in_plane(separator_front, 0.0),
+                          in_plane(separator_side_front, sign * half), in_plane(rack_side_top, sign * half), 2 * n, n));
   // Seed carrying box: front wall parallel to the falling run beyond the spoons' reach, and side walls,
   // from the top sprocket II's centre height down to sprocket III's (below it: the outlet).
   const double depth = d.rack_offset + spoon_outward_reach(spoon) + d.carrying_clearance;

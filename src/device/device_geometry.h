@@ -16,17 +16,17 @@ namespace spudsim {
 // are read as circular segments of chord 59 mm and depth 22 mm: a sphere (cap) and a cylinder (trough)
 // of radius (59^2 / 4 + 22^2) / (2 * 22) = 30.78 mm, since a true half of a 59 mm circle is 29.5 mm deep.
 struct SpoonAssemblyDims {
-  double small_spoon_diameter = 0.059;   // m, rim of the small spoon (paper)
-  double small_spoon_depth = 0.022;      // m (paper)
-  double small_spoon_hole = 0.015;       // m, hole at its bottom (paper)
-  double large_spoon_width = 0.059;      // m, chord of the large spoon (paper: "diameter")
-  double large_spoon_depth = 0.022;      // m (paper: "thickness")
-  double large_spoon_length = 0.090;     // m, along the outward direction (paper)
+  double small_spoon_diameter = 0.059;  // m, rim of the small spoon (paper)
+  double small_spoon_depth = 0.022;     // m (paper)
+  double small_spoon_hole = 0.015;      // m, hole at its bottom (paper)
+  double large_spoon_width = 0.059;     // m, chord of the large spoon (paper: "diameter")
+  double large_spoon_depth = 0.022;     // m (paper: "thickness")
+  double large_spoon_length = 0.090;    // m, along the outward direction (paper)
   // Not in the paper (choice): the small spoon's rim plane lies this far outward of the link, its
   // opening facing outward; the large spoon runs outward from that plane, its hollow facing the
   // direction of travel, its bottom line behind the small spoon's centre (so a potato sliding down the
   // large spoon towards the chain falls into the small one: the spoons face each other).
-  double mount_height = 0.030;           // m
+  double mount_height = 0.030;  // m
   // Not in the paper (choice): how far the small spoon's centre lies ahead (+x) of the large spoon's rim
   // plane. A potato is thicker (61-75 mm) than the trough is deep (22 mm), so one lying in the trough
   // rests on its rim edges with its centre 30-38 mm ahead of that plane; it slides down the trough on the
@@ -34,13 +34,13 @@ struct SpoonAssemblyDims {
   // comes down ahead of the cup's front rim and the seed falls past the cup (20 % of single seeds, the
   // bridging bench, docs/device.md); set to the cup's radius, the trough stands on the cup's rear rim and
   // the seed comes down into the cup, the trough its backrest ("the spoons face each other").
-  double small_spoon_offset = 0.0295;    // m
+  double small_spoon_offset = 0.0295;  // m
   // Choice (not in the paper): a plate closing the large spoon's outer end, reaching `end_plate_lip`
   // past its rim plane. Over sprocket I the spoon turns at ~6 rad/s and a seed slides outward along it
   // (centripetal acceleration beats the slope); without the plate it leaves the tip and never reaches
   // the small spoon (tests/device/device_geometry_test.cpp follows one seed over the sprocket). 0 disables.
-  double end_plate_lip = 0.030;          // m
-  int resolution = 16;                   // segments round the small spoon; the rest scales with it
+  double end_plate_lip = 0.030;  // m
+  int resolution = 16;           // segments round the small spoon; the rest scales with it
 };
 TriangleMesh spoon_assembly_mesh(const SpoonAssemblyDims& dims);
 // Largest distance of the assembly's mesh from its link frame's origin (m), and its outward reach.
@@ -50,12 +50,12 @@ double spoon_outward_reach(const SpoonAssemblyDims& dims);
 // match Fig 1 and the process of Figs 9, 12 and 14: the seed box behind the rising (collecting) run, the
 // seed carrying box in front of the falling run, the outlet under the bottom sprocket.
 struct DeviceLayoutDims {
-  double box_width = 0.30;          // m, across (y), of the seed box
-  double box_rear = -0.85;          // m, x of the seed box's rear wall
-  double box_top = 1.10;            // m, z of the seed box's walls' top
-  double floor_slope_deg = 15.0;    // floor falls towards the chain, so the bed feeds the spoons
-  double spoon_clearance = 0.012;   // m, between the spoons' sweep and the guard round the bottom
-                                    // sprocket (smaller than any potato: none can fall through)
+  double box_width = 0.30;         // m, across (y), of the seed box
+  double box_rear = -0.85;         // m, x of the seed box's rear wall
+  double box_top = 1.10;           // m, z of the seed box's walls' top
+  double floor_slope_deg = 15.0;   // floor falls towards the chain, so the bed feeds the spoons
+  double spoon_clearance = 0.012;  // m, between the spoons' sweep and the guard round the bottom
+                                   // sprocket (smaller than any potato: none can fall through)
   // Angles (from +x, towards +z) where the guard round the bottom sprocket begins, behind and just below
   // its centre (higher, it would cut the spoons' path up the straight run), and ends, just past the
   // bottom (so potatoes rest in its lowest point, not at its lip).
@@ -66,14 +66,14 @@ struct DeviceLayoutDims {
   // At 0.15 m below I (a 30 deg plate) the returning seeds dropped off the plate's rear edge onto the
   // rising spoons above the bed, rode over sprocket I and fell on it again, and a pile grew inside the
   // loop until it reached the top run; at 0.30 m (44 deg) they slide straight back into the bed.
-  double separator_rear_drop = 0.30;    // m
-  double separator_front_drop = 0.05;   // m
+  double separator_rear_drop = 0.30;   // m
+  double separator_front_drop = 0.05;  // m
   // Choice: how steeply the separator falls to each side of the chain's plane (0: a flat plate). A ridge
   // would steer returning seeds past the rising spoons (59 mm wide), but at 25 deg they wedge between it
   // and the side walls and stay (friction on both beats the slope; 20 s baseline runs, docs/device.md).
   double separator_cross_slope_deg = 0.0;
-  double rack_offset = 0.004;       // m, outward of the chain: the spoon chain rack plates that keep
-                                    // potatoes out of the loop (the chain itself is not simulated)
+  double rack_offset = 0.004;  // m, outward of the chain: the spoon chain rack plates that keep
+                               // potatoes out of the loop (the chain itself is not simulated)
   // Spoon guides (the paper's item 12, "scoop rack"; placement a choice): two plates beside the spoons,
   // guide_clearance outside the large spoon's rims, reaching guide_reach_margin beyond the spoons' reach,
   // from guide_rear_drop below sprocket I's centre on the rising run, round sprocket I, to
@@ -82,21 +82,21 @@ struct DeviceLayoutDims {
   // single-seed passages with random orientations (the bridging bench in docs/device.md; none of 40 with
   // them). They end on the top run, so that extra seeds can still fall off there (clearing). Not in the
   // baseline: their entry pinches potatoes lying across the spoon (docs/device.md).
-  double guide_clearance = 0.012;       // m
-  double guide_reach_margin = 0.03;     // m
-  double guide_rear_drop = 0.10;        // m
-  double guide_top_run_length = 0.05;   // m
-  double carrying_width = 0.11;     // m, across, of the seed carrying box (one potato wide)
-  double carrying_clearance = 0.015;  // m, from the spoons' reach to its front wall
-  int cells = 8;                    // subdivisions of each flat panel
+  double guide_clearance = 0.012;      // m
+  double guide_reach_margin = 0.03;    // m
+  double guide_rear_drop = 0.10;       // m
+  double guide_top_run_length = 0.05;  // m
+  double carrying_width = 0.11;        // m, across, of the seed carrying box (one potato wide)
+  double carrying_clearance = 0.015;   // m, from the spoons' reach to its front wall
+  int cells = 8;                       // subdivisions of each flat panel
 };
 
 struct DeviceMeshes {
-  TriangleMesh seed_box;       // rear wall, side walls, sloping floor, guard round the bottom sprocket
-  TriangleMesh chain_rack;     // plates along the inside of the rising and falling runs
-  TriangleMesh seed_separator; // inside the loop under the top run: returns cleared seeds to the box
-  TriangleMesh carrying_box;   // front and side walls of the seed carrying box
-  TriangleMesh spoon_guides;   // plates beside the spoons round sprocket I
+  TriangleMesh seed_box;        // rear wall, side walls, sloping floor, guard round the bottom sprocket
+  TriangleMesh chain_rack;      // plates along the inside of the rising and falling runs
+  TriangleMesh seed_separator;  // inside the loop under the top run: returns cleared seeds to the box
+  TriangleMesh carrying_box;    // front and side walls of the seed carrying box
+  TriangleMesh spoon_guides;    // plates beside the spoons round sprocket I
 };
 // `bottom`, `top_rear` and `top_front`: the names of sprockets III, I and II in `path`.
 DeviceMeshes device_meshes(const ChainPath& path, const SpoonAssemblyDims& spoon, const DeviceLayoutDims& dims,

@@ -40,9 +40,10 @@ MeteringDevice add_metering_device(const DeviceSpec& spec, Model& model) {
   int drive_teeth = 0;
   for (const Sprocket& s : device.path->sprockets())
     if (s.name == spec.chain.drive) drive_teeth = s.teeth;
-  if (drive_teeth == 0) throw std::invalid_argument("device: the drive sprocket '" + spec.chain.drive + "' is not a sprocket");
-  device.drive = std::make_shared<const ChainDrive>(spec.chain.speed, spec.chain.speed_model, spec.chain.pitch, drive_teeth,
-                                                    spec.chain.drive_phase);
+  if (drive_teeth == 0)
+    throw std::invalid_argument("device: the drive sprocket '" + spec.chain.drive + "' is not a sprocket");
+  device.drive = std::make_shared<const ChainDrive>(spec.chain.speed, spec.chain.speed_model, spec.chain.pitch,
+                                                    drive_teeth, spec.chain.drive_phase);
   const TriangleMesh mesh = spoons.mesh.triangles.empty() ? spoon_assembly_mesh(spoons.dims) : spoons.mesh;
   for (int k = 0; k < spoons.count; ++k) {
     const double joint = (spoons.first_link + k * spoons.every_links) * spec.chain.pitch;

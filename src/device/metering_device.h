@@ -16,13 +16,13 @@
 namespace spudsim {
 
 struct ChainSpec {
-  double pitch = 0.0254;   // m: 152.4 mm between assemblies is 6 pitches of a 25.4 mm (16B / ANSI 80) chain
-  int links = 72;          // 72 x 25.4 mm = 1828.8 mm, the paper's chain length
-  double speed = 0.6;      // m/s, mean chain speed (paper: 0.26-0.64, runs at 0.6)
+  double pitch = 0.0254;  // m: 152.4 mm between assemblies is 6 pitches of a 25.4 mm (16B / ANSI 80) chain
+  int links = 72;         // 72 x 25.4 mm = 1828.8 mm, the paper's chain length
+  double speed = 0.6;     // m/s, mean chain speed (paper: 0.26-0.64, runs at 0.6)
   ChainSpeedModel speed_model = ChainSpeedModel::kChordal;
   ChainPathModel path_model = ChainPathModel::kLinkPolygon;
-  std::string drive = "I";        // the sprocket that turns uniformly
-  double drive_phase = 0.0;       // teeth, see ChainDrive
+  std::string drive = "I";   // the sprocket that turns uniformly
+  double drive_phase = 0.0;  // teeth, see ChainDrive
   // In the order the chain meets them. Default (a choice; the paper gives no sprocket sizes or places):
   // III at the bottom, I top rear, II top front, the chain running up behind (through the seed box),
   // forward over the top and down in front (the carrying box). I and II have 24 teeth (pitch radius
@@ -32,13 +32,13 @@ struct ChainSpec {
   // II stands 0.12 m above I, so the top run rises forward at 29 deg: the large spoon then leans back and
   // its hollow holds the seed while it slides down into the small spoon (on a level run the seed
   // topples forward off the upright spoon: tests/run/device_run_test.cpp follows one seed).
-  std::vector<Sprocket> sprockets = {{"III", Vec2(0.0, 0.15), 15}, {"I", Vec2(-0.05, 0.74), 24},
-                                     {"II", Vec2(0.17, 0.86), 24}};
+  std::vector<Sprocket> sprockets = {
+      {"III", Vec2(0.0, 0.15), 15}, {"I", Vec2(-0.05, 0.74), 24}, {"II", Vec2(0.17, 0.86), 24}};
   // The take-up: this sprocket moves along `direction` until the loop is exactly links * pitch long.
   std::optional<std::string> tensioner = std::string("III");
   Vec2 tensioner_direction = Vec2(0.0, -1.0);
-  Vec3 plane_origin = Vec3::Zero();   // m: chain coordinates (u, w) are world (x, z) + this
-  ChainVibration vibration;           // off by default (chain_link_motion.h)
+  Vec3 plane_origin = Vec3::Zero();  // m: chain coordinates (u, w) are world (x, z) + this
+  ChainVibration vibration;          // off by default (chain_link_motion.h)
 };
 
 struct SpoonSpec {
@@ -60,13 +60,13 @@ struct DeviceSpec {
 
 // What add_metering_device made: the chain and where the spoon assemblies are among Model::parts.
 struct MeteringDevice {
-  DeviceSpec spec;                                // as given, with the tensioned sprockets
+  DeviceSpec spec;  // as given, with the tensioned sprockets
   std::shared_ptr<const ChainPath> path;
   std::shared_ptr<const ChainDrive> drive;
-  std::vector<int> spoon_parts;                   // index into Model::parts of assembly k
+  std::vector<int> spoon_parts;  // index into Model::parts of assembly k
   std::vector<std::shared_ptr<const ChainLinkMotion>> spoon_motions;
-  double spacing() const { return spec.spoons.every_links * spec.chain.pitch; }   // m of chain
-  double forward_speed() const { return spec.forward_speed_ratio * spec.chain.speed; }   // m/s
+  double spacing() const { return spec.spoons.every_links * spec.chain.pitch; }         // m of chain
+  double forward_speed() const { return spec.forward_speed_ratio * spec.chain.speed; }  // m/s
 };
 
 // Tensions the chain, then appends the spoon assemblies to model.parts ("spoon_00", ...). Throws

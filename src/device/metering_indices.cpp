@@ -23,7 +23,8 @@ void check_confidence(double confidence, const char* function) {
 }
 
 void check_run(const std::vector<int>& seeds_per_spoon, const char* function) {
-  if (seeds_per_spoon.empty()) throw std::invalid_argument(std::string(function) + ": a run needs at least one spoon passage");
+  if (seeds_per_spoon.empty())
+    throw std::invalid_argument(std::string(function) + ": a run needs at least one spoon passage");
   for (std::size_t i = 0; i < seeds_per_spoon.size(); ++i) {
     if (seeds_per_spoon[i] < 0) {
       std::ostringstream msg;
@@ -45,9 +46,12 @@ RunRates rates_from_counts(const SpoonCounts& c) {
 
 void add_seed_count(SpoonCounts& c, int seeds) {
   ++c.spoons;
-  if (seeds == 0) ++c.misses;
-  else if (seeds == 1) ++c.singles;
-  else ++c.multiples;
+  if (seeds == 0)
+    ++c.misses;
+  else if (seeds == 1)
+    ++c.singles;
+  else
+    ++c.multiples;
 }
 
 // Wilson score interval, in percent, for k successes of n independent trials.
@@ -97,7 +101,8 @@ Interval percentile_interval(std::vector<double> values, double confidence) {
 
 // Uniform integer in [0, range) from the raw 64-bit output, rejecting the incomplete top bucket.
 std::uint64_t uniform_below(std::mt19937_64& rng, std::uint64_t range) {
-  const std::uint64_t limit = std::numeric_limits<std::uint64_t>::max() - std::numeric_limits<std::uint64_t>::max() % range;
+  const std::uint64_t limit =
+      std::numeric_limits<std::uint64_t>::max() - std::numeric_limits<std::uint64_t>::max() % range;
   std::uint64_t u = rng();
   while (u >= limit) u = rng();
   return u % range;
@@ -140,9 +145,10 @@ ReplicateSummary summarize_runs(const std::vector<std::vector<int>>& runs, doubl
   s.multiple = over_runs(mult, s.pooled.multiples, s.pooled.spoons, confidence);
   s.replicate_interval_defined = s.runs >= 2;
   if (!s.replicate_interval_defined)
-    s.note = "one run: the between-run interval needs at least 2 replicate runs and is absent; "
-             "use block_bootstrap_interval() for a single long run (the pooled Wilson interval assumes "
-             "independent spoons)";
+    s.note =
+        "one run: the between-run interval needs at least 2 replicate runs and is absent; "
+        "use block_bootstrap_interval() for a single long run (the pooled Wilson interval assumes "
+        "independent spoons)";
   return s;
 }
 

@@ -62,7 +62,7 @@ struct ReplicateSummary {
   RateOverRuns multiple;  // 100 - D - M1
   std::vector<RunRates> per_run;
   bool replicate_interval_defined = false;  // false with one run
-  std::string note;                          // why the replicate interval is absent, when it is
+  std::string note;                         // why the replicate interval is absent, when it is
 };
 
 // runs: one seeds-per-spoon sequence per replicate run (at least one). confidence in (0, 1).
@@ -70,15 +70,15 @@ struct ReplicateSummary {
 ReplicateSummary summarize_runs(const std::vector<std::vector<int>>& runs, double confidence = 0.95);
 
 struct BlockBootstrapOptions {
-  int block_length = 12;      // spoon passages per block, 1 <= block_length <= run length
-  int resamples = 2000;       // bootstrap replicates, >= 1
-  double confidence = 0.95;   // in (0, 1)
-  std::uint64_t seed = 1;     // std::mt19937_64 seed: the same seed gives the same intervals
+  int block_length = 12;     // spoon passages per block, 1 <= block_length <= run length
+  int resamples = 2000;      // bootstrap replicates, >= 1
+  double confidence = 0.95;  // in (0, 1)
+  std::uint64_t seed = 1;    // std::mt19937_64 seed: the same seed gives the same intervals
 };
 
 struct BlockBootstrapResult {
-  RunRates estimate;     // the rates of the run itself
-  Interval single;       // percentile intervals of D, M1 and multiple rate, %
+  RunRates estimate;  // the rates of the run itself
+  Interval single;    // percentile intervals of D, M1 and multiple rate, %
   Interval missing;
   Interval multiple;
   int block_length = 0;

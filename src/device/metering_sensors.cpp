@@ -24,7 +24,7 @@ SensorSpec default_sensor_spec(const MeteringDevice& device, const DeviceLayoutD
   s.stages.bridge = path.wrap_start("II") - p;
   const double fall_start = path.wrap_start("II") + path.wrap_length("II");
   s.stages.carry = fall_start + 0.5 * (path.wrap_start("III") - fall_start);
-  s.stages.complete = path.length() + device.spacing();   // one spacing into the next lap: past the outlet
+  s.stages.complete = path.length() + device.spacing();  // one spacing into the next lap: past the outlet
   const double reach = spoon_outward_reach(d);
   s.large_pocket = {Vec3(-d.large_spoon_depth - 0.01, -0.07, 0.0), Vec3(0.10, 0.07, reach + 0.04)};
   // A seed in the small spoon: its centre above the cup (the potato is larger than the cup, so it sits
@@ -40,9 +40,10 @@ SensorSpec default_sensor_spec(const MeteringDevice& device, const DeviceLayoutD
   const Vec2 top_rear = path.sprockets()[1].centre, top_front = path.sprockets()[2].centre;
   s.activity_zone = {Vec3(-0.45, -half, guard_bottom), Vec3(c3.x() - r3 - 0.01, half, 0.70)};
   s.bulk_density_zone = {Vec3(-0.70, -0.12, 0.30), Vec3(-0.30, 0.12, 0.50)};
-  s.clearing_zone = {Vec3(top_rear.x() - r3, -half, top_rear.y() - 0.10), Vec3(top_front.x() + r3, half, top_rear.y() + r3)};
+  s.clearing_zone = {Vec3(top_rear.x() - r3, -half, top_rear.y() - 0.10),
+                     Vec3(top_front.x() + r3, half, top_rear.y() + r3)};
   s.outlet_z = guard_bottom - 0.03;
-  s.ground_z = s.outlet_z - 0.10;   // choice: the furrow bottom 100 mm below the outlet plane
+  s.ground_z = s.outlet_z - 0.10;  // choice: the furrow bottom 100 mm below the outlet plane
   s.bounds = {Vec3(layout.box_rear - 0.1, -0.5, s.outlet_z - 0.5), Vec3(0.6, 0.5, layout.box_top + 1.0)};
   return s;
 }
@@ -50,16 +51,20 @@ SensorSpec default_sensor_spec(const MeteringDevice& device, const DeviceLayoutD
 MeteringSensors::MeteringSensors(const MeteringDevice& device, const SensorSpec& spec, const World& world)
     : device_(device), spec_(spec), previous_time_(world.time()), next_sample_(world.time()) {
   const StageCoordinates& c = spec.stages;
-  if (!(c.collect < c.bridge && c.bridge < c.carry && c.carry < c.complete && c.complete <= c.collect + device.path->length()))
-    throw std::invalid_argument("sensors: stage coordinates must increase along one lap: collect < bridge < carry < "
-                                "complete <= collect + chain length");
+  if (!(c.collect < c.bridge && c.bridge < c.carry && c.carry < c.complete &&
+        c.complete <= c.collect + device.path->length()))
+    throw std::invalid_argument(
+        "sensors: stage coordinates must increase along one lap: collect < bridge < carry < "
+        "complete <= collect + chain length");
   if (!(spec.sample_interval > 0.0)) throw std::invalid_argument("sensors: sample_interval must be > 0 s");
   passage_of_lap_.resize(device.spoon_motions.size());
   // Laps are counted from the lap each assembly is on at the start, so vectors index from there.
-  first_lap_ = laps_past(device.spoon_motions[0]->trailing_joint_at(world.time()), c.collect, device.path->length()) - 2;
+  first_lap_ =
+      laps_past(device.spoon_motions[0]->trailing_joint_at(world.time()), c.collect, device.path->length()) - 2;
 }
 
-int MeteringSensors::count_in(const World& world, int assembly, const Box3& pocket, std::vector<std::uint64_t>* ids) const {
+int MeteringSensors::count_in(const World& world, int assembly, const Box3& pocket,
+                              std::vector<std::uint64_t>* ids) const {
   const Pose& pose = world.parts()[device_.spoon_parts[assembly]].pose;
   const Twist twist = device_.spoon_motions[assembly]->twist_at(world.time());
   const ParticleState& p = world.particles();

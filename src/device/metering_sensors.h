@@ -27,17 +27,17 @@
 namespace spudsim {
 
 struct Box3 {
-  Vec3 lo = Vec3::Zero(), hi = Vec3::Zero();   // m
+  Vec3 lo = Vec3::Zero(), hi = Vec3::Zero();  // m
   bool contains(const Vec3& p) const { return (p.array() >= lo.array()).all() && (p.array() <= hi.array()).all(); }
 };
 
 // Chain coordinates (m, chain_path.h) where an assembly's rear joint triggers each stage count; they must
 // increase along the lap: collect < bridge < carry < complete <= collect + chain length.
 struct StageCoordinates {
-  double collect = 0.0;    // top of the rising run (the spoon has left the bed)
-  double bridge = 0.0;     // end of the top run (extra seeds have fallen back)
-  double carry = 0.0;      // middle of the falling run
-  double complete = 0.0;   // past the outlet: the passage's deliveries are all in
+  double collect = 0.0;   // top of the rising run (the spoon has left the bed)
+  double bridge = 0.0;    // end of the top run (extra seeds have fallen back)
+  double carry = 0.0;     // middle of the falling run
+  double complete = 0.0;  // past the outlet: the passage's deliveries are all in
 };
 
 struct SensorSpec {
@@ -51,16 +51,16 @@ struct SensorSpec {
   // those made an empty spoon read 1 or 2 "picked" seeds that then "vanished" in bridging (a traced
   // baseline passage, docs/device.md). Half the paper's chain speed; <= 0 turns the check off.
   double held_relative_speed = 0.3;
-  Box3 activity_zone;   // world, m
+  Box3 activity_zone;  // world, m
   // World box inside the settled bed: mass of the potatoes whose centre is inside / its volume, each
   // sample (bulk density; paper 631.88 kg/m^3). Counting by centres is unbiased for a box many potatoes
   // wide; this one is about 5 x 3 x 3 potatoes.
   Box3 bulk_density_zone;
-  Box3 clearing_zone;   // world, m
-  Box3 bounds;          // world, m: a potato leaving it (other than through the outlet) is removed as lost
-  double outlet_z = 0.0;   // m: a potato whose centre falls below this plane has left the device
-  double ground_z = 0.0;   // m: the ground, for landing positions
-  double sample_interval = 0.2;   // s, of the activity, clearing and load series (paper: ~99 samples in 20 s)
+  Box3 clearing_zone;            // world, m
+  Box3 bounds;                   // world, m: a potato leaving it (other than through the outlet) is removed as lost
+  double outlet_z = 0.0;         // m: a potato whose centre falls below this plane has left the device
+  double ground_z = 0.0;         // m: the ground, for landing positions
+  double sample_interval = 0.2;  // s, of the activity, clearing and load series (paper: ~99 samples in 20 s)
 };
 
 // Sensible defaults for the default layout (device_geometry.h): stage coordinates at the ends of the top
@@ -69,33 +69,36 @@ SensorSpec default_sensor_spec(const MeteringDevice& device, const DeviceLayoutD
 
 struct PassageRecord {
   int assembly = 0;
-  std::int64_t lap = 0;          // laps of the chain since t = 0 (may be negative for a chain phase)
-  double collect_time = 0.0;     // s
-  int held[4] = {-1, -1, -1, -1};   // seeds after stages I..IV; -1: not (yet) counted
-  bool complete = false;         // stage IV is final
+  std::int64_t lap = 0;            // laps of the chain since t = 0 (may be negative for a chain phase)
+  double collect_time = 0.0;       // s
+  int held[4] = {-1, -1, -1, -1};  // seeds after stages I..IV; -1: not (yet) counted
+  bool complete = false;           // stage IV is final
 };
 
 struct Delivery {
   std::uint64_t id = 0;
-  int passage = -1;              // index into passages(); -1: not seen in any carrying cell
-  double time = 0.0;             // s, when it crossed the outlet plane
-  Vec3 position = Vec3::Zero(), velocity = Vec3::Zero();   // at the crossing, machine frame
-  double landing_time = 0.0;     // s, when it reaches the ground (ballistic from the crossing)
-  double ground_x = 0.0;         // m, where, along the row in the ground's frame
+  int passage = -1;                                       // index into passages(); -1: not seen in any carrying cell
+  double time = 0.0;                                      // s, when it crossed the outlet plane
+  Vec3 position = Vec3::Zero(), velocity = Vec3::Zero();  // at the crossing, machine frame
+  double landing_time = 0.0;                              // s, when it reaches the ground (ballistic from the crossing)
+  double ground_x = 0.0;                                  // m, where, along the row in the ground's frame
 };
 
 struct ActivitySample {
   double time = 0.0;
   int count = 0;
-  double mean_speed = 0.0, mean_angular_speed = 0.0;   // m/s, rad/s
-  double bulk_density = 0.0;                           // kg/m^3, in bulk_density_zone
+  double mean_speed = 0.0, mean_angular_speed = 0.0;  // m/s, rad/s
+  double bulk_density = 0.0;                          // kg/m^3, in bulk_density_zone
 };
-struct ClearingSample { double time = 0.0; int entries = 0; };   // entries since the previous sample
+struct ClearingSample {
+  double time = 0.0;
+  int entries = 0;
+};  // entries since the previous sample
 struct LoadSample {
   double time = 0.0;
-  std::vector<Vec3> force, torque;   // N, N m: per part (Model::parts order), torque about its position
-  double drive_torque = 0.0;         // N m on the drive sprocket
-  double drive_power = 0.0;          // W the spoons give the potatoes
+  std::vector<Vec3> force, torque;  // N, N m: per part (Model::parts order), torque about its position
+  double drive_torque = 0.0;        // N m on the drive sprocket
+  double drive_power = 0.0;         // W the spoons give the potatoes
 };
 
 class MeteringSensors {
@@ -129,10 +132,10 @@ class MeteringSensors {
   double previous_time_ = 0.0;
   double next_sample_ = 0.0;
   std::vector<PassageRecord> passages_;
-  std::vector<std::vector<int>> passage_of_lap_;   // [assembly] -> lap offset -> passage (-1: none)
+  std::vector<std::vector<int>> passage_of_lap_;  // [assembly] -> lap offset -> passage (-1: none)
   std::int64_t first_lap_ = 0;
-  std::vector<int> carried_by_;                     // id -> passage whose carrying cell held it (-1)
-  std::vector<char> in_clearing_;                   // id -> inside the clearing zone at the last step
+  std::vector<int> carried_by_;    // id -> passage whose carrying cell held it (-1)
+  std::vector<char> in_clearing_;  // id -> inside the clearing zone at the last step
   int clearing_entries_ = 0;
   std::vector<Delivery> deliveries_;
   std::vector<ActivitySample> activity_;

@@ -47,18 +47,24 @@ PotatoDimensions paper_shape_dimensions(PotatoShape shape) {
 
 ShapeIndexRange shape_index_class(PotatoShape shape) {
   switch (shape) {
-    case PotatoShape::kRound: return {0.0, 160.0};
-    case PotatoShape::kOval: return {160.0, 240.0};
-    case PotatoShape::kIrregular: return {160.0, 240.0};   // where its (mean-seed) dimensions were chosen
+    case PotatoShape::kRound:
+      return {0.0, 160.0};
+    case PotatoShape::kOval:
+      return {160.0, 240.0};
+    case PotatoShape::kIrregular:
+      return {160.0, 240.0};  // where its (mean-seed) dimensions were chosen
   }
   throw std::invalid_argument("shape_index_class: unknown potato shape");
 }
 
 const char* potato_shape_name(PotatoShape shape) {
   switch (shape) {
-    case PotatoShape::kRound: return "round";
-    case PotatoShape::kOval: return "oval";
-    case PotatoShape::kIrregular: return "irregular";
+    case PotatoShape::kRound:
+      return "round";
+    case PotatoShape::kOval:
+      return "oval";
+    case PotatoShape::kIrregular:
+      return "irregular";
   }
   return "unknown";
 }
@@ -77,9 +83,9 @@ constexpr double kEggSkew = 0.15;
 // centred on d_k), then the whole is rescaled to its L x W x T box. A fixed, documented set: two knobs at
 // the ends, a shoulder, and a flattened dent on one side.
 struct Bump {
-  double dx, dy, dz;   // direction (normalised on use)
-  double amplitude;    // relative change of the radius at the bump's centre
-  double width;        // rad
+  double dx, dy, dz;  // direction (normalised on use)
+  double amplitude;   // relative change of the radius at the bump's centre
+  double width;       // rad
 };
 constexpr Bump kIrregularBumps[] = {
     {0.80, 0.50, 0.30, +0.12, 0.45},    // a knob on the +x end, up and to one side
@@ -92,8 +98,10 @@ Vec3 unit_ellipsoid_point(PotatoShape shape, double theta, double phi) {
   const double t = std::cos(theta), s = std::sin(theta);
   const Vec3 u(t, s * std::cos(phi), s * std::sin(phi));
   switch (shape) {
-    case PotatoShape::kRound: return u;
-    case PotatoShape::kOval: return Vec3(u.x(), u.y() * (1.0 + kEggSkew * t), u.z() * (1.0 + kEggSkew * t));
+    case PotatoShape::kRound:
+      return u;
+    case PotatoShape::kOval:
+      return Vec3(u.x(), u.y() * (1.0 + kEggSkew * t), u.z() * (1.0 + kEggSkew * t));
     case PotatoShape::kIrregular: {
       double rho = 1.0;
       for (const Bump& b : kIrregularBumps) {
@@ -120,12 +128,12 @@ TriangleMesh make_potato_mesh(PotatoShape shape, const PotatoDimensions& dimensi
   check_dimension(dimensions.thickness, "thickness");
   if (resolution < 2)
     throw std::invalid_argument("make_potato_mesh: resolution must be >= 2, got " + std::to_string(resolution));
-  const int n_lat = 2 * resolution, n_lon = 4 * resolution;   // bands pole to pole; segments around
+  const int n_lat = 2 * resolution, n_lon = 4 * resolution;  // bands pole to pole; segments around
   // Rings at theta = pi i / n_lat, i = 1 .. n_lat - 1, and phi = 2 pi j / n_lon: with n_lat even and n_lon
   // a multiple of 4, the plain ellipsoid's six extreme points are vertices.
   TriangleMesh m;
   m.vertices.reserve(std::size_t((n_lat - 1) * n_lon + 2));
-  m.vertices.push_back(unit_ellipsoid_point(shape, 0.0, 0.0));   // 0: the +x pole
+  m.vertices.push_back(unit_ellipsoid_point(shape, 0.0, 0.0));  // 0: the +x pole
   for (int i = 1; i < n_lat; ++i)
     for (int j = 0; j < n_lon; ++j)
       m.vertices.push_back(unit_ellipsoid_point(shape, M_PI * i / n_lat, 2.0 * M_PI * j / n_lon));
@@ -153,7 +161,7 @@ TriangleMesh make_potato_mesh(PotatoShape shape, const PotatoDimensions& dimensi
   const Vec3 mid = 0.5 * (lo + hi), scale = size.cwiseQuotient(hi - lo);
   for (Vec3& v : m.vertices) {
     v = (v - mid).cwiseProduct(scale);
-    for (int k = 0; k < 3; ++k) {   // pin the extremes exactly (no rounding in the box)
+    for (int k = 0; k < 3; ++k) {  // pin the extremes exactly (no rounding in the box)
       if (std::abs(v[k] - 0.5 * size[k]) < 1e-12 * size[k]) v[k] = 0.5 * size[k];
       if (std::abs(v[k] + 0.5 * size[k]) < 1e-12 * size[k]) v[k] = -0.5 * size[k];
     }
@@ -206,8 +214,8 @@ MeshMassProperties mesh_mass_properties(const TriangleMesh& mesh) {
   }
   const Vec3 o = 0.5 * (lo + hi);
   double six_volume = 0.0;
-  Vec3 first = Vec3::Zero();    // x 24
-  Mat3 second = Mat3::Zero();   // x 120
+  Vec3 first = Vec3::Zero();   // x 24
+  Mat3 second = Mat3::Zero();  // x 120
   for (const auto& tri : mesh.triangles) {
     const Vec3 a = mesh.vertices[std::size_t(tri[0])] - o, b = mesh.vertices[std::size_t(tri[1])] - o,
                c = mesh.vertices[std::size_t(tri[2])] - o;
@@ -228,7 +236,7 @@ MeshMassProperties mesh_mass_properties(const TriangleMesh& mesh) {
 
 Vec3 principal_moments(const Mat3& inertia) {
   Eigen::SelfAdjointEigenSolver<Mat3> eig(inertia, Eigen::EigenvaluesOnly);
-  return eig.eigenvalues();   // ascending
+  return eig.eigenvalues();  // ascending
 }
 
 namespace {
@@ -243,11 +251,16 @@ int edge_side(const TriangleMesh& mesh, int ia, int ib, double py, double pz) {
   const Vec3& b = mesh.vertices[std::size_t(flip ? ia : ib)];
   const double e = (b.y() - a.y()) * (pz - a.z()) - (b.z() - a.z()) * (py - a.y());
   int side;
-  if (e > 0.0) side = 1;
-  else if (e < 0.0) side = -1;
-  else if (b.z() != a.z()) side = a.z() > b.z() ? 1 : -1;   // the eps term: -(b.z - a.z) eps
-  else if (b.y() != a.y()) side = b.y() > a.y() ? 1 : -1;   // the eps^2 term: (b.y - a.y) eps^2
-  else side = 0;                                           // the edge projects to a point
+  if (e > 0.0)
+    side = 1;
+  else if (e < 0.0)
+    side = -1;
+  else if (b.z() != a.z())
+    side = a.z() > b.z() ? 1 : -1;  // the eps term: -(b.z - a.z) eps
+  else if (b.y() != a.y())
+    side = b.y() > a.y() ? 1 : -1;  // the eps^2 term: (b.y - a.y) eps^2
+  else
+    side = 0;  // the edge projects to a point
   return flip ? -side : side;
 }
 
@@ -266,12 +279,12 @@ std::vector<LineCrossing> crossings_along_x(const TriangleMesh& mesh, double y, 
     if (y < std::min({a.y(), b.y(), c.y()}) || y > std::max({a.y(), b.y(), c.y()}) ||
         z < std::min({a.z(), b.z(), c.z()}) || z > std::max({a.z(), b.z(), c.z()}))
       continue;
-    const int s0 = edge_side(mesh, tri[1], tri[2], y, z);   // opposite a
+    const int s0 = edge_side(mesh, tri[1], tri[2], y, z);  // opposite a
     if (s0 == 0) continue;
     if (edge_side(mesh, tri[2], tri[0], y, z) != s0 || edge_side(mesh, tri[0], tri[1], y, z) != s0) continue;
     // Barycentric weights from the (unperturbed) edge values; on an edge or vertex some are 0.
     const double wa = edge_value(b, c, y, z), wb = edge_value(c, a, y, z), wc = edge_value(a, b, y, z);
-    const double sum = wa + wb + wc;   // twice the projected area, signed
+    const double sum = wa + wb + wc;  // twice the projected area, signed
     const double x = sum != 0.0 ? (wa * a.x() + wb * b.x() + wc * c.x()) / sum : (a.x() + b.x() + c.x()) / 3.0;
     out.push_back({x, s0});
   }

@@ -16,14 +16,13 @@ enum class PotatoShape { kRound, kOval, kIrregular };
 // "round", "oval", "irregular".
 const char* potato_shape_name(PotatoShape shape);
 // Every shape, in the paper's order (round, oval, irregular).
-constexpr std::array<PotatoShape, 3> kPotatoShapes = {PotatoShape::kRound, PotatoShape::kOval,
-                                                      PotatoShape::kIrregular};
+constexpr std::array<PotatoShape, 3> kPotatoShapes = {PotatoShape::kRound, PotatoShape::kOval, PotatoShape::kIrregular};
 
 // Maximum extents of a potato (the paper's L, W, T: calliper maxima), m.
 struct PotatoDimensions {
-  double length = 0.0;      // m, along x
-  double width = 0.0;       // m, along y
-  double thickness = 0.0;   // m, along z (the paper's "height")
+  double length = 0.0;     // m, along x
+  double width = 0.0;      // m, along y
+  double thickness = 0.0;  // m, along z (the paper's "height")
 };
 
 // Counts of each shape among the paper's 500 measured seeds: round, oval, irregular = 238, 233, 29.
@@ -41,7 +40,7 @@ double shape_index(const PotatoDimensions& d);
 // see potato_shapes.cpp for the source and its caveat). The irregular type is told by its outline, not by
 // f: its range is the one its documented dimensions were chosen in.
 struct ShapeIndexRange {
-  double lo = 0.0, hi = 0.0;   // lo < f <= hi
+  double lo = 0.0, hi = 0.0;  // lo < f <= hi
 };
 ShapeIndexRange shape_index_class(PotatoShape shape);
 
@@ -87,8 +86,8 @@ bool point_in_mesh(const TriangleMesh& mesh, const Vec3& point);
 // solid going +x), -1 where it enters; unsorted. The winding number at (x, y, z) is the sum of the signs
 // of the crossings beyond x. Used to voxelise a column at a time.
 struct LineCrossing {
-  double x = 0.0;   // m
-  int sign = 0;     // +1 leaving, -1 entering (going +x)
+  double x = 0.0;  // m
+  int sign = 0;    // +1 leaving, -1 entering (going +x)
 };
 std::vector<LineCrossing> crossings_along_x(const TriangleMesh& mesh, double y, double z);
 

@@ -55,9 +55,12 @@ SpacingIndices spacing_indices_of_spacings(const std::vector<double>& spacings, 
       msg << "spacing_indices: spacing " << i << " must be finite and >= 0 m, got " << x;
       throw std::invalid_argument(msg.str());
     }
-    if (x <= 0.5 * x_ref) ++s.multiple_spacings;
-    else if (x > 1.5 * x_ref) ++s.miss_spacings;
-    else singles.push_back(x);
+    if (x <= 0.5 * x_ref)
+      ++s.multiple_spacings;
+    else if (x > 1.5 * x_ref)
+      ++s.miss_spacings;
+    else
+      singles.push_back(x);
   }
   s.single_spacings = int(singles.size());
   const double n = double(s.spacings);

@@ -16,16 +16,16 @@
 namespace spudsim {
 
 struct SpacingIndices {
-  int seeds = 0;                   // seed drop positions given
-  int spacings = 0;                // N = seeds - 1
-  int multiple_spacings = 0;       // n1: x_i <= 0.5 x_ref
-  int miss_spacings = 0;           // n2: x_i > 1.5 x_ref
-  int single_spacings = 0;         // n3: 0.5 x_ref < x_i <= 1.5 x_ref
-  double multiple_index = 0.0;     // D = n1 / N
-  double miss_index = 0.0;         // M = n2 / N
-  double quality_of_feed = 0.0;    // A = 1 - D - M = n3 / N
+  int seeds = 0;                     // seed drop positions given
+  int spacings = 0;                  // N = seeds - 1
+  int multiple_spacings = 0;         // n1: x_i <= 0.5 x_ref
+  int miss_spacings = 0;             // n2: x_i > 1.5 x_ref
+  int single_spacings = 0;           // n3: 0.5 x_ref < x_i <= 1.5 x_ref
+  double multiple_index = 0.0;       // D = n1 / N
+  double miss_index = 0.0;           // M = n2 / N
+  double quality_of_feed = 0.0;      // A = 1 - D - M = n3 / N
   double mean_single_spacing = 0.0;  // xbar3, m; NaN when n3 = 0
-  double precision = 0.0;          // C = s3 / x_ref (dimensionless); NaN when n3 < 2
+  double precision = 0.0;            // C = s3 / x_ref (dimensionless); NaN when n3 < 2
 };
 
 // positions: seed drop positions along the row (m), any order; x_ref: theoretical spacing (m).

@@ -84,13 +84,13 @@ class DistanceTree {
   static constexpr int kLeafSize = 4;
   struct Node {
     Vec3 lo = Vec3::Zero(), hi = Vec3::Zero();
-    int left = -1, right = -1;   // children; -1 for a leaf
-    int first = 0, count = 0;    // a leaf's range in order_
+    int left = -1, right = -1;  // children; -1 for a leaf
+    int first = 0, count = 0;   // a leaf's range in order_
   };
 
   const Vec3& vertex(int i) const { return mesh_.vertices[std::size_t(i)]; }
 
-  int build(int first, int last) {   // median split along the longest axis of the centroids
+  int build(int first, int last) {  // median split along the longest axis of the centroids
     const int index = int(nodes_.size());
     nodes_.push_back(Node{});
     Vec3 lo = Vec3::Constant(1e300), hi = Vec3::Constant(-1e300), clo = lo, chi = hi;
@@ -115,7 +115,7 @@ class DistanceTree {
     const int mid = (first + last) / 2;
     std::nth_element(order_.begin() + first, order_.begin() + mid, order_.begin() + last, [&](int a, int b) {
       const double ca = centroids_[std::size_t(a)][axis], cb = centroids_[std::size_t(b)][axis];
-      return ca < cb || (ca == cb && a < b);   // total order: deterministic
+      return ca < cb || (ca == cb && a < b);  // total order: deterministic
     });
     const int left = build(first, mid);
     const int right = build(mid, last);
@@ -134,8 +134,8 @@ class DistanceTree {
 
 struct Grid {
   int nx = 0, ny = 0, nz = 0;
-  Vec3 start = Vec3::Zero();   // m, centre of voxel (0, 0, 0)
-  double h = 0.0;              // m
+  Vec3 start = Vec3::Zero();  // m, centre of voxel (0, 0, 0)
+  double h = 0.0;             // m
   std::int64_t index(int i, int j, int k) const { return (std::int64_t(k) * ny + j) * nx + i; }
   std::int64_t row(int j, int k) const { return std::int64_t(k) * ny + j; }
   Vec3 centre(int i, int j, int k) const { return start + h * Vec3(i, j, k); }
@@ -188,10 +188,11 @@ std::vector<double> squared_distance_transform(const Grid& g, const std::vector<
     int top = -1;
     for (int q = 0; q < n; ++q) {
       if (f[std::size_t(q)] >= kFar) continue;
-      while (top >= 0) {   // intersection of parabola q with the hull's last
+      while (top >= 0) {  // intersection of parabola q with the hull's last
         const int p = hull[std::size_t(top)];
         const double s = ((f[std::size_t(q)] + double(q) * q) - (f[std::size_t(p)] + double(p) * p)) / (2.0 * (q - p));
-        if (s <= z[std::size_t(top)]) --top;
+        if (s <= z[std::size_t(top)])
+          --top;
         else {
           hull[std::size_t(++top)] = q;
           z[std::size_t(top)] = s;
@@ -204,7 +205,7 @@ std::vector<double> squared_distance_transform(const Grid& g, const std::vector<
         top = 0;
       }
     }
-    if (top < 0) return;   // no source on this line: leave it far
+    if (top < 0) return;  // no source on this line: leave it far
     z[std::size_t(top) + 1] = kFar;
     int h = 0;
     for (int q = 0; q < n; ++q) {
@@ -261,11 +262,11 @@ Grid grid_around(const TriangleMesh& mesh, double cell) {
   const Vec3 extent = hi - lo;
   Grid g;
   g.h = cell > 0.0 ? cell : extent.minCoeff() / 40.0;
-  const double cells = std::ceil(extent.x() / g.h + 2.0) * std::ceil(extent.y() / g.h + 2.0) *
-                       std::ceil(extent.z() / g.h + 2.0);
+  const double cells =
+      std::ceil(extent.x() / g.h + 2.0) * std::ceil(extent.y() / g.h + 2.0) * std::ceil(extent.z() / g.h + 2.0);
   if (!(cells <= 2e7))
-    throw std::invalid_argument("fill_with_spheres: cell " + std::to_string(g.h) + " m gives " +
-                                std::to_string(cells) + " voxels, more than 2e7: use a larger cell");
+    throw std::invalid_argument("fill_with_spheres: cell " + std::to_string(g.h) + " m gives " + std::to_string(cells) +
+                                " voxels, more than 2e7: use a larger cell");
   g.nx = int(std::ceil(extent.x() / g.h)) + 2;
   g.ny = int(std::ceil(extent.y() / g.h)) + 2;
   g.nz = int(std::ceil(extent.z() / g.h)) + 2;
@@ -318,8 +319,9 @@ std::vector<std::int64_t> undominated_voxels(const Grid& g, const std::vector<un
             for (int di = -1; di <= 1 && !dominated; ++di) {
               if ((di | dj | dk) == 0) continue;
               const std::int64_t q = g.index(i + di, j + dj, k + dk);
-              dominated = !outside[std::size_t(q)] &&
-                          std::sqrt(edt2[std::size_t(q)]) >= dp + kDominance * std::sqrt(double(di * di + dj * dj + dk * dk));
+              dominated =
+                  !outside[std::size_t(q)] &&
+                  std::sqrt(edt2[std::size_t(q)]) >= dp + kDominance * std::sqrt(double(di * di + dj * dj + dk * dk));
             }
         if (!dominated) candidates.push_back(v);
       }
@@ -330,13 +332,13 @@ std::vector<std::int64_t> undominated_voxels(const Grid& g, const std::vector<un
 // transform's value).
 std::vector<double> exact_radii(const Grid& g, const std::vector<std::int64_t>& candidates,
                                 const std::vector<double>& edt2, const DistanceTree& tree, double radius_scale) {
-  std::vector<double> radius(candidates.size());   // m
+  std::vector<double> radius(candidates.size());  // m
   for (std::size_t c = 0; c < candidates.size(); ++c) {
     int i, j, k;
     g.coords(candidates[c], i, j, k);
     const double bound = g.h * std::sqrt(edt2[std::size_t(candidates[c])]) * (1.0 + 1e-9) + 1e-12;
     double d2 = tree.nearest2(g.centre(i, j, k), bound * bound);
-    if (!(d2 < bound * bound)) d2 = tree.nearest2(g.centre(i, j, k), 1e300);   // the bound was not an upper one
+    if (!(d2 < bound * bound)) d2 = tree.nearest2(g.centre(i, j, k), 1e300);  // the bound was not an upper one
     radius[c] = radius_scale * std::sqrt(d2);
   }
   return radius;
@@ -359,8 +361,8 @@ void drop_dominated_candidates(const Grid& g, std::vector<std::int64_t>& candida
         for (int di = -1; di <= 1 && !dominated; ++di) {
           if ((di | dj | dk) == 0) continue;
           const int q = candidate_at[std::size_t(g.index(i + di, j + dj, k + dk))];
-          dominated = q >= 0 && radius[std::size_t(q)] >= radius[c] + kDominance * g.h *
-                                                                 std::sqrt(double(di * di + dj * dj + dk * dk));
+          dominated = q >= 0 && radius[std::size_t(q)] >=
+                                    radius[c] + kDominance * g.h * std::sqrt(double(di * di + dj * dj + dk * dk));
         }
     if (dominated) continue;
     kept_voxels.push_back(candidates[c]);
@@ -402,7 +404,7 @@ std::vector<Sphere> greedy_cover(const Grid& g, std::vector<unsigned char>& open
     std::int64_t gain;
     std::int64_t voxel;
     std::size_t candidate;
-    int stamp;   // spheres chosen when `gain` was evaluated
+    int stamp;  // spheres chosen when `gain` was evaluated
     bool operator<(const Entry& o) const { return gain < o.gain || (gain == o.gain && voxel > o.voxel); }
   };
   std::priority_queue<Entry> queue;
@@ -455,7 +457,8 @@ void compare_mass_properties(const std::vector<Sphere>& spheres, const MeshMassP
   for (int a = 0; a < 3; ++a) {
     const double m = r.mesh_principal_inertia[a], f = r.fill_principal_inertia[a];
     r.max_inertia_error = std::max(r.max_inertia_error, std::abs(f - m) / m);
-    r.max_inertia_error_mass_matched = std::max(r.max_inertia_error_mass_matched, std::abs(r.density_scale * f - m) / m);
+    r.max_inertia_error_mass_matched =
+        std::max(r.max_inertia_error_mass_matched, std::abs(r.density_scale * f - m) / m);
   }
   r.centroid_offset = (fill_mp.centre_of_mass - mesh_mp.centroid).norm();
 }
@@ -468,14 +471,14 @@ SphereFill fill_with_spheres(const TriangleMesh& mesh, int sphere_count, const S
   const MeshMassProperties mesh_mp = checked_mesh(mesh, sphere_count, options);
   const Grid g = grid_around(mesh, options.cell);
   const std::int64_t voxel_count = std::int64_t(g.nx) * g.ny * g.nz;
-  std::vector<unsigned char> open(std::size_t(voxel_count), 0);   // interior and not yet covered
+  std::vector<unsigned char> open(std::size_t(voxel_count), 0);  // interior and not yet covered
   std::vector<unsigned char> outside(std::size_t(voxel_count), 1);
   const int interior = mark_interior(mesh, g, open, outside);
   if (interior == 0)
     throw std::invalid_argument("fill_with_spheres: no voxel centre of cell " + std::to_string(g.h) +
                                 " m lies inside the mesh: use a smaller cell");
 
-  const std::vector<double> edt2 = squared_distance_transform(g, outside);   // cells^2
+  const std::vector<double> edt2 = squared_distance_transform(g, outside);  // cells^2
   std::vector<std::int64_t> candidates = undominated_voxels(g, open, outside, edt2);
   const DistanceTree tree(mesh);
   std::vector<double> radius = exact_radii(g, candidates, edt2, tree, options.radius_scale);
@@ -493,7 +496,7 @@ SphereFill fill_with_spheres(const TriangleMesh& mesh, int sphere_count, const S
   r.min_radius = 1e300;
   for (const Sphere& s : fill.spheres) {
     r.min_radius = std::min(r.min_radius, s.radius);
-    r.max_protrusion = std::max(r.max_protrusion, s.radius - tree.distance(s.centre));   // centres are inside
+    r.max_protrusion = std::max(r.max_protrusion, s.radius - tree.distance(s.centre));  // centres are inside
   }
   compare_mass_properties(fill.spheres, mesh_mp, options, r);
   return fill;

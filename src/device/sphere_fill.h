@@ -35,12 +35,12 @@ struct SphereFillOptions {
 };
 
 struct SphereFillReport {
-  double mesh_volume = 0.0;     // m^3, exact for the mesh (mesh_mass_properties)
-  double fill_volume = 0.0;     // m^3, of the union of the spheres (union_mass_properties)
-  double volume_error = 0.0;    // (fill_volume - mesh_volume) / mesh_volume, signed (< 0: under-filled)
+  double mesh_volume = 0.0;                    // m^3, exact for the mesh (mesh_mass_properties)
+  double fill_volume = 0.0;                    // m^3, of the union of the spheres (union_mass_properties)
+  double volume_error = 0.0;                   // (fill_volume - mesh_volume) / mesh_volume, signed (< 0: under-filled)
   Vec3 mesh_principal_inertia = Vec3::Zero();  // m^5, per unit density, about the centroid, ascending
   Vec3 fill_principal_inertia = Vec3::Zero();  // m^5, per unit density, about the fill's centre of mass, ascending
-  double max_inertia_error = 0.0;   // max over the 3 principal moments of |fill - mesh| / mesh, same density
+  double max_inertia_error = 0.0;              // max over the 3 principal moments of |fill - mesh| / mesh, same density
   // Multiply the material density by this (mesh_volume / fill_volume) for the clump's mass to equal
   // density x mesh volume; max_inertia_error_mass_matched is the inertia error at that density.
   double density_scale = 1.0;
@@ -49,15 +49,15 @@ struct SphereFillReport {
   // m, max over spheres of how far a sphere reaches outside the surface (exact distance to the mesh;
   // 0 to rounding with radius_scale = 1).
   double max_protrusion = 0.0;
-  double cell = 0.0;             // m, the voxel edge used
-  int interior_voxels = 0;       // voxels whose centre is inside the mesh
-  int candidates = 0;            // sphere centres considered (interior voxels not dominated by a neighbour)
-  double covered_fraction = 0.0; // of the interior voxels, covered by the chosen spheres
-  double min_radius = 0.0;       // m, smallest chosen sphere (sets the Rayleigh time step)
+  double cell = 0.0;              // m, the voxel edge used
+  int interior_voxels = 0;        // voxels whose centre is inside the mesh
+  int candidates = 0;             // sphere centres considered (interior voxels not dominated by a neighbour)
+  double covered_fraction = 0.0;  // of the interior voxels, covered by the chosen spheres
+  double min_radius = 0.0;        // m, smallest chosen sphere (sets the Rayleigh time step)
 };
 
 struct SphereFill {
-  std::vector<Sphere> spheres;   // in the mesh's frame, in the order chosen (largest gain first)
+  std::vector<Sphere> spheres;  // in the mesh's frame, in the order chosen (largest gain first)
   SphereFillReport report;
 };
 

@@ -53,7 +53,7 @@ class Reader {
   std::size_t at_ = 0;
 };
 
-constexpr std::uint32_t kMagic = 0x4a445053;   // "SPDJ"
+constexpr std::uint32_t kMagic = 0x4a445053;  // "SPDJ"
 
 // A relative path that stays inside the folder: no root, no "..", not empty.
 bool safe_relative(const std::string& path) {
@@ -111,7 +111,8 @@ JobBundle unpack_job(const std::string& bytes) {
   for (std::uint64_t k = 0; k < count; ++k) {
     JobFile f;
     f.path = in.text("file name");
-    if (!safe_relative(f.path)) throw std::runtime_error("job bundle: file path '" + f.path + "' leaves the job's folder");
+    if (!safe_relative(f.path))
+      throw std::runtime_error("job bundle: file path '" + f.path + "' leaves the job's folder");
     f.content = in.text("file content");
     b.files.push_back(std::move(f));
   }

@@ -16,12 +16,12 @@
 namespace spudsim {
 
 struct JobFile {
-  std::string path;      // relative to the job's folder, '/'-separated
-  std::string content;   // the bytes
+  std::string path;     // relative to the job's folder, '/'-separated
+  std::string content;  // the bytes
 };
 
 struct JobBundle {
-  std::size_t index = 0;         // the job's position in the plan
+  std::size_t index = 0;  // the job's position in the plan
   JobResult result;
   std::vector<JobFile> files;
 };

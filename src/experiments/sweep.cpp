@@ -95,26 +95,32 @@ void validate_sweep(const SweepSpec& spec) {
 }
 
 void check_restart(const std::string& checkpoint, const Scene& scene, const std::string& job, int replicates) {
-  const Checkpoint c = read_checkpoint(checkpoint);   // CheckpointError names the file
+  const Checkpoint c = read_checkpoint(checkpoint);  // CheckpointError names the file
   const std::string head = "--restart " + checkpoint + ": run " + job + ": ";
   if (c.scene_hash != scene.state_hash)
-    throw std::invalid_argument(head + "the checkpoint is of another state (its clumps, parts, their motion, fill or dt "
+    throw std::invalid_argument(head +
+                                "the checkpoint is of another state (its clumps, parts, their motion, fill or dt "
                                 "differ from the scene's with this run's overrides); a restart can change only "
                                 "materials, interactions, the contact settings, the seed and friction variability");
   if (!(scene.run.duration > c.time))
     throw std::invalid_argument(head + "simulation.duration " + std::to_string(scene.run.duration) +
                                 " s does not go past the checkpoint's time " + std::to_string(c.time) + " s");
   if (replicates > 1 && !(scene.run.restart_jitter > 0.0))
-    throw std::invalid_argument(head + "replicates from one checkpoint differ only through simulation.restart_jitter, "
+    throw std::invalid_argument(head +
+                                "replicates from one checkpoint differ only through simulation.restart_jitter, "
                                 "which is 0: add --set simulation.restart_jitter=0.01");
 }
 
 const char* to_string(JobStatus status) {
   switch (status) {
-    case JobStatus::kNotRun: return "not_run";
-    case JobStatus::kOk: return "ok";
-    case JobStatus::kFailed: return "failed";
-    case JobStatus::kInterrupted: return "interrupted";
+    case JobStatus::kNotRun:
+      return "not_run";
+    case JobStatus::kOk:
+      return "ok";
+    case JobStatus::kFailed:
+      return "failed";
+    case JobStatus::kInterrupted:
+      return "interrupted";
   }
   return "?";
 }
@@ -143,7 +149,7 @@ using Clock = std::chrono::steady_clock;
 
 struct Child {
   std::unique_ptr<ChildProcess> process;
-  std::size_t job;   // index into the plan
+  std::size_t job;  // index into the plan
   Clock::time_point start;
 };
 
@@ -194,7 +200,8 @@ std::vector<JobResult> execute_jobs(const std::string& scene, const std::vector<
     if (options.next_job) {
       if (!options.next_job(job)) return false;
       if (job >= plan.size())
-        throw std::logic_error("sweep: next_job gave job " + std::to_string(job) + " of a plan of " + std::to_string(plan.size()));
+        throw std::logic_error("sweep: next_job gave job " + std::to_string(job) + " of a plan of " +
+                               std::to_string(plan.size()));
       return true;
     }
     if (next == plan.size()) return false;
@@ -213,7 +220,7 @@ std::vector<JobResult> execute_jobs(const std::string& scene, const std::vector<
       stopping = true;
       const int requested = int(*options.stop);
       const int signal = requested == SIGINT || requested == SIGTERM || requested == SIGHUP ? requested : SIGINT;
-      for (const Child& c : running) c.process->signal(signal);   // the group, else the child alone
+      for (const Child& c : running) c.process->signal(signal);  // the group, else the child alone
     }
     while (!stopping && running.size() < limit && !exhausted) {
       std::size_t job = 0;
@@ -246,7 +253,7 @@ std::vector<JobResult> execute_jobs(const std::string& scene, const std::vector<
           continue;
         }
       } catch (const ChildProcessError& e) {
-        lost = e.what();   // "lost the child process: <reason>"
+        lost = e.what();  // "lost the child process: <reason>"
       }
       JobResult& result = results[it->job];
       result.wall_seconds = std::chrono::duration<double>(Clock::now() - it->start).count();
@@ -255,12 +262,12 @@ std::vector<JobResult> execute_jobs(const std::string& scene, const std::vector<
         result.error = lost;
       } else if (it->process->term_signal() == 0) {
         result.exit_code = *exit_status;
-        result.status = result.exit_code == 0                       ? JobStatus::kOk
+        result.status = result.exit_code == 0                 ? JobStatus::kOk
                         : stopping && result.exit_code >= 128 ? JobStatus::kInterrupted
                                                               : JobStatus::kFailed;
       } else {
         result.term_signal = it->process->term_signal();
-        result.exit_code = *exit_status;   // 128 + the signal
+        result.exit_code = *exit_status;  // 128 + the signal
         result.status = stopping ? JobStatus::kInterrupted : JobStatus::kFailed;
       }
       const std::size_t job = it->job;
@@ -285,7 +292,7 @@ std::map<std::string, double> read_summary_numbers(const std::string& path) {
   if (!doc.is_object()) throw std::runtime_error(path + ": expected a JSON object at the top level");
   std::map<std::string, double> numbers;
   for (const auto& [key, value] : doc.items())
-    if (value.is_number()) numbers[key] = value.get<double>();   // is_number() excludes booleans
+    if (value.is_number()) numbers[key] = value.get<double>();  // is_number() excludes booleans
   return numbers;
 }
 
@@ -332,7 +339,7 @@ namespace {
 
 std::string number_text(double x) {
   char buffer[64];
-  const auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, x);   // shortest round-trip form
+  const auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, x);  // shortest round-trip form
   return ec == std::errc() ? std::string(buffer, end) : std::string();
 }
 
@@ -343,7 +350,7 @@ std::string csv_cell(const std::string& text) {
   return quoted + "\"";
 }
 
-const std::vector<std::string> kFixedColumns = {"parameter", "value",        "seed",   "replicate", "status",
+const std::vector<std::string> kFixedColumns = {"parameter",   "value",        "seed",   "replicate", "status",
                                                 "exit_status", "wall_seconds", "folder", "log"};
 
 void check_written(std::ofstream& out, const std::string& path) {
@@ -386,7 +393,7 @@ void write_sweep_csv(const std::string& path, const std::vector<SweepRecord>& re
 }
 
 void write_sweep_json(const std::string& path, const SweepSpec& spec, const std::vector<SweepRecord>& records) {
-  using Json = nlohmann::ordered_json;   // keys in the order written, for people reading the file
+  using Json = nlohmann::ordered_json;  // keys in the order written, for people reading the file
   Json doc;
   doc["scene"] = spec.scene;
   doc["parameter"] = spec.parameter;
@@ -447,7 +454,7 @@ SweepOutcome run_sweep(const SweepSpec& spec, const SweepRunOptions& options) {
   outcome.json_path = (fs::path(spec.out_dir) / "sweep.json").string();
   write_sweep_csv(outcome.csv_path, outcome.records);
   write_sweep_json(outcome.json_path, spec, outcome.records);
-  write_sweep_anova(spec, outcome.records);   // out_dir/anova.md and anova.json (experiments/sweep_anova.h)
+  write_sweep_anova(spec, outcome.records);  // out_dir/anova.md and anova.json (experiments/sweep_anova.h)
   return outcome;
 }
 

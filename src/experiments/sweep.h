@@ -23,33 +23,33 @@
 #include <string>
 #include <vector>
 
-#include "io/sweep_folder.h"   // parameter_leaf, the folder layout
+#include "io/sweep_folder.h"  // parameter_leaf, the folder layout
 
 namespace spudsim {
 
 struct Scene;
 
 struct SweepSpec {
-  std::string scene;                          // scene file, as `spudsim run` takes it
-  std::string parameter;                      // a --set key path, e.g. interactions[0].rolling_friction
-  std::vector<std::string> values;            // as typed; each becomes `parameter=value`
-  int replicates = 1;                         // runs per value, >= 1, with seeds first_seed, first_seed + 1, ...
-  std::uint64_t first_seed = 1;               // simulation.seed of replicate 0
-  std::vector<std::string> extra_overrides;   // further --set key=value, the same for every job
-  std::string out_dir;                        // the sweep's folder (created)
-  int jobs = 0;                               // child processes at a time; 0: all cores
-  std::string restart;                        // a checkpoint every run continues from; empty: each from t = 0
+  std::string scene;                         // scene file, as `spudsim run` takes it
+  std::string parameter;                     // a --set key path, e.g. interactions[0].rolling_friction
+  std::vector<std::string> values;           // as typed; each becomes `parameter=value`
+  int replicates = 1;                        // runs per value, >= 1, with seeds first_seed, first_seed + 1, ...
+  std::uint64_t first_seed = 1;              // simulation.seed of replicate 0
+  std::vector<std::string> extra_overrides;  // further --set key=value, the same for every job
+  std::string out_dir;                       // the sweep's folder (created)
+  int jobs = 0;                              // child processes at a time; 0: all cores
+  std::string restart;                       // a checkpoint every run continues from; empty: each from t = 0
 };
 
 struct SweepJob {
-  std::size_t index = 0;                 // position in the plan, 0-based
-  std::string value;                     // the parameter's value, as typed
-  int replicate = 0;                     // 0-based
-  std::uint64_t seed = 0;                // first_seed + replicate
-  std::vector<std::string> overrides;    // {parameter=value, simulation.seed=seed, extra...}, in that order
-  std::string out_dir;                   // out_dir/<leaf>=<value>/seed<seed>
-  std::string log_path;                  // out_dir/log.txt of this job
-  std::string restart;                   // --restart CHECKPOINT for the run; empty: from t = 0
+  std::size_t index = 0;               // position in the plan, 0-based
+  std::string value;                   // the parameter's value, as typed
+  int replicate = 0;                   // 0-based
+  std::uint64_t seed = 0;              // first_seed + replicate
+  std::vector<std::string> overrides;  // {parameter=value, simulation.seed=seed, extra...}, in that order
+  std::string out_dir;                 // out_dir/<leaf>=<value>/seed<seed>
+  std::string log_path;                // out_dir/log.txt of this job
+  std::string restart;                 // --restart CHECKPOINT for the run; empty: from t = 0
 };
 
 // One job per (value, replicate). Throws std::invalid_argument (saying which input) for an empty scene,
@@ -64,24 +64,24 @@ void validate_sweep(const SweepSpec& spec);
 
 // How a job ended.
 enum class JobStatus { kNotRun, kOk, kFailed, kInterrupted };
-const char* to_string(JobStatus status);   // "not_run", "ok", "failed", "interrupted"
+const char* to_string(JobStatus status);  // "not_run", "ok", "failed", "interrupted"
 
 struct JobResult {
   JobStatus status = JobStatus::kNotRun;
-  int exit_code = -1;          // the child's exit status; 128 + signal when a signal ended it; -1 if not run
-  int term_signal = 0;         // the signal that ended the child, 0 if it exited
-  double wall_seconds = 0.0;   // s, from start to end of the child
-  std::string error;           // why it could not start (posix_spawn, log file), empty otherwise
+  int exit_code = -1;         // the child's exit status; 128 + signal when a signal ended it; -1 if not run
+  int term_signal = 0;        // the signal that ended the child, 0 if it exited
+  double wall_seconds = 0.0;  // s, from start to end of the child
+  std::string error;          // why it could not start (posix_spawn, log file), empty otherwise
 };
 
 struct SweepRunOptions;
 // Runs a plan and returns one result per job, in plan order, as execute_jobs does; it may run the jobs
 // anywhere, as long as each job's files end up in its out_dir.
 using JobExecutor = std::function<std::vector<JobResult>(const std::string& scene, const std::vector<SweepJob>& plan,
-                                                               int jobs, const SweepRunOptions& options)>;
+                                                         int jobs, const SweepRunOptions& options)>;
 
 struct SweepRunOptions {
-  std::string executable;   // the spudsim to run; empty: this process's own (/proc/self/exe)
+  std::string executable;  // the spudsim to run; empty: this process's own (/proc/self/exe)
   // Polled while children run: non-zero (a signal number) means stop: the signal (SIGINT for values that
   // are not a signal) goes to each running child's process group, the children are waited for, and jobs
   // not yet started stay kNotRun. Children run in their own process groups, so a terminal's Ctrl-C
@@ -160,10 +160,10 @@ void write_sweep_json(const std::string& path, const SweepSpec& spec, const std:
 
 struct SweepOutcome {
   std::vector<SweepJob> plan;
-  std::vector<SweepRecord> records;   // one per job, plan order
+  std::vector<SweepRecord> records;  // one per job, plan order
   std::string csv_path, json_path;
-  bool stopped = false;                // a stop request ended the sweep early
-  std::size_t failed = 0;              // jobs kFailed
+  bool stopped = false;    // a stop request ended the sweep early
+  std::size_t failed = 0;  // jobs kFailed
 };
 
 // plan_sweep, execute_jobs, gather_sweep, and the two tables in spec.out_dir (written also when stopped).

@@ -57,7 +57,7 @@ struct RunData {
 struct Level {
   std::string value;
   std::vector<RunData> runs;
-  std::size_t failed = 0;   // runs left out (not finished, unreadable, no samples)
+  std::size_t failed = 0;  // runs left out (not finished, unreadable, no samples)
 };
 
 // Which series of a run a quantity is.
@@ -110,8 +110,8 @@ QuantityAnova analyse_quantity(const std::string& name, const std::string& units
     for (std::size_t i = 0; i < too_few.size(); ++i) list += (i ? ", " : "") + too_few[i];
     q.replicate.note =
         "not possible: it takes each run's time-mean as one observation and needs at least 2 runs (seeds) per "
-        "level to estimate the run-to-run variation; runs with samples per level: " + list +
-        " (run the sweep with --replicates 2 or more)";
+        "level to estimate the run-to-run variation; runs with samples per level: " +
+        list + " (run the sweep with --replicates 2 or more)";
   } else {
     run_anova(q.replicate, replicate_groups);
   }
@@ -172,8 +172,8 @@ void markdown_quantity(std::ostream& out, const std::string& leaf, const Quantit
   if (q.replicate.anova) {
     const OneWayAnova& a = *q.replicate.anova;
     table6(out, a);
-    out << "\neta squared = " << fmt(a.eta_squared, "%.4f") << "; " << (a.significant ? "significant" : "not significant")
-        << " at alpha = " << fmt(alpha) << ".\n";
+    out << "\neta squared = " << fmt(a.eta_squared, "%.4f") << "; "
+        << (a.significant ? "significant" : "not significant") << " at alpha = " << fmt(alpha) << ".\n";
   } else {
     out << "The replicate ANOVA is " << q.replicate.note << ".\n";
   }
@@ -226,7 +226,7 @@ Json quantity_json(const QuantityAnova& q) {
 }  // namespace
 
 ZoneActivity read_zone_activity(const std::string& results_path, double start_time) {
-  const ResultsReader reader(results_path);   // throws Hdf5Error naming the file
+  const ResultsReader reader(results_path);  // throws Hdf5Error naming the file
   ZoneActivity zone;
   if (!reader.has_device()) return zone;
   zone.has_device = true;
@@ -249,8 +249,7 @@ ZoneActivity read_zone_activity(const std::string& results_path, double start_ti
 }
 
 SweepAnovaReport analyse_sweep_activity(const std::vector<SweepRecord>& records, const SweepAnovaOptions& options) {
-  if (!std::isfinite(options.start_time))
-    throw std::invalid_argument("sweep ANOVA: the start time must be finite");
+  if (!std::isfinite(options.start_time)) throw std::invalid_argument("sweep ANOVA: the start time must be finite");
   if (!(options.alpha > 0.0 && options.alpha < 1.0))
     throw std::invalid_argument("sweep ANOVA: alpha must be in (0, 1)");
   SweepAnovaReport report;
@@ -265,7 +264,7 @@ SweepAnovaReport analyse_sweep_activity(const std::vector<SweepRecord>& records,
     Level* level = nullptr;
     for (Level& l : levels)
       if (l.value == r.value) level = &l;
-    if (level == nullptr) {   // levels in the order the records first name them (the sweep's order)
+    if (level == nullptr) {  // levels in the order the records first name them (the sweep's order)
       levels.push_back({r.value, {}, 0});
       report.values.push_back(r.value);
       level = &levels.back();
@@ -294,8 +293,7 @@ SweepAnovaReport analyse_sweep_activity(const std::vector<SweepRecord>& records,
     if (zone.speed.empty()) {
       std::ostringstream note;
       note << run_name(leaf, r) << ": no activity samples with time >= " << options.start_time
-           << " s and a potato in the zone (" << zone.samples_in_file << " samples in " << path
-           << "); left out";
+           << " s and a potato in the zone (" << zone.samples_in_file << " samples in " << path << "); left out";
       report.notes.push_back(note.str());
       ++level->failed;
       continue;
@@ -339,8 +337,8 @@ void write_anova_markdown(const std::string& path, const SweepAnovaReport& repor
   out << "# ANOVA of the activity zone's velocities across " << report.parameter << "\n\n"
       << "Observations: /device/activity of each finished run (mean resultant velocity and angular velocity of "
          "the potatoes in the activity zone), samples with time >= "
-      << fmt(report.options.start_time) << " s and at least one potato in the zone; alpha = "
-      << fmt(report.options.alpha) << ". Levels: ";
+      << fmt(report.options.start_time)
+      << " s and at least one potato in the zone; alpha = " << fmt(report.options.alpha) << ". Levels: ";
   for (std::size_t i = 0; i < report.values.size(); ++i) out << (i ? ", " : "") << report.values[i];
   out << "; " << report.runs.size() << " runs analysed.\n";
   if (report.nothing_to_analyse)
@@ -354,7 +352,8 @@ void write_anova_markdown(const std::string& path, const SweepAnovaReport& repor
     markdown_quantity(out, leaf, report.velocity, report.options.alpha);
     markdown_quantity(out, leaf, report.angular_velocity, report.options.alpha);
     if (!report.runs.empty()) {
-      out << "\n## Runs\n\n| " << leaf << " | seed | time samples | mean velocity (m/s) | mean angular velocity "
+      out << "\n## Runs\n\n| " << leaf
+          << " | seed | time samples | mean velocity (m/s) | mean angular velocity "
              "(rad/s) |\n|---|---|---|---|---|\n";
       for (const RunSummary& r : report.runs)
         out << "| " << r.value << " | " << r.seed << " | " << r.samples << " | " << fmt(r.mean_speed) << " | "
@@ -389,7 +388,7 @@ void write_anova_json(const std::string& path, const SweepAnovaReport& report) {
   doc["angular_velocity"] = quantity_json(report.angular_velocity);
   std::ofstream out(path, std::ios::binary);
   if (!out) throw std::runtime_error(path + ": cannot create");
-  out << doc.dump(2) << "\n";   // NaN and infinity are written as null
+  out << doc.dump(2) << "\n";  // NaN and infinity are written as null
   check_written(out, path);
 }
 

@@ -28,16 +28,16 @@
 namespace spudsim {
 
 struct SweepAnovaOptions {
-  double start_time = 1.0;   // s: samples before it are dropped (the paper's box fills in the first second)
-  double alpha = 0.05;       // significance level of F crit
+  double start_time = 1.0;  // s: samples before it are dropped (the paper's box fills in the first second)
+  double alpha = 0.05;      // significance level of F crit
 };
 
 // The kept activity samples of one results file.
 struct ZoneActivity {
-  bool has_device = false;              // the file has a /device group; false: nothing else is filled
-  std::size_t samples_in_file = 0;      // samples in /device/activity before filtering
-  std::vector<double> speed;            // m/s, mean resultant velocity of the zone's potatoes, kept samples
-  std::vector<double> angular_speed;    // rad/s, the same for the angular velocity
+  bool has_device = false;            // the file has a /device group; false: nothing else is filled
+  std::size_t samples_in_file = 0;    // samples in /device/activity before filtering
+  std::vector<double> speed;          // m/s, mean resultant velocity of the zone's potatoes, kept samples
+  std::vector<double> angular_speed;  // rad/s, the same for the angular velocity
 };
 
 // Reads results_path (read-only). Throws Hdf5Error (naming the file and what failed) when the file cannot be
@@ -46,43 +46,43 @@ ZoneActivity read_zone_activity(const std::string& results_path, double start_ti
 
 // One level's observations summarised: n observations, their mean and sample SD (n - 1; NaN for n = 1).
 struct LevelStats {
-  std::string value;   // the parameter value, as typed
+  std::string value;  // the parameter value, as typed
   std::size_t runs = 0;
   std::size_t n = 0;
   double mean = 0.0, sd = 0.0;
 };
 
 struct AnalysisResult {
-  std::vector<LevelStats> levels;   // the levels analysed, sweep order
-  std::optional<OneWayAnova> anova; // absent when it is not possible; `note` says why
+  std::vector<LevelStats> levels;    // the levels analysed, sweep order
+  std::optional<OneWayAnova> anova;  // absent when it is not possible; `note` says why
   std::string note;
 };
 
 struct QuantityAnova {
-  std::string name;          // "velocity" or "angular velocity"
-  std::string units;         // "m/s" or "rad/s"
-  double lag1_autocorrelation = 0.0;   // mean over runs of the lag-1 autocorrelation of the kept samples; NaN if none
-  AnalysisResult pooled;     // time samples as observations (the paper's way)
-  AnalysisResult replicate;  // run means as observations
+  std::string name;                   // "velocity" or "angular velocity"
+  std::string units;                  // "m/s" or "rad/s"
+  double lag1_autocorrelation = 0.0;  // mean over runs of the lag-1 autocorrelation of the kept samples; NaN if none
+  AnalysisResult pooled;              // time samples as observations (the paper's way)
+  AnalysisResult replicate;           // run means as observations
 };
 
 struct RunSummary {
   std::string value;
   std::uint64_t seed = 0;
   std::string results_path;
-  std::size_t samples = 0;                   // kept samples
-  double mean_speed = 0.0;                   // m/s, time-mean of the kept samples (NaN with none)
-  double mean_angular_speed = 0.0;           // rad/s
+  std::size_t samples = 0;          // kept samples
+  double mean_speed = 0.0;          // m/s, time-mean of the kept samples (NaN with none)
+  double mean_angular_speed = 0.0;  // rad/s
 };
 
 struct SweepAnovaReport {
-  std::string parameter;                     // the swept key path
+  std::string parameter;  // the swept key path
   SweepAnovaOptions options;
-  std::vector<std::string> values;           // every value of the sweep, in order
-  std::vector<std::string> skipped_values;   // values left out (no run gave samples)
-  std::vector<RunSummary> runs;              // the runs that gave samples
-  bool nothing_to_analyse = false;           // no finished run has a /device group
-  std::vector<std::string> notes;            // skipped runs and levels, why an analysis is missing
+  std::vector<std::string> values;          // every value of the sweep, in order
+  std::vector<std::string> skipped_values;  // values left out (no run gave samples)
+  std::vector<RunSummary> runs;             // the runs that gave samples
+  bool nothing_to_analyse = false;          // no finished run has a /device group
+  std::vector<std::string> notes;           // skipped runs and levels, why an analysis is missing
   QuantityAnova velocity, angular_velocity;
 };
 
@@ -91,11 +91,11 @@ struct SweepAnovaReport {
 // options.start_time not finite or alpha outside (0, 1).
 SweepAnovaReport analyse_sweep_activity(const std::vector<SweepRecord>& records, const SweepAnovaOptions& options = {});
 
-void write_anova_markdown(const std::string& path, const SweepAnovaReport& report);   // throws std::runtime_error
-void write_anova_json(const std::string& path, const SweepAnovaReport& report);       // if it cannot write
+void write_anova_markdown(const std::string& path, const SweepAnovaReport& report);  // throws std::runtime_error
+void write_anova_json(const std::string& path, const SweepAnovaReport& report);      // if it cannot write
 
 struct AnovaReportPaths {
-  std::string markdown, json;   // out_dir/anova.md, out_dir/anova.json
+  std::string markdown, json;  // out_dir/anova.md, out_dir/anova.json
 };
 AnovaReportPaths anova_report_paths(const std::string& out_dir);
 

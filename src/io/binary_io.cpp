@@ -20,8 +20,8 @@ void ByteWriter::f64(double v) {
 
 void ByteReader::need(std::size_t n, const char* what) const {
   if (end_ - pos_ < n)
-    throw ByteReaderError(source_ + ": truncated or corrupt: " + what + " at byte " + std::to_string(pos_) +
-                          " needs " + std::to_string(n) + " bytes, " + std::to_string(end_ - pos_) + " left");
+    throw ByteReaderError(source_ + ": truncated or corrupt: " + what + " at byte " + std::to_string(pos_) + " needs " +
+                          std::to_string(n) + " bytes, " + std::to_string(end_ - pos_) + " left");
 }
 
 std::uint32_t ByteReader::u32(const char* what) {

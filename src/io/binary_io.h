@@ -15,10 +15,22 @@ class ByteWriter {
   void u64(std::uint64_t v);
   void i32(std::int32_t v) { u32(static_cast<std::uint32_t>(v)); }
   void f64(double v);
-  void vec3(const Vec3& v) { f64(v.x()); f64(v.y()); f64(v.z()); }
-  void quat(const Quat& q) { f64(q.w()); f64(q.x()); f64(q.y()); f64(q.z()); }
+  void vec3(const Vec3& v) {
+    f64(v.x());
+    f64(v.y());
+    f64(v.z());
+  }
+  void quat(const Quat& q) {
+    f64(q.w());
+    f64(q.x());
+    f64(q.y());
+    f64(q.z());
+  }
   void raw(const std::string& bytes) { buffer_ += bytes; }
-  void text(const std::string& s) { u64(s.size()); raw(s); }
+  void text(const std::string& s) {
+    u64(s.size());
+    raw(s);
+  }
   const std::string& bytes() const { return buffer_; }
 
  private:

@@ -13,7 +13,7 @@ namespace spudsim {
 namespace {
 
 constexpr char kMagic[8] = {'S', 'P', 'U', 'D', 'C', 'K', 'P', 'T'};
-constexpr std::uint32_t kFormatVersion = 2;   // 2 added the fill counters (sinks made ids insufficient)
+constexpr std::uint32_t kFormatVersion = 2;  // 2 added the fill counters (sinks made ids insufficient)
 constexpr std::size_t kHeaderBytes = 8 + 4 + 8 + 8;
 constexpr std::size_t kClumpBytes = 4 + 8 + 8 * (3 + 4 + 3 + 3 + 3);
 constexpr std::size_t kPairBytes = 8 + 8 * 3;
@@ -77,7 +77,7 @@ std::string encode_checkpoint(const Checkpoint& c) {
   payload.u64(c.next_id);
   payload.f64(c.dt);
   payload.u64(c.clumps.size());
-  for (std::size_t i = 0; i < c.clumps.size(); ++i)   // clump by clump, the saved fields in list order
+  for (std::size_t i = 0; i < c.clumps.size(); ++i)  // clump by clump, the saved fields in list order
     for_each_clump_field([&](const ClumpField& f, auto member) {
       if (f.saved) put(payload, (c.clumps.*member)[i]);
     });
@@ -158,7 +158,8 @@ Checkpoint decode_checkpoint(const std::string& bytes, const std::string& source
       c.has_fill_counts = true;
     }
     if (in.remaining() != 0)
-      throw CheckpointError(source + ": corrupt: " + std::to_string(in.remaining()) + " unexpected bytes after the state");
+      throw CheckpointError(source + ": corrupt: " + std::to_string(in.remaining()) +
+                            " unexpected bytes after the state");
     return c;
   } catch (const ByteReaderError& e) {
     throw CheckpointError(e.what());
@@ -188,8 +189,9 @@ Checkpoint read_checkpoint(const std::string& path) {
 void restore_checkpoint(const Checkpoint& c, std::uint64_t scene_hash, World& world, std::mt19937_64& rng,
                         const std::string& source) {
   if (c.scene_hash != scene_hash)
-    throw CheckpointError(source + ": written by a different scene (scene hash " + hex(c.scene_hash) +
-                          ", this scene " + hex(scene_hash) + "); only materials, interactions, contact options, "
+    throw CheckpointError(source + ": written by a different scene (scene hash " + hex(c.scene_hash) + ", this scene " +
+                          hex(scene_hash) +
+                          "); only materials, interactions, contact options, "
                           "duration, output settings and the broadphase margin may change");
   if (c.dt != world.model().dt)
     throw CheckpointError(source + ": written with dt = " + std::to_string(c.dt) + " s, the scene has " +

@@ -32,15 +32,15 @@ class CheckpointError : public std::runtime_error {
 };
 
 struct Checkpoint {
-  std::uint64_t scene_hash = 0;   // Scene::state_hash of the scene that wrote it
-  double time = 0.0;              // s
+  std::uint64_t scene_hash = 0;  // Scene::state_hash of the scene that wrote it
+  double time = 0.0;             // s
   std::uint64_t step = 0;
-  std::uint64_t next_id = 0;      // persistent id the next added clump gets
-  double dt = 0.0;                // s, a cross-check of the scene
+  std::uint64_t next_id = 0;  // persistent id the next added clump gets
+  double dt = 0.0;            // s, a cross-check of the scene
   // The saved fields of every clump (ClumpField::saved, core/particle_state.h); the accumulators are empty.
   ParticleState clumps;
   ContactHistory history;
-  std::string rng_state;          // std::mt19937_64 written with operator<<
+  std::string rng_state;  // std::mt19937_64 written with operator<<
   // Clumps inserted so far by each `fill:` entry. Version 1 files lack them (has_fill_counts false):
   // they are then derived from the clump ids, which holds only if no clump was ever removed.
   std::vector<std::uint64_t> fill_counts;

@@ -98,7 +98,8 @@ ChildProcess::ChildProcess(const std::vector<std::string>& argv, const ChildOpti
     err_fd = mkostemp(temp.data(), O_CLOEXEC);
     if (err_fd < 0) {
       const int e = errno;
-      throw ChildProcessError("cannot start " + program_ + ": no temporary file for its messages: " + std::strerror(e), e);
+      throw ChildProcessError("cannot start " + program_ + ": no temporary file for its messages: " + std::strerror(e),
+                              e);
     }
     stderr_path_ = temp;
   }
@@ -150,7 +151,7 @@ bool ChildProcess::write(const void* bytes, std::size_t size) {
     p += n;
     size -= std::size_t(n);
   }
-  if (!ok && errno == EPIPE) {   // take back the SIGPIPE now pending on this thread before unblocking
+  if (!ok && errno == EPIPE) {  // take back the SIGPIPE now pending on this thread before unblocking
     const timespec now{0, 0};
     sigtimedwait(&pipe_signal, nullptr, &now);
   }
@@ -177,7 +178,7 @@ int ChildProcess::finish() {
   int wait_status = 0;
   while (waitpid(pid_, &wait_status, 0) < 0) {
     if (errno != EINTR) {
-      reaped_ = true;   // lost: nothing left to wait for
+      reaped_ = true;  // lost: nothing left to wait for
       return status_;
     }
   }
@@ -202,7 +203,7 @@ std::optional<int> ChildProcess::poll() {
 void ChildProcess::signal(int sig) {
   if (pid_ <= 0 || reaped_) return;
   if (own_group_ && kill(-pid_, sig) == 0) return;
-  kill(pid_, sig);   // the child alone
+  kill(pid_, sig);  // the child alone
 }
 
 std::string ChildProcess::stderr_tail(std::size_t lines) const {

@@ -20,7 +20,8 @@ namespace spudsim {
 // "cannot start <program>: <reason>".
 class ChildProcessError : public std::runtime_error {
  public:
-  ChildProcessError(const std::string& what, int error_number) : std::runtime_error(what), error_number_(error_number) {}
+  ChildProcessError(const std::string& what, int error_number)
+      : std::runtime_error(what), error_number_(error_number) {}
   // The errno behind it: ENOENT when the program (or, with stdout_path, the file's folder) is missing.
   int error_number() const { return error_number_; }
 
@@ -31,13 +32,13 @@ class ChildProcessError : public std::runtime_error {
 // How a child is started. The defaults are a helper tool's: found on PATH, every stream but stderr on
 // /dev/null, stderr to a temporary file.
 struct ChildOptions {
-  bool search_path = true;          // argv[0] looked up on PATH (posix_spawnp); false: argv[0] is the path
-  bool pipe_stdin = false;          // stdin: a pipe that ChildProcess::write feeds; false: /dev/null
-  std::string stdout_path;          // stdout: this file, created or truncated (mode 0644); empty: /dev/null
-  bool stderr_to_stdout = false;    // stderr: where stdout goes; false: a temporary file (stderr_tail)
-  bool own_process_group = false;   // the child leads a new process group (a terminal's Ctrl-C misses it)
-  bool default_signals = false;     // an empty signal mask, and SIGINT, SIGTERM, SIGPIPE at their defaults
-  std::string missing_hint;         // said after "<argv[0]> not found: " when the program is missing
+  bool search_path = true;         // argv[0] looked up on PATH (posix_spawnp); false: argv[0] is the path
+  bool pipe_stdin = false;         // stdin: a pipe that ChildProcess::write feeds; false: /dev/null
+  std::string stdout_path;         // stdout: this file, created or truncated (mode 0644); empty: /dev/null
+  bool stderr_to_stdout = false;   // stderr: where stdout goes; false: a temporary file (stderr_tail)
+  bool own_process_group = false;  // the child leads a new process group (a terminal's Ctrl-C misses it)
+  bool default_signals = false;    // an empty signal mask, and SIGINT, SIGTERM, SIGPIPE at their defaults
+  std::string missing_hint;        // said after "<argv[0]> not found: " when the program is missing
 };
 
 // The spawn primitive. Starts argv[0] with `argv` as `options` say; `stdin_fd` and `stderr_fd`, when

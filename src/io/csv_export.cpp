@@ -16,7 +16,7 @@ namespace {
 
 std::string number(double x) {
   char buffer[64];
-  const auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, x);   // shortest round-trip form
+  const auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, x);  // shortest round-trip form
   return ec == std::errc() ? std::string(buffer, end) : std::string();
 }
 
@@ -116,17 +116,17 @@ CsvFile deliveries_csv(const ResultsReader& reader) {
   s.check(3 * d.velocity.size(), "velocity", n, 3);
   s.check(d.landing_time.size(), "landing_time", n);
   s.check(d.ground_x.size(), "ground_x", n);
-  Table t({"id", "passage", "time_s", "x_m", "y_m", "z_m", "vx_m_s", "vy_m_s", "vz_m_s", "landing_time_s",
-           "ground_x_m"});
+  Table t(
+      {"id", "passage", "time_s", "x_m", "y_m", "z_m", "vx_m_s", "vy_m_s", "vz_m_s", "landing_time_s", "ground_x_m"});
   for (std::size_t i = 0; i < n; ++i)
     t.row({std::to_string(d.id[i]), integer(d.passage[i]), number(d.time[i]), number(d.position[i].x()),
-           number(d.position[i].y()), number(d.position[i].z()), number(d.velocity[i].x()),
-           number(d.velocity[i].y()), number(d.velocity[i].z()), number(d.landing_time[i]), number(d.ground_x[i])});
+           number(d.position[i].y()), number(d.position[i].z()), number(d.velocity[i].x()), number(d.velocity[i].y()),
+           number(d.velocity[i].z()), number(d.landing_time[i]), number(d.ground_x[i])});
   return {"deliveries.csv", t.str()};
 }
 
 CsvFile loads_csv(const ResultsReader& reader) {
-  const LoadSeries l = reader.loads();   // throws unless force is (samples x parts x 3)
+  const LoadSeries l = reader.loads();  // throws unless force is (samples x parts x 3)
   const Series s(reader.path(), "/device/loads", l.present);
   const std::size_t n = l.time.size();
   s.check(l.drive_torque.size(), "drive_torque", n);
@@ -161,7 +161,7 @@ CsvFile loads_csv(const ResultsReader& reader) {
 }
 
 CsvFile impacts_csv(const ResultsReader& reader) {
-  const ImpactReport report = reader.impacts();   // throws where the columns differ in length
+  const ImpactReport report = reader.impacts();  // throws where the columns differ in length
   Table t({"id", "impacts", "part_impacts", "max_energy_J", "total_energy_J", "part_energy_J", "max_speed_m_s"});
   for (const ImpactTotals& x : report.totals)
     t.row({std::to_string(x.id), integer(x.impacts), integer(x.part_impacts), number(x.max_energy),
@@ -174,7 +174,7 @@ CsvFile impacts_csv(const ResultsReader& reader) {
 std::vector<std::string> export_device_csv(const std::string& results_path, const std::string& out_dir) {
   std::vector<CsvFile> files;
   try {
-    const ResultsReader reader(results_path);   // "<results>: no such file", "not a file", "not an HDF5 file"
+    const ResultsReader reader(results_path);  // "<results>: no such file", "not a file", "not an HDF5 file"
     if (!reader.has_device()) throw ExportError(results_path + ": no /device group (not a metering run)");
     files.push_back(activity_csv(reader));
     files.push_back(clearing_csv(reader));
@@ -183,7 +183,7 @@ std::vector<std::string> export_device_csv(const std::string& results_path, cons
     files.push_back(loads_csv(reader));
     if (reader.has_impacts()) files.push_back(impacts_csv(reader));
   } catch (const Hdf5Error& e) {
-    throw ExportError(e.what());   // the reader's messages name the file
+    throw ExportError(e.what());  // the reader's messages name the file
   }
 
   std::error_code ec;

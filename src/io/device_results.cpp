@@ -103,7 +103,8 @@ void write_device_group(hid_t file, const MeteringSensors& sensors) {
     doubles(g.get(), "time", column(a, [](const ActivitySample& s) { return s.time; }), "s");
     ints(g.get(), "count", int_column(a, [](const ActivitySample& s) { return s.count; }));
     doubles(g.get(), "mean_speed", column(a, [](const ActivitySample& s) { return s.mean_speed; }), "m/s");
-    doubles(g.get(), "mean_angular_speed", column(a, [](const ActivitySample& s) { return s.mean_angular_speed; }), "rad/s");
+    doubles(g.get(), "mean_angular_speed", column(a, [](const ActivitySample& s) { return s.mean_angular_speed; }),
+            "rad/s");
     doubles(g.get(), "bulk_density", column(a, [](const ActivitySample& s) { return s.bulk_density; }), "kg/m^3");
   }
   {
@@ -137,8 +138,10 @@ void write_summary_json(const std::string& path, const Scene& scene, const Meter
   j["seed"] = scene.run.seed;
   j["spudsim_version"] = kVersion;
   j["wall_time_s"] = totals.wall_seconds;
-  j["stage_seconds"] = {{"kinematics", totals.stages.kinematics}, {"collision", totals.stages.collision},
-                        {"contact_law", totals.stages.contact_law}, {"integration", totals.stages.integration}};
+  j["stage_seconds"] = {{"kinematics", totals.stages.kinematics},
+                        {"collision", totals.stages.collision},
+                        {"contact_law", totals.stages.contact_law},
+                        {"integration", totals.stages.integration}};
   j["steps"] = totals.steps;
   j["collision_counts"] = {{"list_rebuilds", totals.collision.rebuilds},
                            {"partial_list_rebuilds", totals.collision.partial_rebuilds},
@@ -167,7 +170,8 @@ void write_summary_json(const std::string& path, const Scene& scene, const Meter
   const char* names[4] = {"collecting", "bridging", "carrying", "throwing"};
   nlohmann::ordered_json stages;
   for (int s = 0; s < 4; ++s)
-    stages[names[s]] = {{"passages", counted[s]}, {"seeds", sums[s]},
+    stages[names[s]] = {{"passages", counted[s]},
+                        {"seeds", sums[s]},
                         {"mean_per_passage", counted[s] > 0 ? sums[s] / counted[s] : 0.0}};
   j["passages"] = sensors.passages().size();
   j["complete_passages"] = complete;
@@ -186,8 +190,7 @@ void write_summary_json(const std::string& path, const Scene& scene, const Meter
     }
   j["deliveries"] = sensors.deliveries().size();
   j["lost"] = sensors.lost();
-  if (impacts != nullptr)
-    j["impacts"] = impact_summary_json(summarize_impacts(impacts->totals), impacts->speed_floor);
+  if (impacts != nullptr) j["impacts"] = impact_summary_json(summarize_impacts(impacts->totals), impacts->speed_floor);
 
   const std::vector<int> seeds = sensors.delivered_per_passage();
   j["seeds_per_passage"] = seeds;
@@ -197,7 +200,7 @@ void write_summary_json(const std::string& path, const Scene& scene, const Meter
     j["M1"] = rates.missing_rate;
     j["multiple"] = rates.multiple_rate;
     BlockBootstrapOptions options;
-    options.block_length = std::min<int>(12, int(seeds.size()));   // one chain lap of passages per block
+    options.block_length = std::min<int>(12, int(seeds.size()));  // one chain lap of passages per block
     options.seed = scene.run.seed;
     const BlockBootstrapResult boot = block_bootstrap_interval(seeds, options);
     j["interval_method"] = "moving-block bootstrap within the run, block = one chain lap (12 passages), 95 %";
@@ -236,12 +239,15 @@ void write_xdmf(const std::string& xdmf_path, const std::string& results_path) {
     x << "   <Grid Name=\"frame " << name << "\" GridType=\"Uniform\">\n"
       << "    <Time Value=\"" << time << "\"/>\n"
       << "    <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << n << "\"/>\n"
-      << "    <Geometry GeometryType=\"XYZ\"><DataItem Dimensions=\"" << n << " 3\" Format=\"HDF\" NumberType=\"Float\" "
-         "Precision=\"8\">" << at(kFramePosition) << "</DataItem></Geometry>\n";
+      << "    <Geometry GeometryType=\"XYZ\"><DataItem Dimensions=\"" << n
+      << " 3\" Format=\"HDF\" NumberType=\"Float\" "
+         "Precision=\"8\">"
+      << at(kFramePosition) << "</DataItem></Geometry>\n";
     const auto attribute = [&](const char* key, FrameFields field, const char* type, int width, const char* number,
                                int precision) {
-      x << "    <Attribute Name=\"" << key << "\" AttributeType=\"" << type << "\" Center=\"Node\"><DataItem Dimensions=\""
-        << n << (width > 1 ? " " + std::to_string(width) : std::string()) << "\" Format=\"HDF\" NumberType=\"" << number
+      x << "    <Attribute Name=\"" << key << "\" AttributeType=\"" << type
+        << "\" Center=\"Node\"><DataItem Dimensions=\"" << n
+        << (width > 1 ? " " + std::to_string(width) : std::string()) << "\" Format=\"HDF\" NumberType=\"" << number
         << "\" Precision=\"" << precision << "\">" << at(field) << "</DataItem></Attribute>\n";
     };
     attribute("velocity", kFrameVelocity, "Vector", 3, "Float", 8);

@@ -17,8 +17,8 @@
 
 #include <hdf5.h>
 
-#include "io/impact_results.h"
 #include "device/metering_sensors.h"
+#include "io/impact_results.h"
 #include "io/scene.h"
 
 namespace spudsim {
@@ -27,8 +27,8 @@ void write_device_group(hid_t file, const MeteringSensors& sensors);
 
 struct RunTotals {
   double wall_seconds = 0.0;
-  StageTimes stages;          // s per stage of World::step, summed over this run (or restart)
-  CollisionCounters collision;   // list rebuilds and pair tests, over this run (or restart)
+  StageTimes stages;            // s per stage of World::step, summed over this run (or restart)
+  CollisionCounters collision;  // list rebuilds and pair tests, over this run (or restart)
   std::uint64_t steps = 0;
   bool interrupted = false;
 };

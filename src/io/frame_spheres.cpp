@@ -6,11 +6,11 @@ namespace spudsim {
 
 FrameSpheres read_frame_spheres(const std::string& results_path, int index) {
   try {
-    const ResultsReader reader(results_path);   // "<results>: no such file", "not an HDF5 file", ...
+    const ResultsReader reader(results_path);  // "<results>: no such file", "not an HDF5 file", ...
     if (!reader.has_frames() || !reader.has_templates())
       throw FrameReadError(results_path + ": no /frames or /templates (not a spudsim results file)");
     const std::vector<ResultsTemplate> templates = reader.templates();
-    const std::size_t frames = reader.frame_count();   // time order
+    const std::size_t frames = reader.frame_count();  // time order
     if (frames == 0) throw FrameReadError(results_path + ": no frames");
     const long long k = index < 0 ? (long long)frames + index : index;
     if (k < 0 || k >= (long long)frames)
@@ -37,7 +37,7 @@ FrameSpheres read_frame_spheres(const std::string& results_path, int index) {
     }
     return out;
   } catch (const Hdf5Error& e) {
-    throw FrameReadError(e.what());   // the reader's messages name the file
+    throw FrameReadError(e.what());  // the reader's messages name the file
   }
 }
 

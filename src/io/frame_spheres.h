@@ -23,7 +23,7 @@ struct WorldSphere {
 };
 
 struct FrameSpheres {
-  double time = 0.0;        // s
+  double time = 0.0;  // s
   std::size_t clumps = 0;
   std::vector<WorldSphere> spheres;
 };

@@ -14,7 +14,7 @@ class Fnv1a {
     for (std::size_t i = 0; i < size; ++i) value_ = (value_ ^ p[i]) * 1099511628211ull;
   }
   void text(std::string_view s) {
-    u64(s.size());   // length first, so ("ab", "c") and ("a", "bc") differ
+    u64(s.size());  // length first, so ("ab", "c") and ("a", "bc") differ
     bytes(s.data(), s.size());
   }
   void u64(std::uint64_t v) {

@@ -45,7 +45,7 @@ H5Id make_space(const std::vector<hsize_t>& dims) {
 
 H5Id string_type(std::size_t length) {
   H5Id type(H5Tcopy(H5T_C_S1), H5Tclose, "copy the string type");
-  H5Tset_size(type.get(), length + 1);   // fixed length, null terminated: readable by h5py and h5dump
+  H5Tset_size(type.get(), length + 1);  // fixed length, null terminated: readable by h5py and h5dump
   H5Tset_strpad(type.get(), H5T_STR_NULLTERM);
   H5Tset_cset(type.get(), H5T_CSET_UTF8);
   return type;
@@ -97,8 +97,8 @@ void write_doubles(hid_t parent, const std::string& name, const double* data, co
   write_dataset(parent, name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, data, dims, units);
 }
 
-void write_uint64s(hid_t parent, const std::string& name, const std::uint64_t* data,
-                   const std::vector<hsize_t>& dims, const std::string& units) {
+void write_uint64s(hid_t parent, const std::string& name, const std::uint64_t* data, const std::vector<hsize_t>& dims,
+                   const std::string& units) {
   write_dataset(parent, name, H5T_STD_U64LE, H5T_NATIVE_UINT64, data, dims, units);
 }
 

@@ -47,8 +47,8 @@ bool link_exists(hid_t parent, const std::string& name);
 // Datasets: `dims` empty means a scalar. Every dataset gets a "units" string attribute ("-": dimensionless).
 void write_doubles(hid_t parent, const std::string& name, const double* data, const std::vector<hsize_t>& dims,
                    const std::string& units);
-void write_uint64s(hid_t parent, const std::string& name, const std::uint64_t* data,
-                   const std::vector<hsize_t>& dims, const std::string& units);
+void write_uint64s(hid_t parent, const std::string& name, const std::uint64_t* data, const std::vector<hsize_t>& dims,
+                   const std::string& units);
 void write_int32s(hid_t parent, const std::string& name, const std::int32_t* data, const std::vector<hsize_t>& dims,
                   const std::string& units);
 

@@ -21,9 +21,9 @@ void collect(const aiScene& scene, const aiNode& node, const aiMatrix4x4& parent
     }
     for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
       const aiFace& face = mesh.mFaces[f];
-      if (face.mNumIndices != 3) continue;   // points and lines left by the file: no surface to touch
-      out.triangles.push_back({first + int(face.mIndices[0]), first + int(face.mIndices[1]),
-                               first + int(face.mIndices[2])});
+      if (face.mNumIndices != 3) continue;  // points and lines left by the file: no surface to touch
+      out.triangles.push_back(
+          {first + int(face.mIndices[0]), first + int(face.mIndices[1]), first + int(face.mIndices[2])});
     }
   }
   for (unsigned c = 0; c < node.mNumChildren; ++c) collect(scene, *node.mChildren[c], transform, scale, out);

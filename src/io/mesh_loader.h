@@ -14,13 +14,13 @@ class MeshError : public std::runtime_error {
 };
 
 struct Bounds {
-  Vec3 lo = Vec3::Zero(), hi = Vec3::Zero();   // m
+  Vec3 lo = Vec3::Zero(), hi = Vec3::Zero();  // m
 };
 Bounds bounding_box(const TriangleMesh& mesh);
 
 struct LoadedMesh {
-  TriangleMesh mesh;   // m, in the file's frame times metres_per_unit
-  Bounds bounds;       // m, of the vertices read
+  TriangleMesh mesh;  // m, in the file's frame times metres_per_unit
+  Bounds bounds;      // m, of the vertices read
 };
 
 // Reads every mesh of the file (node transforms applied) into one triangle list, with

@@ -93,7 +93,7 @@ std::vector<Quat> quats(const std::string& path, const std::string& where, hid_t
   return out;
 }
 
-std::vector<int> to_ints(const std::vector<double>& v) {   // int32 datasets, exact as doubles
+std::vector<int> to_ints(const std::vector<double>& v) {  // int32 datasets, exact as doubles
   std::vector<int> out;
   out.reserve(v.size());
   for (const double x : v) out.push_back(int(x));
@@ -134,12 +134,13 @@ ResultsReader::ResultsReader(const std::string& path) : path_(path) {
     // Files written before the attribute came have the layout of version 1.
     layout_version_ = uint64_attribute(file_.get(), "format_version").value_or(1);
     if (layout_version_ > kResultsLayoutVersion)
-      fail(path_, "", "results layout version " + std::to_string(layout_version_) + "; this spudsim reads up to " +
-                          std::to_string(kResultsLayoutVersion));
+      fail(path_, "",
+           "results layout version " + std::to_string(layout_version_) + "; this spudsim reads up to " +
+               std::to_string(kResultsLayoutVersion));
     has_frames_ = link_exists(file_.get(), "frames");
     if (has_frames_) {
       frames_ = open_group(file_.get(), "frames");
-      frame_names_ = member_names(frames_.get());   // NNNNNN, zero-padded: name order is time order
+      frame_names_ = member_names(frames_.get());  // NNNNNN, zero-padded: name order is time order
     }
   });
 }
@@ -154,7 +155,7 @@ ResultsHeader ResultsReader::header() const {
     h.scene_file = string_attribute(f, "scene_file");
     h.scene_name = string_attribute(f, "scene_name");
     h.scene_text = string_attribute(f, "scene_text");
-    std::istringstream lines(string_attribute(f, "overrides"));   // one a line, as results_writer.cpp joins them
+    std::istringstream lines(string_attribute(f, "overrides"));  // one a line, as results_writer.cpp joins them
     for (std::string line; std::getline(lines, line);)
       if (!line.empty()) h.overrides.push_back(line);
     h.scene_hash = uint64_attribute(f, "scene_hash");
@@ -187,7 +188,8 @@ std::vector<ResultsTemplate> ResultsReader::templates() const {
         const std::vector<Vec3> centre = to_vec3s(offset);
         for (std::size_t i = 0; i < radius.size(); ++i) r.spheres.push_back({centre[i], radius[i]});
         const auto scalar = [&](const char* name) {
-          const std::vector<double> v = link_exists(t.get(), name) ? read_doubles(t.get(), name) : std::vector<double>();
+          const std::vector<double> v =
+              link_exists(t.get(), name) ? read_doubles(t.get(), name) : std::vector<double>();
           return v.empty() ? kNaN : v[0];
         };
         r.mass = scalar("mass");
@@ -216,7 +218,7 @@ std::vector<ResultsPart> ResultsReader::parts() const {
         r.name = string_attribute(p.get(), "name", "part" + k);
         r.material = string_attribute(p.get(), "material");
         r.mesh.vertices = vec3s(path_, where, p.get(), "vertices");
-        const std::vector<double> t = read_doubles(p.get(), "triangles");   // int32 indices, exact as doubles
+        const std::vector<double> t = read_doubles(p.get(), "triangles");  // int32 indices, exact as doubles
         for (std::size_t i = 0; i + 2 < t.size(); i += 3) {
           const std::array<int, 3> tri = {int(t[i]), int(t[i + 1]), int(t[i + 2])};
           for (const int v : tri)
@@ -312,13 +314,26 @@ std::optional<PartsFrame> ResultsReader::frame_parts(std::size_t k) const {
 std::string ResultsReader::frame_dataset(std::size_t k, FrameFields field) const {
   const char* name = nullptr;
   switch (field) {
-    case kFrameId: name = "id"; break;
-    case kFrameTemplateId: name = "template_id"; break;
-    case kFramePosition: name = "position"; break;
-    case kFrameOrientation: name = "orientation"; break;
-    case kFrameVelocity: name = "velocity"; break;
-    case kFrameAngularVelocity: name = "angular_velocity"; break;
-    default: throw std::invalid_argument("ResultsReader::frame_dataset: expected a single field");
+    case kFrameId:
+      name = "id";
+      break;
+    case kFrameTemplateId:
+      name = "template_id";
+      break;
+    case kFramePosition:
+      name = "position";
+      break;
+    case kFrameOrientation:
+      name = "orientation";
+      break;
+    case kFrameVelocity:
+      name = "velocity";
+      break;
+    case kFrameAngularVelocity:
+      name = "angular_velocity";
+      break;
+    default:
+      throw std::invalid_argument("ResultsReader::frame_dataset: expected a single field");
   }
   return "/frames/" + frame_name(k) + "/" + name;
 }
@@ -349,8 +364,7 @@ PassageSeries ResultsReader::passages() const {
     s.lap = ints_column(g, "lap");
     s.collect_time = doubles_column(g, "collect_time");
     const std::vector<int> held = ints_column(g, "held");
-    if (held.size() % 4 != 0)
-      fail(path_, where + "/held", std::to_string(held.size()) + " values, expected (n x 4)");
+    if (held.size() % 4 != 0) fail(path_, where + "/held", std::to_string(held.size()) + " values, expected (n x 4)");
     for (std::size_t i = 0; i < held.size(); i += 4) s.held.push_back({held[i], held[i + 1], held[i + 2], held[i + 3]});
     s.complete = ints_column(g, "complete");
     return s;
@@ -443,8 +457,8 @@ ImpactReport ResultsReader::impacts() const {
     const auto part_energy = checked(doubles_column(g, "part_energy"), "part_energy");
     const auto max_speed = checked(doubles_column(g, "max_speed"), "max_speed");
     for (std::size_t i = 0; i < n; ++i)
-      r.totals.push_back({id[i], impacts[i], part_impacts[i], max_energy[i], total_energy[i], part_energy[i],
-                          max_speed[i]});
+      r.totals.push_back(
+          {id[i], impacts[i], part_impacts[i], max_energy[i], total_energy[i], part_energy[i], max_speed[i]});
     return r;
   });
 }

@@ -12,7 +12,6 @@ namespace spudsim {
 
 namespace {
 
-
 // File access with the HDF5 1.8 format as the oldest: its dense attribute storage lets the scene_text
 // attribute exceed the 64 KiB limit of the original format (a scene listing many clumps).
 H5Id file_access() {
@@ -37,7 +36,7 @@ std::vector<double> flatten(const std::vector<Vec3>& v) {
 std::vector<double> flatten(const std::vector<Quat>& v) {
   std::vector<double> out;
   out.reserve(4 * v.size());
-  for (const Quat& q : v) out.insert(out.end(), {q.w(), q.x(), q.y(), q.z()});   // w first, as documented
+  for (const Quat& q : v) out.insert(out.end(), {q.w(), q.x(), q.y(), q.z()});  // w first, as documented
   return out;
 }
 
@@ -125,8 +124,8 @@ void write_parts(hid_t file, const Model& model) {
 
 ResultsWriter::ResultsWriter(std::string path, H5Id file, std::size_t frames)
     : path_(std::move(path)), file_(std::move(file)), frames_(frames) {
-  frames_group_ = link_exists(file_.get(), "frames") ? open_group(file_.get(), "frames")
-                                                     : create_group(file_.get(), "frames");
+  frames_group_ =
+      link_exists(file_.get(), "frames") ? open_group(file_.get(), "frames") : create_group(file_.get(), "frames");
 }
 
 ResultsWriter ResultsWriter::create(const std::string& path, const Scene& scene) {
@@ -157,7 +156,7 @@ ResultsWriter ResultsWriter::reopen(const std::string& path, const Scene& scene,
   std::size_t kept = 0;
   if (link_exists(file.get(), "frames")) {
     const H5Id frames = open_group(file.get(), "frames");
-    for (const std::string& name : member_names(frames.get())) {   // in name = time order
+    for (const std::string& name : member_names(frames.get())) {  // in name = time order
       const H5Id frame = open_group(frames.get(), name);
       if (link_exists(frame.get(), "step") && read_uint64s(frame.get(), "step").at(0) <= step) {
         ++kept;

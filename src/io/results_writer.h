@@ -36,10 +36,10 @@
 #include <cstdint>
 #include <string>
 
-#include "io/impact_results.h"
 #include "core/world.h"
 #include "device/metering_sensors.h"
 #include "io/hdf5_handle.h"
+#include "io/impact_results.h"
 #include "io/scene.h"
 
 namespace spudsim {

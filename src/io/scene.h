@@ -144,9 +144,9 @@
 
 #include "core/model.h"
 #include "core/world.h"
-#include "device/sphere_fill.h"
 #include "device/metering_device.h"
 #include "device/metering_sensors.h"
+#include "device/sphere_fill.h"
 
 namespace spudsim {
 
@@ -168,21 +168,21 @@ struct RunSettings {
 // What was read for one part's mesh, for the run report.
 struct MeshReport {
   std::string part;
-  std::string source;        // "box", "rectangle" or the mesh file's path
+  std::string source;  // "box", "rectangle" or the mesh file's path
   std::size_t vertices = 0, triangles = 0;
-  Vec3 lo = Vec3::Zero(), hi = Vec3::Zero();   // m, bounding box in the part's own frame
+  Vec3 lo = Vec3::Zero(), hi = Vec3::Zero();  // m, bounding box in the part's own frame
 };
 
 // What the multi-sphere fill of one `mesh:` or `shape:` template gave (one per size variant), for the run
 // report.
 struct TemplateFillReport {
-  std::string name;                  // the template's (NAME#k for a size variant)
-  std::string source;                // "shape round" or the mesh file's path
-  Vec3 dimensions = Vec3::Zero();    // m, bounding-box extents of the mesh filled (after any variant scaling)
-  Vec3 scale = Vec3::Ones();         // per-axis factor of a size variant about the bounding-box centre; 1 else
-  double density = 0.0;              // kg/m^3 the clump was given (rho x density_scale with match_mass)
-  double density_scale = 1.0;        // applied: mesh volume / clump volume with match_mass, else 1
-  SphereFillReport fill;             // as fill_with_spheres returned it
+  std::string name;                // the template's (NAME#k for a size variant)
+  std::string source;              // "shape round" or the mesh file's path
+  Vec3 dimensions = Vec3::Zero();  // m, bounding-box extents of the mesh filled (after any variant scaling)
+  Vec3 scale = Vec3::Ones();       // per-axis factor of a size variant about the bounding-box centre; 1 else
+  double density = 0.0;            // kg/m^3 the clump was given (rho x density_scale with match_mass)
+  double density_scale = 1.0;      // applied: mesh volume / clump volume with match_mass, else 1
+  SphereFillReport fill;           // as fill_with_spheres returned it
 };
 
 // One `fill:` entry: clumps of one template (or a mix) placed at random in a box by random_packing, at
@@ -194,43 +194,43 @@ struct TemplateFillReport {
 // reserved block (World::next_id) and do not count towards the entry's `count`. The decision is a
 // function of the state at a whole step, so a restart continues it bit for bit.
 struct TopUpSpec {
-  int keep = 0;                           // clumps wanted in the zone, >= 1
-  Vec3 zone_lo = Vec3::Zero(), zone_hi = Vec3::Zero();   // m, world box
-  double every = 0.0;                     // s, > 0 (rounded to whole steps)
-  double from = 0.0;                      // s, first time a top-up may run
+  int keep = 0;                                         // clumps wanted in the zone, >= 1
+  Vec3 zone_lo = Vec3::Zero(), zone_hi = Vec3::Zero();  // m, world box
+  double every = 0.0;                                   // s, > 0 (rounded to whole steps)
+  double from = 0.0;                                    // s, first time a top-up may run
 };
 
 struct FillSpec {
-  int template_id = 0;                    // index into Model::templates (a mix: its first template)
+  int template_id = 0;  // index into Model::templates (a mix: its first template)
   // A template mix (`templates:`, or a `template:` with size variants): each clump's template is drawn
   // from these Model::templates indices with these weights (PackingRequest::mix_templates). Empty for a
   // plain `template: NAME`, which uses template_id and draws no template.
   std::vector<int> mix_templates;
-  std::vector<double> mix_weights;        // > 0, one per mix_templates entry
-  std::string label;                      // for the run log: the template's name or the mix as written
-  int count = 0;                          // clumps wanted in total from this entry, >= 1
-  Vec3 region_lo = Vec3::Zero();          // m
-  Vec3 region_hi = Vec3::Zero();          // m, > region_lo by at least the bounding diameter
-  Vec3 velocity = Vec3::Zero();           // m/s, of every inserted clump
-  std::optional<double> every;            // s, > 0; unset: one pass at t = 0
-  double until = std::numeric_limits<double>::infinity();   // s, last time a pass may run
-  bool overlap_by_spheres = false;        // PackingRequest::overlap_by_spheres
-  bool clear_of_parts = true;             // PackingRequest::clear_of_parts
-  int max_attempts = 500;                 // candidates per clump still wanted, in each pass
-  std::optional<TopUpSpec> top_up;        // keep a zone's population during long runs
+  std::vector<double> mix_weights;                         // > 0, one per mix_templates entry
+  std::string label;                                       // for the run log: the template's name or the mix as written
+  int count = 0;                                           // clumps wanted in total from this entry, >= 1
+  Vec3 region_lo = Vec3::Zero();                           // m
+  Vec3 region_hi = Vec3::Zero();                           // m, > region_lo by at least the bounding diameter
+  Vec3 velocity = Vec3::Zero();                            // m/s, of every inserted clump
+  std::optional<double> every;                             // s, > 0; unset: one pass at t = 0
+  double until = std::numeric_limits<double>::infinity();  // s, last time a pass may run
+  bool overlap_by_spheres = false;                         // PackingRequest::overlap_by_spheres
+  bool clear_of_parts = true;                              // PackingRequest::clear_of_parts
+  int max_attempts = 500;                                  // candidates per clump still wanted, in each pass
+  std::optional<TopUpSpec> top_up;                         // keep a zone's population during long runs
 };
 
 struct Scene {
-  std::string file;                      // the scene file's path as given
-  std::string name;                      // file name without extension: default output folder out/<name>/
-  std::string text;                      // the file's text, unmodified
-  std::vector<std::string> overrides;    // the --set overrides applied, as typed
+  std::string file;                    // the scene file's path as given
+  std::string name;                    // file name without extension: default output folder out/<name>/
+  std::string text;                    // the file's text, unmodified
+  std::vector<std::string> overrides;  // the --set overrides applied, as typed
   Model model;
-  std::vector<ClumpInit> particles;      // clumps at t = 0, in the order they are added to the World
-  std::vector<FillSpec> fills;           // random insertions, in file order (after `particles`)
+  std::vector<ClumpInit> particles;  // clumps at t = 0, in the order they are added to the World
+  std::vector<FillSpec> fills;       // random insertions, in file order (after `particles`)
   RunSettings run;
-  std::vector<MeshReport> meshes;        // one per part, in Model::parts order
-  std::vector<TemplateFillReport> template_fills;   // one per template filled from a mesh or shape, in order
+  std::vector<MeshReport> meshes;                  // one per part, in Model::parts order
+  std::vector<TemplateFillReport> template_fills;  // one per template filled from a mesh or shape, in order
   // FNV-1a of everything that determines the dynamics: the scene after overrides (without duration,
   // output_interval and checkpoint_interval, so a restart may extend a run) and the parts' meshes.
   // A checkpoint is only restored into a scene with the same hash.

@@ -35,18 +35,20 @@ void read_chain(const Field& f, ChainSpec& c) {
   if (const auto v = f.get("speed_model"))
     c.speed_model = v->choice({"chordal", "uniform"}) == 0 ? ChainSpeedModel::kChordal : ChainSpeedModel::kUniform;
   if (const auto v = f.get("path_model"))
-    c.path_model = v->choice({"link_polygon", "smooth_arc"}) == 0 ? ChainPathModel::kLinkPolygon : ChainPathModel::kSmoothArc;
+    c.path_model =
+        v->choice({"link_polygon", "smooth_arc"}) == 0 ? ChainPathModel::kLinkPolygon : ChainPathModel::kSmoothArc;
   if (const auto v = f.get("drive")) c.drive = v->text();
   if (const auto v = f.get("drive_phase")) c.drive_phase = v->number();
   if (const auto v = f.get("plane_origin")) c.plane_origin = v->vec3();
   if (const auto v = f.get("vibration")) {
     v->allow_only({"amplitude", "frequency", "wavelength"});
-    c.vibration.amplitude = v->at("amplitude").non_negative();   // m
-    c.vibration.frequency = v->at("frequency").non_negative();   // Hz
-    if (const auto w = v->get("wavelength")) c.vibration.wavelength = w->non_negative();   // m
+    c.vibration.amplitude = v->at("amplitude").non_negative();                            // m
+    c.vibration.frequency = v->at("frequency").non_negative();                            // Hz
+    if (const auto w = v->get("wavelength")) c.vibration.wavelength = w->non_negative();  // m
     // The guard stands spoon_clearance (12 mm by default, device_geometry.h) outside the spoons' sweep: a
     // shaking near it would drive the spoons into the static parts, so 10 mm is the cap.
-    if (c.vibration.amplitude > 0.01) v->at("amplitude").fail("expected an amplitude in [0, 0.01] m (the spoons' clearance to the guard is 12 mm)");
+    if (c.vibration.amplitude > 0.01)
+      v->at("amplitude").fail("expected an amplitude in [0, 0.01] m (the spoons' clearance to the guard is 12 mm)");
   }
   if (const auto list = f.get("sprockets")) {
     c.sprockets.clear();
@@ -89,10 +91,9 @@ void read_spoon_dims(const Field& f, SpoonAssemblyDims& d) {
 
 void read_layout(const Field& f, DeviceLayoutDims& d) {
   f.allow_only({"box_width", "box_rear", "box_top", "floor_slope_deg", "spoon_clearance", "guard_start_deg",
-                "guard_end_deg", "separator_rear_drop", "separator_front_drop", "separator_cross_slope_deg", "rack_offset",
-                "guide_clearance", "guide_reach_margin", "guide_rear_drop", "guide_top_run_length",
-                "carrying_width",
-                "carrying_clearance", "cells"});
+                "guard_end_deg", "separator_rear_drop", "separator_front_drop", "separator_cross_slope_deg",
+                "rack_offset", "guide_clearance", "guide_reach_margin", "guide_rear_drop", "guide_top_run_length",
+                "carrying_width", "carrying_clearance", "cells"});
   if (const auto v = f.get("box_width")) d.box_width = v->positive();
   if (const auto v = f.get("box_rear")) d.box_rear = v->number();
   if (const auto v = f.get("box_top")) d.box_top = v->number();
@@ -142,7 +143,8 @@ void read_device(const Field& f, const std::string& scene_dir, Model& model, std
   if (const auto c = f.get("chain")) read_chain(*c, spec.chain);
   const Field spoons = f.at("spoons");
   spoons.allow_only({"count", "every_links", "first_link", "material", "mesh", "dimensions"});
-  if (const auto v = spoons.get("count")) spec.spoons.count = read_count(*v, 1, 10000, "a whole number of assemblies >= 1");
+  if (const auto v = spoons.get("count"))
+    spec.spoons.count = read_count(*v, 1, 10000, "a whole number of assemblies >= 1");
   if (const auto v = spoons.get("every_links"))
     spec.spoons.every_links = read_count(*v, 1, 100000, "a whole number of links >= 1");
   if (const auto v = spoons.get("first_link")) spec.spoons.first_link = read_count(*v, 0, 100000, "a link number >= 0");

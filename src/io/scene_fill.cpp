@@ -19,7 +19,7 @@ int read_count(const Field& f, long long max) {
 // The templates a name stands for: itself, or its size variants NAME#0..NAME#K-1 (in index order).
 std::vector<int> templates_named(const Field& where, const std::string& name, const Model& model) {
   std::vector<int> out;
-  std::vector<std::string> known;   // names as a scene may write them: variants by their base name
+  std::vector<std::string> known;  // names as a scene may write them: variants by their base name
   for (std::size_t i = 0; i < model.templates.size(); ++i) {
     const std::string& t = model.templates[i].name;
     if (t == name) return {int(i)};
@@ -37,23 +37,25 @@ std::vector<int> templates_named(const Field& where, const std::string& name, co
 // `template: NAME` or `templates: {NAME: weight, ...}` into s (template_id, mix, label).
 void read_fill_templates(const Field& f, const Model& model, FillSpec& s) {
   const auto mix = f.get("templates");
-  if (!mix) f.at("template");   // "missing required key 'template'" when neither is given
+  if (!mix) f.at("template");  // "missing required key 'template'" when neither is given
   const auto single = f.get("template");
   if (single && mix)
-    mix->fail("both template and templates given: expected exactly one of template (a name) or templates (a mix "
-              "{NAME: weight, ...})");
+    mix->fail(
+        "both template and templates given: expected exactly one of template (a name) or templates (a mix "
+        "{NAME: weight, ...})");
   if (single) {
     const std::vector<int> ids = templates_named(*single, single->text(), model);
     s.template_id = ids[0];
     s.label = single->text();
-    if (ids.size() > 1) {   // size variants: uniform among them
+    if (ids.size() > 1) {  // size variants: uniform among them
       s.mix_templates = ids;
       s.mix_weights.assign(ids.size(), 1.0);
       s.label += " (" + std::to_string(ids.size()) + " size variants)";
     }
     return;
   }
-  if (!mix->is_map()) mix->fail("expected a map of template names to weights, e.g. {potato_round: 238, potato_oval: 233}");
+  if (!mix->is_map())
+    mix->fail("expected a map of template names to weights, e.g. {potato_round: 238, potato_oval: 233}");
   std::ostringstream label;
   label << "{";
   for (const auto& [name, weight_field] : mix->entries()) {
@@ -80,11 +82,11 @@ TopUpSpec read_top_up(const Field& f) {
   t.keep = read_count(f.at("keep"), 100000000);
   const Field zone = f.at("zone");
   zone.allow_only({"lo", "hi"});
-  t.zone_lo = zone.at("lo").vec3();   // m
-  t.zone_hi = zone.at("hi").vec3();   // m
+  t.zone_lo = zone.at("lo").vec3();  // m
+  t.zone_hi = zone.at("hi").vec3();  // m
   if (!(t.zone_lo.array() < t.zone_hi.array()).all()) zone.fail("expected lo < hi in every coordinate");
-  t.every = f.at("every").positive();                                      // s
-  if (const auto from = f.get("from")) t.from = from->non_negative();      // s
+  t.every = f.at("every").positive();                                  // s
+  if (const auto from = f.get("from")) t.from = from->non_negative();  // s
   return t;
 }
 
@@ -108,8 +110,8 @@ FillSpec read_fill(const Field& f, const Model& model) {
 
   const Field region = f.at("region");
   region.allow_only({"lo", "hi"});
-  s.region_lo = region.at("lo").vec3();                                                    // m
-  s.region_hi = region.at("hi").vec3();                                                    // m
+  s.region_lo = region.at("lo").vec3();  // m
+  s.region_hi = region.at("hi").vec3();  // m
   if (!(s.region_lo.array() < s.region_hi.array()).all()) region.fail("expected lo < hi in every coordinate");
   // random_packing keeps every bounding sphere inside the region: a thinner box places nothing.
   const Vec3 size = s.region_hi - s.region_lo;
@@ -121,9 +123,9 @@ FillSpec read_fill(const Field& f, const Model& model) {
     region.fail(m.str());
   }
 
-  if (const auto v = f.get("velocity")) s.velocity = v->vec3();                            // m/s
-  if (const auto e = f.get("every")) s.every = e->positive();                              // s
-  if (const auto u = f.get("until")) s.until = u->non_negative();                          // s
+  if (const auto v = f.get("velocity")) s.velocity = v->vec3();    // m/s
+  if (const auto e = f.get("every")) s.every = e->positive();      // s
+  if (const auto u = f.get("until")) s.until = u->non_negative();  // s
   if (const auto o = f.get("overlap_by_spheres")) s.overlap_by_spheres = o->boolean();
   if (const auto a = f.get("max_attempts")) s.max_attempts = read_count(*a, 1000000);
   if (const auto t = f.get("top_up")) s.top_up = read_top_up(*t);

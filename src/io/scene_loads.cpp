@@ -23,18 +23,19 @@ std::vector<ExternalLoad> read_loads(const Field& loads, std::uint64_t reserved_
     const Vec3 d = direction.vec3();
     if (!(d.norm() > 0.0)) direction.fail("expected a non-zero direction [x, y, z]");
     load.direction = d.normalized();
-    load.rate = f.at("rate").non_negative();                                     // N/s
-    if (const auto from = f.get("from")) load.from = from->non_negative();        // s
-    if (const auto initial = f.get("initial")) load.initial_force = initial->non_negative();   // N
+    load.rate = f.at("rate").non_negative();                                                  // N/s
+    if (const auto from = f.get("from")) load.from = from->non_negative();                    // s
+    if (const auto initial = f.get("initial")) load.initial_force = initial->non_negative();  // N
     if (const auto max = f.get("max")) {
-      load.max_force = max->non_negative();                                       // N
-      if (load.max_force < load.initial_force) max->fail("expected max >= initial (" + std::to_string(load.initial_force) + " N)");
+      load.max_force = max->non_negative();  // N
+      if (load.max_force < load.initial_force)
+        max->fail("expected max >= initial (" + std::to_string(load.initial_force) + " N)");
     }
-    if (const auto at = f.get("at")) load.body_point = at->vec3();               // m, body frame
+    if (const auto at = f.get("at")) load.body_point = at->vec3();  // m, body frame
     if (const auto h = f.get("at_height")) {
       if (f.has("at")) h->fail("expected one of at (a body point) or at_height (a world height), not both");
       load.at_world_height = true;
-      load.world_height = h->number();                                            // m, world z
+      load.world_height = h->number();  // m, world z
     }
     if (load.rate == 0.0 && load.initial_force == 0.0)
       f.at("rate").fail("expected a load that is not zero for ever: rate > 0 or initial > 0");

@@ -32,7 +32,7 @@ Interaction read_interaction(const Field& f) {
     e.fail("expected a coefficient of restitution in (0, 1], got " + e.text());
   i.static_friction = f.at("static_friction").non_negative();
   i.rolling_friction = f.at("rolling_friction").non_negative();
-  if (const auto k = f.get("cohesion_energy_density")) i.cohesion_energy_density = k->non_negative();   // J/m^3
+  if (const auto k = f.get("cohesion_energy_density")) i.cohesion_energy_density = k->non_negative();  // J/m^3
   return i;
 }
 
@@ -54,15 +54,15 @@ void require_interactions(const Field& where, int material, const std::vector<in
   for (int other : others)
     if (!materials.has_interaction(std::size_t(material), std::size_t(other)))
       where.fail("no interaction between materials '" + materials.material(material).name + "' and '" +
-                 materials.material(other).name + "'; expected an entry {pair: [" +
-                 materials.material(material).name + ", " + materials.material(other).name +
+                 materials.material(other).name + "'; expected an entry {pair: [" + materials.material(material).name +
+                 ", " + materials.material(other).name +
                  "], restitution, static_friction, rolling_friction} in interactions");
 }
 
 MaterialTable read_materials(const Field& root) {
   const Field section = root.at("materials");
   std::vector<Material> materials;
-  std::map<std::pair<std::string, std::string>, Interaction> pairs;   // by names, so a replaced material keeps its pairs
+  std::map<std::pair<std::string, std::string>, Interaction> pairs;  // by names, so a replaced material keeps its pairs
   const auto load_builtin = [&](const Field& f) {
     f.choice({"paper_table4"});
     const MaterialTable t = paper_table4_materials();
@@ -81,7 +81,10 @@ MaterialTable read_materials(const Field& root) {
       Material m = read_material(name, f);
       bool replaced = false;
       for (Material& old : materials)
-        if (old.name == name) { old = m; replaced = true; }
+        if (old.name == name) {
+          old = m;
+          replaced = true;
+        }
       if (!replaced) materials.push_back(m);
     }
   }

@@ -9,10 +9,10 @@ namespace spudsim {
 
 namespace {
 
-using Step = std::variant<std::string, std::size_t>;   // a map key or a list index
+using Step = std::variant<std::string, std::size_t>;  // a map key or a list index
 
 struct Override {
-  std::string typed;       // as given on the command line
+  std::string typed;  // as given on the command line
   std::vector<Step> steps;
   std::string value;
 };
@@ -75,7 +75,7 @@ void apply(YAML::Node& root, const Override& o, const SceneSource& source) {
     bad(source, o.typed, canonical(o.steps, o.steps.size()), "the value is not valid YAML: " + e.msg);
   }
   YAML::Node cur;
-  cur.reset(root);   // reset(), not operator=: assigning a yaml-cpp Node overwrites the node it refers to
+  cur.reset(root);  // reset(), not operator=: assigning a yaml-cpp Node overwrites the node it refers to
   for (std::size_t i = 0; i < o.steps.size(); ++i) {
     const bool last = i + 1 == o.steps.size();
     const std::string here = canonical(o.steps, i + 1);
@@ -97,12 +97,13 @@ void apply(YAML::Node& root, const Override& o, const SceneSource& source) {
       if (!cur.IsSequence()) bad(source, o.typed, here, canonical(o.steps, i) + " is not a list");
       if (index >= cur.size())
         bad(source, o.typed, here,
-            canonical(o.steps, i) + " has " + std::to_string(cur.size()) + " entries; no index " + std::to_string(index));
+            canonical(o.steps, i) + " has " + std::to_string(cur.size()) + " entries; no index " +
+                std::to_string(index));
       next.reset(cur[index]);
     }
     if (last) {
       if (next.IsScalar() && value.IsScalar()) {
-        next = value.Scalar();   // keeps the node's place (and line) in the file
+        next = value.Scalar();  // keeps the node's place (and line) in the file
       } else {
         next = value;
       }

@@ -10,7 +10,8 @@ int read_template_name(const Field& name, const Model& model) {
     if (model.templates[i].name == s) return int(i);
     known.push_back(model.templates[i].name);
   }
-  name.fail("unknown template '" + s + "'; expected " + (known.empty() ? "a template defined in templates:" : list_choices(known)));
+  name.fail("unknown template '" + s + "'; expected " +
+            (known.empty() ? "a template defined in templates:" : list_choices(known)));
 }
 
 namespace {
@@ -22,11 +23,11 @@ ClumpInit read_clump(const Field& f, const Model& model) {
   ClumpInit c;
   c.template_id = read_template_name(f.at("template"), model);
   const ClumpTemplate& t = model.templates[std::size_t(c.template_id)];
-  const Vec3 position = f.at("position").vec3();                                              // m
+  const Vec3 position = f.at("position").vec3();  // m
   const Quat rotation = f.has("rotation_deg") ? read_rotation_deg(f.at("rotation_deg")) : Quat::Identity();
   c.pose = t.body_pose(Pose{position, rotation});
-  if (const auto v = f.get("velocity")) c.velocity = v->vec3();                               // m/s
-  if (const auto w = f.get("angular_velocity")) c.angular_velocity = w->vec3();               // rad/s
+  if (const auto v = f.get("velocity")) c.velocity = v->vec3();                  // m/s
+  if (const auto w = f.get("angular_velocity")) c.angular_velocity = w->vec3();  // rad/s
   return c;
 }
 

@@ -15,7 +15,7 @@ Quat read_rotation_deg(const Field& rotation) {
   const Field axis_field = rotation.at("axis");
   const Vec3 axis = axis_field.vec3();
   if (!(axis.norm() > 0.0)) axis_field.fail("expected a non-zero rotation axis");
-  const double angle = rotation.at("angle").number() * M_PI / 180.0;   // deg -> rad
+  const double angle = rotation.at("angle").number() * M_PI / 180.0;  // deg -> rad
   return Quat(Eigen::AngleAxisd(angle, axis.normalized()));
 }
 
@@ -28,8 +28,8 @@ TriangleMesh read_box(const Field& box) {
 
 TriangleMesh read_tube(const Field& tube) {
   tube.allow_only({"radius", "height", "segments"});
-  const double radius = tube.at("radius").positive();   // m
-  const double height = tube.at("height").positive();   // m
+  const double radius = tube.at("radius").positive();  // m
+  const double height = tube.at("height").positive();  // m
   int segments = 64;
   if (const auto s = tube.get("segments")) {
     const double n = s->number();
@@ -70,13 +70,12 @@ std::shared_ptr<const PartMotion> read_motion(const Field& motion, const Pose& s
     case 0:
       motion.allow_only({"type"});
       return std::make_shared<StaticMotion>(start);
-    case 1:
-    {
+    case 1: {
       motion.allow_only({"type", "velocity", "from", "until"});
-      const double from = motion.has("from") ? motion.at("from").non_negative() : 0.0;   // s
+      const double from = motion.has("from") ? motion.at("from").non_negative() : 0.0;  // s
       double until = std::numeric_limits<double>::infinity();
       if (const auto u = motion.get("until")) {
-        until = u->non_negative();   // s
+        until = u->non_negative();  // s
         if (until < from) u->fail("expected until >= from (" + std::to_string(from) + " s)");
       }
       return std::make_shared<LinearMotion>(start, motion.at("velocity").vec3(), from, until);
@@ -86,7 +85,7 @@ std::shared_ptr<const PartMotion> read_motion(const Field& motion, const Pose& s
       const Field axis = motion.at("axis");
       if (!(axis.vec3().norm() > 0.0)) axis.fail("expected a non-zero rotation axis");
       return std::make_shared<RotatingMotion>(start, motion.at("pivot").vec3(), axis.vec3(),
-                                              motion.at("rate").number());   // rad/s
+                                              motion.at("rate").number());  // rad/s
     }
   }
 }

@@ -29,27 +29,39 @@ std::string read_text(const std::string& path) {
 std::uint64_t scene_hash(const YAML::Node& root, const Model& model, bool contact_parameters) {
   YAML::Node copy = YAML::Clone(root);
   if (copy["simulation"].IsMap())
-    for (const char* key : {"duration", "output_interval", "checkpoint_interval", "impact_speed_floor",
-                             "broadphase_margin"}) copy["simulation"].remove(key);
+    for (const char* key :
+         {"duration", "output_interval", "checkpoint_interval", "impact_speed_floor", "broadphase_margin"})
+      copy["simulation"].remove(key);
   if (!contact_parameters) {
     copy.remove("materials");
     copy.remove("interactions");
     if (copy["simulation"].IsMap())
-      for (const char* key : {"contact", "seed", "restart_jitter", "friction_variability"}) copy["simulation"].remove(key);
+      for (const char* key : {"contact", "seed", "restart_jitter", "friction_variability"})
+        copy["simulation"].remove(key);
   }
   Fnv1a h;
   h.text(YAML::Dump(copy));
   // The clump shapes themselves: a template filled from a mesh file changes when the file does.
   for (const ClumpTemplate& t : model.templates) {
     h.u64(t.spheres.size());
-    for (const Sphere& s : t.spheres) { h.f64(s.centre.x()); h.f64(s.centre.y()); h.f64(s.centre.z()); h.f64(s.radius); }
+    for (const Sphere& s : t.spheres) {
+      h.f64(s.centre.x());
+      h.f64(s.centre.y());
+      h.f64(s.centre.z());
+      h.f64(s.radius);
+    }
     h.f64(t.mass);
   }
   for (const KinematicPart& part : model.parts) {
     h.u64(part.mesh.vertices.size());
-    for (const Vec3& v : part.mesh.vertices) { h.f64(v.x()); h.f64(v.y()); h.f64(v.z()); }
+    for (const Vec3& v : part.mesh.vertices) {
+      h.f64(v.x());
+      h.f64(v.y());
+      h.f64(v.z());
+    }
     h.u64(part.mesh.triangles.size());
-    for (const auto& t : part.mesh.triangles) for (int i : t) h.u64(std::uint64_t(std::int64_t(i)));
+    for (const auto& t : part.mesh.triangles)
+      for (int i : t) h.u64(std::uint64_t(std::int64_t(i)));
   }
   return h.value();
 }
@@ -76,8 +88,8 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& overri
   apply_overrides(root, overrides, source);
 
   const Field top(root, "", source);
-  top.allow_only({"materials", "interactions", "templates", "parts", "device", "particles", "fill", "loads",
-                  "simulation"});
+  top.allow_only(
+      {"materials", "interactions", "templates", "parts", "device", "particles", "fill", "loads", "simulation"});
   const std::string scene_dir = std::filesystem::path(path).parent_path().string();
   scene.model.materials = read_materials(top);
   if (const auto t = top.get("templates")) read_templates(*t, top, scene.model, scene.template_fills);

@@ -12,19 +12,19 @@ void read_contact(const Field& f, ContactLawOptions& o) {
   f.allow_only({"coulomb_cap", "friction_load", "clip_attractive_normal", "rolling_model"});
   if (const auto c = f.get("coulomb_cap"))
     o.coulomb_cap = c->choice({"tangential_spring", "total_tangential"}) == 0 ? CoulombCap::kTangentialSpring
-                                                                                : CoulombCap::kTotalTangential;
+                                                                              : CoulombCap::kTotalTangential;
   if (const auto c = f.get("friction_load"))
     o.friction_load = c->choice({"compressive_only", "absolute_normal"}) == 0 ? FrictionLoad::kCompressiveOnly
-                                                                               : FrictionLoad::kAbsoluteNormal;
+                                                                              : FrictionLoad::kAbsoluteNormal;
   if (const auto c = f.get("clip_attractive_normal")) o.clip_attractive_normal = c->boolean();
   if (const auto c = f.get("rolling_model"))
-    o.rolling_model = c->choice({"edem", "liggghts"}) == 0 ? RollingModel::kEdemOwnAngularVelocity
-                                                          : RollingModel::kLiggghtsRelative;
+    o.rolling_model =
+        c->choice({"edem", "liggghts"}) == 0 ? RollingModel::kEdemOwnAngularVelocity : RollingModel::kLiggghtsRelative;
 }
 
 // Fails at `dt` when it exceeds the stable fraction of the smallest Rayleigh time of the templates.
 void check_rayleigh(const Field& dt_field, const Model& model) {
-  const double rayleigh = rayleigh_time(model.materials, model.templates);   // s; infinite without templates
+  const double rayleigh = rayleigh_time(model.materials, model.templates);  // s; infinite without templates
   const double limit = model.max_rayleigh_fraction * rayleigh;
   if (model.dt > limit) {
     std::ostringstream m;
@@ -38,24 +38,23 @@ void check_rayleigh(const Field& dt_field, const Model& model) {
 }  // namespace
 
 void read_simulation(const Field& f, Model& model, RunSettings& run) {
-  f.allow_only({"dt", "duration", "gravity", "output_interval", "checkpoint_interval", "seed",
-                "restart_jitter", "impact_speed_floor", "max_rayleigh_fraction", "contact", "broadphase_margin",
-                "friction_variability"});
+  f.allow_only({"dt", "duration", "gravity", "output_interval", "checkpoint_interval", "seed", "restart_jitter",
+                "impact_speed_floor", "max_rayleigh_fraction", "contact", "broadphase_margin", "friction_variability"});
   const Field dt = f.at("dt");
-  model.dt = dt.positive();                                          // s
-  run.duration = f.at("duration").positive();                        // s
+  model.dt = dt.positive();                    // s
+  run.duration = f.at("duration").positive();  // s
   const Field output = f.at("output_interval");
-  run.output_interval = output.positive();                           // s
+  run.output_interval = output.positive();  // s
   if (run.output_interval < model.dt) output.fail("expected output_interval >= dt (" + dt.text() + " s)");
   if (const auto c = f.get("checkpoint_interval")) {
-    run.checkpoint_interval = c->positive();                         // s
+    run.checkpoint_interval = c->positive();  // s
     if (*run.checkpoint_interval < model.dt) c->fail("expected checkpoint_interval >= dt (" + dt.text() + " s)");
   }
-  if (const auto g = f.get("gravity")) model.gravity = g->vec3();    // m/s^2
+  if (const auto g = f.get("gravity")) model.gravity = g->vec3();  // m/s^2
   if (const auto s = f.get("seed")) run.seed = s->unsigned_integer();
-  if (const auto j = f.get("restart_jitter")) run.restart_jitter = j->non_negative();   // m/s
-  if (const auto i = f.get("impact_speed_floor")) run.impact_speed_floor = i->non_negative();   // m/s
-  if (const auto m = f.get("broadphase_margin")) model.broadphase_margin = m->non_negative();   // m
+  if (const auto j = f.get("restart_jitter")) run.restart_jitter = j->non_negative();          // m/s
+  if (const auto i = f.get("impact_speed_floor")) run.impact_speed_floor = i->non_negative();  // m/s
+  if (const auto m = f.get("broadphase_margin")) model.broadphase_margin = m->non_negative();  // m
   if (const auto c = f.get("contact")) read_contact(*c, model.contact);
   if (const auto v = f.get("friction_variability")) {
     v->allow_only({"static_cv", "rolling_cv"});
@@ -67,7 +66,7 @@ void read_simulation(const Field& f, Model& model, RunSettings& run) {
     if (const auto cv = v->get("static_cv")) model.friction_variability.static_cv = cv->non_negative();
     if (const auto cv = v->get("rolling_cv")) model.friction_variability.rolling_cv = cv->non_negative();
   }
-  model.friction_variability.seed = run.seed;   // the lot of potatoes: each replicate seed draws its own
+  model.friction_variability.seed = run.seed;  // the lot of potatoes: each replicate seed draws its own
   if (const auto r = f.get("max_rayleigh_fraction")) {
     model.max_rayleigh_fraction = r->positive();
     if (model.max_rayleigh_fraction > 1.0) r->fail("expected a fraction in (0, 1], got " + r->text());

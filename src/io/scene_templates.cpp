@@ -69,7 +69,7 @@ FillChoice read_fill_choice(const Field& fill) {
   const long long k = n.integer();
   if (k < 1 || k > 1000) n.fail("expected a whole number of spheres in [1, 1000], got " + n.text());
   c.spheres = int(k);
-  if (const auto cell = fill.get("cell")) c.options.cell = cell->positive();                     // m
+  if (const auto cell = fill.get("cell")) c.options.cell = cell->positive();  // m
   if (const auto scale = fill.get("radius_scale")) c.options.radius_scale = scale->positive();
   if (const auto match = fill.get("match_mass")) c.match_mass = match->boolean();
   return c;
@@ -163,8 +163,8 @@ ClumpTemplate filled_template(const std::string& name, const TriangleMesh& mesh,
 
 void read_templates(const Field& templates, const Field& top, Model& model,
                     std::vector<TemplateFillReport>& fill_reports) {
-  std::vector<int> materials_so_far;   // of earlier templates: every pair of clump materials must interact
-  std::mt19937_64 size_rng(peek_seed(top) ^ kSizeSeedXor);   // the size variants' factors, in file order
+  std::vector<int> materials_so_far;  // of earlier templates: every pair of clump materials must interact
+  std::mt19937_64 size_rng(peek_seed(top) ^ kSizeSeedXor);  // the size variants' factors, in file order
   for (const auto& [name, f] : templates.entries()) {
     f.allow_only({"material", "density", "unit", "spheres", "mesh", "shape", "dimensions", "resolution", "fill",
                   "size_sd", "size_variants"});
@@ -192,14 +192,15 @@ void read_templates(const Field& templates, const Field& top, Model& model,
       std::vector<Sphere> spheres;
       for (const Field& item : list.items()) {
         const std::vector<double> v = item.numbers(4);
-        if (!(v[3] > 0.0)) item.fail("expected a sphere [x, y, z, r] with radius r > 0, got r = " + item.items()[3].text());
+        if (!(v[3] > 0.0))
+          item.fail("expected a sphere [x, y, z, r] with radius r > 0, got r = " + item.items()[3].text());
         spheres.push_back(Sphere{unit * Vec3(v[0], v[1], v[2]), unit * v[3]});
       }
       if (spheres.empty()) list.fail("expected at least one sphere [x, y, z, r]");
       try {
         model.templates.push_back(make_clump_template(name, spheres, density, material));
       } catch (const std::invalid_argument& e) {
-        f.fail(e.what());   // the checks above should make this unreachable
+        f.fail(e.what());  // the checks above should make this unreachable
       }
       continue;
     }
@@ -222,8 +223,9 @@ void read_templates(const Field& templates, const Field& top, Model& model,
     const auto sd_field = f.get("size_sd"), variants_field = f.get("size_variants");
     if (bool(sd_field) != bool(variants_field))
       (sd_field ? *sd_field : *variants_field)
-          .fail("size_sd and size_variants go together: expected both (size_sd: [sL, sW, sT] in m, size_variants: K) "
-                "or neither");
+          .fail(
+              "size_sd and size_variants go together: expected both (size_sd: [sL, sW, sT] in m, size_variants: K) "
+              "or neither");
     if (!sd_field) {
       TemplateFillReport report;
       report.source = source;
@@ -239,7 +241,7 @@ void read_templates(const Field& templates, const Field& top, Model& model,
     Vec3 sd;
     for (int a = 0; a < 3; ++a) {
       sd[a] = sd_items[std::size_t(a)].non_negative();
-      if (!(sd[a] < 0.5 * dims[a]))   // a factor 1 - 2 sd / D must stay > 0
+      if (!(sd[a] < 0.5 * dims[a]))  // a factor 1 - 2 sd / D must stay > 0
         sd_items[std::size_t(a)].fail("expected a standard deviation below half the dimension (" +
                                       number_text(0.5 * dims[a]) + " m), got " + sd_items[std::size_t(a)].text());
     }

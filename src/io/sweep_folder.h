@@ -20,7 +20,7 @@ std::string sweep_run_folder(const std::string& out_dir, const std::string& para
 struct SweepTableJob {
   std::string value;
   std::uint64_t seed = 0;
-  std::string status;    // "ok", "failed", "not run", ...
+  std::string status;  // "ok", "failed", "not run", ...
 };
 struct SweepTable {
   std::string parameter;

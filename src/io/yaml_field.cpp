@@ -12,9 +12,8 @@ namespace spudsim {
 namespace {
 
 bool is_under(const std::string& path, const std::string& prefix) {
-  return path == prefix ||
-         (path.size() > prefix.size() && path.compare(0, prefix.size(), prefix) == 0 &&
-          (path[prefix.size()] == '.' || path[prefix.size()] == '['));
+  return path == prefix || (path.size() > prefix.size() && path.compare(0, prefix.size(), prefix) == 0 &&
+                            (path[prefix.size()] == '.' || path[prefix.size()] == '['));
 }
 
 std::string joined(std::initializer_list<const char*> items) {
@@ -50,7 +49,7 @@ std::string Field::kind() const {
 }
 
 bool Field::has(const std::string& key) const {
-  const YAML::Node& n = node_;   // const access never inserts the key
+  const YAML::Node& n = node_;  // const access never inserts the key
   return n.IsMap() && n[key].IsDefined();
 }
 

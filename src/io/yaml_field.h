@@ -18,7 +18,7 @@ namespace spudsim {
 
 // Where the YAML came from, for messages.
 struct SceneSource {
-  std::string file;   // the scene file's path as the user gave it
+  std::string file;  // the scene file's path as the user gave it
   // Key paths replaced by --set, canonical form ("interactions[0].static_friction"), with the override as
   // typed. An error at or below such a path names the override instead of a line of the file.
   std::vector<std::pair<std::string, std::string>> overrides;
@@ -30,7 +30,7 @@ class Field {
       : node_(std::move(node)), path_(std::move(path)), source_(&source) {}
 
   const YAML::Node& node() const { return node_; }
-  const std::string& path() const { return path_; }   // "" for the document root
+  const std::string& path() const { return path_; }  // "" for the document root
   const SceneSource& source() const { return *source_; }
 
   // Throws SceneError at this node: "<file>: line N: <path>: <what>".
@@ -39,26 +39,29 @@ class Field {
   // ---- maps ----
   bool is_map() const { return node_.IsMap(); }
   bool has(const std::string& key) const;
-  Field at(const std::string& key) const;                    // required key: "missing key 'k'" otherwise
-  std::optional<Field> get(const std::string& key) const;    // optional key
+  Field at(const std::string& key) const;                  // required key: "missing key 'k'" otherwise
+  std::optional<Field> get(const std::string& key) const;  // optional key
   // Rejects keys not in `allowed` (naming the key, its line and the allowed set) and duplicated keys.
   void allow_only(std::initializer_list<const char*> allowed) const;
   // The entries of a map in file order (yaml-cpp keeps document order). Fails if not a map.
   std::vector<std::pair<std::string, Field>> entries() const;
 
   // ---- sequences ----
-  std::vector<Field> items() const;   // fails if not a sequence
+  std::vector<Field> items() const;  // fails if not a sequence
 
   // ---- scalars ----
-  std::string text() const;            // any scalar
-  double number() const;               // finite real
-  double positive() const;             // > 0
-  double non_negative() const;         // >= 0
-  long long integer() const;           // whole number
+  std::string text() const;     // any scalar
+  double number() const;        // finite real
+  double positive() const;      // > 0
+  double non_negative() const;  // >= 0
+  long long integer() const;    // whole number
   std::uint64_t unsigned_integer() const;
-  bool boolean() const;                // true/false (yaml-cpp also takes yes/no/on/off)
-  std::vector<double> numbers(std::size_t n) const;   // a sequence of exactly n numbers
-  Vec3 vec3() const { const auto v = numbers(3); return Vec3(v[0], v[1], v[2]); }
+  bool boolean() const;                              // true/false (yaml-cpp also takes yes/no/on/off)
+  std::vector<double> numbers(std::size_t n) const;  // a sequence of exactly n numbers
+  Vec3 vec3() const {
+    const auto v = numbers(3);
+    return Vec3(v[0], v[1], v[2]);
+  }
   // One of `choices`; returns its index.
   std::size_t choice(std::initializer_list<const char*> choices) const;
 
@@ -68,7 +71,7 @@ class Field {
 
  private:
   [[noreturn]] void fail_at(const YAML::Mark& mark, const std::string& path, const std::string& what) const;
-  std::string kind() const;   // "a map", "a sequence", "a scalar 'x'", "nothing"
+  std::string kind() const;  // "a map", "a sequence", "a scalar 'x'", "nothing"
 
   YAML::Node node_;
   std::string path_;

@@ -11,7 +11,7 @@ std::vector<ZoneSample> zone_series(const std::string& results_path, const Vec3&
   if (!(lo.array() < hi.array()).all()) throw ZoneError("zone: expected lo < hi in every coordinate");
   std::vector<ZoneSample> out;
   try {
-    const ResultsReader reader(results_path);   // "<results>: no such file", "not an HDF5 file", ...
+    const ResultsReader reader(results_path);  // "<results>: no such file", "not an HDF5 file", ...
     if (!reader.has_frames()) throw ZoneError(results_path + ": no /frames group (not a spudsim results file)");
     for (std::size_t k = 0; k < reader.frame_count(); ++k) {
       const ClumpFrame frame = reader.frame(k, kFramePosition | kFrameVelocity | kFrameAngularVelocity);
@@ -33,7 +33,7 @@ std::vector<ZoneSample> zone_series(const std::string& results_path, const Vec3&
       out.push_back(s);
     }
   } catch (const Hdf5Error& e) {
-    throw ZoneError(e.what());   // the reader's messages name the file
+    throw ZoneError(e.what());  // the reader's messages name the file
   }
   return out;
 }

@@ -11,10 +11,10 @@
 namespace spudsim {
 
 struct ZoneSample {
-  double time = 0.0;                 // s, of the frame
-  int count = 0;                     // potatoes with their centre in the box
-  double mean_speed = 0.0;           // m/s, of those (0 when none)
-  double mean_angular_speed = 0.0;   // rad/s
+  double time = 0.0;                // s, of the frame
+  int count = 0;                    // potatoes with their centre in the box
+  double mean_speed = 0.0;          // m/s, of those (0 when none)
+  double mean_angular_speed = 0.0;  // rad/s
 };
 
 class ZoneError : public std::runtime_error {

@@ -26,12 +26,12 @@ std::string vec_text(const Vec3& v) {
 
 std::string fill_line(const FillEvent& e) {
   char line[256];
-  std::snprintf(line, sizeof line, "fill[%zu] %s: +%d at t = %.3f s (%d/%d)", e.entry, e.template_name.c_str(),
-                e.added, e.time, e.total, e.count);
+  std::snprintf(line, sizeof line, "fill[%zu] %s: +%d at t = %.3f s (%d/%d)", e.entry, e.template_name.c_str(), e.added,
+                e.time, e.total, e.count);
   std::string s = line;
   if (e.top_up) {
-    std::snprintf(line, sizeof line, "fill[%zu] %s: top-up +%d at t = %.3f s (%d -> %d wanted in the zone)",
-                  e.entry, e.template_name.c_str(), e.added, e.time, e.in_zone, e.count);
+    std::snprintf(line, sizeof line, "fill[%zu] %s: top-up +%d at t = %.3f s (%d -> %d wanted in the zone)", e.entry,
+                  e.template_name.c_str(), e.added, e.time, e.in_zone, e.count);
     return line;
   }
   if (e.last && e.total < e.count) s += "; no further pass: " + std::to_string(e.count - e.total) + " not placed";
@@ -81,8 +81,7 @@ const std::string& FillPasses::name_of(const FillSpec& f, const World& world) co
   return f.label.empty() ? world.model().templates[std::size_t(f.template_id)].name : f.label;
 }
 
-std::vector<ClumpInit> FillPasses::pack(const FillSpec& f, int count, const World& world,
-                                        std::mt19937_64& rng) const {
+std::vector<ClumpInit> FillPasses::pack(const FillSpec& f, int count, const World& world, std::mt19937_64& rng) const {
   PackingRequest request;
   request.template_id = f.template_id;
   request.count = count;
@@ -92,7 +91,7 @@ std::vector<ClumpInit> FillPasses::pack(const FillSpec& f, int count, const Worl
   request.random_orientation = true;
   request.overlap_by_spheres = f.overlap_by_spheres;
   request.clear_of_parts = f.clear_of_parts;
-  request.mix_templates = f.mix_templates;   // empty for a single template: no template draws
+  request.mix_templates = f.mix_templates;  // empty for a single template: no template draws
   request.mix_weights = f.mix_weights;
   request.max_attempts = attempts_for(f, count);
   return random_packing(world, request, rng);
@@ -133,8 +132,7 @@ void FillPasses::insert(std::size_t entry, World& world, std::mt19937_64& rng) {
   if (fresh.empty() && filled_[entry] == 0)
     throw FillError("fill[" + std::to_string(entry) + "] " + name + ": 0 of " + std::to_string(f.count) +
                     " clumps placed at t = " + time + " s: the region " + vec_text(f.region_lo) + " .. " +
-                    vec_text(f.region_hi) + " m cannot hold even one (" +
-                    std::to_string(attempts_for(f, wanted)) +
+                    vec_text(f.region_hi) + " m cannot hold even one (" + std::to_string(attempts_for(f, wanted)) +
                     " candidates tried: it is full of other clumps, or max_attempts is too low)");
 
   // The entry's block of ids (see the header), then back to where the World's ids were.

@@ -22,15 +22,15 @@ namespace spudsim {
 
 // What one pass of one `fill:` entry inserted, for the run log.
 struct FillEvent {
-  std::size_t entry = 0;       // index into Scene::fills
+  std::size_t entry = 0;  // index into Scene::fills
   std::string template_name;
-  int added = 0;               // clumps placed by this pass
-  int total = 0;               // clumps placed by this entry so far, this pass included
-  int count = 0;               // clumps the entry wants in total (FillSpec::count)
-  double time = 0.0;           // s
-  bool last = false;           // no further pass will run (no `every`, or the next is past `until`)
-  bool top_up = false;         // a top-up (TopUpSpec): `added` were wanted to bring the zone to `count`
-  int in_zone = 0;             // a top-up: clumps in the zone before it
+  int added = 0;        // clumps placed by this pass
+  int total = 0;        // clumps placed by this entry so far, this pass included
+  int count = 0;        // clumps the entry wants in total (FillSpec::count)
+  double time = 0.0;    // s
+  bool last = false;    // no further pass will run (no `every`, or the next is past `until`)
+  bool top_up = false;  // a top-up (TopUpSpec): `added` were wanted to bring the zone to `count`
+  int in_zone = 0;      // a top-up: clumps in the zone before it
 };
 // "fill[0] potato: +198 at t = 0.000 s (198/310)", plus "; no further pass: 112 not placed" when a last
 // pass leaves the entry short; a top-up: "fill[0] potato: top-up +12 at t = 5.000 s (268 -> 280 wanted in
@@ -74,13 +74,13 @@ class FillPasses {
 
   const Scene* scene_;
   FillLog log_;
-  std::vector<int> filled_;             // per fill entry: clumps inserted
-  std::vector<std::uint64_t> first_id_; // per fill entry: persistent id of its first clump
-  std::vector<std::uint64_t> period_;   // per fill entry: steps between passes; 0: t = 0 only
-  std::vector<std::uint64_t> top_up_period_;   // per fill entry: steps between top-ups; 0: no top-up
-  std::vector<std::uint64_t> top_up_first_;    // per fill entry: first step a top-up may run
-  std::vector<int> topped_up_;          // per fill entry: clumps its top-ups inserted
-  std::uint64_t ids_end_ = 0;           // one past the last id reserved for fills
+  std::vector<int> filled_;                   // per fill entry: clumps inserted
+  std::vector<std::uint64_t> first_id_;       // per fill entry: persistent id of its first clump
+  std::vector<std::uint64_t> period_;         // per fill entry: steps between passes; 0: t = 0 only
+  std::vector<std::uint64_t> top_up_period_;  // per fill entry: steps between top-ups; 0: no top-up
+  std::vector<std::uint64_t> top_up_first_;   // per fill entry: first step a top-up may run
+  std::vector<int> topped_up_;                // per fill entry: clumps its top-ups inserted
+  std::uint64_t ids_end_ = 0;                 // one past the last id reserved for fills
 };
 
 }  // namespace spudsim

@@ -87,7 +87,7 @@ void ImpactRecorder::observe(const World& world) {
   have_before_ = false;
   const std::vector<Vec3>& v = before ? velocity_ : p.velocity;
   const std::vector<Vec3>& w = before ? angular_velocity_ : p.angular_velocity;
-  const auto clump_velocity_at = [&](int clump, const Vec3& point) -> Vec3 {   // Vec3: no dangling expression
+  const auto clump_velocity_at = [&](int clump, const Vec3& point) -> Vec3 {  // Vec3: no dangling expression
     const std::size_t c = std::size_t(clump);
     return v[c] + w[c].cross(point - p.position[c]);
   };
@@ -98,7 +98,7 @@ void ImpactRecorder::observe(const World& world) {
   // Each touching pair's key with its first contact (sphere-sphere contacts first, each list in its key
   // order, so the choice is reproducible): the contact's position in that order, walls after spheres.
   const std::size_t pairs = contacts.sphere_sphere.size();
-  std::vector<std::pair<std::uint64_t, std::uint32_t>>& seen = seen_;   // a member: no allocation per step
+  std::vector<std::pair<std::uint64_t, std::uint32_t>>& seen = seen_;  // a member: no allocation per step
   seen.clear();
   const auto id_of_sphere = [&](int sphere) { return p.id[std::size_t(s.body[std::size_t(sphere)])]; };
   for (std::size_t k = 0; k < pairs; ++k) {
@@ -115,26 +115,25 @@ void ImpactRecorder::observe(const World& world) {
 
   std::vector<std::uint64_t>& now = now_;
   now.clear();
-  std::size_t before_at = 0;   // merge walk through the previous step's (sorted) keys
+  std::size_t before_at = 0;  // merge walk through the previous step's (sorted) keys
   for (const auto& [key, index] : seen) {
-    if (!now.empty() && now.back() == key) continue;   // a later sphere pair of the same bodies
+    if (!now.empty() && now.back() == key) continue;  // a later sphere pair of the same bodies
     now.push_back(key);
     while (before_at < touching_.size() && touching_[before_at] < key) ++before_at;
-    if (before_at < touching_.size() && touching_[before_at] == key) continue;   // not new
+    if (before_at < touching_.size() && touching_[before_at] == key) continue;  // not new
 
     if (index >= pairs) {
       const SphereWallContact& c = contacts.sphere_wall[index - pairs];
       const int clump = s.body[std::size_t(c.sphere)];
-      const Vec3 relative =
-          clump_velocity_at(clump, c.point) - part_velocity_at(c.part, c.point);
-      const double approach = -relative.dot(c.normal);   // the normal points from the surface to the sphere
+      const Vec3 relative = clump_velocity_at(clump, c.point) - part_velocity_at(c.part, c.point);
+      const double approach = -relative.dot(c.normal);  // the normal points from the surface to the sphere
       if (approach < speed_floor_) continue;
       credit(key_high(key), 0.5 * mass(clump) * approach * approach, approach, true);
     } else {
       const SphereSphereContact& c = contacts.sphere_sphere[index];
       const int ca = s.body[std::size_t(c.sphere_a)], cb = s.body[std::size_t(c.sphere_b)];
       const Vec3 relative = clump_velocity_at(ca, c.point) - clump_velocity_at(cb, c.point);
-      const double approach = -relative.dot(c.normal);   // the normal points from b towards a
+      const double approach = -relative.dot(c.normal);  // the normal points from b towards a
       if (approach < speed_floor_) continue;
       const double reduced = mass(ca) * mass(cb) / (mass(ca) + mass(cb));
       const double energy = 0.5 * reduced * approach * approach;

@@ -46,14 +46,14 @@ class ImpactRecorder {
 
   double speed_floor_;
   bool have_before_ = false;
-  std::vector<Vec3> velocity_, angular_velocity_;   // per clump, when the step began
-  std::vector<Twist> part_twist_;                   // per part
+  std::vector<Vec3> velocity_, angular_velocity_;  // per clump, when the step began
+  std::vector<Twist> part_twist_;                  // per part
   // Sorted keys of the pairs in contact after the previous step: the lower clump id in the high 32 bits,
   // the other clump's id or 0xffffffff - part index in the low 32 (ids of a run stay far below 2^32).
   std::vector<std::uint64_t> touching_;
-  std::vector<std::uint64_t> now_;                                 // this step's keys (buffer)
-  std::vector<std::pair<std::uint64_t, std::uint32_t>> seen_;     // (key, contact) per sphere contact (buffer)
-  std::vector<ImpactTotals> by_id_;      // sorted by id
+  std::vector<std::uint64_t> now_;                             // this step's keys (buffer)
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> seen_;  // (key, contact) per sphere contact (buffer)
+  std::vector<ImpactTotals> by_id_;                            // sorted by id
 };
 
 }  // namespace spudsim

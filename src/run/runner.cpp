@@ -49,13 +49,14 @@ RunSummary run_scene(const Scene& scene, const RunOptions& options) {
 
   const bool restart = !options.restart.empty();
   const FillLog log = [&options](const FillEvent& e) { print_message(options, fill_line(e)); };
-  Simulation sim = restart ? Simulation::from_checkpoint(scene, options.restart, log)
-                           : Simulation::from_scene(scene, log);
+  Simulation sim =
+      restart ? Simulation::from_checkpoint(scene, options.restart, log) : Simulation::from_scene(scene, log);
   World& world = sim.world();
   summary.first_step = world.step_count();
   if (restart)
-    print_message(options, "restart from " + options.restart + " at t = " + std::to_string(world.time()) + " s" +
-                               (scene.run.restart_jitter > 0.0 ? ", velocities kicked by simulation.restart_jitter" : ""));
+    print_message(options,
+                  "restart from " + options.restart + " at t = " + std::to_string(world.time()) + " s" +
+                      (scene.run.restart_jitter > 0.0 ? ", velocities kicked by simulation.restart_jitter" : ""));
   // A restart appends to this folder's results if they exist (dropping frames past the checkpoint, which
   // the continued run rewrites); otherwise it starts a results file whose first frame is the restored state.
   const bool append = restart && std::filesystem::exists(summary.results_path);
@@ -69,16 +70,15 @@ RunSummary run_scene(const Scene& scene, const RunOptions& options) {
       summary.interrupted = true;
       break;
     }
-    sim.step();   // World::step(), then the fill passes due
+    sim.step();  // World::step(), then the fill passes due
     const std::uint64_t step = world.step_count();
     if (step % schedule.steps_per_output == 0 || step == schedule.total_steps) results.write_frame(world);
-    if (schedule.steps_per_checkpoint != 0 && step % schedule.steps_per_checkpoint == 0 &&
-        step != schedule.total_steps)
+    if (schedule.steps_per_checkpoint != 0 && step % schedule.steps_per_checkpoint == 0 && step != schedule.total_steps)
       sim.write_checkpoint(summary.checkpoint_path);
     if (options.on_step) options.on_step(RunProgress{world, summary.first_step, schedule.total_steps});
   }
   summary.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  sim.write_checkpoint(summary.checkpoint_path);   // at the end, or where a stop request left the run
+  sim.write_checkpoint(summary.checkpoint_path);  // at the end, or where a stop request left the run
   summary.last_step = world.step_count();
   summary.frames = results.frames();
   const ImpactReport impacts = sim.impacts().report();

@@ -16,22 +16,22 @@ namespace spudsim {
 struct Schedule {
   std::uint64_t total_steps = 0;
   std::uint64_t steps_per_output = 1;
-  std::uint64_t steps_per_checkpoint = 0;   // 0: only at the end
+  std::uint64_t steps_per_checkpoint = 0;  // 0: only at the end
 };
 Schedule make_schedule(const Scene& scene);
 
 struct RunProgress {
   const World& world;
-  std::uint64_t first_step;    // where this run (or restart) began
+  std::uint64_t first_step;  // where this run (or restart) began
   std::uint64_t total_steps;
 };
 
 struct RunOptions {
-  std::string out_dir;   // created if missing; holds results.h5 and checkpoint.bin
-  std::string restart;   // checkpoint to continue from; empty for a new run
+  std::string out_dir;  // created if missing; holds results.h5 and checkpoint.bin
+  std::string restart;  // checkpoint to continue from; empty for a new run
   // Polled after every step: non-zero means stop (set by a SIGINT/SIGTERM handler).
   const volatile std::sig_atomic_t* stop = nullptr;
-  std::function<void(const RunProgress&)> on_step;   // after every step, e.g. for a progress bar
+  std::function<void(const RunProgress&)> on_step;  // after every step, e.g. for a progress bar
   // A line for the user, without newline: each `fill:` pass ("fill[0] potato: +198 at t = 0.000 s
   // (198/310)"). Unset: written to stdout (starting with a clear-line escape when stdout is a terminal,
   // so it does not run into a progress bar drawn there). A caller with a progress bar should set this
@@ -42,10 +42,10 @@ struct RunOptions {
 struct RunSummary {
   bool interrupted = false;
   std::uint64_t first_step = 0, last_step = 0, total_steps = 0;
-  std::size_t frames = 0;          // frames now in the results file
-  double wall_seconds = 0.0;       // s, of the stepping loop
+  std::size_t frames = 0;     // frames now in the results file
+  double wall_seconds = 0.0;  // s, of the stepping loop
   std::string results_path, checkpoint_path;
-  std::string summary_path, xdmf_path;   // metering runs (a `device:` section) only; else empty
+  std::string summary_path, xdmf_path;  // metering runs (a `device:` section) only; else empty
 };
 
 // Throws SceneError/CheckpointError/Hdf5Error for bad inputs; a stop request is not an error.

@@ -8,11 +8,11 @@ namespace spudsim {
 // before the sink removes clumps (they index the clumps as they were), and fills run last, between
 // steps, so that a pass sees the bed the step left and never changes a step half done.
 void Simulation::step() {
-  impacts_.before_step(*world_);   // the velocities the step's new contacts will be judged by
-  world_->step();                  // the engine: spheres, contacts, forces, integration, parts
-  impacts_.observe(*world_);       // the impacts that began in this step
-  remove_delivered_seeds();        // the device's sensors, and the outlet as a sink
-  fills_.insert_due(*world_, rng_);   // `fill:` passes and top-ups due at the new time
+  impacts_.before_step(*world_);     // the velocities the step's new contacts will be judged by
+  world_->step();                    // the engine: spheres, contacts, forces, integration, parts
+  impacts_.observe(*world_);         // the impacts that began in this step
+  remove_delivered_seeds();          // the device's sensors, and the outlet as a sink
+  fills_.insert_due(*world_, rng_);  // `fill:` passes and top-ups due at the new time
 }
 
 void Simulation::remove_delivered_seeds() {
@@ -20,14 +20,17 @@ void Simulation::remove_delivered_seeds() {
 }
 
 Simulation::Simulation(const Scene& scene, FillLog log)
-    : scene_(&scene), world_(std::make_unique<World>(scene.model)), rng_(scene.run.seed),
-      fills_(scene, std::move(log)), impacts_(scene.run.impact_speed_floor) {}
+    : scene_(&scene),
+      world_(std::make_unique<World>(scene.model)),
+      rng_(scene.run.seed),
+      fills_(scene, std::move(log)),
+      impacts_(scene.run.impact_speed_floor) {}
 
 Simulation Simulation::from_scene(const Scene& scene, FillLog log) {
   Simulation s(scene, std::move(log));
   for (const ClumpInit& c : scene.particles) s.world_->add_clump(c);
   if (!scene.fills.empty()) s.world_->set_next_id(std::max(s.world_->next_id(), s.fills_.ids_end()));
-  s.fills_.insert_due(*s.world_, s.rng_);   // the passes at t = 0
+  s.fills_.insert_due(*s.world_, s.rng_);  // the passes at t = 0
   s.start_sensors();
   return s;
 }
@@ -46,7 +49,7 @@ Simulation Simulation::from_checkpoint(const Scene& scene, const std::string& ch
                             " fill: entries; the scene has " + std::to_string(scene.fills.size()));
     s.fills_.restore_filled(c.fill_counts);
   } else {
-    s.fills_.count_filled_from_ids(*s.world_);   // version 1
+    s.fills_.count_filled_from_ids(*s.world_);  // version 1
   }
   s.apply_restart_jitter();
   s.start_sensors();

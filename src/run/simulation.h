@@ -51,21 +51,21 @@ class Simulation {
   // Clumps inserted by each entry's top-ups in this run segment.
   const std::vector<int>& topped_up() const { return fills_.topped_up(); }
 
-  Checkpoint checkpoint() const;   // the World, the RNG and the fill counters
+  Checkpoint checkpoint() const;  // the World, the RNG and the fill counters
   void write_checkpoint(const std::string& path) const { spudsim::write_checkpoint(path, checkpoint()); }
 
  private:
   Simulation(const Scene& scene, FillLog log);
   void start_sensors();
-  void apply_restart_jitter();   // simulation.restart_jitter
+  void apply_restart_jitter();  // simulation.restart_jitter
   // The sensors read the state after the step; the seeds they saw leave through the outlet are removed.
   void remove_delivered_seeds();
 
   const Scene* scene_;
-  std::unique_ptr<World> world_;   // World is neither copyable nor movable (it owns Bullet objects)
+  std::unique_ptr<World> world_;  // World is neither copyable nor movable (it owns Bullet objects)
   std::mt19937_64 rng_;
   FillPasses fills_;
-  std::unique_ptr<MeteringSensors> sensors_;   // with a `device:` section
+  std::unique_ptr<MeteringSensors> sensors_;  // with a `device:` section
   ImpactRecorder impacts_;
 };
 

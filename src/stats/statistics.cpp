@@ -93,8 +93,8 @@ double log_beta_prefactor(double a, double b, double x, double y) {
   const double c = a + b;
   const double excess = b * x - a * y;  // c x - a = -(c y - b)
   const double power_terms = scaled_log_ratio(a, c, x, excess) + scaled_log_ratio(b, c, y, -excess);
-  const double gamma_terms = 0.5 * std::log(a / c * b) - kHalfLog2Pi - stirling_remainder(a) -
-                             stirling_remainder(b) + stirling_remainder(c);
+  const double gamma_terms =
+      0.5 * std::log(a / c * b) - kHalfLog2Pi - stirling_remainder(a) - stirling_remainder(b) + stirling_remainder(c);
   return power_terms + gamma_terms;
 }
 
@@ -122,7 +122,8 @@ BetaPair checked_beta_pair(double a, double b, double x, const char* function) {
 double student_t_upper(double t, double df) {
   const double t2 = t * t;
   // two_sided = P(|T| > |t|) = I_(df/(df+t^2))(df/2, 1/2); both arguments formed without cancellation.
-  const double two_sided = std::isinf(t2) ? 0.0 : incomplete_beta_pair(0.5 * df, 0.5, df / (df + t2), t2 / (df + t2)).lower;
+  const double two_sided =
+      std::isinf(t2) ? 0.0 : incomplete_beta_pair(0.5 * df, 0.5, df / (df + t2), t2 / (df + t2)).lower;
   return t > 0.0 ? 0.5 * two_sided : 1.0 - 0.5 * two_sided;
 }
 

@@ -29,8 +29,8 @@ double student_t_quantile(double p, double df);  // the t with student_t_cdf(t, 
 // Fisher's F with d1, d2 > 0 degrees of freedom, x >= 0 (a negative x gives CDF 0, survival 1).
 //   P(F <= x) = I_(d1 x/(d1 x + d2))(d1/2, d2/2),   P(F > x) = I_(d2/(d1 x + d2))(d2/2, d1/2)
 double f_cdf(double x, double d1, double d2);
-double f_survival(double x, double d1, double d2);   // P(F > x): the p-value of an F test
-double f_quantile(double p, double d1, double d2);   // the x with f_cdf(x) = p, 0 < p < 1
+double f_survival(double x, double d1, double d2);  // P(F > x): the p-value of an F test
+double f_quantile(double p, double d1, double d2);  // the x with f_cdf(x) = p, 0 < p < 1
 // F crit at level alpha: f_quantile(1 - alpha, d1, d2), solved on the upper tail so alpha keeps its digits.
 double f_critical(double alpha, double d1, double d2);
 

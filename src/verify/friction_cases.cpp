@@ -9,9 +9,9 @@ namespace spudsim {
 
 namespace {
 
-constexpr double kRadius = 0.02;   // m
-constexpr double kG = 9.81;        // m/s^2
-constexpr double kDt = 2.0e-5;     // s, ~1.8 % of the Rayleigh time of these spheres
+constexpr double kRadius = 0.02;  // m
+constexpr double kG = 9.81;       // m/s^2
+constexpr double kDt = 2.0e-5;    // s, ~1.8 % of the Rayleigh time of these spheres
 
 // Gravity of a plate tilted by theta about y: the slope descends towards +x.
 Vec3 tilted_gravity(double theta_deg) {
@@ -63,7 +63,8 @@ SlopeRecord tripod_on_slope(double theta_deg, double static_friction, double set
   World world(std::move(model));
   ClumpInit init;
   init.template_id = tripod;
-  init.pose.position = Vec3(0, 0, resting_height(kRadius, mass * kG * std::cos(theta_deg * M_PI / 180) / 3.0, m.youngs, m.poisson));
+  init.pose.position =
+      Vec3(0, 0, resting_height(kRadius, mass * kG * std::cos(theta_deg * M_PI / 180) / 3.0, m.youngs, m.poisson));
   world.add_clump(init);
   return run_on_slope(world, settle, duration);
 }
@@ -78,7 +79,8 @@ SlopeRecord sphere_on_slope(double theta_deg, double rolling_friction, double se
   World world(std::move(model));
   ClumpInit init;
   init.template_id = sphere;
-  init.pose.position = Vec3(0, 0, resting_height(kRadius, mass * kG * std::cos(theta_deg * M_PI / 180), m.youngs, m.poisson));
+  init.pose.position =
+      Vec3(0, 0, resting_height(kRadius, mass * kG * std::cos(theta_deg * M_PI / 180), m.youngs, m.poisson));
   world.add_clump(init);
   return run_on_slope(world, settle, duration);
 }
@@ -95,7 +97,7 @@ double rolling_deceleration(double rolling_friction, double v0, double duration)
   init.template_id = sphere;
   init.pose.position = Vec3(0, 0, resting_height(kRadius, mass * kG, m.youngs, m.poisson));
   init.velocity = Vec3(v0, 0, 0);
-  init.angular_velocity = Vec3(0, v0 / kRadius, 0);   // rolling without slip along +x
+  init.angular_velocity = Vec3(0, v0 / kRadius, 0);  // rolling without slip along +x
   world.add_clump(init);
   // Least-squares slope of v(t) after a 0.1 s settling of the contact.
   const std::uint64_t skip = std::uint64_t(0.1 / kDt), steps = std::uint64_t(duration / kDt);
@@ -104,7 +106,10 @@ double rolling_deceleration(double rolling_friction, double v0, double duration)
   for (std::uint64_t i = 0; i < steps; ++i) {
     world.step();
     const double t = world.time(), v = world.particles().velocity[0].x();
-    st += t; sv += v; stt += t * t; stv += t * v;
+    st += t;
+    sv += v;
+    stt += t * t;
+    stv += t * v;
   }
   const double n = double(steps);
   return -(n * stv - st * sv) / (n * stt - st * st);
@@ -113,12 +118,12 @@ double rolling_deceleration(double rolling_friction, double v0, double duration)
 CaseResults static_friction_cases() {
   // A tripod cannot roll: it stays when tan(theta) < mu_s, and slides with a = g (sin - mu cos) above.
   CaseResults out;
-  const double mu = 0.5;   // friction angle 26.57 deg
+  const double mu = 0.5;  // friction angle 26.57 deg
   const std::string src = "Coulomb: rest iff tan(theta) < mu_s";
   for (double theta : {15.0, 25.0}) {
     const SlopeRecord r = tripod_on_slope(theta, mu, 0.3, 1.0);
-    out.push_back({"tripod at rest on slope " + degrees(theta), "creep over 1 s [m]", r.displacement,
-                   0.0, 1e-6, true, src, "mu_s 0.5, default conventions, after 0.3 s settling"});
+    out.push_back({"tripod at rest on slope " + degrees(theta), "creep over 1 s [m]", r.displacement, 0.0, 1e-6, true,
+                   src, "mu_s 0.5, default conventions, after 0.3 s settling"});
   }
   for (double theta : {30.0, 40.0}) {
     const double t = theta * M_PI / 180.0;
@@ -138,11 +143,11 @@ CaseResults rolling_resistance_cases() {
     out.push_back({"sphere rolling on plate", "deceleration [m/s^2]", rolling_deceleration(mu_r, 0.5, 0.5),
                    5.0 / 7.0 * mu_r * kG, 0.01, false, "a = 5/7 mu_r g (solid sphere)", conv});
   }
-  const double mu_r = 0.1;   // rolling angle atan(0.1) = 5.71 deg
+  const double mu_r = 0.1;  // rolling angle atan(0.1) = 5.71 deg
   {
     const SlopeRecord r = sphere_on_slope(4.0, mu_r, 0.5, 10.0);
-    out.push_back({"sphere at rest on slope 4 deg (mu_r 0.1)", "creep over 10 s [m]", r.displacement, 0.0, 1e-5,
-                   true, "rest iff tan(theta) < mu_r; the limiter keeps creep below 10 um", conv});
+    out.push_back({"sphere at rest on slope 4 deg (mu_r 0.1)", "creep over 10 s [m]", r.displacement, 0.0, 1e-5, true,
+                   "rest iff tan(theta) < mu_r; the limiter keeps creep below 10 um", conv});
   }
   {
     const double t = 8.0 * M_PI / 180.0;

@@ -11,7 +11,7 @@ namespace spudsim {
 namespace {
 
 double effective_youngs_same(const ImpactSetup& s) {
-  return s.youngs / (2.0 * (1.0 - s.poisson * s.poisson));   // Eq 11 with two identical materials
+  return s.youngs / (2.0 * (1.0 - s.poisson * s.poisson));  // Eq 11 with two identical materials
 }
 
 double sphere_mass(const ImpactSetup& s) { return s.density * 4.0 / 3.0 * M_PI * std::pow(s.radius, 3); }
@@ -84,13 +84,13 @@ ImpactRecord simulate_wall_impact(const ImpactSetup& s) {
   run_through_contact(world, r, [&](double& overlap, double& force) {
     if (world.contacts().sphere_wall.empty()) return false;
     overlap = world.contacts().sphere_wall.front().overlap;
-    force = world.parts()[0].force.z() * -1.0;   // the wall feels the opposite of the sphere
+    force = world.parts()[0].force.z() * -1.0;  // the wall feels the opposite of the sphere
     return true;
   });
   const ParticleState& p = world.particles();
   r.vn_out = p.velocity[0].z();
   r.vt_out = p.velocity[0].x();
-  r.omega_out = p.angular_velocity[0].y();   // rolling along +x on a floor below spins about +y
+  r.omega_out = p.angular_velocity[0].y();  // rolling along +x on a floor below spins about +y
   return r;
 }
 
@@ -120,23 +120,29 @@ ImpactRecord simulate_pair_impact(const ImpactSetup& s) {
 CaseResults normal_impact_cases() {
   CaseResults out;
   ImpactSetup s;
-  s.restitution = 1.0;   // elastic: Hertz theory holds without damping
+  s.restitution = 1.0;  // elastic: Hertz theory holds without damping
   const double E = effective_youngs_same(s), m = sphere_mass(s);
   const std::string src = "Hertz theory (Johnson 1985, 11.2)";
   const std::string conv = "e = 1 (no damping), dt = t_c/2000";
   {
     const ImpactRecord r = simulate_wall_impact(s);
     const HertzPrediction h = hertz_prediction(s.radius, m, E, s.speed);
-    out.push_back({"normal impact sphere-wall", "contact duration [s]", r.contact_duration, h.duration, 0.01, false, src, conv});
-    out.push_back({"normal impact sphere-wall", "max overlap [m]", r.max_overlap, h.max_overlap, 0.01, false, src, conv});
-    out.push_back({"normal impact sphere-wall", "max force [N]", r.max_normal_force, h.max_force, 0.01, false, src, conv});
+    out.push_back(
+        {"normal impact sphere-wall", "contact duration [s]", r.contact_duration, h.duration, 0.01, false, src, conv});
+    out.push_back(
+        {"normal impact sphere-wall", "max overlap [m]", r.max_overlap, h.max_overlap, 0.01, false, src, conv});
+    out.push_back(
+        {"normal impact sphere-wall", "max force [N]", r.max_normal_force, h.max_force, 0.01, false, src, conv});
   }
   {
     const ImpactRecord r = simulate_pair_impact(s);
     const HertzPrediction h = hertz_prediction(0.5 * s.radius, 0.5 * m, E, s.speed);
-    out.push_back({"normal impact sphere-sphere", "contact duration [s]", r.contact_duration, h.duration, 0.01, false, src, conv});
-    out.push_back({"normal impact sphere-sphere", "max overlap [m]", r.max_overlap, h.max_overlap, 0.01, false, src, conv});
-    out.push_back({"normal impact sphere-sphere", "max force [N]", r.max_normal_force, h.max_force, 0.01, false, src, conv});
+    out.push_back({"normal impact sphere-sphere", "contact duration [s]", r.contact_duration, h.duration, 0.01, false,
+                   src, conv});
+    out.push_back(
+        {"normal impact sphere-sphere", "max overlap [m]", r.max_overlap, h.max_overlap, 0.01, false, src, conv});
+    out.push_back(
+        {"normal impact sphere-sphere", "max force [N]", r.max_normal_force, h.max_force, 0.01, false, src, conv});
   }
   return out;
 }
@@ -187,7 +193,8 @@ CaseResults oblique_walton_cases() {
     name << "oblique impact (Walton) " << angle << " deg";
     const std::string src = "Walton (1993) rigid-body impact, gross sliding";
     out.push_back({name.str(), "vt_out [m/s]", r.vt_out, vt, 0.01, false, src, describe(o)});
-    out.push_back({name.str(), "omega_out R [m/s]", r.omega_out * s.radius, 2.5 * impulse, 0.01, false, src, describe(o)});
+    out.push_back(
+        {name.str(), "omega_out R [m/s]", r.omega_out * s.radius, 2.5 * impulse, 0.01, false, src, describe(o)});
     out.push_back({name.str(), "rebound angle [deg]", std::atan2(r.vt_out, r.vn_out) * 180.0 / M_PI,
                    std::atan2(vt, e * -r.vn_in) * 180.0 / M_PI, 0.01, false, src, describe(o)});
   }

@@ -9,23 +9,23 @@ namespace spudsim {
 
 // What one sphere does in one impact on a static flat wall, or on a second, free sphere.
 struct ImpactRecord {
-  double contact_duration = 0.0;  // s
-  double max_overlap = 0.0;       // m
-  double max_normal_force = 0.0;  // N
+  double contact_duration = 0.0;      // s
+  double max_overlap = 0.0;           // m
+  double max_normal_force = 0.0;      // N
   double vn_in = 0.0, vt_in = 0.0;    // m/s, normal (towards the wall, < 0) and tangential before
   double vn_out = 0.0, vt_out = 0.0;  // m/s, after
-  double omega_out = 0.0;         // rad/s, about the axis (normal x tangent), positive when rolling forward
+  double omega_out = 0.0;             // rad/s, about the axis (normal x tangent), positive when rolling forward
 };
 
 struct ImpactSetup {
-  double radius = 0.02;           // m
-  double density = 1048.0;        // kg/m^3
-  double youngs = 1.0e7;          // Pa
-  double poisson = 0.3;           // -
+  double radius = 0.02;     // m
+  double density = 1048.0;  // kg/m^3
+  double youngs = 1.0e7;    // Pa
+  double poisson = 0.3;     // -
   double restitution = 0.5;
   double friction = 0.3;
-  double speed = 1.0;             // m/s
-  double angle_deg = 0.0;         // from the wall normal
+  double speed = 1.0;                 // m/s
+  double angle_deg = 0.0;             // from the wall normal
   double steps_per_contact = 2000.0;  // dt = Hertz contact time / this
   ContactLawOptions options;
 };

@@ -8,14 +8,14 @@
 namespace spudsim {
 
 namespace {
-constexpr double kRadius = 0.02;   // m
-constexpr double kG = 9.81;        // m/s^2
-constexpr double kDt = 2.0e-5;     // s
+constexpr double kRadius = 0.02;  // m
+constexpr double kG = 9.81;       // m/s^2
+constexpr double kDt = 2.0e-5;    // s
 
 // Inverted square pyramid with its apex at the origin: 4 faces rising at `angle` to the horizontal up
 // to height h, each face a triangle (apex, two rim corners) subdivided into n^2 similar triangles.
 TriangleMesh pyramid_cup(int n, double angle, double h) {
-  const double half = h / std::tan(angle);   // rim half-width
+  const double half = h / std::tan(angle);  // rim half-width
   const Vec3 corners[4] = {Vec3(half, half, h), Vec3(-half, half, h), Vec3(-half, -half, h), Vec3(half, -half, h)};
   TriangleMesh m;
   for (int f = 0; f < 4; ++f) {
@@ -117,10 +117,10 @@ CaseResults mesh_contact_cases() {
     const CupRecord r = sphere_in_pyramid_cup(6, 45.0);
     const std::string src = "4 faces touch a sphere resting in a square pyramid";
     out.push_back({"sphere in 576-triangle pyramid cup", "contacts", double(r.contacts), 4.0, 0.0, true, src, ""});
-    out.push_back({"sphere in 576-triangle pyramid cup", "vertical support / weight", r.support_over_weight, 1.0,
-                   0.005, false, "static equilibrium", ""});
-    out.push_back({"sphere in 576-triangle pyramid cup", "overlap spread (max-min)/mean", r.overlap_spread, 0.0,
-                   0.01, true, "symmetry: equal load on the 4 faces", ""});
+    out.push_back({"sphere in 576-triangle pyramid cup", "vertical support / weight", r.support_over_weight, 1.0, 0.005,
+                   false, "static equilibrium", ""});
+    out.push_back({"sphere in 576-triangle pyramid cup", "overlap spread (max-min)/mean", r.overlap_spread, 0.0, 0.01,
+                   true, "symmetry: equal load on the 4 faces", ""});
   }
   {
     const double v = 0.2;

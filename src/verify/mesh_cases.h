@@ -15,7 +15,7 @@ double sliding_velocity_after(int cells, double v0, double time);
 struct CupRecord {
   int contacts = 0;
   double support_over_weight = 0.0;
-  double overlap_spread = 0.0;   // (max - min) / mean overlap among the contacts
+  double overlap_spread = 0.0;  // (max - min) / mean overlap among the contacts
 };
 CupRecord sphere_in_pyramid_cup(int subdivisions, double wall_angle_deg);
 

@@ -4,7 +4,8 @@ namespace spudsim {
 
 Model single_material_model(const TestMaterial& material, double dt, const Vec3& gravity) {
   Model model;
-  const auto m = model.materials.add(Material::from_youngs("test", material.density, material.youngs, material.poisson));
+  const auto m =
+      model.materials.add(Material::from_youngs("test", material.density, material.youngs, material.poisson));
   model.materials.set_interaction(m, m, material.pair);
   model.dt = dt;
   model.gravity = gravity;
@@ -19,7 +20,7 @@ int add_sphere_template(Model& model, double radius) {
 
 int add_tripod_template(Model& model, double radius, double spacing) {
   const double density = model.materials.material(0).density;
-  const double c = spacing / std::sqrt(3.0);   // circumradius of the triangle of centres
+  const double c = spacing / std::sqrt(3.0);  // circumradius of the triangle of centres
   std::vector<Sphere> s;
   for (int k = 0; k < 3; ++k) {
     const double a = 2.0 * M_PI * k / 3.0;
@@ -72,7 +73,7 @@ std::unique_ptr<World> make_tripod_pile(int clumps, int stray) {
   TestMaterial m;
   m.pair = Interaction{0.5, 0.5, 0.05};
   Model model = single_material_model(m, 2e-5, Vec3(0, 0, -9.81));
-  add_tripod_template(model, 0.01, 0.018);   // overlapping spheres
+  add_tripod_template(model, 0.01, 0.018);  // overlapping spheres
   KinematicPart box;
   box.name = "box";
   box.mesh = make_box_mesh(Vec3(-0.05, -0.05, 0.0), Vec3(0.05, 0.05, 0.5));

@@ -8,9 +8,9 @@
 namespace spudsim {
 
 struct TestMaterial {
-  double density = 1048.0;     // kg/m^3
-  double youngs = 1.0e7;       // Pa
-  double poisson = 0.3;        // -
+  double density = 1048.0;  // kg/m^3
+  double youngs = 1.0e7;    // Pa
+  double poisson = 0.3;     // -
   Interaction pair{0.5, 0.3, 0.0};
 };
 
@@ -27,7 +27,7 @@ int add_tripod_template(Model& model, double radius, double spacing);
 // Adds the 10-sphere potato of ../shared/bench/liggghts/heap_ms.in (bounding box 90 x 74 x 63 mm: two rows
 // of 5 spheres along x at y = +-5.5 mm, x = -24 -12 0 12 24 mm, r = 21 28 31.5 28 21 mm), with material 0.
 int add_reference_potato_template(Model& model);
-std::vector<Sphere> reference_potato_spheres();   // in its input frame, m
+std::vector<Sphere> reference_potato_spheres();  // in its input frame, m
 
 // Adds a flat square plate (side `size`, split into 2 * cells^2 triangles) in the plane z = 0 of `pose`.
 int add_plate(Model& model, double size, int cells, const Pose& pose = {},

@@ -11,9 +11,9 @@ namespace spudsim {
 
 CaseResults all_verification_cases() {
   CaseResults all;
-  for (CaseResults (*group)() : {normal_impact_cases, restitution_cases, oblique_walton_cases,
-                                 oblique_liggghts_cases, static_friction_cases, rolling_resistance_cases,
-                                 mesh_contact_cases, clump_mass_cases}) {
+  for (CaseResults (*group)() :
+       {normal_impact_cases, restitution_cases, oblique_walton_cases, oblique_liggghts_cases, static_friction_cases,
+        rolling_resistance_cases, mesh_contact_cases, clump_mass_cases}) {
     CaseResults r = group();
     all.insert(all.end(), r.begin(), r.end());
   }
@@ -27,9 +27,9 @@ void print_verification_table(const CaseResults& results, std::ostream& out) {
   for (const CaseResult& r : results) {
     out << std::left << std::setw(48) << r.name << std::setw(38) << r.quantity << std::right << std::setprecision(6)
         << std::setw(14) << r.measured << std::setw(14) << r.expected << std::setprecision(3) << std::setw(10)
-        << (r.absolute_tolerance ? r.error() : 100.0 * r.error()) << (r.absolute_tolerance ? " " : "%")
-        << std::setw(9) << (r.absolute_tolerance ? r.tolerance : 100.0 * r.tolerance)
-        << (r.absolute_tolerance ? " " : "%") << "  " << (r.passed() ? "pass" : "FAIL") << "\n";
+        << (r.absolute_tolerance ? r.error() : 100.0 * r.error()) << (r.absolute_tolerance ? " " : "%") << std::setw(9)
+        << (r.absolute_tolerance ? r.tolerance : 100.0 * r.tolerance) << (r.absolute_tolerance ? " " : "%") << "  "
+        << (r.passed() ? "pass" : "FAIL") << "\n";
   }
 }
 

@@ -37,7 +37,8 @@ Shell shell(const fs::path& dir, const std::string& command) {
 std::string mpirun(const fs::path& tmp, int ranks) {
   return "TMPDIR='" + tmp.string() +
          "' OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1 "
-         "ASAN_OPTIONS=detect_leaks=0 " SPUDSIM_MPIEXEC " -np " + std::to_string(ranks) + " ";
+         "ASAN_OPTIONS=detect_leaks=0 " SPUDSIM_MPIEXEC " -np " +
+         std::to_string(ranks) + " ";
 }
 
 // The number between `before` and `after` in a rank's closing line; -1 (and a failure) when it is not there.
@@ -57,7 +58,8 @@ int ranks_count(const std::string& output, const std::string& before, const std:
 
 std::string sweep_arguments(const std::string& scene, const fs::path& out) {
   return std::string(" sweep '") + scene +
-         "' --param interactions[0].rolling_friction --values 0.01,0.12 --replicates 2 --first-seed 3 --jobs 1 --out '" +
+         "' --param interactions[0].rolling_friction --values 0.01,0.12 --replicates 2 --first-seed 3 --jobs 1 --out "
+         "'" +
          out.string() + "'";
 }
 
@@ -102,7 +104,8 @@ TEST(MpiRanks, ThreeRanksDrawFromOneQueueAndEveryRunArrivesOnce) {
   const std::string scene = write_file(dir, "tiny.yaml", kThreeBallsScene);
   const Shell s = shell(dir, mpirun(tmp, 3) + SPUDSIM_EXECUTABLE + " sweep '" + scene +
                                  "' --param interactions[0].rolling_friction --values 0.01,0.06,0.12 --replicates 2"
-                                 " --first-seed 3 --jobs 1 --out '" + (dir / "spread").string() + "'");
+                                 " --first-seed 3 --jobs 1 --out '" +
+                                 (dir / "spread").string() + "'");
   ASSERT_EQ(s.status, 0) << s.output;
   const int one = ranks_count(s.output, "rank 1 of 3: ran and sent ", " of 6 runs");
   const int two = ranks_count(s.output, "rank 2 of 3: ran and sent ", " of 6 runs");
@@ -123,12 +126,16 @@ TEST(MpiRanks, ThreeRanksDrawFromOneQueueAndEveryRunArrivesOnce) {
 TEST(MpiRanks, ACommandThatIsNotAnEnsembleIsRefusedUnderTheLauncher) {
   const fs::path dir = temp_dir();
   const std::string scene = write_file(dir, "tiny.yaml", kThreeBallsScene);
-  const Shell s = shell(dir, mpirun(dir, 2) + SPUDSIM_EXECUTABLE + " run '" + scene + "' --out '" + (dir / "run").string() + "'");
+  const Shell s =
+      shell(dir, mpirun(dir, 2) + SPUDSIM_EXECUTABLE + " run '" + scene + "' --out '" + (dir / "run").string() + "'");
   EXPECT_NE(s.status, 0);
-  EXPECT_THAT(s.output, HasSubstr("only sweep, calibrate DEVICE (not all), diagnose and synthetic-bench spread their runs over ranks"));
+  EXPECT_THAT(
+      s.output,
+      HasSubstr("only sweep, calibrate DEVICE (not all), diagnose and synthetic-bench spread their runs over ranks"));
   EXPECT_FALSE(fs::exists(dir / "run" / "results.h5"));
   // `calibrate all` runs a sweep per device and plate: the ranks could not follow it past the first.
-  const Shell all = shell(dir, mpirun(dir, 2) + SPUDSIM_EXECUTABLE + " calibrate all --out '" + (dir / "cal").string() + "'");
+  const Shell all =
+      shell(dir, mpirun(dir, 2) + SPUDSIM_EXECUTABLE + " calibrate all --out '" + (dir / "cal").string() + "'");
   EXPECT_NE(all.status, 0);
   EXPECT_THAT(all.output, HasSubstr("calibrate DEVICE (not all)"));
   EXPECT_FALSE(fs::exists(dir / "cal"));
@@ -137,8 +144,9 @@ TEST(MpiRanks, ACommandThatIsNotAnEnsembleIsRefusedUnderTheLauncher) {
 TEST(MpiRanks, BadInputEndsEveryRankWithTheMessage) {
   const fs::path dir = temp_dir();
   const std::string scene = write_file(dir, "tiny.yaml", kThreeBallsScene);
-  const Shell s = shell(dir, mpirun(dir, 2) + SPUDSIM_EXECUTABLE + " sweep '" + scene +
-                                 "' --param interactions[0].no_such_key --values 1,2 --out '" + (dir / "s").string() + "'");
+  const Shell s =
+      shell(dir, mpirun(dir, 2) + SPUDSIM_EXECUTABLE + " sweep '" + scene +
+                     "' --param interactions[0].no_such_key --values 1,2 --out '" + (dir / "s").string() + "'");
   EXPECT_NE(s.status, 0);
   EXPECT_THAT(s.output, HasSubstr("no_such_key"));
 }

@@ -3,8 +3,8 @@
 
 #include <gtest/gtest.h>
 
-#include "verify/clump_cases.h"
 #include "test_support.h"
+#include "verify/clump_cases.h"
 
 namespace spudsim {
 namespace {
@@ -15,9 +15,11 @@ TEST(ClumpTemplate, BodyFrameIsCentredAndPrincipal) {
   // Three overlapping spheres in a tilted line: the body frame must put the centre of mass at the origin
   // and make the inertia tensor diagonal.
   const Vec3 dir = Vec3(1, 2, 3).normalized();
-  const ClumpTemplate t = make_clump_template(
-      "rod", {{Vec3(0.1, 0.1, 0.1), 0.02}, {Vec3(0.1, 0.1, 0.1) + 0.02 * dir, 0.025}, {Vec3(0.1, 0.1, 0.1) + 0.045 * dir, 0.015}},
-      1000.0, 0);
+  const ClumpTemplate t = make_clump_template("rod",
+                                              {{Vec3(0.1, 0.1, 0.1), 0.02},
+                                               {Vec3(0.1, 0.1, 0.1) + 0.02 * dir, 0.025},
+                                               {Vec3(0.1, 0.1, 0.1) + 0.045 * dir, 0.015}},
+                                              1000.0, 0);
   Vec3 moment = Vec3::Zero();
   double volume = 0;
   for (const Sphere& s : t.spheres) {

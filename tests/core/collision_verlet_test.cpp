@@ -20,15 +20,15 @@ Model pile_model(double paddle_rate = 3.0, Vec3 gravity = Vec3(0, 0, -9.81)) {
   m.materials.set_interaction(potato, potato, Interaction{0.5, 0.5, 0.02});
   m.materials.set_interaction(potato, steel, Interaction{0.5, 0.4, 0.2});
   m.materials.set_interaction(steel, steel, Interaction{0.5, 0.4, 0.2});
-  m.templates.push_back(make_clump_template(
-      "pair", {Sphere{Vec3(-0.01, 0, 0), 0.012}, Sphere{Vec3(0.01, 0, 0), 0.01}}, 1048.0, potato));
+  m.templates.push_back(
+      make_clump_template("pair", {Sphere{Vec3(-0.01, 0, 0), 0.012}, Sphere{Vec3(0.01, 0, 0), 0.01}}, 1048.0, potato));
   KinematicPart floor;
   floor.name = "floor";
   floor.mesh = make_rectangle_mesh(0.3, 0.3, 3, 3);
   floor.material = steel;
   floor.motion = std::make_shared<StaticMotion>(Pose{});
   m.parts.push_back(floor);
-  KinematicPart paddle;   // a spinning plate that sweeps through the pile: moving-part rebuilds
+  KinematicPart paddle;  // a spinning plate that sweeps through the pile: moving-part rebuilds
   paddle.name = "paddle";
   paddle.mesh = make_box_mesh(Vec3(-0.12, -0.005, 0.0), Vec3(0.12, 0.005, 0.05));
   paddle.material = steel;
@@ -71,7 +71,8 @@ std::size_t compare_with_fresh_detector(World& world, int steps, int every = 10)
       fresh.add_clump(world.model().templates[world.particles().template_id[i]], world.particles().template_id[i]);
     std::vector<PartState> parts_then = world.parts();
     const double t_then = double(world.step_count() - 1) * world.model().dt;
-    for (std::size_t i = 0; i < parts_then.size(); ++i) parts_then[i].pose = world.model().parts[i].motion->pose_at(t_then);
+    for (std::size_t i = 0; i < parts_then.size(); ++i)
+      parts_then[i].pose = world.model().parts[i].motion->pose_at(t_then);
     ContactList expected;
     fresh.detect(world.particles(), world.spheres(), world.model().templates, parts_then, expected);
     expect_same(world.contacts(), expected, step);
@@ -90,7 +91,7 @@ TEST(CollisionVerlet, FallingPileMatchesFreshDetector) {
   r.region_hi = Vec3(0.14, 0.14, 0.25);
   r.velocity = Vec3(0, 0, -1.0);
   for (const ClumpInit& c : random_packing(world, r, rng)) world.add_clump(c);
-  EXPECT_GT(compare_with_fresh_detector(world, 3000), 1000u);   // the comparison saw real contacts
+  EXPECT_GT(compare_with_fresh_detector(world, 3000), 1000u);  // the comparison saw real contacts
 }
 
 // A clump at rest without gravity, reached by the spinning paddle: only the part's motion can bring the
@@ -98,7 +99,7 @@ TEST(CollisionVerlet, FallingPileMatchesFreshDetector) {
 TEST(CollisionVerlet, MovingPartReachesARestingClump) {
   World world(pile_model(20.0, Vec3::Zero()));
   ClumpInit c;
-  c.pose.position = Vec3(0.077, 0.036, 0.025);   // 25 degrees ahead of the paddle arm: hit after ~600 steps
+  c.pose.position = Vec3(0.077, 0.036, 0.025);  // 25 degrees ahead of the paddle arm: hit after ~600 steps
   world.add_clump(c);
   EXPECT_GT(compare_with_fresh_detector(world, 1500, 1), 100u);
 }
@@ -108,7 +109,7 @@ TEST(CollisionVerlet, MovingPartReachesARestingClump) {
 // the clumps that move and kept for the rest, and the contacts still equal a fresh detector's.
 TEST(CollisionVerlet, AShotClumpRebuildsOnlyTheMovingClumpsPairs) {
   World world(pile_model(0.0, Vec3::Zero()));
-  const double length = 0.044, gap = 0.001;   // a "pair" clump spans 44 mm along x
+  const double length = 0.044, gap = 0.001;  // a "pair" clump spans 44 mm along x
   for (int row = 0; row < 3; ++row)
     for (int k = 0; k < 8; ++k) {
       ClumpInit c;
@@ -124,7 +125,7 @@ TEST(CollisionVerlet, AShotClumpRebuildsOnlyTheMovingClumpsPairs) {
   EXPECT_GT(n.partial_rebuilds, 10u);
   // Only the shot row moves: on average fewer than a third of the 25 clumps per rebuild.
   EXPECT_LT(double(n.clumps_rebuilt), 25.0 / 3.0 * double(n.partial_rebuilds));
-  EXPECT_LE(n.rebuilds, 2u);   // the first step's, and none for the whole bed after
+  EXPECT_LE(n.rebuilds, 2u);  // the first step's, and none for the whole bed after
 }
 
 }  // namespace

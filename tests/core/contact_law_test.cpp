@@ -31,9 +31,7 @@ TEST(PairCoefficients, EffectiveModuliFollowEqs11And13) {
   EXPECT_NEAR(p.damping_ratio, std::log(0.5) / std::sqrt(std::log(0.5) * std::log(0.5) + M_PI * M_PI), 1e-15);
 }
 
-TEST(PairCoefficients, PerfectRestitutionHasNoDamping) {
-  EXPECT_EQ(test_pair(1.0).damping_ratio, 0.0);
-}
+TEST(PairCoefficients, PerfectRestitutionHasNoDamping) { EXPECT_EQ(test_pair(1.0).damping_ratio, 0.0); }
 
 TEST(HertzMindlin, StaticNormalForceIsHertzSpring) {
   const PairCoefficients p = test_pair();
@@ -49,23 +47,23 @@ TEST(HertzMindlin, StaticNormalForceIsHertzSpring) {
 TEST(HertzMindlin, NormalDamperOpposesApproach) {
   const PairCoefficients p = test_pair(0.5);
   ContactKinematics k = at_rest(1e-4);
-  k.relative_velocity = Vec3(0, 0, -0.1);   // a moves towards b
+  k.relative_velocity = Vec3(0, 0, -0.1);  // a moves towards b
   Vec3 xi = Vec3::Zero();
   const ContactForce f = hertz_mindlin(k, p, {}, 1e-6, xi);
   const double sn = 2.0 * p.effective_youngs * std::sqrt(0.01 * 1e-4);
-  const double gamma = -2.0 * std::sqrt(5.0 / 6.0) * p.damping_ratio * std::sqrt(sn * 0.02);   // Eq 14
+  const double gamma = -2.0 * std::sqrt(5.0 / 6.0) * p.damping_ratio * std::sqrt(sn * 0.02);  // Eq 14
   EXPECT_NEAR(f.normal_total - f.normal_spring, gamma * 0.1, 1e-12);
 }
 
 TEST(HertzMindlin, TangentialSpringIntegratesSlipAndStaysBelowCoulomb) {
-  const PairCoefficients p = test_pair(1.0, 10.0);   // no damping, friction too high to slide
+  const PairCoefficients p = test_pair(1.0, 10.0);  // no damping, friction too high to slide
   ContactKinematics k = at_rest(1e-4);
   k.relative_velocity = Vec3(0.01, 0, 0);
   Vec3 xi = Vec3::Zero();
   for (int i = 0; i < 10; ++i) hertz_mindlin(k, p, {}, 1e-6, xi);
   EXPECT_NEAR(xi.x(), 10 * 0.01 * 1e-6, 1e-18);
   const ContactForce f = hertz_mindlin(k, p, {}, 1e-6, xi);
-  const double st = 8.0 * p.effective_shear * std::sqrt(0.01 * 1e-4);   // Eq 13
+  const double st = 8.0 * p.effective_shear * std::sqrt(0.01 * 1e-4);  // Eq 13
   EXPECT_NEAR(f.force_on_a.x(), -st * xi.x(), 1e-12);
   EXPECT_FALSE(f.sliding);
 }
@@ -74,12 +72,12 @@ TEST(HertzMindlin, SpringCapRescalesHistoryToCoulombLimit) {
   const PairCoefficients p = test_pair(0.5, 0.3);
   ContactKinematics k = at_rest(1e-4);
   k.relative_velocity = Vec3(1.0, 0, 0);
-  Vec3 xi(1e-3, 0, 0);   // far past the limit
+  Vec3 xi(1e-3, 0, 0);  // far past the limit
   const ContactForce f = hertz_mindlin(k, p, {}, 1e-6, xi);
   EXPECT_TRUE(f.sliding);
   EXPECT_NEAR(std::abs(f.force_on_a.x()), 0.3 * f.normal_total, 1e-12);
   const double st = 8.0 * p.effective_shear * std::sqrt(0.01 * 1e-4);
-  EXPECT_NEAR(st * xi.norm(), 0.3 * f.normal_total, 1e-12);   // stored displacement sits on the limit
+  EXPECT_NEAR(st * xi.norm(), 0.3 * f.normal_total, 1e-12);  // stored displacement sits on the limit
 }
 
 TEST(HertzMindlin, TotalCapLimitsSpringPlusDamper) {
@@ -88,11 +86,11 @@ TEST(HertzMindlin, TotalCapLimitsSpringPlusDamper) {
   k.relative_velocity = Vec3(0.2, 0, 0);
   ContactLawOptions o;
   o.coulomb_cap = CoulombCap::kTotalTangential;
-  Vec3 xi = Vec3::Zero();    // fresh contact: only the damper acts, and it exceeds mu Fn
+  Vec3 xi = Vec3::Zero();  // fresh contact: only the damper acts, and it exceeds mu Fn
   const ContactForce f = hertz_mindlin(k, p, o, 1e-6, xi);
   EXPECT_TRUE(f.sliding);
   EXPECT_NEAR(std::abs(f.force_on_a.x()), 0.3 * f.normal_total, 1e-12);
-  Vec3 xi_spring = Vec3::Zero();   // the default spring cap lets the damper through on a fresh contact
+  Vec3 xi_spring = Vec3::Zero();  // the default spring cap lets the damper through on a fresh contact
   const ContactForce g = hertz_mindlin(k, p, {}, 1e-6, xi_spring);
   EXPECT_FALSE(g.sliding);
   EXPECT_GT(std::abs(g.force_on_a.x()), 0.3 * g.normal_total);
@@ -101,7 +99,7 @@ TEST(HertzMindlin, TotalCapLimitsSpringPlusDamper) {
 TEST(HertzMindlin, NoFrictionWhileAttractive) {
   const PairCoefficients p = test_pair(0.2, 0.5);
   ContactKinematics k = at_rest(1e-7);
-  k.relative_velocity = Vec3(0.5, 0, 1.0);   // separating fast: damper pulls harder than the spring pushes
+  k.relative_velocity = Vec3(0.5, 0, 1.0);  // separating fast: damper pulls harder than the spring pushes
   Vec3 xi(1e-6, 0, 0);
   const ContactForce f = hertz_mindlin(k, p, {}, 1e-6, xi);
   ASSERT_LT(f.normal_total, 0.0);
@@ -116,7 +114,7 @@ TEST(HertzMindlin, HistoryIsRotatedIntoTangentPlaneKeepingLength) {
   const PairCoefficients p = test_pair(1.0, 100.0);
   ContactKinematics k = at_rest(1e-4);
   k.normal = Vec3(0, std::sin(0.1), std::cos(0.1));
-  Vec3 xi(3e-6, 4e-6, 0);     // tangent to the old normal (0,0,1)
+  Vec3 xi(3e-6, 4e-6, 0);  // tangent to the old normal (0,0,1)
   hertz_mindlin(k, p, {}, 1e-6, xi);
   EXPECT_NEAR(xi.dot(k.normal), 0.0, 1e-20);
   EXPECT_NEAR(xi.norm(), 5e-6, 1e-18);

@@ -9,8 +9,8 @@
 
 #include "core/world.h"
 #include "experiments/calibration/slide_onset.h"
-#include "run/runner.h"
 #include "io/scene.h"
+#include "run/runner.h"
 #include "test_support.h"
 #include "verify/test_worlds.h"
 
@@ -37,18 +37,18 @@ TEST(ExternalLoad, ARampMovesAFreeBodyAsTheIntegralOfFOverM) {
   ExternalLoad load;
   load.clump_id = 0;
   load.direction = Vec3(0.0, 3.0, 4.0).normalized();
-  load.rate = 0.6;   // N/s
+  load.rate = 0.6;  // N/s
   model.loads.push_back(load);
   World world(std::move(model));
   world.add_clump({sphere, Pose{}, Vec3::Zero(), Vec3::Zero()});
   const double m = world.model().templates[0].mass;
-  for (int i = 0; i < 10000; ++i) world.step();   // 1 s
+  for (int i = 0; i < 10000; ++i) world.step();  // 1 s
   // x(t) = rate t^3 / (6 m) along the direction; the explicit step lags by O(dt / t).
   const double expected = 0.6 * 1.0 / (6.0 * m);
   const Vec3 x = world.particles().position[0];
   EXPECT_NEAR(x.dot(load.direction), expected, 3e-4 * expected + 1e-12);
   EXPECT_NEAR((x - x.dot(load.direction) * load.direction).norm(), 0.0, 1e-12);
-  EXPECT_NEAR(world.particles().angular_velocity[0].norm(), 0.0, 1e-12);   // at the centre: no torque
+  EXPECT_NEAR(world.particles().angular_velocity[0].norm(), 0.0, 1e-12);  // at the centre: no torque
 }
 
 TEST(ExternalLoad, ALeverGivesItsTorqueAndAWorldHeightItsOwn) {
@@ -58,21 +58,22 @@ TEST(ExternalLoad, ALeverGivesItsTorqueAndAWorldHeightItsOwn) {
     ExternalLoad load;
     load.clump_id = 0;
     load.direction = Vec3::UnitX();
-    load.initial_force = 0.1;   // N, constant (rate 0)
+    load.initial_force = 0.1;  // N, constant (rate 0)
     if (at_height) {
       load.at_world_height = true;
-      load.world_height = 0.5 - 0.01;   // 10 mm below the centre
+      load.world_height = 0.5 - 0.01;  // 10 mm below the centre
     } else {
-      load.body_point = Vec3(0.0, 0.0, 0.01);   // 10 mm above the centre
+      load.body_point = Vec3(0.0, 0.0, 0.01);  // 10 mm above the centre
     }
     model.loads.push_back(load);
     World world(std::move(model));
     world.add_clump({sphere, Pose{Vec3(0, 0, 0.5), Quat::Identity()}, Vec3::Zero(), Vec3::Zero()});
     const double inertia = world.model().templates[0].principal_inertia.y();
-    for (int i = 0; i < 100; ++i) world.step();   // 1 ms: the body turns by ~1e-5 rad, the lever barely
+    for (int i = 0; i < 100; ++i) world.step();  // 1 ms: the body turns by ~1e-5 rad, the lever barely
     // (r x F).y = r_z F_x: +0.001 N m above the centre, -0.001 below.
     const double torque = (at_height ? -0.01 : 0.01) * 0.1;
-    EXPECT_NEAR(world.particles().angular_velocity[0].y(), torque / inertia * 1.0e-3, 1e-3 * std::abs(torque / inertia * 1e-3));
+    EXPECT_NEAR(world.particles().angular_velocity[0].y(), torque / inertia * 1.0e-3,
+                1e-3 * std::abs(torque / inertia * 1e-3));
   }
 }
 
@@ -147,8 +148,11 @@ TEST(SceneLoads, BadLoadsAreNamed) {
     const auto end = t.find('\n', at);
     return t.replace(at, end - at, load);
   };
-  const struct { std::string load, message; } cases[] = {
-      {"  - {clump: 1, direction: [1, 0, 0], rate: 0.1}", "loads[0].clump: expected the id of a clump the scene creates (0..0"},
+  const struct {
+    std::string load, message;
+  } cases[] = {
+      {"  - {clump: 1, direction: [1, 0, 0], rate: 0.1}",
+       "loads[0].clump: expected the id of a clump the scene creates (0..0"},
       {"  - {clump: 0, direction: [0, 0, 0], rate: 0.1}", "loads[0].direction: expected a non-zero direction"},
       {"  - {clump: 0, direction: [1, 0, 0], rate: -1}", "loads[0].rate"},
       {"  - {clump: 0, direction: [1, 0, 0], rate: 0}", "expected a load that is not zero for ever"},

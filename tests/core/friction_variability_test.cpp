@@ -8,8 +8,8 @@
 
 #include "core/friction_variability.h"
 #include "experiments/calibration/slide_onset.h"
-#include "run/runner.h"
 #include "io/scene.h"
+#include "run/runner.h"
 #include "test_support.h"
 
 namespace spudsim {
@@ -35,7 +35,7 @@ TEST(FrictionVariability, DrawsAreATruncatedStandardNormalOfIdSeedAndStream) {
   // standard error of the mean of 20000 is 0.0062, of the variance about 0.007: bounds of 4 of them.
   EXPECT_NEAR(sum / n, 0.0, 0.025);
   EXPECT_NEAR(sum2 / n, 0.7737, 0.03);
-  EXPECT_NEAR(cross / n, 0.0, 0.025);   // the two streams are independent
+  EXPECT_NEAR(cross / n, 0.0, 0.025);  // the two streams are independent
 }
 
 TEST(FrictionVariability, FactorsAreOneWhenOffAndNeverNegative) {
@@ -59,9 +59,9 @@ TEST(FrictionVariability, FactorsAreOneWhenOffAndNeverNegative) {
 // One sphere on a steel plate pulled at its contact (test_support.h), the pair's SF 0.4, `seed` and the
 // friction variability as given.
 std::string varied_scene(std::uint64_t seed, const std::string& variability) {
-  return pulled_sphere_scene(0.4, 0.05, "at_height: 0.0", 3.0,
-                             ", seed: " + std::to_string(seed) +
-                                 (variability.empty() ? "" : ", friction_variability: " + variability));
+  return pulled_sphere_scene(
+      0.4, 0.05, "at_height: 0.0", 3.0,
+      ", seed: " + std::to_string(seed) + (variability.empty() ? "" : ", friction_variability: " + variability));
 }
 
 TEST(FrictionVariability, APulledSphereSlidesAtItsOwnFactorTimesThePairsFriction) {
@@ -90,7 +90,7 @@ TEST(FrictionVariability, SceneKeysAreCheckedAndLeaveTheStateHash) {
   const auto dir = temp_dir();
   const Scene plain = load_scene(write_file(dir, "a.yaml", varied_scene(1, "")));
   const Scene varied = load_scene(write_file(dir, "b.yaml", varied_scene(1, "{static_cv: 0.1, rolling_cv: 0.3}")));
-  EXPECT_EQ(plain.state_hash, varied.state_hash);   // a filled checkpoint serves runs with and without it
+  EXPECT_EQ(plain.state_hash, varied.state_hash);  // a filled checkpoint serves runs with and without it
   EXPECT_NE(plain.hash, varied.hash);
   EXPECT_FALSE(plain.model.friction_variability.enabled());
   EXPECT_EQ(varied.model.friction_variability.rolling_cv, 0.3);

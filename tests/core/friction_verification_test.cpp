@@ -1,14 +1,16 @@
 // Friction and rolling-resistance verification (src/verify/friction_cases.cpp).
 #include <gtest/gtest.h>
 
-#include "verify/friction_cases.h"
 #include "test_support.h"
+#include "verify/friction_cases.h"
 
 namespace spudsim {
 namespace {
 
 TEST(FrictionVerification, TripodRestsBelowFrictionAngleAndSlidesAbove) { expect_all_pass(static_friction_cases()); }
-TEST(FrictionVerification, RollingResistanceDeceleratesHoldsAndReleases) { expect_all_pass(rolling_resistance_cases()); }
+TEST(FrictionVerification, RollingResistanceDeceleratesHoldsAndReleases) {
+  expect_all_pass(rolling_resistance_cases());
+}
 
 TEST(FrictionVerification, SphereWithoutRollingFrictionRollsDownAnySlope) {
   // Contrast with the 4 degree rest case: the hold is the rolling resistance, not friction.

@@ -2,8 +2,8 @@
 // contact-law conventions it uses and its tolerance; here every one must pass.
 #include <gtest/gtest.h>
 
-#include "verify/impact_cases.h"
 #include "test_support.h"
+#include "verify/impact_cases.h"
 
 namespace spudsim {
 namespace {
@@ -15,7 +15,7 @@ TEST(ImpactVerification, GrossSlidingObliqueImpactMatchesWaltonWithin1Percent) {
 }
 TEST(ImpactVerification, ObliqueImpactMatchesLiggghtsWithin2Percent) {
   const CaseResults r = oblique_liggghts_cases();
-  EXPECT_EQ(r.size(), 17u * 3u);   // 5..85 degrees in steps of 5
+  EXPECT_EQ(r.size(), 17u * 3u);  // 5..85 degrees in steps of 5
   expect_all_pass(r);
 }
 

@@ -2,9 +2,9 @@
 // through several triangles.
 #include <gtest/gtest.h>
 
+#include "test_support.h"
 #include "verify/mesh_cases.h"
 #include "verify/test_worlds.h"
-#include "test_support.h"
 
 namespace spudsim {
 namespace {
@@ -48,8 +48,8 @@ TEST(MeshContacts, TrianglesAreTwoSided) {
   const auto below = wall_contacts(plate, Vec3(0.01, 0.02, -0.019), 0.02);
   ASSERT_EQ(above.size(), 1u);
   ASSERT_EQ(below.size(), 1u);
-  EXPECT_NEAR(above[0].normal.z(), 1.0, 1e-12);    // pushed up from above ...
-  EXPECT_NEAR(below[0].normal.z(), -1.0, 1e-12);   // ... and down from below
+  EXPECT_NEAR(above[0].normal.z(), 1.0, 1e-12);   // pushed up from above ...
+  EXPECT_NEAR(below[0].normal.z(), -1.0, 1e-12);  // ... and down from below
   EXPECT_NEAR(above[0].overlap, 0.001, 1e-12);
   EXPECT_NEAR(below[0].overlap, 0.001, 1e-12);
 }

@@ -56,14 +56,14 @@ TEST(RandomPacking, NoOverlapsAllInsideCountRespected) {
   const PackingRequest r = box_request(1500);
   std::mt19937_64 rng(7);
   const auto clumps = random_packing(world, r, rng);
-  EXPECT_EQ(clumps.size(), 1500u);   // a volume fraction of about 10 %: all fit
+  EXPECT_EQ(clumps.size(), 1500u);  // a volume fraction of about 10 %: all fit
   expect_disjoint_and_inside(world, clumps, r);
 }
 
 TEST(RandomPacking, SaturatesBelowCountWithoutOverlaps) {
   World world(test_model());
   PackingRequest r = box_request(100000);
-  r.region_hi.z() = 0.1;   // room for about 3800 bounding spheres at 100 %, about 1400 at saturation
+  r.region_hi.z() = 0.1;  // room for about 3800 bounding spheres at 100 %, about 1400 at saturation
   r.max_attempts = 200000;
   std::mt19937_64 rng(3);
   const auto clumps = random_packing(world, r, rng);
@@ -95,7 +95,7 @@ TEST(RandomPacking, SameSeedSameOutputDifferentSeedDifferent) {
     EXPECT_EQ(pa[i].pose.position, pb[i].pose.position);
     EXPECT_EQ(pa[i].pose.orientation.coeffs(), pb[i].pose.orientation.coeffs());
   }
-  EXPECT_EQ(a(), b());   // the generators advanced identically
+  EXPECT_EQ(a(), b());  // the generators advanced identically
   EXPECT_NE(pa[0].pose.position, pc[0].pose.position);
 }
 
@@ -139,12 +139,12 @@ TEST(RandomPacking, OverlapBySpheresIsDenserAndSphereDisjoint) {
   Model m = test_model();
   // An elongated clump (bounding sphere much larger than its spheres), like heap_ms' potato.
   m.templates.push_back(make_clump_template(
-      "rod", {Sphere{Vec3(-0.02, 0, 0), 0.008}, Sphere{Vec3(0, 0, 0), 0.008}, Sphere{Vec3(0.02, 0, 0), 0.008}},
-      1048.0, 0));
+      "rod", {Sphere{Vec3(-0.02, 0, 0), 0.008}, Sphere{Vec3(0, 0, 0), 0.008}, Sphere{Vec3(0.02, 0, 0), 0.008}}, 1048.0,
+      0));
   World world(m);
   std::mt19937_64 rng(21);
   PackingRequest existing = box_request(60);
-  existing.template_id = 1;   // balls already in the world
+  existing.template_id = 1;  // balls already in the world
   for (const ClumpInit& c : random_packing(world, existing, rng)) world.add_clump(c);
 
   PackingRequest r = box_request(100000);
@@ -170,7 +170,7 @@ TEST(RandomPacking, OverlapBySpheresIsDenserAndSphereDisjoint) {
     ClumpInit e;
     e.template_id = world.particles().template_id[k];
     e.pose = Pose{world.particles().position[k], world.particles().orientation[k]};
-    placed.push_back(world_spheres(world, e));   // existing clumps last
+    placed.push_back(world_spheres(world, e));  // existing clumps last
   }
   for (std::size_t i = 0; i < by_spheres.size(); ++i)
     for (std::size_t j = i + 1; j < placed.size(); ++j)
@@ -196,10 +196,10 @@ TEST(RandomPacking, RegionTooSmallReturnsNone) {
   World world(test_model());
   PackingRequest r = box_request(10);
   const double rad = world.model().templates[0].bounding_radius;
-  r.region_hi = r.region_lo + Vec3(1.0, 1.0, 2.0 * rad * 0.999);   // thinner than one bounding sphere
+  r.region_hi = r.region_lo + Vec3(1.0, 1.0, 2.0 * rad * 0.999);  // thinner than one bounding sphere
   std::mt19937_64 rng(5);
   EXPECT_TRUE(random_packing(world, r, rng).empty());
-  r.region_hi = r.region_lo;   // empty region
+  r.region_hi = r.region_lo;  // empty region
   EXPECT_TRUE(random_packing(world, r, rng).empty());
 }
 
@@ -274,8 +274,7 @@ TEST(RandomPacking, ClearOfPartsKeepsEverySphereOffTheirSurfaces) {
         EXPECT_GE(plate_distance(c.pose.position), t.bounding_radius * (1.0 - 1e-12));
         continue;
       }
-      for (const Sphere& s : t.spheres)
-        EXPECT_GE(plate_distance(c.pose.to_world(s.centre)), s.radius * (1.0 - 1e-12));
+      for (const Sphere& s : t.spheres) EXPECT_GE(plate_distance(c.pose.to_world(s.centre)), s.radius * (1.0 - 1e-12));
     }
   }
 }
@@ -291,12 +290,12 @@ TEST(PartClearance, SphereAgainstOneTriangleByFeature) {
   World world(std::move(m));
   const PartClearance c(world, Vec3(-1, -1, -1), Vec3(2, 2, 1), 0.1);
   EXPECT_EQ(c.triangles(), 1u);
-  EXPECT_TRUE(c.overlaps(Vec3(0.2, 0.2, 0.05), 0.06));    // over the face
-  EXPECT_FALSE(c.overlaps(Vec3(0.2, 0.2, 0.05), 0.05));   // touching is clear
-  EXPECT_TRUE(c.overlaps(Vec3(0.5, -0.03, 0.0), 0.04));   // beyond an edge
-  EXPECT_FALSE(c.overlaps(Vec3(-0.03, -0.04, 0.0), 0.049));   // a vertex 0.05 away
+  EXPECT_TRUE(c.overlaps(Vec3(0.2, 0.2, 0.05), 0.06));       // over the face
+  EXPECT_FALSE(c.overlaps(Vec3(0.2, 0.2, 0.05), 0.05));      // touching is clear
+  EXPECT_TRUE(c.overlaps(Vec3(0.5, -0.03, 0.0), 0.04));      // beyond an edge
+  EXPECT_FALSE(c.overlaps(Vec3(-0.03, -0.04, 0.0), 0.049));  // a vertex 0.05 away
   EXPECT_TRUE(c.overlaps(Vec3(-0.03, -0.04, 0.0), 0.051));
-  EXPECT_FALSE(c.overlaps(Vec3(0.6, 0.6, 0.0), 0.1));     // past the hypotenuse by 0.2 / sqrt(2)
+  EXPECT_FALSE(c.overlaps(Vec3(0.6, 0.6, 0.0), 0.1));  // past the hypotenuse by 0.2 / sqrt(2)
 }
 
 TEST(UniformRandomRotation, IsotropicAndUnit) {

@@ -34,7 +34,7 @@ TEST(TubeMesh, VerticesOnTheRadiusAndOutwardFaces) {
     EXPECT_NEAR(std::hypot(v.x(), v.y()), 0.11, 1e-15);
     EXPECT_TRUE(v.z() == 0.0 || v.z() == 0.3);
   }
-  for (const auto& t : m.triangles) {   // counter-clockwise seen from outside: normals point away from the axis
+  for (const auto& t : m.triangles) {  // counter-clockwise seen from outside: normals point away from the axis
     const Vec3 a = m.vertices[t[0]], b = m.vertices[t[1]], c = m.vertices[t[2]];
     const Vec3 n = (b - a).cross(c - a);
     const Vec3 mid = (a + b + c) / 3.0;
@@ -44,13 +44,13 @@ TEST(TubeMesh, VerticesOnTheRadiusAndOutwardFaces) {
 }
 
 const std::string kScene =
-    "materials: {builtin: paper_table4}\n"                                             // 1
-    "parts:\n"                                                                         // 2
-    "  - name: drum\n"                                                                 // 3
-    "    material: steel\n"                                                            // 4
-    "    mesh: {tube: {radius: 0.11, height: 0.3, segments: 16}}\n"                    // 5
-    "    motion: {type: linear, velocity: [0, 0, 0.05], from: 2.5, until: 9.5}\n"      // 6
-    "simulation: {dt: 1.0e-4, duration: 1.0, output_interval: 0.5}\n";                // 7
+    "materials: {builtin: paper_table4}\n"                                         // 1
+    "parts:\n"                                                                     // 2
+    "  - name: drum\n"                                                             // 3
+    "    material: steel\n"                                                        // 4
+    "    mesh: {tube: {radius: 0.11, height: 0.3, segments: 16}}\n"                // 5
+    "    motion: {type: linear, velocity: [0, 0, 0.05], from: 2.5, until: 9.5}\n"  // 6
+    "simulation: {dt: 1.0e-4, duration: 1.0, output_interval: 0.5}\n";             // 7
 
 TEST(LinearMotionWindow, ReadFromTheScene) {
   const Scene scene = load_scene(write_file(temp_dir(), "scene.yaml", kScene));

@@ -52,7 +52,7 @@ TEST(StatisticsTest, QuantilesInvertCdfsInFarTails) {
 
 TEST(StatisticsTest, NormalQuantile) {
   EXPECT_NEAR(normal_quantile(0.975), 1.959964, 5e-7);
-  EXPECT_NEAR(normal_quantile(0.975), 1.959963984540054, 1e-13);  // mpmath
+  EXPECT_NEAR(normal_quantile(0.975), 1.959963984540054, 1e-13);   // mpmath
   EXPECT_NEAR(normal_quantile(1e-10), -6.361340902404056, 1e-12);  // mpmath
   EXPECT_EQ(normal_quantile(0.5), 0.0);
 }
@@ -61,8 +61,8 @@ TEST(StatisticsTest, FCriticalValueOfTable6) {
   // With d1 = 2, P(F > x) = (d2 / (d2 + 2x))^(d2/2), so F crit = (d2/2) (alpha^(-2/d2) - 1).
   EXPECT_NEAR(f_critical(0.05, 2, 294), 3.026466, 5e-7);  // paper Table 6
   EXPECT_LT(rel(f_critical(0.05, 2, 294), 147.0 * (std::pow(0.05, -1.0 / 147.0) - 1.0)), 1e-13);
-  EXPECT_LT(rel(f_critical(0.05, 2, 6), 5.14325284978471971), 1e-13);   // closed form above
-  EXPECT_LT(rel(f_critical(0.05, 1, 4), 7.70864742217679138), 1e-13);   // = t_(0.975, 4)^2, mpmath
+  EXPECT_LT(rel(f_critical(0.05, 2, 6), 5.14325284978471971), 1e-13);  // closed form above
+  EXPECT_LT(rel(f_critical(0.05, 1, 4), 7.70864742217679138), 1e-13);  // = t_(0.975, 4)^2, mpmath
   EXPECT_LT(rel(f_quantile(0.95, 2, 294), f_critical(0.05, 2, 294)), 1e-14);
 }
 
@@ -99,7 +99,7 @@ TEST(StatisticsTest, IncompleteBetaIdentities) {
     EXPECT_NEAR(regularized_incomplete_beta(a, a, 0.5), 0.5, 1e-14) << a;  // symmetric at x = 1/2
   }
   for (double x : {0.01, 0.3, 0.6, 0.95}) {
-    EXPECT_LT(rel(regularized_incomplete_beta(3.5, 1.0, x), std::pow(x, 3.5)), 1e-13) << x;               // I_x(a,1) = x^a
+    EXPECT_LT(rel(regularized_incomplete_beta(3.5, 1.0, x), std::pow(x, 3.5)), 1e-13) << x;  // I_x(a,1) = x^a
     EXPECT_LT(rel(regularized_incomplete_beta(1.0, 4.0, x), 1.0 - std::pow(1.0 - x, 4.0)), 1e-13) << x;  // I_x(1,b)
   }
   // Values (mpmath), on each side of the switch point (a+1)/(a+b+2) of the continued fraction.

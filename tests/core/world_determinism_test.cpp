@@ -20,11 +20,11 @@ bool bit_identical(const std::vector<T>& a, const std::vector<T>& b) {
 TEST(WorldDeterminism, TwoRunsAreBitIdentical) {
   auto pa = make_pile(), pb = make_pile();
   World &a = *pa, &b = *pb;
-  for (int i = 0; i < 20000; ++i) {   // 0.4 s: the pile has landed
+  for (int i = 0; i < 20000; ++i) {  // 0.4 s: the pile has landed
     a.step();
     b.step();
   }
-  ASSERT_GT(a.contacts().sphere_sphere.size() + a.contacts().sphere_wall.size(), 10u);   // they did collide
+  ASSERT_GT(a.contacts().sphere_sphere.size() + a.contacts().sphere_wall.size(), 10u);  // they did collide
   EXPECT_TRUE(bit_identical(a.particles().position, b.particles().position));
   EXPECT_TRUE(bit_identical(a.particles().velocity, b.particles().velocity));
   EXPECT_TRUE(bit_identical(a.particles().angular_momentum, b.particles().angular_momentum));
@@ -35,7 +35,7 @@ TEST(WorldDeterminism, TwoRunsAreBitIdentical) {
 TEST(WorldDeterminism, PileInBoxStaysInsideAndSettles) {
   auto pw = make_pile();
   World& w = *pw;
-  for (int i = 0; i < 40000; ++i) w.step();   // 0.8 s
+  for (int i = 0; i < 40000; ++i) w.step();  // 0.8 s
   double kinetic = 0;
   for (std::size_t i = 0; i < w.particles().size(); ++i) {
     const Vec3& x = w.particles().position[i];
@@ -44,7 +44,7 @@ TEST(WorldDeterminism, PileInBoxStaysInsideAndSettles) {
     EXPECT_GT(x.z(), 0.0);
     kinetic += 0.5 * w.model().templates[0].mass * w.particles().velocity[i].squaredNorm();
   }
-  EXPECT_LT(kinetic, 1e-4);   // J: settled (it started with about 2e-2 J of potential energy above rest)
+  EXPECT_LT(kinetic, 1e-4);  // J: settled (it started with about 2e-2 J of potential energy above rest)
 }
 
 TEST(Timestep, RayleighTimeAndRefusal) {

@@ -17,7 +17,7 @@ TEST(WorldRemove, RemovingAClumpThatTouchesNothingChangesNoOtherBit) {
   World &a = *pa, &b = *pb;
   for (int i = 0; i < 20000; ++i) {
     if (i == 15000) {
-      ASSERT_GT(b.history().pairs.size() + b.history().walls.size(), 5u);   // histories exist to keep
+      ASSERT_GT(b.history().pairs.size() + b.history().walls.size(), 5u);  // histories exist to keep
       const std::size_t pairs = b.history().pairs.size(), walls = b.history().walls.size();
       b.remove_clumps({5});
       EXPECT_EQ(b.history().pairs.size(), pairs);
@@ -31,7 +31,8 @@ TEST(WorldRemove, RemovingAClumpThatTouchesNothingChangesNoOtherBit) {
     if (i == 5) continue;
     EXPECT_EQ(a.particles().id[i], b.particles().id[j]);
     EXPECT_EQ(std::memcmp(&a.particles().position[i], &b.particles().position[j], sizeof(Vec3)), 0) << i;
-    EXPECT_EQ(std::memcmp(&a.particles().angular_momentum[i], &b.particles().angular_momentum[j], sizeof(Vec3)), 0) << i;
+    EXPECT_EQ(std::memcmp(&a.particles().angular_momentum[i], &b.particles().angular_momentum[j], sizeof(Vec3)), 0)
+        << i;
     ++j;
   }
 }
@@ -50,7 +51,10 @@ TEST(WorldRemove, RemovingATouchingClumpDropsItsContactsAndKeepsTheRest) {
   }
   ASSERT_GE(low, 0);
   const int first = w.spheres().first_sphere[low], last = w.spheres().first_sphere[low + 1];
-  auto touches = [&](std::uint64_t key) { const int s = int(key >> 32); return s >= first && s < last; };
+  auto touches = [&](std::uint64_t key) {
+    const int s = int(key >> 32);
+    return s >= first && s < last;
+  };
   std::size_t pairs_without = 0, walls_without = 0;
   for (const auto& h : w.history().pairs)
     if (!touches(h.key) && !(int(h.key & 0xffffffffu) >= first && int(h.key & 0xffffffffu) < last)) {
@@ -58,7 +62,7 @@ TEST(WorldRemove, RemovingATouchingClumpDropsItsContactsAndKeepsTheRest) {
     }
   for (const auto& h : w.history().walls)
     if (!touches(h.key)) ++walls_without;
-  ASSERT_LT(walls_without, w.history().walls.size()); 
+  ASSERT_LT(walls_without, w.history().walls.size());
   const std::uint64_t next_id = w.particles().id[low + 1];
   w.remove_clumps({low, low});
   EXPECT_EQ(w.particles().size(), 12u);
@@ -66,9 +70,11 @@ TEST(WorldRemove, RemovingATouchingClumpDropsItsContactsAndKeepsTheRest) {
   EXPECT_EQ(w.history().pairs.size(), pairs_without);
   EXPECT_EQ(w.history().walls.size(), walls_without);
   EXPECT_EQ(w.spheres().first_sphere.back(), int(w.spheres().size()));
-  for (int i = 0; i < 2000; ++i) w.step();   // and the pile goes on without it
+  for (int i = 0; i < 2000; ++i) w.step();  // and the pile goes on without it
   for (const Vec3& x : w.particles().position) {
-    if (x.x() < 5.0) { EXPECT_GT(x.z(), 0.0); }
+    if (x.x() < 5.0) {
+      EXPECT_GT(x.z(), 0.0);
+    }
   }
   EXPECT_THROW(w.remove_clumps({99}), std::out_of_range);
 }

@@ -15,7 +15,7 @@ namespace spudsim {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-constexpr double kPitch = 0.0254;   // m, ISO 606 16B / ANSI 80 roller chain
+constexpr double kPitch = 0.0254;  // m, ISO 606 16B / ANSI 80 roller chain
 
 double pitch_radius(int z) { return kPitch / (2.0 * std::sin(kPi / z)); }
 
@@ -34,16 +34,17 @@ TEST(ChainPath, TwoEqualSprocketsHaveTwoSpansAndHalfTheTeethOnEach) {
   // Counter-clockwise (centres listed bottom then top, on the right-hand side going up): the first span
   // leaves the bottom sprocket on its right (+u) and climbs.
   const PathPoint p = path.at(0.1);
-  EXPECT_TRUE(path.counter_clockwise());   // two centres enclose no area: counter-clockwise by convention
+  EXPECT_TRUE(path.counter_clockwise());  // two centres enclose no area: counter-clockwise by convention
   EXPECT_NEAR(p.position.x(), pitch_radius(12), 1e-12);
   EXPECT_NEAR(p.position.y(), 0.1, 1e-12);
   EXPECT_NEAR(p.tangent.y(), 1.0, 1e-12);
   EXPECT_NEAR(p.outward.dot(p.tangent), 0.0, 1e-12);
-  EXPECT_GT(p.outward.x() * p.position.x(), 0.0);   // outward points away from the centre line
+  EXPECT_GT(p.outward.x() * p.position.x(), 0.0);  // outward points away from the centre line
 }
 
 TEST(ChainPath, WrapsOfAConvexLoopTurnOnceInAll) {
-  const ChainPath path({{"I", Vec2(-0.05, 0.62), 12}, {"II", Vec2(0.10, 0.64), 10}, {"III", Vec2(0.0, 0.0), 14}}, kPitch);
+  const ChainPath path({{"I", Vec2(-0.05, 0.62), 12}, {"II", Vec2(0.10, 0.64), 10}, {"III", Vec2(0.0, 0.0), 14}},
+                       kPitch);
   double turn = 0.0, arc = 0.0;
   for (const ChainPath::Segment& s : path.segments())
     if (s.kind == ChainPath::Segment::kWrap) {
@@ -61,12 +62,13 @@ TEST(ChainPath, WrapsOfAConvexLoopTurnOnceInAll) {
 }
 
 TEST(ChainPath, TensionerClosesASeventyTwoLinkChain) {
-  const auto sprockets = tension_chain({{"I", Vec2(-0.05, 0.62), 12}, {"II", Vec2(0.10, 0.64), 12}, {"III", Vec2(0.0, 0.0), 12}},
-                                       kPitch, 72, 2, Vec2(0.0, -1.0));
+  const auto sprockets =
+      tension_chain({{"I", Vec2(-0.05, 0.62), 12}, {"II", Vec2(0.10, 0.64), 12}, {"III", Vec2(0.0, 0.0), 12}}, kPitch,
+                    72, 2, Vec2(0.0, -1.0));
   const ChainPath path(sprockets, kPitch);
-  EXPECT_NEAR(path.length(), 72 * kPitch, 1e-9);   // 1828.8 mm, the paper's chain
+  EXPECT_NEAR(path.length(), 72 * kPitch, 1e-9);  // 1828.8 mm, the paper's chain
   EXPECT_NEAR(path.length(), 1.8288, 1e-9);
-  EXPECT_NEAR(sprockets[2].centre.x(), 0.0, 1e-15);   // moved only along the take-up direction
+  EXPECT_NEAR(sprockets[2].centre.x(), 0.0, 1e-15);  // moved only along the take-up direction
 }
 
 TEST(ChainPath, TensionerReportsAChainThatCannotClose) {
@@ -79,8 +81,9 @@ TEST(ChainPath, TensionerReportsAChainThatCannotClose) {
 }
 
 TEST(ChainPath, RejectsANonConvexOrderAndOverlappingSprockets) {
-  EXPECT_THROW(ChainPath({{"a", Vec2(0, 0), 12}, {"b", Vec2(1, 1), 12}, {"c", Vec2(1, 0), 12}, {"d", Vec2(0, 1), 12}}, kPitch),
-               std::invalid_argument);
+  EXPECT_THROW(
+      ChainPath({{"a", Vec2(0, 0), 12}, {"b", Vec2(1, 1), 12}, {"c", Vec2(1, 0), 12}, {"d", Vec2(0, 1), 12}}, kPitch),
+      std::invalid_argument);
   try {
     ChainPath({{"a", Vec2(0, 0), 12}, {"b", Vec2(0.05, 0), 12}}, kPitch);
     FAIL() << "expected an error";
@@ -120,7 +123,7 @@ TEST(ChainLinkMotion, LinkOnASprocketIsAChordOfOnePitchTurningWithIt) {
   const double c = path->wrap_start("top") + kPitch;
   const ChainLinkMotion link(path, drive, c, ChainPathModel::kLinkPolygon, Vec3::Zero());
   const Vec2 a = path->at(c).position, b = path->at(c + kPitch).position;
-  EXPECT_NEAR((b - a).norm(), kPitch, 1e-12);   // a real link, not a shortened arc
+  EXPECT_NEAR((b - a).norm(), kPitch, 1e-12);  // a real link, not a shortened arc
   const Pose pose = link.pose_at(0.0);
   const Vec3 top(0.0, 0.0, 0.6);
   EXPECT_NEAR((pose.position - top).norm(), pitch_radius(12) * std::cos(kPi / 12), 1e-12);
@@ -163,7 +166,8 @@ TEST(ChainDrive, ChordalCoordinateIsTheIntegralOfItsSpeed) {
 // The twist a part reports must be the derivative of its pose, or contacts see the wrong velocity.
 TEST(ChainLinkMotion, TwistIsTheTimeDerivativeOfThePose) {
   auto path = std::make_shared<const ChainPath>(
-      std::vector<Sprocket>{{"I", Vec2(-0.05, 0.62), 12}, {"II", Vec2(0.10, 0.64), 10}, {"III", Vec2(0.0, 0.0), 14}}, kPitch);
+      std::vector<Sprocket>{{"I", Vec2(-0.05, 0.62), 12}, {"II", Vec2(0.10, 0.64), 10}, {"III", Vec2(0.0, 0.0), 14}},
+      kPitch);
   auto drive = std::make_shared<const ChainDrive>(0.6, ChainSpeedModel::kChordal, kPitch, 12, 0.25);
   for (ChainPathModel model : {ChainPathModel::kLinkPolygon, ChainPathModel::kSmoothArc}) {
     const ChainLinkMotion link(path, drive, 0.37, model, Vec3(0.0, 0.1, 0.0));
@@ -181,28 +185,31 @@ TEST(ChainLinkMotion, TwistIsTheTimeDerivativeOfThePose) {
       if ((numeric_v - tw.velocity_at(p.position)).norm() > 1e-4) {
         const Pose q0 = link.pose_at(t - 1e-5), q1 = link.pose_at(t + 1e-5);
         const bool kink = ((q1.position - q0.position) / 2e-5 - numeric_v).norm() > 1e-3;
-        if (kink) { ++kinks; continue; }
+        if (kink) {
+          ++kinks;
+          continue;
+        }
       }
       EXPECT_NEAR((numeric_v - tw.velocity_at(p.position)).norm(), 0.0, 1e-5) << "t = " << t;
       EXPECT_NEAR((numeric_w - tw.angular).norm(), 0.0, 1e-3) << "t = " << t;
     }
-    EXPECT_LT(kinks, 10);   // only instants at segment ends are skipped
+    EXPECT_LT(kinks, 10);  // only instants at segment ends are skipped
   }
 }
 
 TEST(ChainLinkMotion, TwelveAssembliesEverySixLinksAreEvenlySpacedAlongTheChain) {
   auto path = std::make_shared<const ChainPath>(
-      tension_chain({{"I", Vec2(-0.05, 0.62), 12}, {"II", Vec2(0.10, 0.64), 12}, {"III", Vec2(0.0, 0.0), 12}}, kPitch, 72, 2,
-                    Vec2(0.0, -1.0)),
+      tension_chain({{"I", Vec2(-0.05, 0.62), 12}, {"II", Vec2(0.10, 0.64), 12}, {"III", Vec2(0.0, 0.0), 12}}, kPitch,
+                    72, 2, Vec2(0.0, -1.0)),
       kPitch);
   auto drive = std::make_shared<const ChainDrive>(0.6, ChainSpeedModel::kChordal, kPitch, 12);
-  const double spacing = 6 * kPitch;   // 152.4 mm
+  const double spacing = 6 * kPitch;  // 152.4 mm
   EXPECT_NEAR(12 * spacing, path->length(), 1e-9);
   // Assembly k is assembly 0 shifted by k spacings: after k spacings' worth of chain, 0 is where k was.
   const ChainLinkMotion first(path, drive, 0.0, ChainPathModel::kLinkPolygon, Vec3::Zero());
   for (int k = 1; k < 12; ++k) {
     const ChainLinkMotion other(path, drive, k * spacing, ChainPathModel::kLinkPolygon, Vec3::Zero());
-    const double t = k * spacing / 0.6;   // a whole number of tooth periods: the coordinate is exact
+    const double t = k * spacing / 0.6;  // a whole number of tooth periods: the coordinate is exact
     EXPECT_NEAR((first.pose_at(t).position - other.pose_at(0.0).position).norm(), 0.0, 1e-9) << k;
   }
 }
@@ -215,7 +222,8 @@ namespace {
 
 TEST(ChainLinkMotion, VibrationDisplacesALinkAlongItsNormalAndItsTwistFollows) {
   auto path = std::make_shared<const ChainPath>(
-      std::vector<Sprocket>{{"I", Vec2(-0.05, 0.62), 12}, {"II", Vec2(0.10, 0.64), 10}, {"III", Vec2(0.0, 0.0), 14}}, kPitch);
+      std::vector<Sprocket>{{"I", Vec2(-0.05, 0.62), 12}, {"II", Vec2(0.10, 0.64), 10}, {"III", Vec2(0.0, 0.0), 14}},
+      kPitch);
   auto drive = std::make_shared<const ChainDrive>(0.6, ChainSpeedModel::kChordal, kPitch, 12, 0.25);
   for (const double wavelength : {0.0, 0.4}) {
     const ChainVibration shake{0.003, 25.0, wavelength};
@@ -236,7 +244,10 @@ TEST(ChainLinkMotion, VibrationDisplacesALinkAlongItsNormalAndItsTwistFollows) {
         const Twist tw = shaken.twist_at(t);
         if ((numeric_v - tw.velocity_at(p.position)).norm() > 1e-4) {
           const Vec3 coarse = (shaken.pose_at(t + 1e-5).position - shaken.pose_at(t - 1e-5).position) / 2e-5;
-          if ((coarse - numeric_v).norm() > 1e-3) { ++kinks; continue; }
+          if ((coarse - numeric_v).norm() > 1e-3) {
+            ++kinks;
+            continue;
+          }
         }
         EXPECT_NEAR((numeric_v - tw.velocity_at(p.position)).norm(), 0.0, 2e-5) << "t = " << t;
         EXPECT_NEAR((tw.angular - still.twist_at(t).angular).norm(), 0.0, 1e-12);

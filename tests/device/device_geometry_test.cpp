@@ -52,14 +52,14 @@ TEST(SpoonAssembly, HasThePapersDimensions) {
       y_hi = std::max(y_hi, std::abs(v.y()));
     }
   }
-  EXPECT_NEAR(2 * rim, 0.059, 1e-9);                 // maximum diameter 59 mm
-  EXPECT_NEAR(2 * hole, 0.015, 1e-9);                // 15 mm hole at the bottom
+  EXPECT_NEAR(2 * rim, 0.059, 1e-9);   // maximum diameter 59 mm
+  EXPECT_NEAR(2 * hole, 0.015, 1e-9);  // 15 mm hole at the bottom
   // The hole's rim lies above the cap's (absent) pole: depth 22 mm from the rim to the pole.
   const double rs = (0.25 * 0.059 * 0.059 + 0.022 * 0.022) / (2 * 0.022);
   EXPECT_NEAR(d.mount_height - (bottom - (rs - std::sqrt(rs * rs - 0.0075 * 0.0075))), 0.022, 1e-9);
-  EXPECT_NEAR(top - d.mount_height, 0.090, 1e-12);   // large spoon 90 mm long
-  EXPECT_NEAR(-x_lo, 0.022, 1e-9);                   // 22 mm deep ("thickness")
-  EXPECT_NEAR(2 * y_hi, 0.059, 1e-9);                // 59 mm across
+  EXPECT_NEAR(top - d.mount_height, 0.090, 1e-12);  // large spoon 90 mm long
+  EXPECT_NEAR(-x_lo, 0.022, 1e-9);                  // 22 mm deep ("thickness")
+  EXPECT_NEAR(2 * y_hi, 0.059, 1e-9);               // 59 mm across
 }
 
 // The small spoon stands ahead of the large spoon's rim plane (x = 0) by its radius: its rear rim touches
@@ -79,7 +79,7 @@ TEST(SpoonAssembly, SmallSpoonStandsAheadOfTheTroughsRims) {
   SpoonAssemblyDims d;
   EXPECT_NEAR(cup_extent(d).first, 0.0, 1e-9);
   EXPECT_NEAR(cup_extent(d).second, 0.059, 1e-9);
-  d.small_spoon_offset = 0.0;   // the earlier design: the cup centred on the rim plane
+  d.small_spoon_offset = 0.0;  // the earlier design: the cup centred on the rim plane
   EXPECT_NEAR(cup_extent(d).first, -0.0295, 1e-9);
 }
 
@@ -134,7 +134,7 @@ TEST(MeteringDevice, SpoonsNeverTouchTheStaticParts) {
       for (std::size_t v = 0; v < spoon.vertices.size(); v += 3)
         closest = std::min(closest, min_distance(pose.to_world(spoon.vertices[v]), statics));
     }
-  EXPECT_GT(closest, 0.002);   // m: machine parts clear each other
+  EXPECT_GT(closest, 0.002);  // m: machine parts clear each other
   // and the guard round sprocket III is within the clearance of the spoons' sweep: a potato (61 mm thin
   // at the smallest) cannot pass between them.
   EXPECT_LT(closest, DeviceLayoutDims{}.spoon_clearance + 0.01);
@@ -153,8 +153,14 @@ TEST(MeteringDevice, SeparatorIsARidgeFallingToTheSides) {
   const double half = 0.5 * dims.box_width;
   double ridge_lo = 1e9, side_lo = 1e9, ridge_hi = -1e9, side_hi = -1e9;
   for (const Vec3& v : meshes.seed_separator.vertices) {
-    if (std::abs(v.y()) < 1e-12) { ridge_lo = std::min(ridge_lo, v.z()); ridge_hi = std::max(ridge_hi, v.z()); }
-    if (std::abs(std::abs(v.y()) - half) < 1e-12) { side_lo = std::min(side_lo, v.z()); side_hi = std::max(side_hi, v.z()); }
+    if (std::abs(v.y()) < 1e-12) {
+      ridge_lo = std::min(ridge_lo, v.z());
+      ridge_hi = std::max(ridge_hi, v.z());
+    }
+    if (std::abs(std::abs(v.y()) - half) < 1e-12) {
+      side_lo = std::min(side_lo, v.z());
+      side_hi = std::max(side_hi, v.z());
+    }
     EXPECT_LE(std::abs(v.y()), half + 1e-12);
   }
   const double fall = half * std::tan(dims.separator_cross_slope_deg * 3.14159265358979323846 / 180.0);
@@ -166,7 +172,7 @@ TEST(MeteringDevice, SeparatorIsARidgeFallingToTheSides) {
   // at the side walls it ends at the separator's side corner.
   double rack_ridge = -1e9, rack_side = -1e9;
   for (const Vec3& v : meshes.chain_rack.vertices) {
-    if (v.x() > 0.0) continue;   // the falling rack (the carrying box's back wall) lies ahead of x = 0
+    if (v.x() > 0.0) continue;  // the falling rack (the carrying box's back wall) lies ahead of x = 0
     if (std::abs(v.y()) < 1e-12) rack_ridge = std::max(rack_ridge, v.z());
     if (std::abs(std::abs(v.y()) - half) < 1e-12) rack_side = std::max(rack_side, v.z());
   }
@@ -216,7 +222,7 @@ TEST(MeteringDevice, SeedBoxFloorMeetsTheGuardWithoutAGap) {
     if (angle < 0.0) angle += 360.0;
     if (std::abs(angle - dims.guard_start_deg) < 1e-6) ++on_edge;
   }
-  EXPECT_GE(on_edge, 2 * (dims.cells + 1));   // both the guard's and the floor's edge vertices
+  EXPECT_GE(on_edge, 2 * (dims.cells + 1));  // both the guard's and the floor's edge vertices
 }
 
 }  // namespace
@@ -237,8 +243,8 @@ std::string file_text(const std::string& path) {
 TEST(DeviceModels, CommittedMeshesAreTheGeneratorsOutput) {
   const std::string dir = ::testing::TempDir() + "/device_models";
   write_device_models(dir);
-  for (const char* name : {"spoon_assembly.obj", "seed_box.obj", "chain_rack.obj", "seed_separator.obj", "carrying_box.obj",
-                           "spoon_guides.obj"}) {
+  for (const char* name : {"spoon_assembly.obj", "seed_box.obj", "chain_rack.obj", "seed_separator.obj",
+                           "carrying_box.obj", "spoon_guides.obj"}) {
     const std::string committed = file_text(std::string(SPUDSIM_SOURCE_DIR) + "/models/device/" + name);
     ASSERT_FALSE(committed.empty()) << name;
     EXPECT_EQ(file_text(dir + "/" + name), committed) << name << " differs: run spudsim generate-models";

@@ -19,7 +19,7 @@ namespace {
 
 using ::testing::HasSubstr;
 
-constexpr int kModelResolution = 10;   // as committed in models/potatoes/
+constexpr int kModelResolution = 10;  // as committed in models/potatoes/
 
 TriangleMesh paper_mesh(PotatoShape shape, int resolution = kModelResolution) {
   return make_potato_mesh(shape, paper_shape_dimensions(shape), resolution);
@@ -53,9 +53,9 @@ TEST(PotatoShapes, MixWeightedMeanIsThePapersMeanSeed) {
 }
 
 TEST(PotatoShapes, ShapeIndicesLieInTheirClasses) {
-  EXPECT_DOUBLE_EQ(shape_index({0.1, 0.05, 0.1}), 200.0);   // f = L^2 / (W T) x 100
-  EXPECT_DOUBLE_EQ(shape_index({100, 50, 100}), 200.0);     // dimensionless
-  const double expected[] = {137.0, 213.6, 171.8};          // the documented values
+  EXPECT_DOUBLE_EQ(shape_index({0.1, 0.05, 0.1}), 200.0);  // f = L^2 / (W T) x 100
+  EXPECT_DOUBLE_EQ(shape_index({100, 50, 100}), 200.0);    // dimensionless
+  const double expected[] = {137.0, 213.6, 171.8};         // the documented values
   for (std::size_t s = 0; s < kPotatoShapes.size(); ++s) {
     const PotatoShape shape = kPotatoShapes[s];
     const double f = shape_index(paper_shape_dimensions(shape));
@@ -82,7 +82,7 @@ TEST(PotatoMesh, ClosedOutwardAndBoxedByItsDimensions) {
       EXPECT_TRUE(is_closed_manifold(mesh));
       EXPECT_EQ(mesh.triangles.size(), std::size_t(8 * resolution * (2 * resolution - 1)));
       EXPECT_EQ(mesh.vertices.size(), std::size_t(4 * resolution * (2 * resolution - 1) + 2));
-      EXPECT_GT(mesh_mass_properties(mesh).volume, 0.0);   // outward
+      EXPECT_GT(mesh_mass_properties(mesh).volume, 0.0);  // outward
       const Bounds b = bounding_box(mesh);
       const Vec3 half = 0.5 * Vec3(d.length, d.width, d.thickness);
       EXPECT_LT((b.hi - half).cwiseAbs().maxCoeff(), 1e-15);
@@ -101,7 +101,7 @@ TEST(PotatoMesh, EllipsoidVolumeAndInertiaConvergeAsOneOverResolutionSquared) {
   for (int r : {4, 8, 16, 32}) {
     const MeshMassProperties mp = mesh_mass_properties(make_potato_mesh(PotatoShape::kRound, d, r));
     const double error = mp.volume / volume - 1.0;
-    EXPECT_LT(error, -0.9 / (r * r)) << "r = " << r;   // inscribed: always under
+    EXPECT_LT(error, -0.9 / (r * r)) << "r = " << r;  // inscribed: always under
     EXPECT_GT(error, -1.1 / (r * r)) << "r = " << r;
     EXPECT_LT(std::abs(error), previous);
     previous = std::abs(error);
@@ -141,11 +141,17 @@ TEST(PotatoMesh, SameInputGivesTheSameMesh) {
 
 TEST(PotatoMesh, RejectsBadDimensionsAndResolution) {
   const PotatoDimensions d = paper_shape_dimensions(PotatoShape::kRound);
-  EXPECT_THAT(invalid_argument_message([&] { make_potato_mesh(PotatoShape::kRound, {0.0, d.width, d.thickness}, 10); }),
+  EXPECT_THAT(invalid_argument_message([&] {
+                make_potato_mesh(PotatoShape::kRound, {0.0, d.width, d.thickness}, 10);
+              }),
               HasSubstr("length must be finite and > 0, got 0"));
-  EXPECT_THAT(invalid_argument_message([&] { make_potato_mesh(PotatoShape::kOval, {d.length, -0.01, d.thickness}, 10); }),
+  EXPECT_THAT(invalid_argument_message([&] {
+                make_potato_mesh(PotatoShape::kOval, {d.length, -0.01, d.thickness}, 10);
+              }),
               HasSubstr("width must be finite and > 0"));
-  EXPECT_THAT(invalid_argument_message([&] { make_potato_mesh(PotatoShape::kIrregular, {d.length, d.width, NAN}, 10); }),
+  EXPECT_THAT(invalid_argument_message([&] {
+                make_potato_mesh(PotatoShape::kIrregular, {d.length, d.width, NAN}, 10);
+              }),
               HasSubstr("thickness must be finite and > 0"));
   EXPECT_THAT(invalid_argument_message([&] { make_potato_mesh(PotatoShape::kRound, d, 1); }),
               HasSubstr("resolution must be >= 2, got 1"));
@@ -157,7 +163,7 @@ TEST(MeshMassProperties, UnitCubeIsExact) {
   const MeshMassProperties mp = mesh_mass_properties(make_box_mesh(Vec3::Zero(), Vec3::Ones()));
   EXPECT_NEAR(mp.volume, 1.0, 1e-12);
   EXPECT_LT((mp.centroid - Vec3::Constant(0.5)).norm(), 1e-12);
-  EXPECT_LT((mp.inertia_per_density - Mat3::Identity() / 6.0).cwiseAbs().maxCoeff(), 1e-12);   // a^2 / 6
+  EXPECT_LT((mp.inertia_per_density - Mat3::Identity() / 6.0).cwiseAbs().maxCoeff(), 1e-12);  // a^2 / 6
 }
 
 TEST(MeshMassProperties, OffsetBoxMatchesTheFormula) {
@@ -167,7 +173,8 @@ TEST(MeshMassProperties, OffsetBoxMatchesTheFormula) {
   EXPECT_LT((mp.centroid - Vec3(11, 20.5, 32)).norm(), 1e-11);
   const Mat3 expected = Vec3(8.0 / 12 * (1 + 16), 8.0 / 12 * (4 + 16), 8.0 / 12 * (4 + 1)).asDiagonal();
   EXPECT_LT((mp.inertia_per_density - expected).cwiseAbs().maxCoeff(), 1e-10);
-  EXPECT_LT((principal_moments(mp.inertia_per_density) - Vec3(8.0 / 12 * 5, 8.0 / 12 * 17, 8.0 / 12 * 20)).norm(), 1e-10);
+  EXPECT_LT((principal_moments(mp.inertia_per_density) - Vec3(8.0 / 12 * 5, 8.0 / 12 * 17, 8.0 / 12 * 20)).norm(),
+            1e-10);
 }
 
 TEST(MeshUtilities, OpenOrMiswoundMeshesAreNotClosed) {
@@ -202,7 +209,7 @@ TEST(PointInMesh, BoxGridIncludingRaysThroughEdgesAndVertices) {
         EXPECT_EQ(point_in_mesh(box, p), m < 1.0) << p.transpose();
         ++tested;
       }
-  EXPECT_EQ(tested, 13 * 13 * 13 - (9 * 9 * 9 - 7 * 7 * 7));   // all but the 386 on the surface
+  EXPECT_EQ(tested, 13 * 13 * 13 - (9 * 9 * 9 - 7 * 7 * 7));  // all but the 386 on the surface
 }
 
 TEST(PointInMesh, PotatoAxisThroughItsPolesAndRings) {
@@ -244,10 +251,10 @@ TEST(PotatoObj, RoundTripThroughAssimp) {
     std::stringstream text;
     text << in.rdbuf();
     EXPECT_THAT(text.str(), HasSubstr("# a test\n# second line\n# unit: mm"));
-    const LoadedMesh loaded = load_mesh(path, 1e-3);   // the project's loader, unit mm
+    const LoadedMesh loaded = load_mesh(path, 1e-3);  // the project's loader, unit mm
     ASSERT_EQ(loaded.mesh.vertices.size(), mesh.vertices.size());
     ASSERT_EQ(loaded.mesh.triangles.size(), mesh.triangles.size());
-    double max_error = 0.0;   // assimp keeps floats: ~6e-8 x 0.05 m
+    double max_error = 0.0;  // assimp keeps floats: ~6e-8 x 0.05 m
     for (std::size_t v = 0; v < mesh.vertices.size(); ++v)
       max_error = std::max(max_error, (loaded.mesh.vertices[v] - mesh.vertices[v]).cwiseAbs().maxCoeff());
     EXPECT_LT(max_error, 1e-8);
@@ -296,7 +303,8 @@ TEST(PotatoObj, CommittedModelsAreTheGeneratorsOutput) {
 const SphereFill& paper_fill(PotatoShape shape, int spheres) {
   static std::map<std::pair<PotatoShape, int>, SphereFill> cache;
   auto it = cache.find({shape, spheres});
-  if (it == cache.end()) it = cache.emplace(std::make_pair(shape, spheres), fill_with_spheres(paper_mesh(shape), spheres)).first;
+  if (it == cache.end())
+    it = cache.emplace(std::make_pair(shape, spheres), fill_with_spheres(paper_mesh(shape), spheres)).first;
   return it->second;
 }
 
@@ -321,7 +329,7 @@ TEST(SphereFill, PotatoFillErrorsAreBoundedAndFallWithN) {
       const SphereFillReport& r = fill.report;
       ASSERT_EQ(fill.spheres.size(), std::size_t(bound.spheres));
       EXPECT_NEAR(r.mesh_volume, mp.volume, 1e-18);
-      EXPECT_LT(r.volume_error, 0.0);   // inscribed spheres under-fill
+      EXPECT_LT(r.volume_error, 0.0);  // inscribed spheres under-fill
       EXPECT_LT(std::abs(r.volume_error), bound.volume);
       EXPECT_LT(r.max_inertia_error, bound.inertia);
       EXPECT_LT(r.max_inertia_error_mass_matched, bound.inertia_mass_matched);
@@ -350,7 +358,7 @@ TEST(SphereFill, NoSphereProtrudes) {
   // (by the inside test, independent of the fill's distances); the reported protrusion is 0 to rounding,
   // far below a cell.
   const std::vector<Vec3> directions = [] {
-    std::vector<Vec3> out;   // a Fibonacci sphere of 150 directions, and the axes
+    std::vector<Vec3> out;  // a Fibonacci sphere of 150 directions, and the axes
     for (int n = 0; n < 150; ++n) {
       const double z = 1.0 - (n + 0.5) / 75.0, s = std::sqrt(1.0 - z * z), phi = n * M_PI * (3.0 - std::sqrt(5.0));
       out.emplace_back(s * std::cos(phi), s * std::sin(phi), z);
@@ -424,7 +432,7 @@ TEST(SphereFill, RejectsBadInputWithMessages) {
   EXPECT_THAT(invalid_argument_message([&] { fill_with_spheres(mesh, 10, options); }), HasSubstr("cell must be"));
   options.cell = 1e-5;
   EXPECT_THAT(invalid_argument_message([&] { fill_with_spheres(mesh, 10, options); }), HasSubstr("more than 2e7"));
-  options.cell = 0.05;   // 4 x 4 x 4 voxels (padded), every centre outside the 82 x 75.5 x 65 mm potato
+  options.cell = 0.05;  // 4 x 4 x 4 voxels (padded), every centre outside the 82 x 75.5 x 65 mm potato
   EXPECT_THAT(invalid_argument_message([&] { fill_with_spheres(mesh, 10, options); }),
               HasSubstr("no voxel centre of cell"));
   options = {};

@@ -105,7 +105,8 @@ TEST(SpacingIndicesTest, FromSpacingsAsABenchMeasuresThem) {
     spacing_indices_of_spacings({0.25, -0.1}, kRef);
     FAIL() << "expected std::invalid_argument";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("spacing 1 must be finite and >= 0 m, got -0.1"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("spacing 1 must be finite and >= 0 m, got -0.1"), std::string::npos)
+        << e.what();
   }
 }
 

@@ -86,9 +86,9 @@ TEST(AnovaTest, DegenerateSpreads) {
 
 TEST(AnovaTest, RejectsBadGroups) {
   EXPECT_THROW(one_way_anova({}), std::invalid_argument);
-  EXPECT_THROW(one_way_anova({{1, 2, 3}}), std::invalid_argument);       // fewer than 2 groups
+  EXPECT_THROW(one_way_anova({{1, 2, 3}}), std::invalid_argument);           // fewer than 2 groups
   EXPECT_THROW(one_way_anova({{1, 2}, {}, {3, 4}}), std::invalid_argument);  // an empty group
-  EXPECT_THROW(one_way_anova({{1}, {2}}), std::invalid_argument);        // no df within groups
+  EXPECT_THROW(one_way_anova({{1}, {2}}), std::invalid_argument);            // no df within groups
   EXPECT_THROW(one_way_anova({{1, 2}, {3, std::nan("")}}), std::invalid_argument);
   EXPECT_THROW(one_way_anova({{1, 2}, {3, 4}}, 1.0), std::invalid_argument);
   EXPECT_THROW(anova_table(1.0, 0, 2.0, 10), std::invalid_argument);

@@ -10,8 +10,8 @@
 #include <sstream>
 
 #include "experiments/calibration/calibration_suite.h"
-#include "render/plots/calibration_plot.h"
 #include "render/frames/png_reader.h"
+#include "render/plots/calibration_plot.h"
 #include "test_support.h"
 
 namespace spudsim {
@@ -30,7 +30,7 @@ std::string text_of(const std::string& path) {
 TEST(CalibrationSuite, EveryDeviceAndPlateOfThePaperHasAScene) {
   SuiteSpec spec;
   spec.scene_dir = std::string(SPUDSIM_SOURCE_DIR) + "/scenes/calibration";
-  ASSERT_EQ(spec.entries.size(), 10u);   // slide x3, drop x4, incline x2, repose
+  ASSERT_EQ(spec.entries.size(), 10u);  // slide x3, drop x4, incline x2, repose
   int slides = 0, drops = 0, inclines = 0;
   for (const SuiteEntry& e : spec.entries) {
     slides += e.device == CalibrationDevice::slide;
@@ -38,7 +38,7 @@ TEST(CalibrationSuite, EveryDeviceAndPlateOfThePaperHasAScene) {
     inclines += e.device == CalibrationDevice::incline;
     ASSERT_GE(e.values.size(), 2u) << e.scene;
     if (std::isfinite(e.table4)) {
-      EXPECT_EQ(std::stod(e.values[1]), e.table4) << e.scene;   // the middle value
+      EXPECT_EQ(std::stod(e.values[1]), e.table4) << e.scene;  // the middle value
     }
     // Each scene loads with its middle value (validate_calibration_suite loads every value: 3 times as long).
     EXPECT_NO_THROW(load_scene(spec.scene_dir + "/" + e.scene, {e.parameter + "=" + e.values[1]})) << e.scene;
@@ -64,7 +64,7 @@ SuiteRow synthetic_row(double a, double b, double bench) {
   row.entry = paper_calibration_suite().front();
   row.entry.values = {"0.3", "0.445", "0.6"};
   row.entry.bench = bench;
-  row.entry.bench_count = 0;   // exact: only the line's own uncertainty
+  row.entry.bench_count = 0;  // exact: only the line's own uncertainty
   const double noise[] = {0.004, -0.003, 0.001, -0.002, 0.003, -0.001};
   int k = 0;
   for (const double x : {0.3, 0.445, 0.6})
@@ -82,13 +82,13 @@ TEST(CalibrationSuite, ARowRecoversItsLineAndTheCoefficientForTheBench) {
   EXPECT_NEAR(row.line.slope, 1.0, 0.03);
   EXPECT_NEAR(row.line.intercept, 0.02, 0.015);
   ASSERT_TRUE(row.inverse.bounded);
-  EXPECT_NEAR(row.inverse.x, 0.435, 0.005);   // (0.455 - 0.02) / 1
+  EXPECT_NEAR(row.inverse.x, 0.435, 0.005);  // (0.455 - 0.02) / 1
   EXPECT_LT(row.inverse.interval.lower, row.inverse.x);
   EXPECT_GT(row.inverse.interval.upper, row.inverse.x);
   EXPECT_EQ(row.at_middle.n, 2);
   EXPECT_NEAR(row.at_middle.mean, 0.02 + 0.445 + (0.001 - 0.002) / 2, 1e-12);
 
-  SuiteRow flat = synthetic_row(0.4, 0.0, 0.455);   // a reading that ignores the coefficient
+  SuiteRow flat = synthetic_row(0.4, 0.0, 0.455);  // a reading that ignores the coefficient
   fit_suite_row(flat, 0.95);
   ASSERT_TRUE(flat.fitted);
   EXPECT_FALSE(flat.inverse.bounded);
@@ -106,7 +106,7 @@ TEST(CalibrationSuite, TheTableAndItsPlotAreWritten) {
   SuiteResult result;
   result.rows.push_back(synthetic_row(0.02, 1.0, 0.455));
   result.rows.push_back(synthetic_row(0.4, 0.0, 0.455));
-  result.rows.back().entry = paper_calibration_suite()[3];   // drop steel
+  result.rows.back().entry = paper_calibration_suite()[3];  // drop steel
   for (SuiteRow& row : result.rows) fit_suite_row(row, 0.95);
   const std::vector<std::string> files = write_suite_report(spec, result);
   ASSERT_EQ(files.size(), 3u);

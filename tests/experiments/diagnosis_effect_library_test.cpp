@@ -38,16 +38,21 @@ TEST(DiagnosisEffectLibrary, ShapeMixAddsItsShareToTheRarestShape) {
   for (std::size_t k = 0; k < 3; ++k) {
     const std::string& name = with.model.templates[std::size_t(fill.mix_templates[k])].name;
     const double share = fill.mix_weights[k] / total;
-    if (name == "potato_round") EXPECT_NEAR(share, 0.476 * kept, 1e-12);
-    else if (name == "potato_oval") EXPECT_NEAR(share, 0.466 * kept, 1e-12);
-    else if (name == "potato_irregular") EXPECT_NEAR(share, 0.158, 1e-12);
-    else ADD_FAILURE() << "unexpected template " << name;
+    if (name == "potato_round")
+      EXPECT_NEAR(share, 0.476 * kept, 1e-12);
+    else if (name == "potato_oval")
+      EXPECT_NEAR(share, 0.466 * kept, 1e-12);
+    else if (name == "potato_irregular")
+      EXPECT_NEAR(share, 0.158, 1e-12);
+    else
+      ADD_FAILURE() << "unexpected template " << name;
   }
-  EXPECT_THAT(error_of("shape_mix", 0.95, base), HasSubstr("the rarest template (potato_irregular, share 0.058) would reach a share of 1"));
+  EXPECT_THAT(error_of("shape_mix", 0.95, base),
+              HasSubstr("the rarest template (potato_irregular, share 0.058) would reach a share of 1"));
 }
 
 TEST(DiagnosisEffectLibrary, ShapeMixNeedsAFillThatMixesTemplates) {
-  const std::string scene = std::string(SPUDSIM_SOURCE_DIR) + "/scenes/default.yaml";   // placed potatoes, no fill
+  const std::string scene = std::string(SPUDSIM_SOURCE_DIR) + "/scenes/default.yaml";  // placed potatoes, no fill
   EXPECT_THAT(error_of("shape_mix", 0.1, load_scene(scene)),
               HasSubstr(scene + ": shape_mix needs fill[0] to mix two or more templates"));
 }

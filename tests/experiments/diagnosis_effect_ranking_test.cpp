@@ -169,7 +169,8 @@ TEST(DiagnosisEffectRankingTest, OutletOnlyUnexplainedGapNamesTheStagesThatCanEx
   const int n = 40;
   int unexplained = 0, truth_possible = 0, late_ruled_out = 0, named = 0;
   for (int i = 0; i < n; ++i) {
-    const EffectRanking r = rank_stand_in(library(), {{StandInEffect::collect_shift, 1.0}}, 4, 4, 1000, false, 6100 + i);
+    const EffectRanking r =
+        rank_stand_in(library(), {{StandInEffect::collect_shift, 1.0}}, 4, 4, 1000, false, 6100 + i);
     named += r.kind == VerdictKind::named;
     if (r.kind != VerdictKind::unexplained) continue;
     ++unexplained;
@@ -207,8 +208,9 @@ TEST(DiagnosisEffectRankingTest, OutletOnlyUnexplainedVerdictListsPossibleAndRul
   r.best = 0;
   r.runner_up = 1;
   r.residual_significant = true;
-  EXPECT_EQ(with_naming_threshold(r, 2.0).verdict,
-            "unexplained (even soil_adhesion leaves a significant gap; outlet counts only: stage counts would locate it)");
+  EXPECT_EQ(
+      with_naming_threshold(r, 2.0).verdict,
+      "unexplained (even soil_adhesion leaves a significant gap; outlet counts only: stage counts would locate it)");
   r.residual_summary = "stages that can explain the outlet counts alone: I collecting, II bridging";
   r.residual_stages_possible = {0, 1};
   EXPECT_EQ(with_naming_threshold(r, 2.0).verdict,
@@ -253,7 +255,7 @@ EffectRanking synthetic(double lead, const std::string& best) {
   a.parameters = 1;
   a.qaic_gain = 10.0 + lead;
   b.effect = kBaseModel;
-  b.qaic_gain = 10.0;   // (gain of a stand-in runner-up)
+  b.qaic_gain = 10.0;  // (gain of a stand-in runner-up)
   b.effect = best == "x" ? "y" : "x";
   b.candidate = 1;
   r.ranking = {a, b};
@@ -265,19 +267,19 @@ EffectRanking synthetic(double lead, const std::string& best) {
 
 TEST(DiagnosisEffectRankingTest, CalibrationPicksTheSmallestThresholdMeetingTheTarget) {
   std::vector<LabelledRanking> d;
-  for (int i = 0; i < 10; ++i) d.push_back({"x", synthetic(1.0 + i, "x")});   // right names, leads 1..10
-  d.push_back({"y", synthetic(3.0, "x")});                                      // wrong name, lead 3
-  d.push_back({"y", synthetic(5.0, "x")});                                      // wrong name, lead 5
+  for (int i = 0; i < 10; ++i) d.push_back({"x", synthetic(1.0 + i, "x")});  // right names, leads 1..10
+  d.push_back({"y", synthetic(3.0, "x")});                                   // wrong name, lead 3
+  d.push_back({"y", synthetic(5.0, "x")});                                   // wrong name, lead 5
   LabelledRanking base{kBaseModel, synthetic(0.0, "x")};
   base.ranking.global.significant = false;
   d.push_back(base);
   const ThresholdCalibration c = calibrate_thresholds(d, 0.0);
-  EXPECT_GT(c.threshold, 5.0);            // naming must stop above the larger wrong lead
+  EXPECT_GT(c.threshold, 5.0);  // naming must stop above the larger wrong lead
   EXPECT_LT(c.threshold, 5.0 + 1e-9);
   EXPECT_EQ(c.false_naming_rate, 0.0);
-  EXPECT_NEAR(c.missed_effect_rate, 7.0 / 12.0, 1e-12);   // leads 1..5 of x missed, and both y
+  EXPECT_NEAR(c.missed_effect_rate, 7.0 / 12.0, 1e-12);  // leads 1..5 of x missed, and both y
   const ThresholdCalibration loose = calibrate_thresholds(d, 1.0 / 13.0);
-  EXPECT_GT(loose.threshold, 3.0);        // one wrong naming (lead 5) of 13 allowed
+  EXPECT_GT(loose.threshold, 3.0);  // one wrong naming (lead 5) of 13 allowed
   EXPECT_LT(loose.threshold, 3.0 + 1e-9);
   EXPECT_NEAR(loose.wrong_naming_rate, 1.0 / 12.0, 1e-12);
 }
@@ -297,10 +299,11 @@ StandInCalibrationDesign calibration_design(std::uint64_t seed, bool stage_count
 }
 
 void print(const char* what, const ThresholdCalibration& c) {
-  std::printf("[ measured ] %s (%d base + %d effect datasets): threshold %.2f, false naming %.3f (base %.3f, wrong "
-              "effect %.3f), missed effect %.3f; at threshold 0: false naming %.3f\n",
-              what, c.base_datasets, c.effect_datasets, c.threshold, c.false_naming_rate, c.base_naming_rate,
-              c.wrong_naming_rate, c.missed_effect_rate, c.curve.front().second);
+  std::printf(
+      "[ measured ] %s (%d base + %d effect datasets): threshold %.2f, false naming %.3f (base %.3f, wrong "
+      "effect %.3f), missed effect %.3f; at threshold 0: false naming %.3f\n",
+      what, c.base_datasets, c.effect_datasets, c.threshold, c.false_naming_rate, c.base_naming_rate,
+      c.wrong_naming_rate, c.missed_effect_rate, c.curve.front().second);
 }
 
 TEST(DiagnosisEffectRankingTest, CalibratedThresholdFromOutletCounts) {
@@ -311,9 +314,9 @@ TEST(DiagnosisEffectRankingTest, CalibratedThresholdFromOutletCounts) {
   print("calibration, outlet counts", c);
   EXPECT_EQ(c.base_datasets, 20);
   EXPECT_EQ(c.effect_datasets, 80);
-  EXPECT_LE(c.false_naming_rate, d.target);   // by construction
+  EXPECT_LE(c.false_naming_rate, d.target);  // by construction
   for (std::size_t i = 1; i < c.curve.size(); ++i) EXPECT_LE(c.curve[i].second, c.curve[i - 1].second + 1e-12);
-  EXPECT_GT(c.curve.front().second, d.target);   // naming on any lead is too liberal here
+  EXPECT_GT(c.curve.front().second, d.target);  // naming on any lead is too liberal here
   EXPECT_GT(c.threshold, 0.0);
   // Soil adhesion is named at any sensible threshold (~0.95 of its datasets), the loss effects rarely
   // (outlet counts cannot tell them apart) and a quarter of the small ones are not detected at all: the
@@ -328,8 +331,8 @@ TEST(DiagnosisEffectRankingTest, CalibratedThresholdFromOutletCounts) {
     for (int i = 0; i < fresh.datasets_per_truth; ++i, ++n) {
       std::vector<EffectSetting> truth;
       if (t >= 0) truth.push_back(fresh.truths[std::size_t(t)]);
-      const EffectRanking r = rank_stand_in(fresh.library, truth, 4, 4, 250, false, 900000 + 1000 * (t + 1) + i,
-                                            fresh.options);
+      const EffectRanking r =
+          rank_stand_in(fresh.library, truth, 4, 4, 250, false, 900000 + 1000 * (t + 1) + i, fresh.options);
       wrong += r.kind == VerdictKind::named && (t < 0 || r.named != stand_in_effect_name(truth[0].effect));
     }
   report("calibrated threshold, fresh outlet-count datasets: false naming", wrong, n);
@@ -342,7 +345,7 @@ TEST(DiagnosisEffectRankingTest, CalibratedThresholdFromStageCounts) {
   const ThresholdCalibration c = calibrate_thresholds_stand_in(d);
   print("calibration, stage counts", c);
   EXPECT_LE(c.false_naming_rate, d.target);
-  EXPECT_LE(c.threshold, 4.0);   // little penalty needed (measured: see the print)
+  EXPECT_LE(c.threshold, 4.0);  // little penalty needed (measured: see the print)
   // Missed: the global test on the outlet misses friction 0.03 / chain 0.03 (+3 points of M1) about half the
   // time at these sizes, and the stage I residual alarms ~0.1: at most 0.5.
   EXPECT_LE(c.missed_effect_rate, 0.5);
@@ -350,7 +353,7 @@ TEST(DiagnosisEffectRankingTest, CalibratedThresholdFromStageCounts) {
 
 TEST(DiagnosisEffectRankingTest, RankingIsOrderedAndRejectsAnEmptyLibrary) {
   const EffectRanking r = dataset({{StandInEffect::soil_adhesion, 0.3}}, false, 77);
-  ASSERT_EQ(r.ranking.size(), 5u);   // the base model and four effects
+  ASSERT_EQ(r.ranking.size(), 5u);  // the base model and four effects
   for (std::size_t i = 1; i < r.ranking.size(); ++i) EXPECT_GE(r.ranking[i - 1].qaic_gain, r.ranking[i].qaic_gain);
   bool base_seen = false;
   for (const RankedEffect& e : r.ranking)
@@ -383,8 +386,8 @@ TEST(DiagnosisEffectRankingTest, AVerdictFromOutletCountsStatesWhatItCannotExclu
   // The first named dataset of a seed range (naming rates are the other tests' business).
   auto first_named = [](int bench_runs, int sim_runs, bool stage_counts, std::uint64_t seed) {
     for (std::uint64_t s = seed; s < seed + 10; ++s) {
-      EffectRanking r = rank_stand_in(library(), {{StandInEffect::soil_adhesion, 0.3}}, bench_runs, sim_runs, 250,
-                                      stage_counts, s);
+      EffectRanking r =
+          rank_stand_in(library(), {{StandInEffect::soil_adhesion, 0.3}}, bench_runs, sim_runs, 250, stage_counts, s);
       if (r.kind == VerdictKind::named) return r;
     }
     ADD_FAILURE() << "no named dataset in seeds " << seed << "-" << seed + 9;

@@ -36,7 +36,7 @@ using ::testing::HasSubstr;
 
 const std::string kScene = std::string(SPUDSIM_SOURCE_DIR) + "/scenes/paper/baseline.yaml";
 const std::vector<std::string> kReduced = {"fill[0].count=150", "simulation.duration=5"};
-constexpr double kWithheld = 0.006;   // m, chain vibration amplitude at 20 Hz
+constexpr double kWithheld = 0.006;  // m, chain vibration amplitude at 20 Hz
 
 TEST(DiagnosisEndToEndRegression, AWithheldChainVibrationIsFoundLocatedAndBracketed) {
   const auto dir = temp_dir();
@@ -86,7 +86,8 @@ TEST(DiagnosisEndToEndRegression, AWithheldChainVibrationIsFoundLocatedAndBracke
   EXPECT_THAT(c.localisation.located, Contains("I collecting")) << c.localisation.summary;
   // Chain vibration is named, or is one of an ambiguous pair.
   const bool named = r.kind == VerdictKind::named && r.named == "chain_vibration";
-  const bool among = r.kind == VerdictKind::ambiguous && (r.named == "chain_vibration" || r.alternative == "chain_vibration");
+  const bool among =
+      r.kind == VerdictKind::ambiguous && (r.named == "chain_vibration" || r.alternative == "chain_vibration");
   EXPECT_TRUE(named || among) << r.verdict;
   // Its magnitude interval holds the withheld amplitude.
   const auto it = std::find_if(r.ranking.begin(), r.ranking.end(),

@@ -4,8 +4,8 @@
 // the bench, the test over every observed span: its false-alarm rate, a gap the outlet hides, its power.
 #include <gtest/gtest.h>
 
-#include <cmath>
 #include <gmock/gmock.h>
+#include <cmath>
 #include <random>
 
 #include "experiments/diagnosis/global_test.h"
@@ -43,7 +43,7 @@ TEST(DiagnosisGlobalTest, FalseAlarmRateUnderTheBaseModelIsAlpha) {
   const Band b = band99(0.05, kReps);
   EXPECT_GT(rate, b.lower) << "false-alarm rate " << rate;
   EXPECT_LT(rate, b.upper) << "false-alarm rate " << rate;
-  EXPECT_GT(phi_sum / kReps, 1.3);   // the stand-in's correlated spoons
+  EXPECT_GT(phi_sum / kReps, 1.3);  // the stand-in's correlated spoons
   // Treating spoons as independent alarms far more often than alpha.
   EXPECT_GT(double(naive_alarms) / kReps, b.upper) << "naive rate " << double(naive_alarms) / kReps;
   std::printf("[ measured ] global test false alarms %.3f (band %.3f-%.3f), mean phi %.2f, naive (phi = 1) %.3f\n",
@@ -82,7 +82,9 @@ TEST(DiagnosisGlobalTest, TheSmallestDetectableGapIsDetectedAtTheStatedPower) {
   std::mt19937_64 rng(42);
   double gap = 0.0;
   for (int i = 0; i < 50; ++i)
-    gap += global_test(multinomial_runs(0.02, 0.01, 5, 600, rng), multinomial_runs(0.02, 0.01, 5, 600, rng)).detectable_missing_gap / 50;
+    gap += global_test(multinomial_runs(0.02, 0.01, 5, 600, rng), multinomial_runs(0.02, 0.01, 5, 600, rng))
+               .detectable_missing_gap /
+           50;
   EXPECT_GT(gap, 0.005);
   EXPECT_LT(gap, 0.02);
   int hits = 0;
@@ -102,8 +104,8 @@ TEST(DiagnosisGlobalTest, TheSmallestDetectableGapIsDetectedAtTheStatedPower) {
 
 TEST(DiagnosisGlobalTest, OneRunPerGroupAssumesTheDispersionAndSaysSo) {
   RunCounts bench, sim;
-  bench.totals = {4, 155, 1};      // the paper's bench: M1 2.43 %, D 97.57 % of ~160 spoons
-  sim.totals = {3, 157, 0};        // its simulation: M1 1.83 %
+  bench.totals = {4, 155, 1};  // the paper's bench: M1 2.43 %, D 97.57 % of ~160 spoons
+  sim.totals = {3, 157, 0};    // its simulation: M1 1.83 %
   const GlobalTestResult r = global_test({bench}, {sim});
   EXPECT_FALSE(r.dispersion_estimated);
   EXPECT_FALSE(r.significant);
@@ -128,7 +130,7 @@ TEST(DiagnosisGlobalTest, WithStageCountsTheFalseAlarmRateStaysNearAlpha) {
     const auto sim = simulate_stand_in_runs(p, {}, 8, 250, 900000 + rep);
     const GlobalTestResult r = global_test(bench, sim);
     ASSERT_TRUE(r.stage_counts);
-    ASSERT_EQ(r.spans.size(), 3u);   // collecting, bridging, carrying-to-throwing
+    ASSERT_EQ(r.spans.size(), 3u);  // collecting, bridging, carrying-to-throwing
     alarms += r.significant;
     outlet_alarms += r.outlet_p_value < 0.05;
   }
@@ -162,11 +164,13 @@ TEST(DiagnosisGlobalTest, StageCountsFindAGapTheOutletHides) {
   const int reps = 100;
   for (int rep = 0; rep < reps; ++rep) {
     // The bench's spoons collect more (30 % doubles against 10 %), its bridge clears the extra seed.
-    const GlobalTestResult r = global_test(collect_then_clear(0.3, 0.03, 4, 100, rng), collect_then_clear(0.1, 0.03, 4, 100, rng));
+    const GlobalTestResult r =
+        global_test(collect_then_clear(0.3, 0.03, 4, 100, rng), collect_then_clear(0.1, 0.03, 4, 100, rng));
     found += r.significant;
     outlet_found += r.outlet_p_value < 0.05;
     if (rep == 0) {
-      EXPECT_THAT(r.summary, ::testing::HasSubstr("over the observed stages (I collecting, II bridging, III carrying - IV throwing)"));
+      EXPECT_THAT(r.summary, ::testing::HasSubstr(
+                                 "over the observed stages (I collecting, II bridging, III carrying - IV throwing)"));
       EXPECT_THAT(r.summary, ::testing::HasSubstr("the outlet alone:"));
     }
   }
@@ -181,14 +185,16 @@ TEST(DiagnosisGlobalTest, StageCountsAddPowerAgainstABridgingLoss) {
   int combined = 0, outlet = 0;
   const int reps = 100;
   for (int rep = 0; rep < reps; ++rep) {
-    const auto bench = without_carrying(simulate_stand_in_runs(p, {{StandInEffect::friction_variability, 0.015}}, 4, 250, 31000 + rep));
+    const auto bench = without_carrying(
+        simulate_stand_in_runs(p, {{StandInEffect::friction_variability, 0.015}}, 4, 250, 31000 + rep));
     const auto sim = simulate_stand_in_runs(p, {}, 8, 250, 62000 + rep);
     const GlobalTestResult r = global_test(bench, sim);
     combined += r.significant;
     outlet += r.outlet_p_value < 0.05;
   }
   EXPECT_GT(combined, outlet + 10) << "power: stage counts " << combined << " %, outlet alone " << outlet << " %";
-  std::printf("[ measured ] power against +1.5 %% bridging slips: stage counts %d %%, outlet alone %d %%\n", combined, outlet);
+  std::printf("[ measured ] power against +1.5 %% bridging slips: stage counts %d %%, outlet alone %d %%\n", combined,
+              outlet);
 }
 
 TEST(DiagnosisGlobalTest, ABenchStageTheSimulationDoesNotObserveIsAnError) {
@@ -199,7 +205,8 @@ TEST(DiagnosisGlobalTest, ABenchStageTheSimulationDoesNotObserveIsAnError) {
     global_test(bench, sim);
     FAIL() << "no error";
   } catch (const std::invalid_argument& e) {
-    EXPECT_THAT(e.what(), ::testing::HasSubstr("the bench observes I collecting on every passage, the simulation does not"));
+    EXPECT_THAT(e.what(),
+                ::testing::HasSubstr("the bench observes I collecting on every passage, the simulation does not"));
   }
 }
 

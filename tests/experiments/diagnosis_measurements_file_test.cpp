@@ -39,30 +39,29 @@ void expect_names(const Failure& f, int line, const std::string& key, const std:
 }
 
 const std::string kHead =
-    "conditions:\n"                    // 1
-    "  - name: speed_0.3\n"            // 2
-    "    chain_speed: 0.3\n";          // 3
+    "conditions:\n"            // 1
+    "  - name: speed_0.3\n"    // 2
+    "    chain_speed: 0.3\n";  // 3
 
 TEST(DiagnosisMeasurementsFileTest, ReadsEveryKey) {
-  const Measurements m = parse_measurements(
-      kHead +
-          "    forward_speed: 0.5\n"
-          "    fill_level: 400\n"
-          "    lot: with_soil\n"
-          "    runs:\n"
-          "      - outlet: [1, 1, 0, 2, 1]\n"
-          "        stages:\n"
-          "          collecting: [1, 2, 1, 2, 1]\n"
-          "          bridging: [1, 2, 1, 2, 1]\n"
-          "          carrying: [-1, 2, 0, 2, 1]\n"
-          "        spacings: [0.21, 0.19]\n"
-          "        zone_velocity: {mean: 0.12, sd: 0.03}\n"
-          "      - counts: {missing: 4, single: 155, multiple: 1}\n"
-          "  - name: speed_0.5\n"
-          "    chain_speed: 0.5\n"
-          "    runs:\n"
-          "      - outlet: [1, 1]\n",
-      kFile);
+  const Measurements m = parse_measurements(kHead +
+                                                "    forward_speed: 0.5\n"
+                                                "    fill_level: 400\n"
+                                                "    lot: with_soil\n"
+                                                "    runs:\n"
+                                                "      - outlet: [1, 1, 0, 2, 1]\n"
+                                                "        stages:\n"
+                                                "          collecting: [1, 2, 1, 2, 1]\n"
+                                                "          bridging: [1, 2, 1, 2, 1]\n"
+                                                "          carrying: [-1, 2, 0, 2, 1]\n"
+                                                "        spacings: [0.21, 0.19]\n"
+                                                "        zone_velocity: {mean: 0.12, sd: 0.03}\n"
+                                                "      - counts: {missing: 4, single: 155, multiple: 1}\n"
+                                                "  - name: speed_0.5\n"
+                                                "    chain_speed: 0.5\n"
+                                                "    runs:\n"
+                                                "      - outlet: [1, 1]\n",
+                                            kFile);
   ASSERT_EQ(m.conditions.size(), 2u);
   const ConditionData& c = m.conditions[0];
   EXPECT_EQ(c.name, "speed_0.3");
@@ -92,47 +91,51 @@ TEST(DiagnosisMeasurementsFileTest, NonPositiveChainSpeed) {
 }
 
 TEST(DiagnosisMeasurementsFileTest, UnknownKey) {
-  const Failure f = failure_of(kHead + "    runs:\n      - outlet: [1]\n        outlett: [1]\n");   // line 6
+  const Failure f = failure_of(kHead + "    runs:\n      - outlet: [1]\n        outlett: [1]\n");  // line 6
   expect_names(f, 6, "conditions[0].runs[0].outlett", "unknown key 'outlett'; expected outlet, stages,");
 }
 
 TEST(DiagnosisMeasurementsFileTest, RunWithoutOutletOrCounts) {
-  const Failure f = failure_of(kHead + "    runs:\n      - spacings: [0.2]\n");   // line 5
+  const Failure f = failure_of(kHead + "    runs:\n      - spacings: [0.2]\n");  // line 5
   expect_names(f, 5, "conditions[0].runs[0]", "missing required key 'outlet'");
 }
 
 TEST(DiagnosisMeasurementsFileTest, NegativeOutletCount) {
-  const Failure f = failure_of(kHead + "    runs:\n      - outlet: [1, -1, 1]\n");   // line 5
+  const Failure f = failure_of(kHead + "    runs:\n      - outlet: [1, -1, 1]\n");  // line 5
   expect_names(f, 5, "conditions[0].runs[0].outlet[1]", "expected seeds delivered (a count >= 0), got -1");
 }
 
 TEST(DiagnosisMeasurementsFileTest, NegativeTotal) {
-  const Failure f = failure_of(kHead + "    runs:\n      - counts:\n          missing: 3\n          single: -4\n"
-                                       "          multiple: 0\n");   // single on line 7
+  const Failure f = failure_of(kHead +
+                               "    runs:\n      - counts:\n          missing: 3\n          single: -4\n"
+                               "          multiple: 0\n");  // single on line 7
   expect_names(f, 7, "conditions[0].runs[0].counts.single", "expected a count >= 0, got -4");
 }
 
 TEST(DiagnosisMeasurementsFileTest, StageListOfTheWrongLength) {
-  const Failure f = failure_of(kHead + "    runs:\n      - outlet: [1, 1, 1]\n        stages:\n"
-                                       "          collecting: [1, 1]\n");   // line 7
-  expect_names(f, 7, "conditions[0].runs[0].stages.collecting",
-               "expected 3 counts (one per spoon of 'outlet'), got 2");
+  const Failure f = failure_of(kHead +
+                               "    runs:\n      - outlet: [1, 1, 1]\n        stages:\n"
+                               "          collecting: [1, 1]\n");  // line 7
+  expect_names(f, 7, "conditions[0].runs[0].stages.collecting", "expected 3 counts (one per spoon of 'outlet'), got 2");
 }
 
 TEST(DiagnosisMeasurementsFileTest, CountThatIncreasesNamesSpoonAndStage) {
-  const Failure f = failure_of(kHead + "    runs:\n      - outlet: [1, 1, 1, 1]\n        stages:\n"
-                                       "          collecting: [1, 2, 1, 2]\n"      // line 7
-                                       "          carrying:\n"                     // line 8
-                                       "            - 1\n            - 1\n"        // lines 9, 10
-                                       "            - 1\n            - 3\n");      // lines 11, 12
+  const Failure f = failure_of(kHead +
+                               "    runs:\n      - outlet: [1, 1, 1, 1]\n        stages:\n"
+                               "          collecting: [1, 2, 1, 2]\n"  // line 7
+                               "          carrying:\n"                 // line 8
+                               "            - 1\n            - 1\n"    // lines 9, 10
+                               "            - 1\n            - 3\n");  // lines 11, 12
   expect_names(f, 12, "conditions[0].runs[0].stages.carrying[3]",
                "spoon 3 holds 3 seeds after III carrying, more than the 2 after I collecting");
 }
 
 TEST(DiagnosisMeasurementsFileTest, OutletAboveTheLastStage) {
-  const Failure f = failure_of(kHead + "    runs:\n      - outlet: [1, 2]\n        stages:\n"
-                                       "          bridging: [1, 1]\n");
-  expect_names(f, 5, "conditions[0].runs[0].outlet[1]", "spoon 1 holds 2 seeds after IV throwing, more than the 1 after II bridging");
+  const Failure f = failure_of(kHead +
+                               "    runs:\n      - outlet: [1, 2]\n        stages:\n"
+                               "          bridging: [1, 1]\n");
+  expect_names(f, 5, "conditions[0].runs[0].outlet[1]",
+               "spoon 1 holds 2 seeds after IV throwing, more than the 1 after II bridging");
 }
 
 TEST(DiagnosisMeasurementsFileTest, NoRuns) {
@@ -146,13 +149,15 @@ TEST(DiagnosisMeasurementsFileTest, NoConditions) {
 }
 
 TEST(DiagnosisMeasurementsFileTest, DuplicateConditionName) {
-  const Failure f = failure_of(kHead + "    runs:\n      - outlet: [1]\n  - name: speed_0.3\n    chain_speed: 0.5\n"
-                                       "    runs:\n      - outlet: [1]\n");   // name on line 6
+  const Failure f = failure_of(kHead +
+                               "    runs:\n      - outlet: [1]\n  - name: speed_0.3\n    chain_speed: 0.5\n"
+                               "    runs:\n      - outlet: [1]\n");  // name on line 6
   expect_names(f, 6, "conditions[1].name", "duplicate condition name 'speed_0.3'");
 }
 
 TEST(DiagnosisMeasurementsFileTest, BothOutletAndCounts) {
-  const Failure f = failure_of(kHead + "    runs:\n      - outlet: [1]\n        counts: {missing: 0, single: 1, multiple: 0}\n");
+  const Failure f =
+      failure_of(kHead + "    runs:\n      - outlet: [1]\n        counts: {missing: 0, single: 1, multiple: 0}\n");
   expect_names(f, 6, "conditions[0].runs[0].counts", "give either 'outlet'");
 }
 

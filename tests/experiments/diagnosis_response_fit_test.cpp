@@ -81,7 +81,7 @@ TEST(DiagnosisResponseFitTest, NoEffectGivesAOneSidedIntervalFromZero) {
   // The fitted curve goes through the simulated M1 at each level.
   const std::vector<double> p0 = predicted_span(e, kStart, kOutletStage, 0.0);
   const std::vector<double> p4 = predicted_span(e, kStart, kOutletStage, 0.04);
-  EXPECT_GT(p4[0], p0[0] + 0.03);   // +4 % per seed lost while carrying: M1 up by ~4 points
+  EXPECT_GT(p4[0], p0[0] + 0.03);  // +4 % per seed lost while carrying: M1 up by ~4 points
   EXPECT_NEAR(p0[0] + p0[1] + p0[2], 1.0, 1e-12);
 }
 
@@ -100,12 +100,13 @@ TEST(DiagnosisResponseFitTest, IntervalDispersionIsTheDesignEffectOfTheMagnitude
     for (int l = 0; l < 5; ++l)
       e.levels.push_back({0.01 * l, simulate_stand_in_runs(independent, {{StandInEffect::chain_vibration, 0.01 * l}}, 4,
                                                            250, 500 + 10 * rep + l)});
-    const auto bench = outlet_only(
-        simulate_stand_in_runs(independent, {{StandInEffect::chain_vibration, 0.02}}, 4, 250, 90000 + rep));
+    const auto bench =
+        outlet_only(simulate_stand_in_runs(independent, {{StandInEffect::chain_vibration, 0.02}}, 4, 250, 90000 + rep));
     const MagnitudeEstimate m = fit_magnitude(bench, e);
-    ASSERT_EQ(m.interval_dispersion_df, 6 * 3);   // bench + 5 levels, 4 runs each
+    ASSERT_EQ(m.interval_dispersion_df, 6 * 3);  // bench + 5 levels, 4 runs each
     mean_independent += m.interval_dispersion / n;
-    const EffectEnsemble c = ensemble_of(StandInEffect::chain_vibration, {0.0, 0.01, 0.02, 0.03, 0.04}, 4, 250, 3000 + rep);
+    const EffectEnsemble c =
+        ensemble_of(StandInEffect::chain_vibration, {0.0, 0.01, 0.02, 0.03, 0.04}, 4, 250, 3000 + rep);
     const auto correlated = outlet_only(
         simulate_stand_in_runs(StandInParams{}, {{StandInEffect::chain_vibration, 0.02}}, 4, 250, 95000 + rep));
     mean_correlated += fit_magnitude(correlated, c).interval_dispersion / n;

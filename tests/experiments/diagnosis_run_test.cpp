@@ -18,9 +18,9 @@
 #include "experiments/diagnosis/synthetic_bench.h"
 #include "io/hdf5_handle.h"
 #include "io/scene.h"
-#include "run/simulation.h"
-#include "render/plots/diagnosis_plot.h"
 #include "render/frames/png_reader.h"
+#include "render/plots/diagnosis_plot.h"
+#include "run/simulation.h"
 #include "test_support.h"
 
 namespace spudsim {
@@ -33,14 +33,20 @@ using ::testing::HasSubstr;
 std::string device_scene(bool potato_pair_first = true) {
   const std::string models = std::string(SPUDSIM_SOURCE_DIR) + "/models/device/";
   return std::string("materials: {builtin: paper_table4}\n") +
-         (potato_pair_first ? "interactions:\n  - {pair: [potato, potato], restitution: 0.79, static_friction: 0.483, rolling_friction: 0.022}\n"
-                            : "interactions:\n  - {pair: [potato, steel], restitution: 0.71, static_friction: 0.445, rolling_friction: 0.269}\n") +
+         (potato_pair_first ? "interactions:\n  - {pair: [potato, potato], restitution: 0.79, static_friction: 0.483, "
+                              "rolling_friction: 0.022}\n"
+                            : "interactions:\n  - {pair: [potato, steel], restitution: 0.71, static_friction: 0.445, "
+                              "rolling_friction: 0.269}\n") +
          "templates:\n"
          "  potato: {material: potato, unit: mm, spheres: [[-12, 0, 0, 28], [12, 0, 0, 28]]}\n"
          "parts:\n"
-         "  - {name: seed_box, material: steel, mesh: {file: " + models + "seed_box.obj, unit: mm}}\n"
+         "  - {name: seed_box, material: steel, mesh: {file: " +
+         models +
+         "seed_box.obj, unit: mm}}\n"
          "device:\n"
-         "  spoons: {material: plastic, mesh: {file: " + models + "spoon_assembly.obj, unit: mm}}\n"
+         "  spoons: {material: plastic, mesh: {file: " +
+         models +
+         "spoon_assembly.obj, unit: mm}}\n"
          "fill:\n"
          "  - {template: potato, count: 20, region: {lo: [-0.3, -0.1, 0.3], hi: [0.0, 0.1, 0.5]}}\n"
          "simulation: {dt: 1.11e-4, duration: 2.0, output_interval: 0.1}\n";
@@ -76,7 +82,7 @@ TEST(DiagnosisRun, ThePlanSimulatesEveryEffectAtEveryMagnitudeWithItsOwnSeeds) {
   EXPECT_EQ(plan[3].magnitude, 5000.0);
   EXPECT_EQ(plan[3].job.out_dir, (dir / "diag" / "slow_run" / "soil_adhesion=5000" / "seed10").string());
   EXPECT_EQ(plan[11].effect, "chain_vibration");
-  for (std::size_t i = 0; i < plan.size(); ++i) EXPECT_EQ(plan[i].job.seed, 7u + i);   // every run its own
+  for (std::size_t i = 0; i < plan.size(); ++i) EXPECT_EQ(plan[i].job.seed, 7u + i);  // every run its own
   // The condition, the extra overrides, the effect and the seed, in that order.
   EXPECT_THAT(plan[3].job.overrides,
               ::testing::ElementsAre("device.chain.speed=0.4", "device.forward_speed_ratio=2.17", "fill[0].count=25",
@@ -104,12 +110,13 @@ TEST(DiagnosisRun, BadInputIsNamedBeforeAnythingRuns) {
   auto error_of = [&](const DiagnosisSpec& s) { return plan_error(s, measured); };
   DiagnosisSpec s = spec;
   s.effects = {"gremlins"};
-  EXPECT_THAT(error_of(s), HasSubstr("unknown effect 'gremlins'; the library has size_variation, friction_variability"));
+  EXPECT_THAT(error_of(s),
+              HasSubstr("unknown effect 'gremlins'; the library has size_variation, friction_variability"));
   s = spec;
   s.replicates = 1;
   EXPECT_THAT(error_of(s), HasSubstr("replicates must be >= 2"));
   s = spec;
-  s.effects = {"size_variation"};   // a template written as spheres cannot vary in size
+  s.effects = {"size_variation"};  // a template written as spheres cannot vary in size
   EXPECT_THAT(error_of(s), HasSubstr("size_variation needs a template filled from a mesh or shape"));
   s = spec;
   s.effects = {"soil_adhesion"};
@@ -147,7 +154,7 @@ TEST(DiagnosisRun, ARestartIsCheckedForEverySettingAndGoesToEveryRun) {
   const std::vector<DiagnosisJob> plan = plan_diagnosis(s, measured);
   ASSERT_FALSE(plan.empty());
   for (const DiagnosisJob& j : plan) EXPECT_EQ(j.job.restart, spec.restart) << j.job.value;
-  s.effects = {"chain_vibration"};   // moves the parts: the checkpoint's state no longer holds
+  s.effects = {"chain_vibration"};  // moves the parts: the checkpoint's state no longer holds
   EXPECT_THAT(error_of(s), HasSubstr("the checkpoint is of another state"));
   EXPECT_THAT(error_of(s), HasSubstr("chain_vibration cannot continue from a checkpoint: leave it out with --effects"));
 }
@@ -192,7 +199,7 @@ TEST(DiagnosisRun, ASimulatedRunIsItsCompletePassagesWithGainsCapped) {
   const auto dir = temp_dir();
   RunCounts run;
   run.passages.push_back({{{1, 1, 1, 1}}});
-  run.passages.push_back({{{2, 3, 1, 1}}});   // a seed gained at bridging: capped to 2
+  run.passages.push_back({{{2, 3, 1, 1}}});  // a seed gained at bridging: capped to 2
   run.passages.push_back({{{0, 0, 0, 0}}});
   const std::string path = (dir / "r" / "results.h5").string();
   write_stage_table(path, run, 2);
@@ -231,12 +238,12 @@ TEST(DiagnosisRun, AWithheldSoilAdhesionIsNamedAndTheReportWritten) {
   spec.effects = {"soil_adhesion", "chain_vibration"};
   spec.replicates = 4;
   Measurements measured = parse_measurements(kMeasured, "bench.yaml");
-  measured.conditions[0].runs = outlet_only(
-      simulate_stand_in_runs(StandInParams{}, {{StandInEffect::soil_adhesion, 0.3}}, 4, 250, 424242));
-  measured.conditions[0].runs[0].zone_velocity = ZoneVelocity{0.12, 0.03};   // the stand-in's runs have none
+  measured.conditions[0].runs =
+      outlet_only(simulate_stand_in_runs(StandInParams{}, {{StandInEffect::soil_adhesion, 0.3}}, 4, 250, 424242));
+  measured.conditions[0].runs[0].zone_velocity = ZoneVelocity{0.12, 0.03};  // the stand-in's runs have none
   const std::vector<DiagnosisJob> plan = plan_diagnosis(spec, measured);
   std::vector<JobResult> results = stand_in_results(plan, 1000);
-  results.back().status = JobStatus::kFailed;   // one run failed: left out and reported
+  results.back().status = JobStatus::kFailed;  // one run failed: left out and reported
   const Diagnosis d = analyse_diagnosis(spec, measured, plan, results);
   ASSERT_EQ(d.conditions.size(), 1u);
   const ConditionDiagnosis& c = d.conditions[0];
@@ -251,8 +258,9 @@ TEST(DiagnosisRun, AWithheldSoilAdhesionIsNamedAndTheReportWritten) {
   for (const RankedEffect& e : c.ranking.ranking)
     if (e.effect == "soil_adhesion") soil = &e;
   ASSERT_NE(soil, nullptr);
-  EXPECT_LE(soil->estimate.lower, 7500.0);   // 0.3 of the stand-in is 7500 J/m^3 on this scale
-  EXPECT_GE(soil->estimate.upper, 7500.0) << soil->estimate.magnitude << " [" << soil->estimate.lower << ", " << soil->estimate.upper << "] " << c.ranking.verdict;
+  EXPECT_LE(soil->estimate.lower, 7500.0);  // 0.3 of the stand-in is 7500 J/m^3 on this scale
+  EXPECT_GE(soil->estimate.upper, 7500.0) << soil->estimate.magnitude << " [" << soil->estimate.lower << ", "
+                                          << soil->estimate.upper << "] " << c.ranking.verdict;
   ASSERT_EQ(c.gaps.size(), 2u);
   EXPECT_LT(std::abs(c.gaps[1].multiple_gap), std::abs(c.gaps[0].multiple_gap));
   const std::vector<std::string> files = write_diagnosis_report(spec, measured, d);
@@ -265,8 +273,11 @@ TEST(DiagnosisRun, AWithheldSoilAdhesionIsNamedAndTheReportWritten) {
   ASSERT_EQ(c.ranking.caveats.size(), 2u) << c.ranking.verdict;
   for (const std::string& caveat : c.ranking.caveats) EXPECT_THAT(text.str(), HasSubstr("- Caveat: " + caveat + ".\n"));
   EXPECT_THAT(c.ranking.caveats[1], HasSubstr("with 3 runs in the smallest group"));
-  EXPECT_THAT(text.str(), HasSubstr("| zone speed (m/s) | 0.12 (1) | 0 (0, 0) | not tested: fewer than 2 simulated runs have it | - |"));
-  EXPECT_THAT(text.str(), HasSubstr("- What " + c.ranking.ranking[std::size_t(c.ranking.best)].effect + " leaves (Holm over the spans):"));
+  EXPECT_THAT(
+      text.str(),
+      HasSubstr("| zone speed (m/s) | 0.12 (1) | 0 (0, 0) | not tested: fewer than 2 simulated runs have it | - |"));
+  EXPECT_THAT(text.str(), HasSubstr("- What " + c.ranking.ranking[std::size_t(c.ranking.best)].effect +
+                                    " leaves (Holm over the spans):"));
   std::ifstream js(files[1]);
   const nlohmann::json j = nlohmann::json::parse(js);
   EXPECT_EQ(j["conditions"][0]["verdict"], c.ranking.verdict);
@@ -275,7 +286,7 @@ TEST(DiagnosisRun, AWithheldSoilAdhesionIsNamedAndTheReportWritten) {
   EXPECT_EQ(j["conditions"][0]["secondary_measures"][0]["quantity"], "zone speed (m/s)");
   EXPECT_EQ(j["conditions"][0]["residual"]["significant"], c.ranking.residual_significant);
   EXPECT_EQ(j["failed"], 1);
-  EXPECT_EQ(j["conditions"][0]["ranking"][0]["profile"].size(), 41u);   // the fit's grid
+  EXPECT_EQ(j["conditions"][0]["ranking"][0]["profile"].size(), 41u);  // the fit's grid
   // The figure: one PNG for the one condition, of the script's size; a missing JSON is named.
   const std::vector<std::string> pngs = plot_diagnosis_profiles(files[1], spec.out_dir);
   ASSERT_EQ(pngs.size(), 1u);
@@ -351,7 +362,7 @@ TEST(DiagnosisSyntheticBench, ItsSeedsAreHiddenFromTheDiagnosisAndItsFileReadsBa
   spec.seed = 3;
   const std::vector<SweepJob> plan = plan_synthetic_bench(spec);
   ASSERT_EQ(plan.size(), 2u);
-  EXPECT_EQ(plan[0].seed, 1000003000u);   // 10^9 + 1000 x seed + run: never a diagnosis' seed
+  EXPECT_EQ(plan[0].seed, 1000003000u);  // 10^9 + 1000 x seed + run: never a diagnosis' seed
   EXPECT_THAT(plan[1].overrides, ::testing::Contains("interactions[0].cohesion_energy_density=8000"));
   spec.effect = "gremlins";
   EXPECT_THROW(plan_synthetic_bench(spec), std::invalid_argument);

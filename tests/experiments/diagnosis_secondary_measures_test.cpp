@@ -121,7 +121,8 @@ TEST(DiagnosisSecondaryMeasures, FalseAlarmsStayNearAlpha) {
   const int n = 2000;
   int alarms = 0;
   for (int i = 0; i < n; ++i) {
-    const auto c = compare_secondary_measures(zone_runs({z(rng), z(rng), z(rng)}), zone_runs({z(rng), z(rng), z(rng), z(rng)}));
+    const auto c =
+        compare_secondary_measures(zone_runs({z(rng), z(rng), z(rng)}), zone_runs({z(rng), z(rng), z(rng), z(rng)}));
     alarms += c[0].significant;
   }
   std::printf("[ measured ] Welch false alarms at 0.05, 3 vs 4 runs: %d / %d = %.3f\n", alarms, n, double(alarms) / n);
@@ -144,7 +145,7 @@ TEST(DiagnosisSecondaryMeasures, ASimulatedRunCarriesItsSpacingsAndZoneVelocity)
     write_int32s(passages.get(), "held", held, {2, 4}, "-");
     write_int32s(passages.get(), "complete", complete, {2}, "-");
     const H5Id deliveries = create_group(device.get(), "deliveries");
-    const double ground[] = {1.0, 0.5, 0.75};   // out of order: spacings 0.25, 0.25
+    const double ground[] = {1.0, 0.5, 0.75};  // out of order: spacings 0.25, 0.25
     write_doubles(deliveries.get(), "ground_x", ground, {3}, "m");
     const H5Id activity = create_group(device.get(), "activity");
     // t = 0.5 (filling) and the sample with nobody in the zone are left out: mean of 0.2 and 0.4.

@@ -6,10 +6,10 @@
 #include <cmath>
 #include <cstdio>
 
-#include "stats/statistics.h"
 #include "experiments/diagnosis/quasi_multinomial.h"
 #include "experiments/diagnosis/stage_data.h"
 #include "experiments/diagnosis/stand_in_model.h"
+#include "stats/statistics.h"
 
 namespace spudsim {
 namespace {
@@ -43,16 +43,16 @@ TEST(DiagnosisStageDataTest, SpanTablesCapTheCounts) {
   ASSERT_EQ(first.cols, 4);
   EXPECT_EQ(first(0, 1), 1);
   EXPECT_EQ(first(0, 2), 2);
-  EXPECT_EQ(first(0, 3), 2);   // 3 and 5 are both "3+"
+  EXPECT_EQ(first(0, 3), 2);  // 3 and 5 are both "3+"
   const CountTable bridge = span_table(r, 0, 1);
   EXPECT_EQ(bridge(3, 1), 1);  // 3 -> 1
   EXPECT_EQ(bridge(3, 3), 1);  // 5 -> 4 is 3+ -> 3+
   EXPECT_EQ(bridge(2, 1), 1);
   const CountTable carry = span_table(r, 1, 2);
-  EXPECT_EQ(carry.total(), 4);   // the -1 passage is skipped
+  EXPECT_EQ(carry.total(), 4);  // the -1 passage is skipped
   const CountTable outlet = span_table(r, 2, 3);
   ASSERT_EQ(outlet.cols, 3);
-  EXPECT_EQ(outlet(3, 2), 1);   // 3+ -> 2+ (multiple)
+  EXPECT_EQ(outlet(3, 2), 1);  // 3+ -> 2+ (multiple)
   EXPECT_EQ(outlet(1, 0), 1);
   EXPECT_TRUE(span_cell_possible(1, 2, 2, 1));
   EXPECT_FALSE(span_cell_possible(1, 2, 1, 2));
@@ -64,7 +64,8 @@ TEST(DiagnosisStageDataTest, ChecksNameThePassageAndStage) {
   EXPECT_EQ(check_run(run_of({{2, 1, 1, 1}})), "");
   EXPECT_THAT(check_run(run_of({{1, 1, 1, 1}, {1, 2, 1, 1}})),
               HasSubstr("passage 1: II bridging holds 2 seeds, more than the 1 after I collecting"));
-  EXPECT_THAT(check_run(run_of({{2, -1, 2, 3}})), HasSubstr("IV throwing holds 3 seeds, more than the 2 after III carrying"));
+  EXPECT_THAT(check_run(run_of({{2, -1, 2, 3}})),
+              HasSubstr("IV throwing holds 3 seeds, more than the 2 after III carrying"));
   EXPECT_THAT(check_run(run_of({{-2, 1, 1, 1}})), HasSubstr("negative"));
   const std::vector<RunCounts> runs = {run_of({{2, -1, 1, 1}}), run_of({{2, 1, 1, 1}})};
   EXPECT_EQ(observed_stages(runs), (std::vector<int>{0, 2, 3}));
@@ -99,7 +100,7 @@ TEST(DiagnosisStageDataTest, StandInIsDeterministicConsistentAndOverdispersed) {
 TEST(DiagnosisStageDataTest, ChiSquareFunctions) {
   EXPECT_NEAR(chi_square_survival(3.841458820694124, 1.0), 0.05, 1e-12);
   EXPECT_NEAR(chi_square_survival(5.991464547107979, 2.0), 0.05, 1e-12);
-  EXPECT_NEAR(chi_square_survival(30.0, 7.0), 9.4959725081e-5, 1e-14);   // Simpson's rule on the density
+  EXPECT_NEAR(chi_square_survival(30.0, 7.0), 9.4959725081e-5, 1e-14);  // Simpson's rule on the density
   EXPECT_NEAR(noncentral_chi_square_survival(3.841458820694124, 1.0, 0.0), 0.05, 1e-12);
   // (z_0.975 + z_0.8)^2 = 7.8489: a 1-df chi^2 test at 0.05 has power 0.8 at this noncentrality.
   EXPECT_NEAR(noncentrality_for_power(3.841458820694124, 1.0, 0.8), 7.848879, 1e-4);
@@ -107,8 +108,9 @@ TEST(DiagnosisStageDataTest, ChiSquareFunctions) {
   EXPECT_NEAR(noncentrality_for_power(5.991464547107979, 2.0, 0.8), 9.635, 0.01);
   // Noncentral F: lambda = 0 is the central F; as df2 grows it tends to the chi^2 (d1 F -> chi^2_d1).
   EXPECT_NEAR(noncentral_f_survival(f_critical(0.05, 2, 16), 2, 16, 0.0), 0.05, 1e-12);
-  EXPECT_NEAR(noncentral_f_survival(5.991464547107979 / 2, 2, 1e6, 9.635), noncentral_chi_square_survival(5.991464547107979, 2, 9.635), 1e-4);
-  EXPECT_GT(noncentrality_for_power(f_critical(0.05, 2, 16), 2, 0.8, 16), 9.635 * 1.1);   // estimating phi costs power
+  EXPECT_NEAR(noncentral_f_survival(5.991464547107979 / 2, 2, 1e6, 9.635),
+              noncentral_chi_square_survival(5.991464547107979, 2, 9.635), 1e-4);
+  EXPECT_GT(noncentrality_for_power(f_critical(0.05, 2, 16), 2, 0.8, 16), 9.635 * 1.1);  // estimating phi costs power
 }
 
 CountTable one_row(std::vector<double> counts) {

@@ -18,10 +18,10 @@ double band99_upper(double p, int n) { return p + 2.576 * std::sqrt(p * (1.0 - p
 
 TEST(DiagnosisStageLocalisationTest, HolmAdjustment) {
   const std::vector<double> a = holm_adjust({0.01, 0.04, 0.03, 0.005});
-  EXPECT_DOUBLE_EQ(a[3], 0.02);   // 4 x 0.005
-  EXPECT_DOUBLE_EQ(a[0], 0.03);   // 3 x 0.01
-  EXPECT_DOUBLE_EQ(a[2], 0.06);   // 2 x 0.03
-  EXPECT_DOUBLE_EQ(a[1], 0.06);   // max(1 x 0.04, 0.06): monotone
+  EXPECT_DOUBLE_EQ(a[3], 0.02);  // 4 x 0.005
+  EXPECT_DOUBLE_EQ(a[0], 0.03);  // 3 x 0.01
+  EXPECT_DOUBLE_EQ(a[2], 0.06);  // 2 x 0.03
+  EXPECT_DOUBLE_EQ(a[1], 0.06);  // max(1 x 0.04, 0.06): monotone
 }
 
 TEST(DiagnosisStageLocalisationTest, StageCountsLocateTheEffectsStage) {
@@ -34,7 +34,7 @@ TEST(DiagnosisStageLocalisationTest, StageCountsLocateTheEffectsStage) {
     const LocalisationResult r = localise_gap(bench, sim);
     ASSERT_TRUE(r.stage_counts);
     ASSERT_EQ(r.spans.size(), 4u);
-    found += r.spans[2].significant;   // III carrying
+    found += r.spans[2].significant;  // III carrying
     other += r.spans[0].significant || r.spans[1].significant || r.spans[3].significant;
     // The base model against itself: Holm keeps the family-wise error rate at alpha.
     const auto null_bench = simulate_stand_in_runs(p, {}, 4, 250, 500000 + rep);
@@ -60,7 +60,8 @@ TEST(DiagnosisStageLocalisationTest, OutletCountsRuleOutStagesThatCannotMakeMult
   std::string reason;
   for (int rep = 0; rep < reps; ++rep) {
     const auto sim = simulate_stand_in_runs(p, {}, 8, 250, 600000 + rep);
-    const auto bench = outlet_only(simulate_stand_in_runs(p, {{StandInEffect::soil_adhesion, 0.3}}, 4, 250, 700000 + rep));
+    const auto bench =
+        outlet_only(simulate_stand_in_runs(p, {{StandInEffect::soil_adhesion, 0.3}}, 4, 250, 700000 + rep));
     const LocalisationResult r = localise_gap(bench, sim);
     ASSERT_FALSE(r.stage_counts);
     ASSERT_EQ(r.stages.size(), 4u);
@@ -74,8 +75,10 @@ TEST(DiagnosisStageLocalisationTest, OutletCountsRuleOutStagesThatCannotMakeMult
   EXPECT_GE(first_out, 30) << "I ruled out in " << first_out << " of " << reps;
   EXPECT_THAT(reason, HasSubstr("multiple"));
   EXPECT_THAT(reason, HasSubstr("hold 2 or more seeds after II bridging"));
-  std::printf("[ measured ] outlet only, soil adhesion: II kept %d/%d, III+IV ruled out %d/%d, I ruled out %d/%d; e.g. III: %s\n",
-              true_kept, reps, others_out, reps, first_out, reps, reason.c_str());
+  std::printf(
+      "[ measured ] outlet only, soil adhesion: II kept %d/%d, III+IV ruled out %d/%d, I ruled out %d/%d; e.g. III: "
+      "%s\n",
+      true_kept, reps, others_out, reps, first_out, reps, reason.c_str());
 }
 
 TEST(DiagnosisStageLocalisationTest, OutletCountsKeepTheTrueStageOfALoss) {
@@ -86,7 +89,8 @@ TEST(DiagnosisStageLocalisationTest, OutletCountsKeepTheTrueStageOfALoss) {
   int kept = 0, several = 0;
   for (int rep = 0; rep < reps; ++rep) {
     const auto sim = simulate_stand_in_runs(p, {}, 8, 250, 800000 + rep);
-    const auto bench = outlet_only(simulate_stand_in_runs(p, {{StandInEffect::chain_vibration, 0.03}}, 4, 250, 900000 + rep));
+    const auto bench =
+        outlet_only(simulate_stand_in_runs(p, {{StandInEffect::chain_vibration, 0.03}}, 4, 250, 900000 + rep));
     const LocalisationResult r = localise_gap(bench, sim);
     kept += r.stages[2].can_explain;
     several += r.located.size() >= 2;

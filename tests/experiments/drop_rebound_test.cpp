@@ -7,8 +7,8 @@
 #include <cmath>
 
 #include "experiments/calibration/drop_rebound.h"
-#include "run/runner.h"
 #include "io/scene.h"
+#include "run/runner.h"
 #include "test_support.h"
 
 namespace spudsim {
@@ -19,10 +19,13 @@ using ::testing::HasSubstr;
 std::string drop_scene(double restitution, const std::string& spheres) {
   return "materials: {builtin: paper_table4}\n"
          "interactions:\n"
-         "  - {pair: [potato, steel], restitution: " + std::to_string(restitution) +
+         "  - {pair: [potato, steel], restitution: " +
+         std::to_string(restitution) +
          ", static_friction: 0.445, rolling_friction: 0.0}\n"
          "templates:\n"
-         "  body: {material: potato, spheres: " + spheres + "}\n"
+         "  body: {material: potato, spheres: " +
+         spheres +
+         "}\n"
          "parts:\n"
          "  - {name: plate, material: steel, mesh: {rectangle: {size: [1.0, 1.0]}}}\n"
          "particles:\n"

@@ -7,8 +7,8 @@
 #include <cmath>
 
 #include "experiments/calibration/incline_onset.h"
-#include "run/runner.h"
 #include "io/scene.h"
+#include "run/runner.h"
 #include "test_support.h"
 
 namespace spudsim {
@@ -21,15 +21,19 @@ std::string incline_scene(const std::string& template_text, double rolling_frict
   return "materials: {builtin: paper_table4}\n"
          "interactions:\n"
          "  - {pair: [potato, steel], restitution: 0.3, static_friction: 0.5, rolling_friction: " +
-         std::to_string(rolling_friction) + "}\n"
+         std::to_string(rolling_friction) +
+         "}\n"
          "templates:\n"
-         "  body: {material: potato, spheres: " + template_text + "}\n"
+         "  body: {material: potato, spheres: " +
+         template_text +
+         "}\n"
          "parts:\n"
          "  - {name: plate, material: steel, mesh: {rectangle: {size: [0.6, 0.4]}},\n"
          "     motion: {type: rotating, pivot: [0, 0, 0], axis: [0, 1, 0], rate: 0.0349066}}\n"
          "particles:\n"
          "  - {template: body, position: [0, 0, 0.021]}\n"
-         "simulation: {dt: 1.0e-4, duration: " + std::to_string(duration) + ", output_interval: 0.02}\n";
+         "simulation: {dt: 1.0e-4, duration: " +
+         std::to_string(duration) + ", output_interval: 0.02}\n";
 }
 
 std::string run_scene_text(const std::string& text) {
@@ -42,7 +46,7 @@ std::string run_scene_text(const std::string& text) {
 }
 
 TEST(InclineOnset, ABallRollsWhereTanThetaIsItsRollingFriction) {
-  const double mu_r = 0.2;   // atan(0.2) = 11.31 degrees, reached at 5.65 s
+  const double mu_r = 0.2;  // atan(0.2) = 11.31 degrees, reached at 5.65 s
   // Past the onset the ball accelerates at 5/7 g (sin theta - mu_r cos theta), about 0.25 t m/s^2 at this
   // tilt rate, and passes 0.01 m/s 0.28 s (0.57 degrees) later; one frame (0.02 s) adds 0.04 degrees.
   const InclineOnset onset =

@@ -39,7 +39,7 @@ TEST(JobBundle, AFoldersFilesAndTheResultComeBackUnchanged) {
   const fs::path job = dir / "rank1" / "job3";
   fs::create_directories(job / "frames");
   std::string binary(70000, '\0');
-  for (std::size_t i = 0; i < binary.size(); ++i) binary[i] = char(i * 7919 % 256);   // every byte value
+  for (std::size_t i = 0; i < binary.size(); ++i) binary[i] = char(i * 7919 % 256);  // every byte value
   write_file(job, "results.h5", binary);
   write_file(job, "log.txt", "run: 100 steps\n");
   write_file(job / "frames", "a.png", "");
@@ -67,7 +67,7 @@ TEST(JobBundle, AFoldersFilesAndTheResultComeBackUnchanged) {
 }
 
 TEST(JobBundle, AJobThatNeverStartedHasNoFiles) {
-  JobResult result;   // kNotRun
+  JobResult result;  // kNotRun
   const JobBundle b = unpack_job(pack_job(0, result, (temp_dir() / "never_made").string()));
   EXPECT_EQ(b.result.status, JobStatus::kNotRun);
   EXPECT_THAT(b.files, IsEmpty());
@@ -83,7 +83,7 @@ TEST(JobBundle, CorruptOrUnsafeBundlesAreRefusedWithTheReason) {
   EXPECT_THAT(message_of(good.substr(0, good.size() - 1)), HasSubstr("truncated at its file content"));
   EXPECT_THAT(message_of(good + "x"), HasSubstr("trailing bytes"));
   std::string bad_status = good;
-  bad_status[12] = 9;   // after the magic (4) and the index (8): the status
+  bad_status[12] = 9;  // after the magic (4) and the index (8): the status
   EXPECT_THAT(message_of(bad_status), HasSubstr("unknown job status 9"));
 
   // A bundle whose file name climbs out of the folder: the same layout, the name replaced.

@@ -6,8 +6,8 @@
 #include <cmath>
 #include <random>
 
-#include "stats/statistics.h"
 #include "experiments/calibration/line_fit.h"
+#include "stats/statistics.h"
 
 namespace spudsim {
 namespace {
@@ -48,7 +48,7 @@ TEST(LineFit, HandWorkedExample) {
   EXPECT_NEAR(f.slope_t, 0.6 / (std::sqrt(0.8) / std::sqrt(10.0)), 1e-12);
   EXPECT_NEAR(f.slope_p, 2.0 * student_t_cdf(-f.slope_t, 3.0), 1e-15);
   const Interval b = slope_interval(f, 0.95);
-  const double t = student_t_quantile(0.975, 3.0);   // 3.182446
+  const double t = student_t_quantile(0.975, 3.0);  // 3.182446
   EXPECT_NEAR(t, 3.182446305284263, 1e-9);
   EXPECT_NEAR(b.lower, 0.6 - t * f.se_slope, 1e-14);
   EXPECT_NEAR(b.upper, 0.6 + t * f.se_slope, 1e-14);
@@ -81,7 +81,7 @@ TEST(LineFit, IntervalsCoverTheTruthAtTheirLevel) {
     double measured = 0.0;
     for (int r = 0; r < 4; ++r) measured += (eq19(true_rf) + noise(rng)) / 4.0;
     const InversePrediction p = invert_line(f, measured, 4);
-    ASSERT_TRUE(p.bounded);   // the slope is many standard errors from 0 here
+    ASSERT_TRUE(p.bounded);  // the slope is many standard errors from 0 here
     inverse_hits += p.interval.lower <= true_rf && true_rf <= p.interval.upper;
     ++trials;
   }

@@ -16,8 +16,8 @@ using ::testing::HasSubstr;
 // tops lie on its surface (jittered down by up to `rough`), on rings every 4 mm with a sphere every
 // 4 mm of arc (angle 0 included, so each axis direction has a sphere at the rim), plus `inside` spheres
 // at random below the surface, which neither method may see.
-std::vector<HeapSphere> cone(double deg, double R, double r, double rough, int inside, double ax = 0.0,
-                             double ay = 0.0, double fz = 0.0) {
+std::vector<HeapSphere> cone(double deg, double R, double r, double rough, int inside, double ax = 0.0, double ay = 0.0,
+                             double fz = 0.0) {
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   const double slope = std::tan(deg * M_PI / 180.0);
@@ -29,7 +29,7 @@ std::vector<HeapSphere> cone(double deg, double R, double r, double rough, int i
     const int n = std::max(1, int(std::floor(2.0 * M_PI * s / 0.004)));
     for (int k = 0; k < n; ++k) add(s, 2.0 * M_PI * k / n, (R - s) * slope - rough * u(rng));
   }
-  add(R - r, 0.0, r * slope);   // rim spheres exactly on each axis
+  add(R - r, 0.0, r * slope);  // rim spheres exactly on each axis
   add(R - r, M_PI / 2, r * slope);
   add(R - r, M_PI, r * slope);
   add(R - r, 3 * M_PI / 2, r * slope);
@@ -46,7 +46,8 @@ TEST(ReposeAngle, AnExactConeReadsItsAngleBothWays) {
     const ReposeMeasurement m = measure_repose(heap, {});
     for (const ProfileAngle& p : m.profiles) {
       EXPECT_NEAR(p.paper_deg, deg, 0.5) << p.direction;
-      EXPECT_NEAR(p.envelope_deg, deg, 0.5) << p.direction << " bins " << p.envelope_bins << " half base " << p.half_base;
+      EXPECT_NEAR(p.envelope_deg, deg, 0.5)
+          << p.direction << " bins " << p.envelope_bins << " half base " << p.half_base;
       EXPECT_GE(p.envelope_bins, 3);
     }
     EXPECT_NEAR(m.paper_mean_deg, deg, 0.5);
@@ -85,7 +86,7 @@ TEST(ReposeAngle, ThePapersBaseAndHeight) {
 
 TEST(ReposeAngle, SpheresAboveTheCeilingAreNotHeap) {
   auto heap = cone(25.0, 0.2, 0.005, 0.0, 100);
-  heap.push_back({Vec3(0.01, 0.0, 0.6), 0.03});   // a potato wedged in the lifted drum
+  heap.push_back({Vec3(0.01, 0.0, 0.6), 0.03});  // a potato wedged in the lifted drum
   ReposeSettings s;
   EXPECT_GT(measure_repose(heap, s).paper_mean_deg, 50.0);
   s.ceiling_z = 0.3;

@@ -62,7 +62,7 @@ TEST(ReposeCalibration, RunsMeasuresFitsAndReports) {
   std::string line;
   int rows = 0;
   while (std::getline(csv, line)) ++rows;
-  EXPECT_EQ(rows, 5);   // header + 4 runs
+  EXPECT_EQ(rows, 5);  // header + 4 runs
   std::ostringstream md;
   md << std::ifstream(paths[1]).rdbuf();
   EXPECT_THAT(md.str(), HasSubstr("### Paper method"));

@@ -113,7 +113,7 @@ TEST(SweepAnovaTest, PooledAndReplicateTablesMatchHandComputation) {
   EXPECT_EQ(v.pooled.levels[1].n, 4u);
   EXPECT_EQ(v.pooled.levels[1].runs, 2u);
   EXPECT_DOUBLE_EQ(v.pooled.levels[1].mean, 5.5);
-  EXPECT_NEAR(v.pooled.levels[1].sd, std::sqrt(5.0 / 3.0), 1e-14);   // SS 5 over n - 1 = 3
+  EXPECT_NEAR(v.pooled.levels[1].sd, std::sqrt(5.0 / 3.0), 1e-14);  // SS 5 over n - 1 = 3
   EXPECT_TRUE(std::isnan(v.lag1_autocorrelation));                  // two samples per run: undefined
 
   // Run means as observations: 0.01 {2, 3}, 0.06 {5, 6}, 0.12 {8, 9}; grand mean 5.5, N = 6.
@@ -162,7 +162,7 @@ TEST(SweepAnovaTest, StartTimeFilter) {
   EXPECT_EQ(one.runs[0].samples, 1u);
   EXPECT_EQ(one.velocity.pooled.levels[0].n, 2u);
   EXPECT_DOUBLE_EQ(one.velocity.pooled.levels[0].mean, 3.5);
-  EXPECT_DOUBLE_EQ(one.velocity.replicate.levels[0].mean, 3.5);   // each run's mean is its one sample
+  EXPECT_DOUBLE_EQ(one.velocity.replicate.levels[0].mean, 3.5);  // each run's mean is its one sample
   // From 2.5 s nothing is left: every run is left out, every level skipped, no ANOVA.
   SweepAnovaOptions after_end;
   after_end.start_time = 2.5;
@@ -200,9 +200,9 @@ TEST(SweepAnovaTest, OneReplicateSaysTheReplicateAnovaIsNotPossible) {
 TEST(SweepAnovaTest, FailedLevelIsSkippedAndTheReportFilesHoldTheNumbers) {
   const fs::path root = temp_dir();
   std::vector<SweepRecord> records = three_by_two(root);
-  records[4].result.status = JobStatus::kFailed;   // both runs of 0.12
+  records[4].result.status = JobStatus::kFailed;  // both runs of 0.12
   records[5].result.status = JobStatus::kFailed;
-  records[1].out_dir = (root / "missing").string();   // finished, but its results file is gone
+  records[1].out_dir = (root / "missing").string();  // finished, but its results file is gone
   SweepSpec spec;
   spec.parameter = records[0].parameter;
   spec.out_dir = root.string();
@@ -248,7 +248,7 @@ TEST(SweepAnovaTest, ResultsWithoutDeviceLeaveNothingToAnalyse) {
   const SweepAnovaReport report = analyse_sweep_activity(records);
   EXPECT_TRUE(report.nothing_to_analyse);
   EXPECT_TRUE(report.runs.empty());
-  const AnovaReportPaths paths = write_sweep_anova(spec, records);   // not an error
+  const AnovaReportPaths paths = write_sweep_anova(spec, records);  // not an error
   std::ifstream md(paths.markdown);
   std::stringstream text;
   text << md.rdbuf();

@@ -78,9 +78,9 @@ TEST(SweepPlan, ARestartGoesToEveryChild) {
   spec.restart = "filled.bin";
   const SweepJob job = plan_sweep(spec)[3];
   EXPECT_THAT(job_command("/bin/spudsim", "scene.yaml", job),
-              ElementsAre("/bin/spudsim", "run", "scene.yaml", "--quiet", "--out", job.out_dir, "--restart", "filled.bin",
-                          "--set", "interactions[0].rolling_friction=0.06", "--set", "simulation.seed=8", "--set",
-                          "simulation.duration=0.02"));
+              ElementsAre("/bin/spudsim", "run", "scene.yaml", "--quiet", "--out", job.out_dir, "--restart",
+                          "filled.bin", "--set", "interactions[0].rolling_friction=0.06", "--set", "simulation.seed=8",
+                          "--set", "simulation.duration=0.02"));
 }
 
 std::string plan_error(const SweepSpec& spec) {
@@ -143,7 +143,7 @@ TEST(SweepValidation, EveryValueIsLoadedIntoTheSceneAndAnErrorNamesTheKey) {
   no_pair.parameter = "interactions[3].rolling_friction";
   EXPECT_THAT(validation_error(no_pair), HasSubstr("interactions[3]"));
 
-  SweepSpec negative = spec;   // the last value is out of range: found before any job runs
+  SweepSpec negative = spec;  // the last value is out of range: found before any job runs
   negative.values = {"0.01", "-0.5"};
   const std::string message = validation_error(negative);
   EXPECT_THAT(message, HasSubstr("interactions[0].rolling_friction"));
@@ -268,7 +268,7 @@ TEST(SweepExecute, AStopIsForwardedToTheRunningChildrenAndNoNewJobStarts) {
   options.stop = &stop;
   std::size_t started = 0;
   options.on_start = [&](const SweepJob&) {
-    if (++started == 2) stop = SIGINT;   // as if Ctrl-C came while the first two run
+    if (++started == 2) stop = SIGINT;  // as if Ctrl-C came while the first two run
   };
   const auto t0 = std::chrono::steady_clock::now();
   const std::vector<JobResult> results = execute_jobs(spec.scene, plan, 2, options);
@@ -310,8 +310,8 @@ TEST(SweepExecute, JobsComeFromTheSourceInItsOrderAndTheLoopIsPolled) {
   options.on_start = [&](const SweepJob& job) { started.push_back(job.index); };
   const std::vector<JobResult> results = execute_jobs(spec.scene, plan, 1, options);
   EXPECT_THAT(started, ElementsAre(4u, 1u, 5u));
-  EXPECT_EQ(asked, 4u);   // asked once more, told no more, not asked again
-  EXPECT_GE(polls, 3u);   // three children of 0.1 s at 20 ms a pass
+  EXPECT_EQ(asked, 4u);  // asked once more, told no more, not asked again
+  EXPECT_GE(polls, 3u);  // three children of 0.1 s at 20 ms a pass
   for (std::size_t i = 0; i < plan.size(); ++i)
     EXPECT_EQ(results[i].status, i == 1 || i == 4 || i == 5 ? JobStatus::kOk : JobStatus::kNotRun) << i;
 
@@ -370,13 +370,14 @@ TEST(SweepEndToEnd, TwoValuesTimesTwoSeedsRunInParallelThroughTheExecutable) {
 // A checkpoint of the tiny scene at its end (0.01 s), written by a real run.
 std::string tiny_checkpoint(const fs::path& dir, const std::string& scene) {
   const std::string out = (dir / "fill").string();
-  const std::string command = std::string(SPUDSIM_EXECUTABLE) + " run '" + scene + "' --quiet --out '" + out + "' > /dev/null 2>&1";
+  const std::string command =
+      std::string(SPUDSIM_EXECUTABLE) + " run '" + scene + "' --quiet --out '" + out + "' > /dev/null 2>&1";
   EXPECT_EQ(std::system(command.c_str()), 0);
   return out + "/checkpoint.bin";
 }
 
-std::string restart_error(const std::string& checkpoint, const std::string& scene, const std::vector<std::string>& overrides,
-                          int replicates) {
+std::string restart_error(const std::string& checkpoint, const std::string& scene,
+                          const std::vector<std::string>& overrides, int replicates) {
   try {
     check_restart(checkpoint, load_scene(scene, overrides), "v=1", replicates);
   } catch (const std::exception& e) {
@@ -402,7 +403,7 @@ TEST(SweepRestart, ACheckpointThatCannotServeTheRunsIsRefusedSayingWhy) {
               HasSubstr("simulation.duration 0.010000 s does not go past the checkpoint's time 0.010000 s"));
   EXPECT_THAT(restart_error(checkpoint, scene, {"simulation.duration=0.02"}, 2),
               HasSubstr("add --set simulation.restart_jitter=0.01"));
-  EXPECT_EQ(restart_error(checkpoint, scene, {"simulation.duration=0.02"}, 1), "(no error)");   // one run needs no kick
+  EXPECT_EQ(restart_error(checkpoint, scene, {"simulation.duration=0.02"}, 1), "(no error)");  // one run needs no kick
   EXPECT_THAT(restart_error((dir / "none.bin").string(), scene, longer, 2), HasSubstr((dir / "none.bin").string()));
 }
 
@@ -424,7 +425,8 @@ TEST(SweepRestart, ReplicatesContinueFromTheCheckpointEachWithItsOwnKick) {
     EXPECT_THAT(file_text(r.log_path), HasSubstr("restart"));
   }
   // Different kicks: the two runs end in different states.
-  EXPECT_NE(file_text(outcome.records[0].out_dir + "/checkpoint.bin"), file_text(outcome.records[1].out_dir + "/checkpoint.bin"));
+  EXPECT_NE(file_text(outcome.records[0].out_dir + "/checkpoint.bin"),
+            file_text(outcome.records[1].out_dir + "/checkpoint.bin"));
 }
 
 }  // namespace

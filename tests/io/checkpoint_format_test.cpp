@@ -86,7 +86,7 @@ TEST(CheckpointFormat, ReadsVersionOneFiles) {
   Checkpoint c = sample(temp_dir());
   std::string bytes = encode_checkpoint(c);
   const std::size_t header = 8 + 4 + 8 + 8;
-  std::string v1 = bytes.substr(0, bytes.size() - 8 - 8);   // drop checksum and the counter count (0)
+  std::string v1 = bytes.substr(0, bytes.size() - 8 - 8);  // drop checksum and the counter count (0)
   v1[8] = 1;
   const std::uint64_t payload = v1.size() - header;
   for (int i = 0; i < 8; ++i) v1[20 + i] = char((payload >> (8 * i)) & 0xff);
@@ -102,7 +102,7 @@ TEST(CheckpointFormat, ReadsVersionOneFiles) {
 TEST(CheckpointFormat, LittleEndianHeader) {
   const std::string bytes = encode_checkpoint(sample(temp_dir()));
   EXPECT_EQ(bytes.substr(0, 8), "SPUDCKPT");
-  EXPECT_EQ(bytes[8], 2);   // version 2, least significant byte first
+  EXPECT_EQ(bytes[8], 2);  // version 2, least significant byte first
   EXPECT_EQ(bytes[9], 0);
 }
 

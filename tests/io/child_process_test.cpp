@@ -38,7 +38,7 @@ TEST(ChildProcess, AProgramIsFoundAndRunAndItsExitStatusReturned) {
   EXPECT_GT(t.pid(), 0);
   EXPECT_EQ(t.finish(), 0);
   EXPECT_EQ(t.term_signal(), 0);
-  EXPECT_EQ(t.finish(), 0);   // again: the same, without a second wait
+  EXPECT_EQ(t.finish(), 0);  // again: the same, without a second wait
 
   ChildProcess on_path({"sh", "-c", "exit 3"});
   EXPECT_EQ(on_path.finish(), 3);
@@ -79,12 +79,12 @@ TEST(ChildProcess, StdinIsAPipeThatWriteFeedsAndFinishCloses) {
   options.pipe_stdin = true;
   options.stdout_path = (dir / "count.txt").string();
   ChildProcess wc({"wc", "-c"}, options);
-  const std::string text(100000, 'x');   // more than a pipe holds: write() waits for the reader
+  const std::string text(100000, 'x');  // more than a pipe holds: write() waits for the reader
   EXPECT_TRUE(wc.write(text.data(), text.size()));
   EXPECT_TRUE(wc.write("hello", 5));
   EXPECT_EQ(wc.finish(), 0);
   EXPECT_EQ(std::stoul(file_text(dir / "count.txt")), 100005u);
-  EXPECT_FALSE(wc.write("late", 4));   // stdin is closed
+  EXPECT_FALSE(wc.write("late", 4));  // stdin is closed
 
   options.stdout_path = (dir / "cat.txt").string();
   ChildProcess cat({"cat"}, options);
@@ -102,9 +102,9 @@ TEST(ChildProcess, WritingToAChildThatHasExitedFailsInsteadOfRaisingSigpipe) {
   ChildOptions options;
   options.pipe_stdin = true;
   ChildProcess child({"true"}, options);
-  ASSERT_EQ(poll_until_ended(child), 0);   // the read end is gone with it
+  ASSERT_EQ(poll_until_ended(child), 0);  // the read end is gone with it
   const std::string text(1 << 16, 'x');
-  EXPECT_FALSE(child.write(text.data(), text.size()));   // EPIPE; this process is still here
+  EXPECT_FALSE(child.write(text.data(), text.size()));  // EPIPE; this process is still here
   EXPECT_EQ(child.finish(), 0);
 }
 
@@ -115,7 +115,7 @@ TEST(ChildProcess, StderrTailQuotesTheLastLinesOfTheChildsMessages) {
 
   ChildProcess many({"sh", "-c", "for i in 1 2 3 4 5; do echo line$i >&2; echo; done; echo out"});
   EXPECT_EQ(many.finish(), 0);
-  EXPECT_EQ(many.stderr_tail(2), "line4\nline5");   // blank lines skipped, stdout not there
+  EXPECT_EQ(many.stderr_tail(2), "line4\nline5");  // blank lines skipped, stdout not there
 }
 
 TEST(ChildProcess, OutputGoesToAFileWithStderrJoinedAndTheFileIsTruncated) {
@@ -151,13 +151,13 @@ TEST(ChildProcess, PollDoesNotWaitAndSignalReachesTheChildsOwnGroup) {
   options.own_process_group = true;
   options.default_signals = true;
   ChildProcess child({"sleep", "30"}, options);
-  EXPECT_EQ(getpgid(child.pid()), child.pid());   // the leader of a group of its own
+  EXPECT_EQ(getpgid(child.pid()), child.pid());  // the leader of a group of its own
   EXPECT_EQ(child.poll(), std::nullopt);
   child.signal(SIGTERM);
   EXPECT_EQ(poll_until_ended(child), 128 + SIGTERM);
   EXPECT_EQ(child.term_signal(), SIGTERM);
-  EXPECT_EQ(child.poll(), 128 + SIGTERM);   // again: the same, without a second wait
-  child.signal(SIGTERM);                    // waited for: nothing is sent
+  EXPECT_EQ(child.poll(), 128 + SIGTERM);  // again: the same, without a second wait
+  child.signal(SIGTERM);                   // waited for: nothing is sent
 
   // The whole group: a grandchild started by the shell gets the signal too.
   const std::filesystem::path dir = temp_dir();
@@ -197,7 +197,8 @@ TEST(ChildProcess, DefaultSignalsClearTheInheritedMaskAndIgnoredSignals) {
   sigemptyset(&usr1);
   sigaddset(&usr1, SIGUSR1);
   pthread_sigmask(SIG_BLOCK, &usr1, &old);
-  struct sigaction ignore {}, old_pipe {};
+  struct sigaction ignore {
+  }, old_pipe{};
   ignore.sa_handler = SIG_IGN;
   sigaction(SIGPIPE, &ignore, &old_pipe);
   ChildOptions options;
@@ -230,7 +231,7 @@ TEST(ChildProcess, AChildStillRunningIsStoppedWhenItsObjectGoes) {
     pid = child.pid();
   }
   EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(5));
-  EXPECT_NE(kill(pid, 0), 0);   // waited for: no such process (nor a zombie)
+  EXPECT_NE(kill(pid, 0), 0);  // waited for: no such process (nor a zombie)
 }
 
 }  // namespace

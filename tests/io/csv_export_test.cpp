@@ -16,8 +16,8 @@
 #include "io/hdf5_handle.h"
 #include "io/impact_results.h"
 #include "run/impact_recorder.h"
-#include "verify/test_worlds.h"
 #include "test_support.h"
+#include "verify/test_worlds.h"
 
 namespace spudsim {
 namespace {
@@ -82,7 +82,7 @@ std::string write_results(const fs::path& dir, bool device, int load_samples = 1
   }
   {
     const H5Id g = create_group(d.get(), "loads");
-    const hsize_t s = hsize_t(load_samples), parts = load_samples > 0 ? 2 : 0;   // as write_device_group
+    const hsize_t s = hsize_t(load_samples), parts = load_samples > 0 ? 2 : 0;  // as write_device_group
     doubles(g.get(), "time", std::vector<double>(s, 0.2), {s});
     doubles(g.get(), "force", load_samples > 0 ? std::vector<double>{1, 2, 3, 4, 5, 6} : std::vector<double>{},
             {s, parts, 3});
@@ -98,7 +98,7 @@ TEST(CsvExportTest, EverySeriesExactly) {
   const fs::path dir = temp_dir();
   const std::string results = write_results(dir, true);
   const std::string before = file_text(results);
-  const fs::path out = dir / "csv" / "nested";   // created
+  const fs::path out = dir / "csv" / "nested";  // created
   const std::vector<std::string> paths = export_device_csv(results, out.string());
   ASSERT_EQ(paths.size(), 5u);
   EXPECT_EQ(paths[0], (out / "activity.csv").string());
@@ -124,7 +124,7 @@ TEST(CsvExportTest, EverySeriesExactly) {
             "\"box, left_fx_N\",\"box, left_fy_N\",\"box, left_fz_N\","
             "\"box, left_tx_N_m\",\"box, left_ty_N_m\",\"box, left_tz_N_m\"\n"
             "0.2,1.5,0.25,1,2,3,0.5,0,0,4,5,6,0,0,-0.5\n");
-  EXPECT_EQ(file_text(results), before);   // opened read-only, never changed
+  EXPECT_EQ(file_text(results), before);  // opened read-only, never changed
 }
 
 // /impacts as the real writer makes it (io/impact_results.h), from a head-on pair of spheres.
@@ -150,7 +150,7 @@ TEST(CsvExportTest, ImpactsWhenTheResultsHaveThem) {
             "id,impacts,part_impacts,max_energy_J,total_energy_J,part_energy_J,max_speed_m_s");
   EXPECT_THAT(text, ::testing::HasSubstr("\n0,1,0,"));
   EXPECT_THAT(text, ::testing::HasSubstr("\n1,1,0,"));
-  EXPECT_THAT(text, ::testing::HasSubstr(",0,2\n"));   // no part energy, approach 2 m/s
+  EXPECT_THAT(text, ::testing::HasSubstr(",0,2\n"));  // no part energy, approach 2 m/s
   EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 3);
 }
 

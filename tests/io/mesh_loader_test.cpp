@@ -58,7 +58,7 @@ void expect_vec(const Vec3& a, const Vec3& b) { EXPECT_NEAR((a - b).norm(), 0.0,
 TEST(MeshLoader, AsciiStlInMillimetres) {
   const LoadedMesh m = load_mesh(write_file(temp_dir(), "tetra.stl", kTetraStl), 1e-3);
   EXPECT_EQ(m.mesh.triangles.size(), 4u);
-  EXPECT_EQ(m.mesh.vertices.size(), 4u);   // corners joined by position, despite per-face normals
+  EXPECT_EQ(m.mesh.vertices.size(), 4u);  // corners joined by position, despite per-face normals
   expect_vec(m.bounds.lo, Vec3(0, 0, 0));
   expect_vec(m.bounds.hi, Vec3(0.010, 0.020, 0.030));
 }
@@ -113,19 +113,21 @@ const std::string kSceneTail = "simulation: {dt: 1.0e-5, duration: 0.01, output_
 TEST(MeshLoader, SceneAppliesUnitAndScaleAndReportsTheBox) {
   const auto dir = temp_dir();
   write_file(dir, "tetra.stl", kTetraStl);
-  const std::string scene = write_file(dir, "scene.yaml", kSceneHead + "    mesh: {file: tetra.stl, unit: cm, scale: 2}\n" + kSceneTail);
+  const std::string scene =
+      write_file(dir, "scene.yaml", kSceneHead + "    mesh: {file: tetra.stl, unit: cm, scale: 2}\n" + kSceneTail);
   const Scene s = load_scene(scene);
   ASSERT_EQ(s.meshes.size(), 1u);
   EXPECT_EQ(s.meshes[0].vertices, 4u);
   EXPECT_EQ(s.meshes[0].triangles, 4u);
   EXPECT_EQ(s.meshes[0].source, (dir / "tetra.stl").string());
-  expect_vec(s.meshes[0].hi, Vec3(0.2, 0.4, 0.6));   // 10 cm * 2 = 0.2 m
+  expect_vec(s.meshes[0].hi, Vec3(0.2, 0.4, 0.6));  // 10 cm * 2 = 0.2 m
 }
 
 TEST(MeshLoader, CorruptMeshInASceneNamesSceneLineKeyAndMesh) {
   const auto dir = temp_dir();
   write_file(dir, "bad.obj", "v 0 0 0\nv 1 0 0\nf 1 2 x\n");
-  const std::string scene = write_file(dir, "scene.yaml", kSceneHead + "    mesh: {file: bad.obj, unit: mm}\n" + kSceneTail);
+  const std::string scene =
+      write_file(dir, "scene.yaml", kSceneHead + "    mesh: {file: bad.obj, unit: mm}\n" + kSceneTail);
   try {
     load_scene(scene);
     FAIL() << "no SceneError";

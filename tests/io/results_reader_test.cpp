@@ -180,7 +180,7 @@ TEST(ResultsReader, ReadsBackWhatTheWriterWrote) {
     EXPECT_EQ(c.id, p.id);
     EXPECT_EQ(c.template_id, p.template_id);
     expect_all_equal(c.position, p.position);
-    expect_all_equal(c.orientation, p.orientation);   // as stored: w, x, y, z, bit for bit
+    expect_all_equal(c.orientation, p.orientation);  // as stored: w, x, y, z, bit for bit
     expect_all_equal(c.velocity, p.velocity);
     expect_all_equal(c.angular_velocity, p.angular_velocity);
 
@@ -275,7 +275,7 @@ TEST(ResultsReader, DeviceSeries) {
       doubles(g.get(), "ground_x", {0.125}, {1});
     }
     {
-      const H5Id g = create_group(d.get(), "activity");   // no bulk_density: an older file
+      const H5Id g = create_group(d.get(), "activity");  // no bulk_density: an older file
       doubles(g.get(), "time", {0.2, 0.4}, {2});
       ints(g.get(), "count", {3, 0}, {2});
       doubles(g.get(), "mean_speed", {0.5, 0.0}, {2});
@@ -352,7 +352,7 @@ TEST(ResultsReader, TheWriterWritesLayoutVersionOneAndKeepsItOnReopen) {
   { ResultsWriter::reopen(path, scene, 100); }
   const ResultsReader reader(path);
   EXPECT_EQ(reader.layout_version(), 1u);
-  EXPECT_EQ(reader.frame_count(), 2u);   // frames after step 100 were dropped
+  EXPECT_EQ(reader.frame_count(), 2u);  // frames after step 100 were dropped
 }
 
 TEST(ResultsReader, ANewerLayoutIsRefused) {
@@ -430,7 +430,7 @@ TEST(ResultsReader, ReadErrorsNameTheFileAndTheGroup) {
   {
     const H5Id file = open_rw(path);
     ASSERT_GE(H5Ldelete(file.get(), "frames/000001/velocity", H5P_DEFAULT), 0);
-    ASSERT_GE(H5Ldelete(file.get(), "frames/000002/step", H5P_DEFAULT), 0);   // as a run killed mid-frame
+    ASSERT_GE(H5Ldelete(file.get(), "frames/000002/step", H5P_DEFAULT), 0);  // as a run killed mid-frame
   }
   const ResultsReader reader(path);
   EXPECT_TRUE(reader.frame_complete(1));

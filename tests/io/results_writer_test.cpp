@@ -8,9 +8,9 @@
 #include <filesystem>
 #include <fstream>
 
+#include "io/version.h"
 #include "run/runner.h"
 #include "run/simulation.h"
-#include "io/version.h"
 #include "test_support.h"
 
 namespace spudsim {
@@ -102,7 +102,7 @@ TEST(ResultsWriter, ThreeFramesWithValuesAndUnits) {
         EXPECT_EQ(v[3 * i + k], p.velocity[i][int(k)]);
         EXPECT_EQ(w[3 * i + k], p.angular_velocity[i][int(k)]);
       }
-      EXPECT_EQ(q[4 * i + 0], p.orientation[i].w());   // w first
+      EXPECT_EQ(q[4 * i + 0], p.orientation[i].w());  // w first
       EXPECT_EQ(q[4 * i + 1], p.orientation[i].x());
       EXPECT_EQ(q[4 * i + 3], p.orientation[i].z());
     }
@@ -159,12 +159,12 @@ TEST(ResultsWriter, ReopenDropsFramesAfterTheCheckpointStep) {
     ResultsWriter w = ResultsWriter::create(path, scene);
     for (int f = 0; f < 4; ++f) {
       for (int i = 0; i < (f == 0 ? 0 : 10); ++i) sim.world().step();
-      w.write_frame(sim.world());   // steps 0, 10, 20, 30
+      w.write_frame(sim.world());  // steps 0, 10, 20, 30
     }
   }
   {
     ResultsWriter w = ResultsWriter::reopen(path, scene, 15);
-    EXPECT_EQ(w.frames(), 2u);   // steps 0 and 10 kept
+    EXPECT_EQ(w.frames(), 2u);  // steps 0 and 10 kept
     w.write_frame(sim.world());
   }
   const H5Id file = open_read(path);
@@ -222,11 +222,13 @@ TEST(ResultsRunner, StopRequestLeavesWholeFramesAClosedFileAndACheckpoint) {
   RunOptions options;
   options.out_dir = (dir / "out").string();
   options.stop = &stop;
-  options.on_step = [&](const RunProgress& p) { if (p.world.step_count() == 450) stop = SIGTERM; };
+  options.on_step = [&](const RunProgress& p) {
+    if (p.world.step_count() == 450) stop = SIGTERM;
+  };
   const RunSummary s = run_scene(scene, options);
   EXPECT_TRUE(s.interrupted);
   EXPECT_EQ(s.last_step, 450u);
-  EXPECT_EQ(s.frames, 3u);   // steps 0, 200, 400
+  EXPECT_EQ(s.frames, 3u);  // steps 0, 200, 400
   const H5Id file = open_read(s.results_path);
   const H5Id frames = open_group(file.get(), "frames");
   EXPECT_EQ(member_names(frames.get()).size(), 3u);

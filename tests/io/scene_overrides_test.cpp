@@ -49,14 +49,15 @@ TEST(SceneOverrides, ScalarsInMapsAndLists) {
   EXPECT_EQ(s.model.dt, 2e-5);
   const MaterialTable& m = s.model.materials;
   EXPECT_EQ(m.interaction(m.find("potato"), m.find("steel")).static_friction, 0.1);
-  EXPECT_EQ(m.interaction(m.find("potato"), m.find("steel")).restitution, 0.7);   // untouched
+  EXPECT_EQ(m.interaction(m.find("potato"), m.find("steel")).restitution, 0.7);  // untouched
   ASSERT_EQ(s.overrides.size(), 2u);
   EXPECT_EQ(s.overrides[1], "interactions[0].static_friction=0.1");
 }
 
 TEST(SceneOverrides, SequenceValueAndNewOptionalKeys) {
-  const Scene s = load_scene(scene_file(), {"simulation.gravity=[0, 0, -1.62]", "simulation.contact.rolling_model=liggghts",
-                                            "templates.round.spheres[0]=[0, 0, 0, 0.02]"});
+  const Scene s =
+      load_scene(scene_file(), {"simulation.gravity=[0, 0, -1.62]", "simulation.contact.rolling_model=liggghts",
+                                "templates.round.spheres[0]=[0, 0, 0, 0.02]"});
   EXPECT_EQ(s.model.gravity, Vec3(0, 0, -1.62));
   EXPECT_EQ(s.model.contact.rolling_model, RollingModel::kLiggghtsRelative);
   EXPECT_EQ(s.model.templates[0].spheres[0].radius, 0.02);
@@ -103,7 +104,7 @@ TEST(SceneOverrides, MalformedOverride) {
 TEST(SceneOverrides, ErrorsElsewhereStillNameTheirLine) {
   // The override is fine; the file's own error keeps its line.
   const std::string path = (temp_dir() / "scene.yaml").string();
-  std::ofstream(path) << std::string(kScene) + "  seed: -3\n";   // line 11
+  std::ofstream(path) << std::string(kScene) + "  seed: -3\n";  // line 11
   try {
     load_scene(path, {"simulation.dt=2e-5"});
     FAIL() << "no SceneError";

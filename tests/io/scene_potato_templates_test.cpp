@@ -23,7 +23,7 @@ namespace {
 
 using ::testing::HasSubstr;
 
-constexpr double kPotatoDensity = 1048.0;   // kg/m^3, paper_table4's potato
+constexpr double kPotatoDensity = 1048.0;  // kg/m^3, paper_table4's potato
 
 Scene load_text(const std::string& text, const std::vector<std::string>& overrides = {}) {
   return load_scene(write_file(temp_dir(), "scene.yaml", text), overrides);
@@ -71,7 +71,7 @@ TEST(ScenePotatoTemplates, ShapeTemplateMassIsDensityTimesMeshVolume) {
   EXPECT_EQ(r.fill.max_inertia_error, direct.report.max_inertia_error);
   EXPECT_EQ(r.fill.max_protrusion, direct.report.max_protrusion);
   EXPECT_EQ(r.fill.mesh_volume, volume);
-  EXPECT_LT(r.fill.volume_error, 0.0);   // inscribed spheres under-fill
+  EXPECT_LT(r.fill.volume_error, 0.0);  // inscribed spheres under-fill
   for (std::size_t k = 0; k < 5; ++k) EXPECT_EQ(t.spheres[k].radius, direct.spheres[k].radius);
   // The template's union volume is the fill's, to the two integrations' difference (0.1 %).
   EXPECT_NEAR(t.volume / volume - 1.0, r.fill.volume_error, 2e-3);
@@ -82,8 +82,8 @@ TEST(ScenePotatoTemplates, ShapeTemplateMassIsDensityTimesMeshVolume) {
   EXPECT_EQ(r.dimensions, Vec3(0.082, 0.0755, 0.065));
 
   // match_mass false: the material density, so mass rho x union volume, and the inertia lower by the scale.
-  const Scene plain = load_text(kRoundShape + "    density: 1000\n" + kSimulation,
-                                {"templates.round.fill.match_mass=false"});
+  const Scene plain =
+      load_text(kRoundShape + "    density: 1000\n" + kSimulation, {"templates.round.fill.match_mass=false"});
   const ClumpTemplate& p = plain.model.templates[0];
   EXPECT_NEAR(p.mass, 1000.0 * p.volume, 1e-12 * p.mass);
   EXPECT_EQ(plain.template_fills[0].density_scale, 1.0);
@@ -95,31 +95,32 @@ TEST(ScenePotatoTemplates, MeshFileTemplateAndDimensions) {
   const auto dir = temp_dir();
   const PotatoDimensions d{0.09, 0.07, 0.06};
   write_obj((dir / "oval.obj").string(), make_potato_mesh(PotatoShape::kOval, d, 6), "test oval");
-  const std::string text = "materials: paper_table4\n"
-                           "templates:\n"
-                           "  from_file: {material: potato, mesh: {file: oval.obj, unit: mm}, fill: {spheres: 4, "
-                           "cell: 0.004}}\n"
-                           "  built_in: {material: potato, shape: oval, dimensions: [0.09, 0.07, 0.06], "
-                           "resolution: 6, fill: {spheres: 4, cell: 0.004}}\n" +
-                           kSimulation;
+  const std::string text =
+      "materials: paper_table4\n"
+      "templates:\n"
+      "  from_file: {material: potato, mesh: {file: oval.obj, unit: mm}, fill: {spheres: 4, "
+      "cell: 0.004}}\n"
+      "  built_in: {material: potato, shape: oval, dimensions: [0.09, 0.07, 0.06], "
+      "resolution: 6, fill: {spheres: 4, cell: 0.004}}\n" +
+      kSimulation;
   const Scene s = load_scene(write_file(dir, "scene.yaml", text));
   ASSERT_EQ(s.template_fills.size(), 2u);
   const double volume = mesh_mass_properties(load_mesh((dir / "oval.obj").string(), 1e-3).mesh).volume;
   EXPECT_NEAR(named(s, "from_file").mass / (kPotatoDensity * volume), 1.0, 1e-9);
   EXPECT_EQ(s.template_fills[0].source, (dir / "oval.obj").string());
-  EXPECT_NEAR((s.template_fills[0].dimensions - Vec3(0.09, 0.07, 0.06)).norm(), 0.0, 1e-8);   // float OBJ
+  EXPECT_NEAR((s.template_fills[0].dimensions - Vec3(0.09, 0.07, 0.06)).norm(), 0.0, 1e-8);  // float OBJ
   // The same shape from the file (1 nm, float) and built in: the same fill to within the rounding's effect.
   EXPECT_NEAR(named(s, "from_file").mass, named(s, "built_in").mass, 1e-6 * named(s, "built_in").mass);
 }
 
 // Three sphere templates of different bounding radii (12, 20 and 31 mm), mixed as the paper's seeds.
 const std::string kMixHead =
-    "materials: paper_table4\n"                                                    // 1
-    "templates:\n"                                                                 // 2
-    "  potato_round: {material: potato, unit: mm, spheres: [[0, 0, 0, 12]]}\n"    // 3
-    "  potato_oval: {material: potato, unit: mm, spheres: [[-8, 0, 0, 12], [8, 0, 0, 12]]}\n"   // 4
+    "materials: paper_table4\n"                                                                // 1
+    "templates:\n"                                                                             // 2
+    "  potato_round: {material: potato, unit: mm, spheres: [[0, 0, 0, 12]]}\n"                 // 3
+    "  potato_oval: {material: potato, unit: mm, spheres: [[-8, 0, 0, 12], [8, 0, 0, 12]]}\n"  // 4
     "  potato_irregular: {material: potato, unit: mm, spheres: [[-16, 0, 0, 15], [0, 6, 0, 12], [16, 0, 0, 15]]}\n"
-    "fill:\n";                                                                     // 6
+    "fill:\n";  // 6
 const std::string kMix500 =
     "  - templates: {potato_round: 238, potato_oval: 233, potato_irregular: 29}\n"
     "    count: 500\n"
@@ -162,14 +163,16 @@ TEST(ScenePotatoTemplates, MixFillFollowsTheWeightsWithoutOverlaps) {
 }
 
 TEST(ScenePotatoTemplates, MixFillBySpheresHasNoOverlappingSpheres) {
-  const Scene s = load_text(kMixHead + "  - templates: {potato_round: 1, potato_oval: 1, potato_irregular: 1}\n"
-                                       "    count: 150\n    overlap_by_spheres: true\n"
-                                       "    region: {lo: [0, 0, 0], hi: [0.2, 0.2, 0.2]}\n" + kSimulation);
+  const Scene s = load_text(kMixHead +
+                            "  - templates: {potato_round: 1, potato_oval: 1, potato_irregular: 1}\n"
+                            "    count: 150\n    overlap_by_spheres: true\n"
+                            "    region: {lo: [0, 0, 0], hi: [0.2, 0.2, 0.2]}\n" +
+                            kSimulation);
   Simulation sim = Simulation::from_scene(s);
   const World& w = sim.world();
   const ParticleState& ps = w.particles();
   EXPECT_GT(ps.size(), 50u);
-  std::vector<std::pair<std::size_t, Sphere>> spheres;   // (clump, world sphere)
+  std::vector<std::pair<std::size_t, Sphere>> spheres;  // (clump, world sphere)
   for (std::size_t i = 0; i < ps.size(); ++i)
     for (const Sphere& sp : s.model.templates[std::size_t(ps.template_id[i])].spheres)
       spheres.push_back({i, Sphere{ps.position[i] + ps.orientation[i] * sp.centre, sp.radius}});
@@ -219,16 +222,16 @@ TEST(ScenePotatoTemplates, SingleTemplateEntryDrawsNoTemplate) {
 
 // Size variants of a coarse one-sphere fill (cheap): K = 200 per-axis factors.
 const std::string kVariants =
-    "materials: paper_table4\n"                                           // 1
-    "templates:\n"                                                        // 2
-    "  seed_potato:\n"                                                    // 3
-    "    material: potato\n"                                              // 4
-    "    shape: round\n"                                                  // 5
-    "    dimensions: [0.09, 0.074, 0.063]\n"                              // 6
-    "    resolution: 4\n"                                                 // 7
-    "    fill: {spheres: 1, cell: 0.008}\n"                               // 8
-    "    size_sd: [0.009, 0.006, 0.005]\n"                                // 9
-    "    size_variants: 200\n";                                           // 10
+    "materials: paper_table4\n"               // 1
+    "templates:\n"                            // 2
+    "  seed_potato:\n"                        // 3
+    "    material: potato\n"                  // 4
+    "    shape: round\n"                      // 5
+    "    dimensions: [0.09, 0.074, 0.063]\n"  // 6
+    "    resolution: 4\n"                     // 7
+    "    fill: {spheres: 1, cell: 0.008}\n"   // 8
+    "    size_sd: [0.009, 0.006, 0.005]\n"    // 9
+    "    size_variants: 200\n";               // 10
 
 TEST(ScenePotatoTemplates, SizeVariantsHaveTheStatedMeanAndSpread) {
   const Scene s = load_text(kVariants + kSimulation);
@@ -261,8 +264,10 @@ TEST(ScenePotatoTemplates, SizeVariantsHaveTheStatedMeanAndSpread) {
 }
 
 TEST(ScenePotatoTemplates, SizeVariantsFollowTheSeedAndFillsDrawAmongThem) {
-  const std::string text = kVariants + "fill:\n  - {template: seed_potato, count: 40, region: {lo: [0, 0, 0], hi: "
-                                       "[0.6, 0.6, 0.6]}}\n" + kSimulation;
+  const std::string text = kVariants +
+                           "fill:\n  - {template: seed_potato, count: 40, region: {lo: [0, 0, 0], hi: "
+                           "[0.6, 0.6, 0.6]}}\n" +
+                           kSimulation;
   const std::vector<std::string> few = {"templates.seed_potato.size_variants=8"};
   std::vector<std::string> other = few;
   other.push_back("simulation.seed=6");
@@ -280,17 +285,17 @@ TEST(ScenePotatoTemplates, SizeVariantsFollowTheSeedAndFillsDrawAmongThem) {
   ASSERT_EQ(sim.world().particles().size(), 40u);
   std::map<int, int> used;
   for (const int id : sim.world().particles().template_id) ++used[id];
-  EXPECT_GE(used.size(), 5u);   // 40 uniform draws among 8: all 8 expected; < 5 has a chance below 1e-9
+  EXPECT_GE(used.size(), 5u);  // 40 uniform draws among 8: all 8 expected; < 5 has a chance below 1e-9
   for (const auto& [id, n] : used) EXPECT_LT(id, 8);
 }
 
 // ---- errors: file, line, key path and expectation ----
 
 const std::string kErrHead =
-    "materials: paper_table4\n"   // 1
-    "templates:\n"                // 2
-    "  spud:\n"                   // 3
-    "    material: potato\n";     // 4
+    "materials: paper_table4\n"  // 1
+    "templates:\n"               // 2
+    "  spud:\n"                  // 3
+    "    material: potato\n";    // 4
 
 TEST(ScenePotatoTemplateErrors, FillNeedsAtLeastOneSphere) {
   expect_names(scene_error_of(kErrHead + "    shape: round\n    fill: {spheres: 0}\n" + kSimulation), 6,
@@ -300,12 +305,12 @@ TEST(ScenePotatoTemplateErrors, FillNeedsAtLeastOneSphere) {
 TEST(ScenePotatoTemplateErrors, SpheresAndShapeTogether) {
   expect_names(scene_error_of(kErrHead + "    spheres: [[0, 0, 0, 0.01]]\n    shape: round\n" + kSimulation), 4,
                "templates.spud", "expected exactly one of spheres (a list [[x, y, z, r], ...]), mesh");
-  expect_names(scene_error_of(kErrHead + "    spheres: [[0, 0, 0, 0.01]]\n    mesh: {file: a.obj}\n" + kSimulation),
-               4, "templates.spud", "more than one shape given");
+  expect_names(scene_error_of(kErrHead + "    spheres: [[0, 0, 0, 0.01]]\n    mesh: {file: a.obj}\n" + kSimulation), 4,
+               "templates.spud", "more than one shape given");
   expect_names(scene_error_of(kErrHead + "    density: 1000\n" + kSimulation), 4, "templates.spud",
                "missing the clump's shape");
-  expect_names(scene_error_of(kErrHead + "    spheres: [[0, 0, 0, 0.01]]\n    fill: {spheres: 3}\n" + kSimulation),
-               6, "templates.spud.fill", "fill applies to a mesh or shape template");
+  expect_names(scene_error_of(kErrHead + "    spheres: [[0, 0, 0, 0.01]]\n    fill: {spheres: 3}\n" + kSimulation), 6,
+               "templates.spud.fill", "fill applies to a mesh or shape template");
 }
 
 TEST(ScenePotatoTemplateErrors, UnknownShape) {
@@ -314,8 +319,10 @@ TEST(ScenePotatoTemplateErrors, UnknownShape) {
 }
 
 TEST(ScenePotatoTemplateErrors, NonPositiveDimensions) {
-  expect_names(scene_error_of(kErrHead + "    shape: oval\n    dimensions: [0.09, -0.07, 0.06]\n"
-                                         "    fill: {spheres: 3}\n" + kSimulation),
+  expect_names(scene_error_of(kErrHead +
+                              "    shape: oval\n    dimensions: [0.09, -0.07, 0.06]\n"
+                              "    fill: {spheres: 3}\n" +
+                              kSimulation),
                6, "templates.spud.dimensions[1]", "expected a dimension [L, W, T] > 0 in m, got -0.07");
   expect_names(scene_error_of(kErrHead + "    shape: oval\n    dimensions: [0.09, 0.07]\n    fill: {spheres: 3}\n" +
                               kSimulation),
@@ -327,10 +334,11 @@ TEST(ScenePotatoTemplateErrors, NonPositiveDimensions) {
 TEST(ScenePotatoTemplateErrors, OpenMeshNamesTheFileAndTheDefect) {
   const auto dir = temp_dir();
   TriangleMesh mesh = make_potato_mesh(PotatoShape::kRound, paper_shape_dimensions(PotatoShape::kRound), 4);
-  mesh.triangles.pop_back();   // a hole
+  mesh.triangles.pop_back();  // a hole
   write_obj((dir / "open.obj").string(), mesh, "open");
-  const std::string path = write_file(dir, "scene.yaml", kErrHead + "    mesh: {file: open.obj, unit: mm}\n" +
-                                                             "    fill: {spheres: 3}\n" + kSimulation);
+  const std::string path =
+      write_file(dir, "scene.yaml",
+                 kErrHead + "    mesh: {file: open.obj, unit: mm}\n" + "    fill: {spheres: 3}\n" + kSimulation);
   try {
     load_scene(path);
     FAIL() << "no SceneError";
@@ -343,7 +351,7 @@ TEST(ScenePotatoTemplateErrors, OpenMeshNamesTheFileAndTheDefect) {
 }
 
 TEST(ScenePotatoTemplateErrors, SizeKeys) {
-  const std::string shape = kErrHead + "    shape: round\n    fill: {spheres: 1, cell: 0.01}\n";   // lines 5-6
+  const std::string shape = kErrHead + "    shape: round\n    fill: {spheres: 1, cell: 0.01}\n";  // lines 5-6
   expect_names(scene_error_of(shape + "    size_sd: [0.01, 0.01, 0.01]\n" + kSimulation), 7, "templates.spud.size_sd",
                "size_sd and size_variants go together");
   expect_names(scene_error_of(shape + "    size_sd: [0.01, 0.05, 0.01]\n    size_variants: 2\n" + kSimulation), 7,
@@ -352,16 +360,17 @@ TEST(ScenePotatoTemplateErrors, SizeKeys) {
                "templates.spud.size_variants", "expected a whole number in [1, 1000], got 0");
   expect_names(scene_error_of(kErrHead + "    spheres: [[0, 0, 0, 0.01]]\n    size_variants: 2\n" + kSimulation), 6,
                "templates.spud.size_variants", "applies to a mesh or shape template");
-  expect_names(scene_error_of("materials: paper_table4\ntemplates:\n  a#1: {material: potato, spheres: [[0, 0, 0, 0.01]]}\n" +
-                              kSimulation),
-               3, "templates.a#1", "may not contain '#'");
+  expect_names(
+      scene_error_of("materials: paper_table4\ntemplates:\n  a#1: {material: potato, spheres: [[0, 0, 0, 0.01]]}\n" +
+                     kSimulation),
+      3, "templates.a#1", "may not contain '#'");
 }
 
 TEST(ScenePotatoTemplateErrors, MixEntries) {
   const std::string region = "    count: 5\n    region: {lo: [0, 0, 0], hi: [0.3, 0.3, 0.3]}\n";
-  expect_names(scene_error_of(kMixHead + "  - template: potato_round\n    templates: {potato_oval: 1}\n" + region +
-                              kSimulation),
-               8, "fill[0].templates", "both template and templates given");
+  expect_names(
+      scene_error_of(kMixHead + "  - template: potato_round\n    templates: {potato_oval: 1}\n" + region + kSimulation),
+      8, "fill[0].templates", "both template and templates given");
   expect_names(scene_error_of(kMixHead + "  - templates: {potato_round: 1, tater: 2}\n" + region + kSimulation), 7,
                "fill[0].templates.tater",
                "unknown template 'tater'; expected potato_round, potato_oval or potato_irregular");
@@ -372,8 +381,10 @@ TEST(ScenePotatoTemplateErrors, MixEntries) {
   expect_names(scene_error_of(kMixHead + "  - templates: {potato_round: 1}\n    evry: 1\n" + region + kSimulation), 8,
                "fill[0].evry", "unknown key 'evry'; expected templates, template, count");
   // The region must hold the largest template of the mix (potato_irregular, bounding radius 31 mm).
-  expect_names(scene_error_of(kMixHead + "  - templates: {potato_round: 1, potato_irregular: 1}\n    count: 5\n"
-                                         "    region: {lo: [0, 0, 0], hi: [0.05, 0.3, 0.3]}\n" + kSimulation),
+  expect_names(scene_error_of(kMixHead +
+                              "  - templates: {potato_round: 1, potato_irregular: 1}\n    count: 5\n"
+                              "    region: {lo: [0, 0, 0], hi: [0.05, 0.3, 0.3]}\n" +
+                              kSimulation),
                9, "fill[0].region", "cannot hold one 'potato_irregular' clump");
 }
 

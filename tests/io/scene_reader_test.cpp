@@ -80,7 +80,7 @@ simulation:
 TEST(SceneReader, MaterialsExtendAndReplaceTheBuiltinTable) {
   const Scene s = load_text(kScene);
   const MaterialTable& m = s.model.materials;
-  ASSERT_EQ(m.size(), 4u);   // potato, steel, plastic, rubber
+  ASSERT_EQ(m.size(), 4u);  // potato, steel, plastic, rubber
   EXPECT_EQ(m.material(m.find("potato")).shear_modulus, 1.336e6);
   EXPECT_EQ(m.material(m.find("steel")).density, 7850.0);
   EXPECT_EQ(m.material(m.find("steel")).shear_modulus, 8.0e10);
@@ -104,7 +104,7 @@ TEST(SceneReader, TemplatesInFileOrderWithUnitsAndDensity) {
   // Two disjoint 10 mm spheres of potato: exact mass.
   EXPECT_NEAR(pair.mass, 1048.0 * 2.0 * 4.0 / 3.0 * M_PI * 1e-6, 1e-12);
   const ClumpTemplate& ball = s.model.templates[1];
-  EXPECT_NEAR(ball.mass, 1000.0 * 4.0 / 3.0 * M_PI * 1e-6, 1e-12);   // density overrides rubber's 1100
+  EXPECT_NEAR(ball.mass, 1000.0 * 4.0 / 3.0 * M_PI * 1e-6, 1e-12);  // density overrides rubber's 1100
   EXPECT_EQ(ball.material, s.model.materials.find("rubber"));
 }
 
@@ -120,11 +120,11 @@ TEST(SceneReader, PartsMeshesPosesAndMotions) {
   const PartMotion& pusher = *s.model.parts[1].motion;
   const Pose p = pusher.pose_at(0.5);
   EXPECT_NEAR(p.position.x(), 0.1 + 0.2 * 0.5, 1e-15);
-  EXPECT_NEAR((p.orientation * Vec3::UnitX() - Vec3::UnitY()).norm(), 0.0, 1e-12);   // 90 deg about z
+  EXPECT_NEAR((p.orientation * Vec3::UnitX() - Vec3::UnitY()).norm(), 0.0, 1e-12);  // 90 deg about z
   EXPECT_NEAR(pusher.twist_at(0.0).linear.x(), 0.2, 1e-15);
 
   const PartMotion& disc = *s.model.parts[2].motion;
-  EXPECT_NEAR(disc.twist_at(0.0).angular.z(), 3.0, 1e-15);   // axis normalised, rate in rad/s
+  EXPECT_NEAR(disc.twist_at(0.0).angular.z(), 3.0, 1e-15);  // axis normalised, rate in rad/s
   EXPECT_NEAR(disc.pose_at(0.0).position.z(), 0.2, 1e-15);
 }
 
@@ -137,11 +137,11 @@ TEST(SceneReader, ParticlesArePlacedByTheirInputFrame) {
   const Vec3 written[2] = {Vec3(-0.01, 0, 0), Vec3(0.01, 0, 0)};
   const Quat turn(Eigen::AngleAxisd(M_PI / 2, Vec3::UnitZ()));
   for (int i = 0; i < 2; ++i) {
-    EXPECT_NEAR((s.particles[0].pose.to_world(pair.spheres[i].centre) - (Vec3(0, 0, 0.05) + written[i])).norm(),
-                0.0, 1e-12);
+    EXPECT_NEAR((s.particles[0].pose.to_world(pair.spheres[i].centre) - (Vec3(0, 0, 0.05) + written[i])).norm(), 0.0,
+                1e-12);
     EXPECT_NEAR(
-        (s.particles[1].pose.to_world(pair.spheres[i].centre) - (Vec3(0.1, 0, 0.05) + turn * written[i])).norm(),
-        0.0, 1e-12);
+        (s.particles[1].pose.to_world(pair.spheres[i].centre) - (Vec3(0.1, 0, 0.05) + turn * written[i])).norm(), 0.0,
+        1e-12);
   }
   EXPECT_EQ(s.particles[1].velocity, Vec3(1, 2, 3));
   EXPECT_EQ(s.particles[1].angular_velocity, Vec3(0, 0, 4));

@@ -3,8 +3,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "run/runner.h"
 #include "io/zone_series.h"
+#include "run/runner.h"
 #include "test_support.h"
 
 namespace spudsim {
@@ -29,7 +29,7 @@ TEST(ZoneSeries, CountsAndMeansOfTheSpheresInTheBox) {
   options.on_message = [](const std::string&) {};
   const RunSummary run = run_scene(scene, options);
   const std::vector<ZoneSample> s = zone_series(run.results_path, Vec3(-0.05, -0.1, -0.1), Vec3(0.2, 0.1, 0.1));
-  ASSERT_EQ(s.size(), 3u);   // frames at 0, 0.005 and 0.01 s
+  ASSERT_EQ(s.size(), 3u);  // frames at 0, 0.005 and 0.01 s
   for (const ZoneSample& z : s) {
     EXPECT_EQ(z.count, 2);
     EXPECT_NEAR(z.mean_speed, 1.5, 1e-12);          // (1 + 2) / 2 m/s

@@ -9,9 +9,9 @@
 #include <filesystem>
 
 #include "io/hdf5_handle.h"
+#include "render/frames/png_reader.h"
 #include "render/plots/plot_script.h"
 #include "render/plots/plots.h"
-#include "render/frames/png_reader.h"
 #include "render/render_error.h"
 #include "render_test_support.h"
 
@@ -60,7 +60,8 @@ TEST(PlotFigures, FourPngsOfTheRequestedSizeFromTwoRuns) {
   r.height = 300;
   const std::vector<std::string> written = render_plots(r, [](const std::string&) {});
   ASSERT_EQ(written.size(), 4u);
-  for (const char* name : {"zone_velocity.png", "zone_angular_velocity.png", "seeds_per_large_spoon.png", "clearing.png"})
+  for (const char* name :
+       {"zone_velocity.png", "zone_angular_velocity.png", "seeds_per_large_spoon.png", "clearing.png"})
     EXPECT_THAT(written, ::testing::Contains((fs::absolute(r.out_dir) / name).string()));
   for (const std::string& png : written) {
     const Image image = read_png(png);
@@ -72,9 +73,9 @@ TEST(PlotFigures, FourPngsOfTheRequestedSizeFromTwoRuns) {
   EXPECT_THAT(script, HasSubstr("set xlabel 'time (s)'"));
   EXPECT_THAT(script, HasSubstr("set ylabel 'mean velocity (m/s)'"));
   EXPECT_THAT(script, HasSubstr("title 'RF 0.01'"));
-  EXPECT_THAT(script, HasSubstr("title 'RF ''x'''"));   // gnuplot's quote in a quoted string
+  EXPECT_THAT(script, HasSubstr("title 'RF ''x'''"));  // gnuplot's quote in a quoted string
   EXPECT_TRUE(fs::exists(dir / "plots" / "data" / "1" / "passages.csv"));
-  EXPECT_EQ(file_bytes(metering_results()), before);   // read only
+  EXPECT_EQ(file_bytes(metering_results()), before);  // read only
 }
 
 TEST(PlotFigures, ScriptNamesAxesColumnsAndColours) {
@@ -85,15 +86,16 @@ TEST(PlotFigures, ScriptNamesAxesColumnsAndColours) {
   EXPECT_THAT(s, HasSubstr("set terminal pngcairo size 640,400"));
   EXPECT_THAT(s, HasSubstr("set output '/out/seeds_per_large_spoon.png'"));
   EXPECT_THAT(s, HasSubstr("'/d/0/passages.csv' skip 1 using 4:($5 >= 0 ? $5 : NaN)"));
-  EXPECT_THAT(s, HasSubstr("lc rgb '#4e79a7' title 'a'"));   // palette colour 0, as the frames' shapes
-  EXPECT_THAT(s, HasSubstr("lc rgb '#4e79a7' notitle"));     // a replicate of the same level
+  EXPECT_THAT(s, HasSubstr("lc rgb '#4e79a7' title 'a'"));  // palette colour 0, as the frames' shapes
+  EXPECT_THAT(s, HasSubstr("lc rgb '#4e79a7' notitle"));    // a replicate of the same level
   EXPECT_THAT(s, HasSubstr("set xlabel 'collect time (s)'"));
 }
 
 TEST(PlotFigures, SweepFolderGivesItsFinishedRunsByLevel) {
   const fs::path dir = temp_dir();
   const fs::path sweep = dir / "sweep";
-  for (const std::string run : {"rolling_friction=0.01/seed1", "rolling_friction=0.01/seed2", "rolling_friction=0.12/seed1"}) {
+  for (const std::string run :
+       {"rolling_friction=0.01/seed1", "rolling_friction=0.01/seed2", "rolling_friction=0.12/seed1"}) {
     fs::create_directories(sweep / run);
     write_file(sweep / run, "results.h5", "");
   }
@@ -106,7 +108,7 @@ TEST(PlotFigures, SweepFolderGivesItsFinishedRunsByLevel) {
   ASSERT_EQ(in.size(), 3u);
   EXPECT_EQ(in[0].results, (sweep / "rolling_friction=0.01" / "seed1" / "results.h5").string());
   EXPECT_EQ(in[0].label, "rolling_friction = 0.01");
-  EXPECT_EQ(in[1].label, "");   // the second replicate: same colour, no second legend entry
+  EXPECT_EQ(in[1].label, "");  // the second replicate: same colour, no second legend entry
   EXPECT_EQ(in[1].colour, 0);
   EXPECT_EQ(in[2].label, "rolling_friction = 0.12");
   EXPECT_EQ(in[2].colour, 1);

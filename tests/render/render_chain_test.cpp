@@ -8,11 +8,11 @@
 
 #include <filesystem>
 
+#include "app/scene_preview.h"
 #include "render/frames/chain_lines.h"
 #include "render/frames/png_reader.h"
 #include "render/frames/render_job.h"
 #include "render/frames/scene_extras.h"
-#include "app/scene_preview.h"
 #include "render/frames/stream_display.h"
 #include "render_test_support.h"
 
@@ -57,7 +57,7 @@ int chain_pixels(const Image& image) {
 TEST(RenderChain, JointPolygonDrawnAlongThePathAtTheFramesTime) {
   const std::filesystem::path dir = temp_dir();
   const std::string path = run_inline_scene(dir, "device", device_scene(dir));
-  const std::string scene = (dir / "device.yaml").string();   // run_inline_scene's copy of the scene
+  const std::string scene = (dir / "device.yaml").string();  // run_inline_scene's copy of the scene
   const ResultsFrames results(path);
   ASSERT_EQ(results.times().size(), 3u);
   std::vector<std::string> lines;
@@ -74,7 +74,7 @@ TEST(RenderChain, JointPolygonDrawnAlongThePathAtTheFramesTime) {
   ASSERT_EQ(joints.size(), 72u);
   for (std::size_t j = 0; j < joints.size(); ++j) {
     EXPECT_NEAR((joints[(j + 1) % joints.size()] - joints[j]).norm(), 0.0254, 1e-4) << j;
-    EXPECT_DOUBLE_EQ(joints[j].y(), 0.0);   // the x-z plane
+    EXPECT_DOUBLE_EQ(joints[j].y(), 0.0);  // the x-z plane
   }
   const std::size_t spoon = std::size_t(extras.device->spoon_parts[0]);
   EXPECT_EQ(results.geometry().parts[spoon].name, "spoon_00");
@@ -103,7 +103,7 @@ TEST(RenderChain, JointPolygonDrawnAlongThePathAtTheFramesTime) {
   RenderStyle style = request_style(r);
   const Image bare = FrameRenderer(r.width, r.height, extras.geometry).render(frame, camera, chosen.bounds, style);
   EXPECT_EQ(chain_pixels(bare), 0);
-  EXPECT_GT(chain_pixels(image), 72 * 9);   // at least the dots
+  EXPECT_GT(chain_pixels(image), 72 * 9);  // at least the dots
 
   // The stream display's device at its window's end, and the preview of the scene at t = 0.
   r.out_dir = (dir / "stream").string();
@@ -125,7 +125,7 @@ TEST(RenderChain, SkippedWithOneLineWhenTheSceneCannotBeRebuilt) {
   r.height = 180;
   std::vector<std::string> lines;
   const std::vector<RenderedFrame> written = render_frames(r, [&](const std::string& l) { lines.push_back(l); });
-  ASSERT_EQ(lines.size(), 2u);   // the warning, then the frame
+  ASSERT_EQ(lines.size(), 2u);  // the warning, then the frame
   EXPECT_THAT(lines[0], HasSubstr("chain not drawn: cannot rebuild the run's scene: "));
   EXPECT_THAT(lines[0], HasSubstr("spoon_assembly.obj"));
   EXPECT_EQ(chain_pixels(read_png(written.at(0).path)), 0);

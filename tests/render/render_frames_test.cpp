@@ -12,9 +12,9 @@
 #include "render/frames/camera.h"
 #include "render/frames/frame_renderer.h"
 #include "render/frames/png_reader.h"
-#include "render/render_error.h"
 #include "render/frames/render_job.h"
 #include "render/frames/results_frames.h"
+#include "render/render_error.h"
 #include "render_test_support.h"
 
 namespace spudsim {
@@ -53,8 +53,8 @@ TEST(RenderPixels, SpheresWhereTheCameraSeesThemInTheirSpeedColours) {
   ASSERT_EQ(results.geometry().parts.size(), 2u);
   EXPECT_EQ(results.geometry().parts[0].name, "floor");
   EXPECT_FALSE(results.geometry().parts[0].moves);
-  EXPECT_TRUE(results.geometry().parts[1].moves);   // the pusher: drawn darker and nearly opaque
-  const FrameState frame = results.frame(0);   // t = 0: the balls at their initial places
+  EXPECT_TRUE(results.geometry().parts[1].moves);  // the pusher: drawn darker and nearly opaque
+  const FrameState frame = results.frame(0);       // t = 0: the balls at their initial places
   ASSERT_EQ(frame.position.size(), 2u);
   const int w = 320, h = 240;
   const Eigen::AlignedBox3d bounds = frame_bounds(results.geometry(), frame);
@@ -116,7 +116,7 @@ TEST(RenderPixels, ColourByShapeAndByIdUseThePalette) {
   style.colour_by = ColourBy::kShape;
   const std::vector<Rgb> shape = clump_colours(frame, style);
   ASSERT_EQ(shape.size(), 2u);
-  EXPECT_DOUBLE_EQ(shape[0].r, categorical(0).r);   // one template: one colour
+  EXPECT_DOUBLE_EQ(shape[0].r, categorical(0).r);  // one template: one colour
   EXPECT_DOUBLE_EQ(shape[1].g, categorical(0).g);
   style.colour_by = ColourBy::kId;
   const std::vector<Rgb> id = clump_colours(frame, style);
@@ -137,7 +137,7 @@ TEST(RenderJob, PngOfTheRequestedSizeAndIdenticalBytesTwice) {
   ASSERT_EQ(a.size(), 2u);
   EXPECT_EQ(a[0].path, (dir / "a" / "frame_t00.000s.png").string());
   EXPECT_EQ(a[1].path, (dir / "a" / "frame_t00.010s.png").string());
-  EXPECT_EQ(lines.size(), 2u);   // one line per frame; no frame was far from its time
+  EXPECT_EQ(lines.size(), 2u);  // one line per frame; no frame was far from its time
   const Image image = read_png(a[1].path);
   EXPECT_EQ(image.width, 200);
   EXPECT_EQ(image.height, 100);
@@ -149,7 +149,7 @@ TEST(RenderJob, PngOfTheRequestedSizeAndIdenticalBytesTwice) {
     EXPECT_FALSE(bytes.empty());
     EXPECT_EQ(bytes, file_bytes(b[k].path)) << a[k].path;
   }
-  EXPECT_EQ(file_bytes(r.results), results_before);   // read-only: the results file is untouched
+  EXPECT_EQ(file_bytes(r.results), results_before);  // read-only: the results file is untouched
 }
 
 TEST(RenderJob, ErrorsNameTheFileTheTimeAndTheFolder) {
@@ -169,7 +169,7 @@ TEST(RenderJob, ErrorsNameTheFileTheTimeAndTheFolder) {
   r.results = two_ball_results(dir);
   r.times = {5.0};
   EXPECT_THAT(message(r), HasSubstr("t = 5 s is outside the run: its frames span 0 to 0.01 s"));
-  EXPECT_FALSE(std::filesystem::exists(r.out_dir));   // nothing written before the inputs are checked
+  EXPECT_FALSE(std::filesystem::exists(r.out_dir));  // nothing written before the inputs are checked
 
   // An output folder that cannot be made: a file stands where a folder of the path should be (this
   // holds even for root, whom permission bits do not stop).
@@ -177,7 +177,7 @@ TEST(RenderJob, ErrorsNameTheFileTheTimeAndTheFolder) {
   const std::string blocker = write_file(dir, "blocker", "a file");
   r.out_dir = blocker + "/frames";
   EXPECT_THAT(message(r), HasSubstr("cannot create the output folder " + r.out_dir));
-  if (geteuid() != 0) {   // a read-only folder stops everyone else
+  if (geteuid() != 0) {  // a read-only folder stops everyone else
     const std::filesystem::path locked = dir / "locked";
     std::filesystem::create_directories(locked);
     std::filesystem::permissions(locked, std::filesystem::perms::owner_read | std::filesystem::perms::owner_exec);
@@ -194,8 +194,8 @@ TEST(RenderCommand, PresetOutsideTheRunFailsNamingTheRange) {
   const std::filesystem::path dir = temp_dir();
   const std::string results = two_ball_results(dir);
   const std::string log = (dir / "log.txt").string();
-  const std::string command = std::string(SPUDSIM_EXECUTABLE) + " render " + results + " --out " + (dir / "f").string() +
-                              " --preset fig9 > " + log + " 2>&1";
+  const std::string command = std::string(SPUDSIM_EXECUTABLE) + " render " + results + " --out " +
+                              (dir / "f").string() + " --preset fig9 > " + log + " 2>&1";
   const int status = std::system(command.c_str());
   ASSERT_TRUE(WIFEXITED(status));
   EXPECT_EQ(WEXITSTATUS(status), 1);

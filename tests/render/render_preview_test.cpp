@@ -6,10 +6,10 @@
 
 #include <filesystem>
 
+#include "app/scene_preview.h"
 #include "render/frames/camera.h"
 #include "render/frames/png_reader.h"
 #include "render/render_error.h"
-#include "app/scene_preview.h"
 #include "render_test_support.h"
 
 namespace spudsim {
@@ -44,7 +44,7 @@ TEST(RenderPreview, TheParticleAtItsPixelAndNothingRuns) {
   r.height = 240;
   const std::string path = render_preview(scene, r, [](const std::string&) {}).path;
   EXPECT_EQ(path, (dir / "preview" / "preview.png").string());
-  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir / "preview"), {}), 1);   // no results, no checkpoint
+  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir / "preview"), {}), 1);  // no results, no checkpoint
   const Image image = read_png(path);
   ASSERT_EQ(image.width, 320);
   const Camera camera = parse_camera(kCamera);
@@ -76,7 +76,7 @@ TEST(RenderPreview, BaselineSceneWithItsSensorZones) {
                                            [&](const std::string& l) { line = l; });
   EXPECT_THAT(line, HasSubstr("16 parts"));
   EXPECT_THAT(line, HasSubstr("3 zones"));
-  EXPECT_EQ(out.parts, 16u);   // 4 static parts and the 12 spoons
+  EXPECT_EQ(out.parts, 16u);  // 4 static parts and the 12 spoons
   ASSERT_EQ(out.zones.size(), 3u);
   const Image image = read_png(out.path);
   const Camera camera = parse_camera(r.camera);
@@ -94,7 +94,7 @@ TEST(RenderPreview, BaselineSceneWithItsSensorZones) {
 
 TEST(RenderPreview, BoxEdgesAndErrors) {
   const std::vector<Polyline> edges = box_edges(Eigen::AlignedBox3d(Vec3(0, 0, 0), Vec3(1, 2, 3)), Rgb{1, 0, 0});
-  ASSERT_EQ(edges.size(), 6u);   // two loops of 4 edges, four uprights
+  ASSERT_EQ(edges.size(), 6u);  // two loops of 4 edges, four uprights
   std::size_t segments = 0;
   for (const Polyline& l : edges) {
     segments += l.points.size() - 1;

@@ -10,8 +10,8 @@
 
 #include "render/frames/camera.h"
 #include "render/frames/png_reader.h"
-#include "render/render_error.h"
 #include "render/frames/stream_display.h"
+#include "render/render_error.h"
 #include "render_test_support.h"
 
 namespace spudsim {
@@ -54,7 +54,8 @@ TEST(RenderStream, LineAlongThePathInItsSpeedColourAndBackgroundAway) {
   const RenderRequest r = stream_request(dir);
   const std::string results_before = file_bytes(r.results);
   std::vector<std::string> lines;
-  const StreamResult out = render_stream(r, {0.0, 0.2, std::nullopt}, [&](const std::string& l) { lines.push_back(l); });
+  const StreamResult out =
+      render_stream(r, {0.0, 0.2, std::nullopt}, [&](const std::string& l) { lines.push_back(l); });
   EXPECT_EQ(out.path, (dir / "stream" / "stream_t00.000-00.200s.png").string());
   EXPECT_EQ(out.frames, 11u);
   EXPECT_EQ(out.trajectories, 2u);
@@ -65,8 +66,8 @@ TEST(RenderStream, LineAlongThePathInItsSpeedColourAndBackgroundAway) {
   ASSERT_EQ(image.width, 320);
   ASSERT_EQ(image.height, 240);
   const Camera camera = parse_camera(kCamera);
-  const ClipRange clip;   // an orthographic projection's x and y do not depend on the clip range
-  const auto green = [](const Pixel& p) { return p.g > 200 && p.r < 60 && p.b < 60; };   // 1 m/s in 0..2 m/s
+  const ClipRange clip;  // an orthographic projection's x and y do not depend on the clip range
+  const auto green = [](const Pixel& p) { return p.g > 200 && p.r < 60 && p.b < 60; };  // 1 m/s in 0..2 m/s
   for (double x = -0.09; x <= 0.09; x += 0.02) {
     const Eigen::Vector2d at = project_to_pixel(camera, clip, 320, 240, Vec3(x, 0, 0));
     EXPECT_TRUE(any_near(image, at.x(), at.y(), 1, green)) << "no line at x = " << x;
@@ -79,7 +80,7 @@ TEST(RenderStream, LineAlongThePathInItsSpeedColourAndBackgroundAway) {
   // Past the path's ends: no line (the potatoes themselves are not drawn).
   const Eigen::Vector2d beyond = project_to_pixel(camera, clip, 320, 240, Vec3(0.13, 0, 0));
   EXPECT_FALSE(any_near(image, beyond.x(), beyond.y(), 1, green));
-  EXPECT_EQ(file_bytes(r.results), results_before);   // read-only
+  EXPECT_EQ(file_bytes(r.results), results_before);  // read-only
 }
 
 TEST(RenderStream, WindowFramesAndZoneFilter) {
@@ -91,7 +92,8 @@ TEST(RenderStream, WindowFramesAndZoneFilter) {
   EXPECT_EQ(frames, (std::vector<std::size_t>{3, 4, 5}));
   // Only the mover starts in a box around (-0.1, 0, 0); its path runs on out of the box.
   const Eigen::AlignedBox3d start(Vec3(-0.12, -0.02, -0.02), Vec3(-0.08, 0.02, 0.02));
-  const std::vector<Trajectory> paths = collect_trajectories(results, window_frames(results.times(), 0.02, {0.0, 0.2, {}}), start);
+  const std::vector<Trajectory> paths =
+      collect_trajectories(results, window_frames(results.times(), 0.02, {0.0, 0.2, {}}), start);
   ASSERT_EQ(paths.size(), 1u);
   ASSERT_EQ(paths[0].points.size(), 11u);
   EXPECT_NEAR(paths[0].points.back().x(), 0.1, 1e-9);
@@ -104,11 +106,12 @@ TEST(RenderStream, WindowFramesAndZoneFilter) {
 TEST(RenderStream, ErrorsNameTheWindowAndTheRun) {
   const std::filesystem::path dir = temp_dir();
   RenderRequest r = stream_request(dir);
-  EXPECT_THAT(stream_error(r, {0.005, 0.015, {}}),
-              HasSubstr("--stream 0.005,0.015: no saved frame in this window; the run's frames span 0 to 0.2 s, every 0.02 s"));
+  EXPECT_THAT(
+      stream_error(r, {0.005, 0.015, {}}),
+      HasSubstr("--stream 0.005,0.015: no saved frame in this window; the run's frames span 0 to 0.2 s, every 0.02 s"));
   EXPECT_THAT(stream_error(r, {0.1, 0.1, {}}), HasSubstr("--stream 0.1,0.1: expected T0,T1 with T1 > T0 (s)"));
   EXPECT_THAT(stream_error(r, {0.2, 0.1, {}}), HasSubstr("T1 > T0"));
-  EXPECT_FALSE(std::filesystem::exists(r.out_dir));   // nothing written before the inputs are checked
+  EXPECT_FALSE(std::filesystem::exists(r.out_dir));  // nothing written before the inputs are checked
   r.results = (dir / "none.h5").string();
   EXPECT_THAT(stream_error(r, {0.0, 0.1, {}}), HasSubstr(r.results + ": no such file"));
 }

@@ -53,13 +53,13 @@ TEST(RenderSurfaces, ShapeTemplateDrawnAsItsMeshInTheBodyFrame) {
   const auto sink = [&](const std::string& l) { lines.push_back(l); };
   const SceneExtras extras = scene_extras(results, PotatoLook::kMesh, sink);
   ASSERT_EQ(extras.geometry.templates.size(), 2u);
-  ASSERT_EQ(extras.geometry.templates[0].spheres.size(), 3u);   // the override's fill
+  ASSERT_EQ(extras.geometry.templates[0].spheres.size(), 3u);  // the override's fill
   const TriangleMesh& surface = extras.geometry.templates[0].surface;
   ASSERT_FALSE(surface.triangles.empty());
   EXPECT_TRUE(extras.geometry.templates[1].surface.triangles.empty());
-  ASSERT_EQ(lines.size(), 1u);   // the ball, given as spheres, and nothing else
+  ASSERT_EQ(lines.size(), 1u);  // the ball, given as spheres, and nothing else
   EXPECT_THAT(lines[0], HasSubstr("--potatoes mesh: ball drawn as spheres: given as spheres"));
-  EXPECT_FALSE(extras.device);   // no device: section, no chain
+  EXPECT_FALSE(extras.device);  // no device: section, no chain
 
   // The body frame: the stored spheres (inscribed in the mesh by the fill) inside the surface, their
   // centroid near the origin (the fill's centre of mass, which under-fills the tips: a few mm off at
@@ -156,7 +156,7 @@ simulation: {dt: 5.0e-5, duration: 0.001, output_interval: 0.001, gravity: [0, 0
   ASSERT_EQ(lines.size(), 1u);
   EXPECT_THAT(lines[0], HasSubstr("--potatoes mesh: spud drawn as spheres: cannot rebuild the run's scene: "));
   EXPECT_THAT(lines[0], HasSubstr((dir / "spud.obj").string()));
-  EXPECT_THAT(lines[0], HasSubstr((dir / "spud.yaml").string()));   // the original scene, not the copy
+  EXPECT_THAT(lines[0], HasSubstr((dir / "spud.yaml").string()));  // the original scene, not the copy
 }
 
 }  // namespace

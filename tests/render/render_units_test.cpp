@@ -10,10 +10,10 @@
 #include "render/frames/frame_selection.h"
 #include "render/frames/png_reader.h"
 #include "render/frames/png_writer.h"
-#include "render/render_error.h"
 #include "render/frames/render_job.h"
-#include "render/text/text_overlay.h"
 #include "render/frames/unit_sphere.h"
+#include "render/render_error.h"
+#include "render/text/text_overlay.h"
 #include "test_support.h"
 
 namespace spudsim {
@@ -28,14 +28,14 @@ void expect_rgb(const Rgb& c, double r, double g, double b) {
 }
 
 TEST(RenderColourMap, EdemLikeStopsFromBlueToRed) {
-  expect_rgb(speed_map(0.0), 0, 0, 1);     // slow: blue
-  expect_rgb(speed_map(0.25), 0, 1, 1);    // cyan
-  expect_rgb(speed_map(0.5), 0, 1, 0);     // green
-  expect_rgb(speed_map(0.75), 1, 1, 0);    // yellow
-  expect_rgb(speed_map(1.0), 1, 0, 0);     // fast: red
-  expect_rgb(speed_map(-3.0), 0, 0, 1);    // clamped
+  expect_rgb(speed_map(0.0), 0, 0, 1);   // slow: blue
+  expect_rgb(speed_map(0.25), 0, 1, 1);  // cyan
+  expect_rgb(speed_map(0.5), 0, 1, 0);   // green
+  expect_rgb(speed_map(0.75), 1, 1, 0);  // yellow
+  expect_rgb(speed_map(1.0), 1, 0, 0);   // fast: red
+  expect_rgb(speed_map(-3.0), 0, 0, 1);  // clamped
   expect_rgb(speed_map(7.0), 1, 0, 0);
-  expect_rgb(speed_map(1.0, 0.0, 2.0), 0, 1, 0);   // 1 m/s in 0..2 m/s: the middle
+  expect_rgb(speed_map(1.0, 0.0, 2.0), 0, 1, 0);  // 1 m/s in 0..2 m/s: the middle
   expect_rgb(speed_map(0.125), 0, 0.5, 1);
 }
 
@@ -62,7 +62,8 @@ TEST(RenderCamera, PresetsFrameTheWholeBox) {
       double x_lo = w, x_hi = 0, y_lo = h, y_hi = 0;
       for (int k = 0; k < 8; ++k) {
         const Eigen::Vector2d p = project_to_pixel(c, clip, w, h, box.corner(Eigen::AlignedBox3d::CornerType(k)));
-        x_lo = std::min(x_lo, p.x()), x_hi = std::max(x_hi, p.x()), y_lo = std::min(y_lo, p.y()), y_hi = std::max(y_hi, p.y());
+        x_lo = std::min(x_lo, p.x()), x_hi = std::max(x_hi, p.x()), y_lo = std::min(y_lo, p.y()),
+        y_hi = std::max(y_hi, p.y());
       }
       SCOPED_TRACE(name + (ortho ? " ortho" : " perspective"));
       EXPECT_GE(x_lo, 0.0);
@@ -81,9 +82,9 @@ TEST(RenderCamera, MainViewShowsTheChainPlaneWithXRightAndZUp) {
   const Eigen::Vector2d centre = project_to_pixel(c, clip, 100, 100, Vec3::Zero());
   EXPECT_NEAR(centre.x(), 50.0, 1e-9);
   EXPECT_NEAR(centre.y(), 50.0, 1e-9);
-  EXPECT_GT(project_to_pixel(c, clip, 100, 100, Vec3(0.5, 0, 0)).x(), 50.0);   // +x to the right
-  EXPECT_LT(project_to_pixel(c, clip, 100, 100, Vec3(0, 0, 0.5)).y(), 50.0);   // +z up (rows count down)
-  EXPECT_LT(c.eye.y(), -1.0);                                                   // looking along +y
+  EXPECT_GT(project_to_pixel(c, clip, 100, 100, Vec3(0.5, 0, 0)).x(), 50.0);  // +x to the right
+  EXPECT_LT(project_to_pixel(c, clip, 100, 100, Vec3(0, 0, 0.5)).y(), 50.0);  // +z up (rows count down)
+  EXPECT_LT(c.eye.y(), -1.0);                                                 // looking along +y
 }
 
 TEST(RenderCamera, FreeCameraFromText) {
@@ -118,10 +119,10 @@ TEST(RenderFrameSelection, NearestFrameAndFarWarning) {
   EXPECT_EQ(c[0].index, 3u);
   EXPECT_FALSE(c[0].far);
   EXPECT_EQ(c[1].index, 0u);
-  EXPECT_EQ(c[2].index, 10u);   // past the end by less than half an interval: the last frame
+  EXPECT_EQ(c[2].index, 10u);  // past the end by less than half an interval: the last frame
   EXPECT_FALSE(c[2].far);
-  EXPECT_EQ(c[3].index, 2u);    // a tie takes the earlier frame
-  EXPECT_EQ(choose_frames(times, 0.1, {}).size(), times.size());   // nothing asked: every frame
+  EXPECT_EQ(c[3].index, 2u);                                      // a tie takes the earlier frame
+  EXPECT_EQ(choose_frames(times, 0.1, {}).size(), times.size());  // nothing asked: every frame
 
   // A gap (frames missing between 0.1 and 0.5 s): the nearest is far.
   const std::vector<FrameChoice> gap = choose_frames({0.0, 0.1, 0.5}, 0.1, {0.28});
@@ -141,10 +142,11 @@ TEST(RenderFrameSelection, NearestFrameAndFarWarning) {
 TEST(RenderUnitSphere, UnitVerticesAndOutwardTriangles) {
   const UnitSphere s = unit_sphere(2);
   EXPECT_EQ(s.triangles.size(), 320u);
-  EXPECT_EQ(s.vertices.size(), 162u);   // Euler: V = F / 2 + 2
+  EXPECT_EQ(s.vertices.size(), 162u);  // Euler: V = F / 2 + 2
   for (const Vec3& v : s.vertices) EXPECT_NEAR(v.norm(), 1.0, 1e-12);
   for (const auto& t : s.triangles) {
-    const Vec3 &a = s.vertices[std::size_t(t[0])], &b = s.vertices[std::size_t(t[1])], &c = s.vertices[std::size_t(t[2])];
+    const Vec3 &a = s.vertices[std::size_t(t[0])], &b = s.vertices[std::size_t(t[1])],
+               &c = s.vertices[std::size_t(t[2])];
     EXPECT_GT((b - a).cross(c - a).dot(a + b + c), 0.0);
   }
 }

@@ -39,9 +39,10 @@ RenderRequest small_request(const std::filesystem::path& dir) {
 std::string probe(const std::string& video) {
   std::string out = command_output(
       "ffprobe -v error -count_frames -select_streams v:0 -show_entries stream=nb_read_frames,width,height -of "
-      "csv=p=0 '" + video + "' 2>&1");
+      "csv=p=0 '" +
+      video + "' 2>&1");
   while (!out.empty() && (out.back() == '\n' || out.back() == '\r')) out.pop_back();
-  return out;   // ffprobe prints width,height,nb_read_frames in its own field order
+  return out;  // ffprobe prints width,height,nb_read_frames in its own field order
 }
 
 std::string video_error(const RenderRequest& r, const VideoOptions& v) {
@@ -53,7 +54,7 @@ TEST(RenderVideo, EveryFrameAtTenFramesPerSecondOfTheRequestedSize) {
   const RenderRequest r = small_request(dir);
   const std::string results_before = file_bytes(r.results);
   VideoOptions v;
-  v.path = (dir / "videos" / "five.mp4").string();   // its folder is created
+  v.path = (dir / "videos" / "five.mp4").string();  // its folder is created
   v.fps = 10;
   std::size_t calls = 0;
   double end = 0.0;
@@ -67,10 +68,11 @@ TEST(RenderVideo, EveryFrameAtTenFramesPerSecondOfTheRequestedSize) {
   EXPECT_NEAR(end, 0.02, 1e-9);
   EXPECT_EQ(probe(v.path), "96,64,5");
   // 5 frames at 10 frames/s: half a second.
-  const std::string duration = command_output("ffprobe -v error -show_entries format=duration -of csv=p=0 '" + v.path + "'");
+  const std::string duration =
+      command_output("ffprobe -v error -show_entries format=duration -of csv=p=0 '" + v.path + "'");
   EXPECT_NEAR(std::atof(duration.c_str()), 0.5, 0.01) << duration;
   for (const auto& entry : std::filesystem::directory_iterator(dir / "videos"))
-    EXPECT_EQ(entry.path().filename(), "five.mp4");   // no temporary file left beside it
+    EXPECT_EQ(entry.path().filename(), "five.mp4");  // no temporary file left beside it
   EXPECT_EQ(file_bytes(r.results), results_before);
 }
 
@@ -79,7 +81,7 @@ TEST(RenderVideo, StepAndTimesChooseTheFrames) {
   RenderRequest r = small_request(dir);
   VideoOptions v;
   v.path = (dir / "step.mp4").string();
-  v.step = 2;   // frames 0, 2, 4
+  v.step = 2;  // frames 0, 2, 4
   EXPECT_EQ(render_video(r, v, nullptr).frames, 3u);
   EXPECT_EQ(probe(v.path), "96,64,3");
   r.times = {0.0, 0.01};
@@ -127,7 +129,8 @@ TEST(RenderVideo, ErrorsNameThePathTheSizeAndTheEncoder) {
   EXPECT_THAT(failed, HasSubstr("fake encoder: no codec"));
   EXPECT_FALSE(std::filesystem::exists(v.path));
   for (const auto& entry : std::filesystem::directory_iterator(dir))
-    EXPECT_EQ(entry.path().filename().string().find(".tmp"), std::string::npos) << entry.path();   // temporary file removed
+    EXPECT_EQ(entry.path().filename().string().find(".tmp"), std::string::npos)
+        << entry.path();  // temporary file removed
 }
 
 }  // namespace

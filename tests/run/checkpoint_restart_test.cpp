@@ -10,8 +10,8 @@
 
 #include "io/checkpoint.h"
 #include "io/hdf5_handle.h"
-#include "run/runner.h"
 #include "io/scene.h"
+#include "run/runner.h"
 #include "run/simulation.h"
 #include "test_support.h"
 
@@ -61,7 +61,7 @@ void run(Simulation& sim, int steps) {
 
 // Runs the scene in `dir` for `steps` steps and writes its checkpoint there; returns the path.
 std::string checkpoint_after(const std::filesystem::path& dir, int steps) {
-  const Scene scene = load_scene(scene_file(dir));   // outlives `sim`, which refers to it
+  const Scene scene = load_scene(scene_file(dir));  // outlives `sim`, which refers to it
   Simulation sim = Simulation::from_scene(scene);
   run(sim, steps);
   const std::string path = (dir / "checkpoint.bin").string();
@@ -70,7 +70,9 @@ std::string checkpoint_after(const std::filesystem::path& dir, int steps) {
 }
 
 template <typename T>
-bool same_bits(const T& a, const T& b) { return std::memcmp(&a, &b, sizeof(T)) == 0; }
+bool same_bits(const T& a, const T& b) {
+  return std::memcmp(&a, &b, sizeof(T)) == 0;
+}
 
 // Every state field, compared bit for bit (EXPECT_EQ on doubles is exact equality too).
 void expect_identical(const World& a, const World& b) {
@@ -133,7 +135,7 @@ TEST(CheckpointRestart, RestartedRunIsBitIdenticalToStraightRun) {
   ASSERT_FALSE(straight.world().history().walls.empty());
   const std::string path = (dir / "checkpoint.bin").string();
   straight.write_checkpoint(path);
-  straight.rng()();   // the run's stream advances; the restored one must too
+  straight.rng()();  // the run's stream advances; the restored one must too
   run(straight, kM);
 
   Simulation restarted = Simulation::from_checkpoint(scene, path);
@@ -211,7 +213,7 @@ TEST(CheckpointRestart, CheckpointServesASweepOfContactParameters) {
   Simulation continued = Simulation::from_checkpoint(sweep, path);
   EXPECT_EQ(continued.world().model().materials.interaction(0, 0).static_friction, 0.1);
   EXPECT_EQ(continued.world().particles().position, same.world().particles().position);
-  run(same, 3000);        // the clumps land on each other within these 0.03 s
+  run(same, 3000);  // the clumps land on each other within these 0.03 s
   run(continued, 3000);
   EXPECT_NE(continued.world().particles().position, same.world().particles().position);
 }
@@ -226,17 +228,19 @@ TEST(CheckpointRestart, StoppedAndRestartedRunEndsLikeAStraightRun) {
   const RunSummary straight = run_scene(scene, straight_options);
   EXPECT_FALSE(straight.interrupted);
   EXPECT_EQ(straight.last_step, 6000u);
-  EXPECT_EQ(straight.frames, 13u);   // t = 0, 0.005, ..., 0.06
+  EXPECT_EQ(straight.frames, 13u);  // t = 0, 0.005, ..., 0.06
 
   volatile std::sig_atomic_t stop = 0;
   RunOptions options;
   options.out_dir = (dir / "stopped").string();
   options.stop = &stop;
-  options.on_step = [&](const RunProgress& p) { if (p.world.step_count() == 4321) stop = SIGINT; };
+  options.on_step = [&](const RunProgress& p) {
+    if (p.world.step_count() == 4321) stop = SIGINT;
+  };
   const RunSummary first = run_scene(scene, options);
   EXPECT_TRUE(first.interrupted);
   EXPECT_EQ(first.last_step, 4321u);
-  EXPECT_EQ(first.frames, 9u);      // t = 0, 0.005, ..., 0.04
+  EXPECT_EQ(first.frames, 9u);  // t = 0, 0.005, ..., 0.04
   EXPECT_EQ(read_checkpoint(first.checkpoint_path).step, 4321u);
   EXPECT_FALSE(read_checkpoint(first.checkpoint_path).history.pairs.empty());
 

@@ -28,17 +28,26 @@ std::string device_scene(const std::string& device_extra = "", const std::string
          "  potato:\n"
          "    material: potato\n"
          "    unit: mm\n"
-         "    spheres: [[-24, -5.5, 0, 21], [-12, -5.5, 0, 28], [0, -5.5, 0, 31.5], [12, -5.5, 0, 28], [24, -5.5, 0, 21],\n"
+         "    spheres: [[-24, -5.5, 0, 21], [-12, -5.5, 0, 28], [0, -5.5, 0, 31.5], [12, -5.5, 0, 28], [24, -5.5, 0, "
+         "21],\n"
          "              [-24, 5.5, 0, 21], [-12, 5.5, 0, 28], [0, 5.5, 0, 31.5], [12, 5.5, 0, 28], [24, 5.5, 0, 21]]\n"
          "parts:\n"
-         "  - {name: seed_box, material: steel, mesh: {file: " + models + "seed_box.obj, unit: mm}}\n"
-         "  - {name: chain_rack, material: steel, mesh: {file: " + models + "chain_rack.obj, unit: mm}}\n"
-         "  - {name: seed_separator, material: steel, mesh: {file: " + models + "seed_separator.obj, unit: mm}}\n"
-         "  - {name: carrying_box, material: steel, mesh: {file: " + models + "carrying_box.obj, unit: mm}}\n"
+         "  - {name: seed_box, material: steel, mesh: {file: " +
+         models +
+         "seed_box.obj, unit: mm}}\n"
+         "  - {name: chain_rack, material: steel, mesh: {file: " +
+         models +
+         "chain_rack.obj, unit: mm}}\n"
+         "  - {name: seed_separator, material: steel, mesh: {file: " +
+         models +
+         "seed_separator.obj, unit: mm}}\n"
+         "  - {name: carrying_box, material: steel, mesh: {file: " +
+         models +
+         "carrying_box.obj, unit: mm}}\n"
 
          "device:\n"
-         "  spoons: {material: plastic, mesh: {file: " + models + "spoon_assembly.obj, unit: mm}}\n" +
-         device_extra + fill +
+         "  spoons: {material: plastic, mesh: {file: " +
+         models + "spoon_assembly.obj, unit: mm}}\n" + device_extra + fill +
          "simulation: {dt: 1.11e-4, duration: 2.0, output_interval: 0.1, seed: 3}\n";
 }
 
@@ -51,16 +60,16 @@ TEST(DeviceRun, OneSeedPassesEveryStage) {
   ASSERT_TRUE(scene.device.has_value());
   const MeteringDevice& device = *scene.device;
   const Pose spoon = device.spoon_motions[2]->pose_at(0.0);
-  ASSERT_LT(spoon.position.z(), 0.6);   // below the collecting count, so its passage is recorded
+  ASSERT_LT(spoon.position.z(), 0.6);  // below the collecting count, so its passage is recorded
   ClumpInit seed;
-  seed.pose.position = spoon.to_world(Vec3(0.045, 0.0, 0.08));   // over the hollow, 80 mm out
-  seed.pose.orientation = spoon.orientation * Quat(Eigen::AngleAxisd(M_PI / 2, Vec3::UnitY()));   // along it
+  seed.pose.position = spoon.to_world(Vec3(0.045, 0.0, 0.08));  // over the hollow, 80 mm out
+  seed.pose.orientation = spoon.orientation * Quat(Eigen::AngleAxisd(M_PI / 2, Vec3::UnitY()));  // along it
   scene.particles.push_back(seed);
   Simulation sim = Simulation::from_scene(scene);
   while (sim.world().time() < 2.6) sim.step();
   const MeteringSensors& sensors = *sim.sensors();
   ASSERT_EQ(sensors.deliveries().size(), 1u);
-  EXPECT_EQ(sim.world().particles().size(), 0u);   // the outlet removed it
+  EXPECT_EQ(sim.world().particles().size(), 0u);  // the outlet removed it
   const Delivery& d = sensors.deliveries()[0];
   ASSERT_GE(d.passage, 0);
   const PassageRecord& r = sensors.passages()[d.passage];
@@ -71,7 +80,9 @@ TEST(DeviceRun, OneSeedPassesEveryStage) {
   EXPECT_EQ(r.held[3], 1);
   // Every other passage recorded held nothing.
   for (const PassageRecord& other : sensors.passages())
-    if (&other != &r) { EXPECT_EQ(other.held[0], 0); }
+    if (&other != &r) {
+      EXPECT_EQ(other.held[0], 0);
+    }
   // It lands behind the outlet's position in the ground frame, the machine having moved on.
   EXPECT_GT(d.landing_time, d.time);
   EXPECT_GT(d.ground_x, device.forward_speed() * d.time - 0.5);
@@ -121,7 +132,7 @@ TEST(DeviceRun, APotatoAtRestBesideThePassingSpoonIsNotPicked) {
     ClumpInit bed_potato;
     const Pose spoon = device.spoon_motions[2]->pose_at(t_count);
     bed_potato.pose.position = spoon.to_world(Vec3(0.06, 0.0, 0.158));
-    bed_potato.pose.orientation = spoon.orientation;   // the template's thin z axis along the spoon
+    bed_potato.pose.orientation = spoon.orientation;  // the template's thin z axis along the spoon
     ASSERT_TRUE(scene.sensors.large_pocket.contains(Vec3(0.06, 0.0, 0.158)));
     scene.particles.push_back(bed_potato);
     Simulation sim = Simulation::from_scene(scene);
@@ -129,13 +140,14 @@ TEST(DeviceRun, APotatoAtRestBesideThePassingSpoonIsNotPicked) {
     int picked = -1;
     for (const PassageRecord& r : sim.sensors()->passages())
       if (r.assembly == 2) picked = r.held[0];
-    EXPECT_LT(sim.world().particles().velocity[0].norm(), 1e-9);   // untouched: it was at rest throughout
+    EXPECT_LT(sim.world().particles().velocity[0].norm(), 1e-9);  // untouched: it was at rest throughout
     EXPECT_EQ(picked, check ? 0 : 1) << (check ? "with" : "without") << " the co-moving check";
   }
 }
 
 TEST(DeviceRun, SpoonCountThatDoesNotFitTheChainNamesTheKey) {
-  const SceneFailure f = scene_error_of(device_scene().replace(device_scene().find("spoons: {"), 9, "spoons: {count: 13, "));
+  const SceneFailure f =
+      scene_error_of(device_scene().replace(device_scene().find("spoons: {"), 9, "spoons: {count: 13, "));
   EXPECT_THAT(f.message, testing::HasSubstr("device.spoons"));
   EXPECT_THAT(f.message, testing::HasSubstr("13 spoon assemblies every 6 links need a chain of 78 links; it has 72"));
 }
@@ -153,8 +165,8 @@ TEST(DeviceRun, UnknownDeviceKeyAndBadChainAreNamed) {
 }
 
 TEST(DeviceRun, ChainVibrationIsReadAndChecked) {
-  const Scene shaken = load_scene(write_file(temp_dir(), "device.yaml",
-                                             device_scene("  chain: {vibration: {amplitude: 0.002, frequency: 30}}\n")));
+  const Scene shaken = load_scene(
+      write_file(temp_dir(), "device.yaml", device_scene("  chain: {vibration: {amplitude: 0.002, frequency: 30}}\n")));
   ASSERT_TRUE(shaken.device.has_value());
   const Scene still = load_scene(write_file(temp_dir(), "still.yaml", device_scene()));
   // At t = 1/120 s the phase is pi/2: every spoon stands 2 mm out along its normal.
@@ -182,16 +194,18 @@ TEST(DeviceRun, MissingSpoonMeshIsNamed) {
 TEST(DeviceRun, RestartAfterTheSinkRemovedFilledClumpsContinuesBitForBit) {
   const std::string fill =
       "fill:\n"
-      "  - {template: potato, count: 30, region: {lo: [-0.6, -0.12, 0.45], hi: [-0.25, 0.12, 0.75]}, every: 0.1, until: 1.0}\n"
+      "  - {template: potato, count: 30, region: {lo: [-0.6, -0.12, 0.45], hi: [-0.25, 0.12, 0.75]}, every: 0.1, "
+      "until: 1.0}\n"
       // Three clumps inserted below the outlet plane: the sink removes them the next step.
-      "  - {template: potato, count: 3, region: {lo: [0.3, -0.2, -0.6], hi: [0.6, 0.2, -0.4]}, every: 0.05, until: 1.0}\n";
+      "  - {template: potato, count: 3, region: {lo: [0.3, -0.2, -0.6], hi: [0.6, 0.2, -0.4]}, every: 0.05, until: "
+      "1.0}\n";
   const std::string dir = temp_dir().string();
   const std::string path = write_file(dir, "device.yaml", device_scene("", fill));
   const Scene scene = load_scene(path);
   const int steps = int(std::lround(0.5 / scene.model.dt)), half = steps / 2;
   Simulation straight = Simulation::from_scene(scene);
   for (int i = 0; i < steps; ++i) straight.step();
-  EXPECT_EQ(straight.filled()[1], 3);   // inserted once, removed, never inserted again
+  EXPECT_EQ(straight.filled()[1], 3);  // inserted once, removed, never inserted again
   EXPECT_EQ(straight.sensors()->deliveries().size(), 3u);
 
   Simulation first = Simulation::from_scene(scene);
@@ -226,11 +240,11 @@ TEST(DeviceRun, RestartJitterGivesSeededReplicates) {
     return sim.world().particles().position;
   };
   const std::vector<Vec3> a = replicate(1), b = replicate(1), c = replicate(2);
-  ASSERT_GE(a.size(), 10u);   // one pass places what fits (13 here)
+  ASSERT_GE(a.size(), 10u);  // one pass places what fits (13 here)
   EXPECT_EQ(std::memcmp(a.data(), b.data(), a.size() * sizeof(Vec3)), 0);
   double differs = 0.0;
   for (std::size_t i = 0; i < a.size(); ++i) differs = std::max(differs, (a[i] - c[i]).norm());
-  EXPECT_GT(differs, 1e-5);   // m: 200 steps of a 0.01 m/s kick move a clump about 0.2 mm
+  EXPECT_GT(differs, 1e-5);  // m: 200 steps of a 0.01 m/s kick move a clump about 0.2 mm
 }
 
 }  // namespace

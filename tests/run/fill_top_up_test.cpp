@@ -18,7 +18,8 @@ using ::testing::HasSubstr;
 
 // Ten three-sphere clumps dropped into a closed 70 x 70 x 300 mm steel box at t = 0; the top-up keeps ten
 // in the box, checking every 0.05 s (1000 steps). Lines 1-20; a test may append keys to the top_up map.
-std::string scene_text(const std::string& top_up = "{keep: 10, zone: {lo: [-0.035, -0.035, 0], hi: [0.035, 0.035, 0.3]}, every: 0.05}") {
+std::string scene_text(
+    const std::string& top_up = "{keep: 10, zone: {lo: [-0.035, -0.035, 0], hi: [0.035, 0.035, 0.3]}, every: 0.05}") {
   return "materials: paper_table4\n"
          "interactions:\n"
          "  - {pair: [potato, potato], restitution: 0.2, static_friction: 0.5, rolling_friction: 0.05}\n"
@@ -38,7 +39,8 @@ std::string scene_text(const std::string& top_up = "{keep: 10, zone: {lo: [-0.03
          "    count: 10\n"
          "    region: {lo: [-0.035, -0.035, 0.1], hi: [0.035, 0.035, 0.3]}\n"
          "    velocity: [0, 0, -0.5]\n"
-         "    top_up: " + top_up + "\n";   // line 20
+         "    top_up: " +
+         top_up + "\n";  // line 20
 }
 
 std::vector<FillEvent> events;
@@ -53,17 +55,17 @@ TEST(FillTopUp, RestoresTheZoneToKeepAtTheNextTopUpStep) {
   Simulation sim = Simulation::from_scene(scene, record);
   ASSERT_EQ(sim.world().particles().size(), 10u);
   run_to(sim, 500);
-  sim.world().remove_clumps({0, 2, 5, 7});   // as a sink would
+  sim.world().remove_clumps({0, 2, 5, 7});  // as a sink would
   run_to(sim, 999);
-  EXPECT_EQ(sim.world().particles().size(), 6u);   // nothing before the top-up step
+  EXPECT_EQ(sim.world().particles().size(), 6u);  // nothing before the top-up step
   run_to(sim, 1000);
   EXPECT_EQ(sim.world().particles().size(), 10u);
   EXPECT_EQ(sim.topped_up()[0], 4);
-  EXPECT_EQ(sim.filled()[0], 10);                   // the entry's own count is unchanged
+  EXPECT_EQ(sim.filled()[0], 10);  // the entry's own count is unchanged
   // Fresh ids after the entry's block 0..9.
   const auto& ids = sim.world().particles().id;
   EXPECT_EQ(std::count_if(ids.begin(), ids.end(), [](std::uint64_t id) { return id >= 10; }), 4);
-  ASSERT_EQ(events.size(), 2u);   // the t = 0 pass, then the top-up
+  ASSERT_EQ(events.size(), 2u);  // the t = 0 pass, then the top-up
   EXPECT_TRUE(events[1].top_up);
   EXPECT_EQ(events[1].in_zone, 6);
   EXPECT_EQ(events[1].added, 4);
@@ -81,7 +83,7 @@ TEST(FillTopUp, WaitsForFrom) {
   Simulation sim = Simulation::from_scene(scene);
   run_to(sim, 1999);
   EXPECT_EQ(sim.world().particles().size(), 10u);
-  run_to(sim, 2000);   // t = 0.1 s
+  run_to(sim, 2000);  // t = 0.1 s
   EXPECT_EQ(sim.world().particles().size(), 12u);
   EXPECT_EQ(sim.topped_up()[0], 2);
 }

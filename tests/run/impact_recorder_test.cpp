@@ -9,8 +9,8 @@
 namespace spudsim {
 namespace {
 
-constexpr double kRadius = 0.02;   // m
-constexpr double kDt = 1.0e-5;     // s
+constexpr double kRadius = 0.02;  // m
+constexpr double kDt = 1.0e-5;    // s
 
 // A sphere released at rest with its bottom `drop` above a plate (restitution e, gravity 9.81).
 std::unique_ptr<World> dropped_sphere(double drop, double restitution) {
@@ -27,7 +27,7 @@ std::unique_ptr<World> dropped_sphere(double drop, double restitution) {
 }
 
 TEST(ImpactRecorder, ADropCountsOneImpactOfTheFallsKineticEnergy) {
-  const double drop = 0.3;   // m
+  const double drop = 0.3;  // m
   auto world = dropped_sphere(drop, 0.2);
   ImpactRecorder recorder(0.05);
   // Fall (0.247 s) and the first contact; the rebound at 0.2 x 2.43 m/s rises 15 mm and returns at 0.49 m/s.
@@ -65,13 +65,13 @@ TEST(ImpactRecorder, ReboundsAreNewImpactsAndRestingIsNot) {
   EXPECT_EQ(t.impacts, 6);
   const double mass = world->model().templates[0].mass;
   const double first = 0.5 * mass * 2.0 * 9.81 * 0.3;
-  double geometric = 0.0;   // sum of e^(2k), k = 0..5
+  double geometric = 0.0;  // sum of e^(2k), k = 0..5
   for (int k = 0; k < 6; ++k) geometric += std::pow(0.25, k);
   EXPECT_NEAR(t.total_energy, first * geometric, 0.03 * first);
 }
 
 TEST(ImpactRecorder, HeadOnClumpsShareTheReducedMassEnergy) {
-  const double v = 1.5;   // m/s each, towards each other
+  const double v = 1.5;  // m/s each, towards each other
   const auto pair = make_head_on_pair(v);
   World& world = *pair;
   ImpactRecorder recorder(0.0);
@@ -104,7 +104,7 @@ TEST(ImpactRecorder, ClumpsRemovedBySinksKeepTheirTotals) {
     if (i == 12000) world->remove_clumps({0, 3});
   }
   const std::vector<ImpactTotals> t = recorder.totals();
-  ASSERT_EQ(t.size(), 6u);   // the removed ones stay in the table
+  ASSERT_EQ(t.size(), 6u);  // the removed ones stay in the table
   for (std::size_t k = 0; k < t.size(); ++k) {
     EXPECT_EQ(t[k].id, k);
     EXPECT_GE(t[k].impacts, 1) << "every tripod lands on the floor or on another";

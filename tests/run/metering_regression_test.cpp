@@ -29,14 +29,14 @@ const std::string kFilled = std::string(SPUDSIM_SOURCE_DIR) + "/tests/data/basel
 const std::string kStirred = std::string(SPUDSIM_SOURCE_DIR) + "/tests/data/baseline_8s.bin";
 
 struct Counts {
-  std::vector<std::array<int, 4>> held;   // per passage, stages I-IV
-  int picked = 0;                         // seeds in the large spoons at stage I, summed
-  int passages = 0;                       // passages whose stage I was counted
+  std::vector<std::array<int, 4>> held;  // per passage, stages I-IV
+  int picked = 0;                        // seeds in the large spoons at stage I, summed
+  int passages = 0;                      // passages whose stage I was counted
   std::vector<Vec3> positions;
 };
 
 Counts run_from(const std::string& checkpoint, double start, double seconds,
-               const std::vector<std::string>& overrides) {
+                const std::vector<std::string>& overrides) {
   std::vector<std::string> all = overrides;
   all.push_back("simulation.duration=" + std::to_string(start + seconds));
   const Scene scene = load_scene(kScene, all);

@@ -10,9 +10,9 @@
 #include <sstream>
 
 #include "io/checkpoint.h"
-#include "run/runner.h"
 #include "io/scene.h"
 #include "io/scene_error.h"
+#include "run/runner.h"
 #include "run/simulation.h"
 #include "test_support.h"
 
@@ -24,21 +24,21 @@ using ::testing::HasSubstr;
 // Three 8 mm potato spheres (bounding radius about 15 mm) in a closed 70 x 70 x 300 mm steel box; the
 // fill region is the box's inside. Lines 1-15; a test appends its fill entry.
 const std::string kHead =
-    "materials: paper_table4\n"                                                                          // 1
-    "interactions:\n"                                                                                    // 2
-    "  - {pair: [potato, potato], restitution: 0.2, static_friction: 0.5, rolling_friction: 0.05}\n"     // 3
-    "  - {pair: [potato, steel], restitution: 0.2, static_friction: 0.4, rolling_friction: 0.1}\n"       // 4
-    "templates:\n"                                                                                       // 5
-    "  tri:\n"                                                                                           // 6
-    "    material: potato\n"                                                                             // 7
-    "    unit: mm\n"                                                                                     // 8
-    "    spheres: [[-8, 0, 0, 8], [8, 0, 0, 8], [0, 12, 0, 8]]\n"                                        // 9
-    "parts:\n"                                                                                           // 10
-    "  - name: box\n"                                                                                    // 11
-    "    material: steel\n"                                                                              // 12
-    "    mesh: {box: {lo: [-0.035, -0.035, 0], hi: [0.035, 0.035, 0.3]}}\n"                              // 13
-    "simulation: {dt: 5.0e-5, duration: 0.4, output_interval: 0.1, seed: 3}\n"                           // 14
-    "fill:\n";                                                                                           // 15
+    "materials: paper_table4\n"                                                                       // 1
+    "interactions:\n"                                                                                 // 2
+    "  - {pair: [potato, potato], restitution: 0.2, static_friction: 0.5, rolling_friction: 0.05}\n"  // 3
+    "  - {pair: [potato, steel], restitution: 0.2, static_friction: 0.4, rolling_friction: 0.1}\n"    // 4
+    "templates:\n"                                                                                    // 5
+    "  tri:\n"                                                                                        // 6
+    "    material: potato\n"                                                                          // 7
+    "    unit: mm\n"                                                                                  // 8
+    "    spheres: [[-8, 0, 0, 8], [8, 0, 0, 8], [0, 12, 0, 8]]\n"                                     // 9
+    "parts:\n"                                                                                        // 10
+    "  - name: box\n"                                                                                 // 11
+    "    material: steel\n"                                                                           // 12
+    "    mesh: {box: {lo: [-0.035, -0.035, 0], hi: [0.035, 0.035, 0.3]}}\n"                           // 13
+    "simulation: {dt: 5.0e-5, duration: 0.4, output_interval: 0.1, seed: 3}\n"                        // 14
+    "fill:\n";                                                                                        // 15
 
 // 40 clumps wanted, a pass every 0.05 s (1000 steps): the first pass cannot place them all.
 const std::string kSettle = kHead +
@@ -47,7 +47,7 @@ const std::string kSettle = kHead +
                             "    region: {lo: [-0.035, -0.035, 0.0], hi: [0.035, 0.035, 0.3]}\n"
                             "    velocity: [0, 0, -0.5]\n"
                             "    every: 0.05\n";
-constexpr int kPeriod = 1000;   // steps: 0.05 s / 5e-5 s
+constexpr int kPeriod = 1000;  // steps: 0.05 s / 5e-5 s
 
 Scene load_text(const std::string& text, const std::vector<std::string>& overrides = {}) {
   return load_scene(write_file(temp_dir(), "scene.yaml", text), overrides);
@@ -94,7 +94,7 @@ TEST(SceneFill, EntryIsRead) {
   EXPECT_EQ(f.until, 0.3);
   EXPECT_TRUE(f.overlap_by_spheres);
   EXPECT_EQ(f.max_attempts, 50);
-  const FillSpec& g = s.fills[1];   // defaults
+  const FillSpec& g = s.fills[1];  // defaults
   EXPECT_FALSE(g.every.has_value());
   EXPECT_EQ(g.until, std::numeric_limits<double>::infinity());
   EXPECT_FALSE(g.overlap_by_spheres);
@@ -106,17 +106,18 @@ TEST(SceneFill, EntryIsRead) {
 }
 
 TEST(SceneFill, PlacesExactlyTheCountWhenRoomAllows) {
-  const Scene s = load_text(kHead + "  - {template: tri, count: 12, region: {lo: [-0.035, -0.035, 0.0], hi: "
-                                    "[0.035, 0.035, 0.3]}, velocity: [0, 0, -0.5]}\n"
-                                    "particles:\n  - {template: tri, position: [0, 0, 0.02]}\n");
+  const Scene s = load_text(kHead +
+                            "  - {template: tri, count: 12, region: {lo: [-0.035, -0.035, 0.0], hi: "
+                            "[0.035, 0.035, 0.3]}, velocity: [0, 0, -0.5]}\n"
+                            "particles:\n  - {template: tri, position: [0, 0, 0.02]}\n");
   events.clear();
   Simulation sim = Simulation::from_scene(s, record);
-  ASSERT_EQ(sim.world().particles().size(), 13u);   // the explicit clump, then the fill's
+  ASSERT_EQ(sim.world().particles().size(), 13u);  // the explicit clump, then the fill's
   EXPECT_EQ(sim.filled(), std::vector<int>{12});
   ASSERT_EQ(events.size(), 1u);
   EXPECT_EQ(fill_line(events[0]), "fill[0] tri: +12 at t = 0.000 s (12/12)");
   for (std::size_t i = 1; i < 13; ++i) {
-    EXPECT_EQ(sim.world().particles().id[i], i);   // one entry: ids follow the particles' without a gap
+    EXPECT_EQ(sim.world().particles().id[i], i);  // one entry: ids follow the particles' without a gap
     EXPECT_EQ(sim.world().particles().velocity[i], Vec3(0, 0, -0.5));
   }
   // One pass only: no more clumps later.
@@ -159,7 +160,7 @@ TEST(SceneFill, ClumpsDoNotOverlap) {
                " by spheres");
   EXPECT_GE(a.filled()[0], 5);
   EXPECT_LT(a.filled()[0], 40);
-  EXPECT_GT(b.filled()[0], a.filled()[0]);   // the spheres' own test packs denser
+  EXPECT_GT(b.filled()[0], a.filled()[0]);  // the spheres' own test packs denser
   expect_no_overlap(a.world(), false, lo, hi);
   expect_no_overlap(b.world(), true, lo, hi);
 }
@@ -194,7 +195,7 @@ TEST(SceneFill, RepeatedPassesReachTheCountAsTheBedSettles) {
 }
 
 TEST(SceneFill, NoPassAfterUntil) {
-  const Scene s = load_text(kSettle + "    until: 0.12\n");   // passes at 0, 0.05, 0.10 only
+  const Scene s = load_text(kSettle + "    until: 0.12\n");  // passes at 0, 0.05, 0.10 only
   events.clear();
   Simulation sim = Simulation::from_scene(s, record);
   run(sim, 4 * kPeriod);
@@ -202,13 +203,13 @@ TEST(SceneFill, NoPassAfterUntil) {
   EXPECT_FALSE(events[1].last);
   EXPECT_TRUE(events[2].last);
   EXPECT_LT(sim.filled()[0], 40);
-  EXPECT_THAT(fill_line(events[2]), HasSubstr("; no further pass: " + std::to_string(40 - sim.filled()[0]) +
-                                              " not placed"));
+  EXPECT_THAT(fill_line(events[2]),
+              HasSubstr("; no further pass: " + std::to_string(40 - sim.filled()[0]) + " not placed"));
 }
 
 TEST(SceneFill, SameSeedSamePositionsOtherSeedOthers) {
   const Scene sa = load_text(kSettle), sb = load_text(kSettle), sc = load_text(kSettle, {"simulation.seed=4"});
-  Simulation a = Simulation::from_scene(sa);   // a Simulation keeps a pointer to its Scene
+  Simulation a = Simulation::from_scene(sa);  // a Simulation keeps a pointer to its Scene
   Simulation b = Simulation::from_scene(sb);
   Simulation c = Simulation::from_scene(sc);
   EXPECT_EQ(state_bytes(a), state_bytes(b));
@@ -223,10 +224,12 @@ TEST(SceneFill, SameSeedSamePositionsOtherSeedOthers) {
 // restart reads both counters back from the ids.
 TEST(SceneFill, TwoEntriesKeepTheirOwnIdBlocksAndCounts) {
   const auto dir = temp_dir();
-  const Scene s = load_scene(write_file(dir, "two.yaml", kHead +
-      "  - {template: tri, count: 100, region: {lo: [-0.035, -0.035, 0.2], hi: [0.035, 0.035, 0.3]}}\n"
-      "  - {template: tri, count: 4, region: {lo: [-0.035, -0.035, 0.0], hi: [0.035, 0.035, 0.1]}, every: 0.05}\n"
-      "particles:\n  - {template: tri, position: [0, 0, 0.15]}\n"));
+  const Scene s = load_scene(write_file(
+      dir, "two.yaml",
+      kHead +
+          "  - {template: tri, count: 100, region: {lo: [-0.035, -0.035, 0.2], hi: [0.035, 0.035, 0.3]}}\n"
+          "  - {template: tri, count: 4, region: {lo: [-0.035, -0.035, 0.0], hi: [0.035, 0.035, 0.1]}, every: 0.05}\n"
+          "particles:\n  - {template: tri, position: [0, 0, 0.15]}\n"));
   Simulation sim = Simulation::from_scene(s);
   const int n = sim.filled()[0];
   EXPECT_GT(n, 0);
@@ -254,13 +257,13 @@ TEST(SceneFill, RestartBetweenPassesContinuesBitIdentically) {
   const std::string path = (dir / "checkpoint.bin").string();
   straight.write_checkpoint(path);
   run(straight, 3000);
-  EXPECT_GT(straight.filled()[0], at_checkpoint[0]);   // passes happened after the checkpoint
+  EXPECT_GT(straight.filled()[0], at_checkpoint[0]);  // passes happened after the checkpoint
 
   events.clear();
   Simulation restarted = Simulation::from_checkpoint(scene, path, record);
   EXPECT_EQ(restarted.filled(), at_checkpoint);
   run(restarted, 3000);
-  ASSERT_EQ(events.size(), 3u);   // at 2000, 3000 and 4000 steps, unless the count was reached earlier
+  ASSERT_EQ(events.size(), 3u);  // at 2000, 3000 and 4000 steps, unless the count was reached earlier
   EXPECT_DOUBLE_EQ(events[0].time, 0.1);
   EXPECT_EQ(restarted.filled(), straight.filled());
   EXPECT_EQ(state_bytes(restarted), state_bytes(straight));
@@ -277,7 +280,7 @@ TEST(SceneFill, StoppedAndRestartedRunEndsWithTheSameCheckpointBytes) {
   straight_options.out_dir = (dir / "straight").string();
   straight_options.on_message = [&](const std::string& line) { lines.push_back(line); };
   const RunSummary straight = run_scene(scene, straight_options);
-  ASSERT_EQ(lines.size(), 5u);   // t = 0, 0.05, 0.10, 0.15, 0.20
+  ASSERT_EQ(lines.size(), 5u);  // t = 0, 0.05, 0.10, 0.15, 0.20
   EXPECT_THAT(lines[0], HasSubstr("fill[0] tri: +"));
   EXPECT_THAT(lines[4], HasSubstr(" at t = 0.200 s ("));
 
@@ -286,7 +289,9 @@ TEST(SceneFill, StoppedAndRestartedRunEndsWithTheSameCheckpointBytes) {
   options.out_dir = (dir / "stopped").string();
   options.stop = &stop;
   options.on_message = [](const std::string&) {};
-  options.on_step = [&](const RunProgress& p) { if (p.world.step_count() == 1700) stop = SIGINT; };
+  options.on_step = [&](const RunProgress& p) {
+    if (p.world.step_count() == 1700) stop = SIGINT;
+  };
   EXPECT_TRUE(run_scene(scene, options).interrupted);
   stop = 0;
   options.on_step = nullptr;
@@ -319,7 +324,8 @@ TEST(SceneFillErrors, UnknownKey) {
 }
 
 TEST(SceneFillErrors, CountBelowOne) {
-  expect_names(scene_error_of(entry("0", kRegion)), 17, "fill[0].count", "expected a whole number in [1, 100000000], got 0");
+  expect_names(scene_error_of(entry("0", kRegion)), 17, "fill[0].count",
+               "expected a whole number in [1, 100000000], got 0");
   expect_names(scene_error_of(entry("2.5", kRegion)), 17, "fill[0].count", "2.5");
 }
 
@@ -340,7 +346,8 @@ TEST(SceneFillErrors, UnknownTemplate) {
 }
 
 TEST(SceneFillErrors, EveryMustBePositive) {
-  expect_names(scene_error_of(entry("5", kRegion, "    every: 0\n")), 19, "fill[0].every", "expected a number > 0, got 0");
+  expect_names(scene_error_of(entry("5", kRegion, "    every: 0\n")), 19, "fill[0].every",
+               "expected a number > 0, got 0");
   expect_names(scene_error_of(entry("5", kRegion, "    every: -0.1\n")), 19, "fill[0].every", "expected a number > 0");
 }
 
@@ -358,7 +365,7 @@ TEST(SceneFillErrors, OtherValues) {
 
 TEST(SceneFillErrors, FillInsideParticlesPointsToTheSection) {
   expect_names(scene_error_of(kHead + "  - {template: tri, count: 1, region: " + kRegion + "}\n" +
-                        "particles:\n  - fill: {template: tri}\n"),   // line 18
+                              "particles:\n  - fill: {template: tri}\n"),  // line 18
                18, "particles[0].fill", "belongs in the top-level `fill:` section");
 }
 

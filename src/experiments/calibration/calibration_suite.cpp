@@ -18,10 +18,14 @@ namespace fs = std::filesystem;
 
 const char* to_string(CalibrationDevice d) {
   switch (d) {
-    case CalibrationDevice::slide: return "slide";
-    case CalibrationDevice::drop: return "drop";
-    case CalibrationDevice::incline: return "incline";
-    case CalibrationDevice::repose: return "repose";
+    case CalibrationDevice::slide:
+      return "slide";
+    case CalibrationDevice::drop:
+      return "drop";
+    case CalibrationDevice::incline:
+      return "incline";
+    case CalibrationDevice::repose:
+      return "repose";
   }
   return "?";
 }
@@ -166,8 +170,8 @@ void validate_calibration_suite(const SuiteSpec& spec) {
     const fs::path scene = fs::path(spec.scene_dir) / e.scene;
     std::error_code ec;
     if (!fs::is_regular_file(scene, ec))
-      throw std::runtime_error(scene.string() + ": no such scene file (calibrate all expects the " + to_string(e.device) +
-                               " device's scene there; see scenes/calibration/)");
+      throw std::runtime_error(scene.string() + ": no such scene file (calibrate all expects the " +
+                               to_string(e.device) + " device's scene there; see scenes/calibration/)");
     validate_sweep(sweep_of(spec, e, spec.out_dir));
   }
 }
@@ -197,21 +201,24 @@ std::vector<std::string> write_suite_report(const SuiteSpec& spec, const SuiteRe
   m << "# Calibration lab: every device against the paper's bench\n\n"
     << "Each device is a sweep of the pair coefficient it responds to (replicate potatoes or heaps per value); "
        "the reading at the middle value (Table 4's, where it has one) with its "
-    << pct << " % interval, and the coefficient whose reading is the bench's, from the line reading = a + b "
+    << pct
+    << " % interval, and the coefficient whose reading is the bench's, from the line reading = a + b "
        "coefficient over all runs, inverted with Fieller's interval (unbounded: the reading does not follow the "
        "coefficient significantly, so the device cannot calibrate it). Bench: Tables 1-3 washed (with soil in "
        "brackets), Table 2, Fig 8.\n\n"
     << "| device | plate | reading | bench | coefficient (middle) | reading there [" << pct
-    << " %] | slope (p) | coefficient for the bench [" << pct << " %] | Table 4 |\n|---|---|---|---|---|---|---|---|---|\n";
+    << " %] | slope (p) | coefficient for the bench [" << pct
+    << " %] | Table 4 |\n|---|---|---|---|---|---|---|---|---|\n";
   nlohmann::json rows = nlohmann::json::array();
   for (const SuiteRow& row : r.rows) {
     const SuiteEntry& e = row.entry;
     const std::string middle = e.values.size() > 1 ? e.values[1] : e.values[0];
     t << to_string(e.device) << "," << e.plate << "," << e.quantity << "," << e.parameter << "," << e.bench << ","
-      << cell(e.bench_sd, 4) << "," << cell(e.bench_other, 4) << "," << cell(e.table4, 4) << "," << row.given.size() << ","
-      << cell(row.at_middle.mean, 5) << "," << cell(row.at_middle.ci.lower, 5) << "," << cell(row.at_middle.ci.upper, 5) << ","
-      << (row.fitted ? cell(row.line.slope, 5) : "-") << "," << (row.fitted ? cell(row.line.slope_p, 3) : "-") << ","
-      << (row.fitted ? cell(row.inverse.x, 5) : "-") << "," << int(row.fitted && row.inverse.bounded) << ","
+      << cell(e.bench_sd, 4) << "," << cell(e.bench_other, 4) << "," << cell(e.table4, 4) << "," << row.given.size()
+      << "," << cell(row.at_middle.mean, 5) << "," << cell(row.at_middle.ci.lower, 5) << ","
+      << cell(row.at_middle.ci.upper, 5) << "," << (row.fitted ? cell(row.line.slope, 5) : "-") << ","
+      << (row.fitted ? cell(row.line.slope_p, 3) : "-") << "," << (row.fitted ? cell(row.inverse.x, 5) : "-") << ","
+      << int(row.fitted && row.inverse.bounded) << ","
       << (row.fitted && row.inverse.bounded ? cell(row.inverse.interval.lower, 5) : "-") << ","
       << (row.fitted && row.inverse.bounded ? cell(row.inverse.interval.upper, 5) : "-") << "\n";
     m << "| " << to_string(e.device) << " | " << e.plate << " | " << e.quantity << " | " << e.bench;
@@ -228,9 +235,9 @@ std::vector<std::string> write_suite_report(const SuiteSpec& spec, const SuiteRe
       m << "- | no fit: " << row.error;
     }
     m << " | " << cell(e.table4) << " |\n";
-    nlohmann::json j = {{"device", to_string(e.device)}, {"plate", e.plate}, {"quantity", e.quantity},
-                        {"parameter", e.parameter}, {"values", e.values}, {"bench", e.bench},
-                        {"runs", row.given.size()}, {"out_dir", row.out_dir}, {"fitted", row.fitted}};
+    nlohmann::json j = {{"device", to_string(e.device)}, {"plate", e.plate},       {"quantity", e.quantity},
+                        {"parameter", e.parameter},      {"values", e.values},     {"bench", e.bench},
+                        {"runs", row.given.size()},      {"out_dir", row.out_dir}, {"fitted", row.fitted}};
     if (std::isfinite(e.bench_sd)) j["bench_sd"] = e.bench_sd;
     if (std::isfinite(e.bench_other)) j["bench_with_soil"] = e.bench_other;
     if (std::isfinite(e.table4)) j["table4"] = e.table4;

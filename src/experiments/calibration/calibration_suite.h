@@ -14,8 +14,8 @@
 #include <string>
 #include <vector>
 
-#include "experiments/calibration/line_fit.h"
 #include "experiments/calibration/level_stats.h"
+#include "experiments/calibration/line_fit.h"
 #include "experiments/sweep.h"
 
 namespace spudsim {
@@ -25,17 +25,17 @@ const char* to_string(CalibrationDevice d);
 
 struct SuiteEntry {
   CalibrationDevice device = CalibrationDevice::slide;
-  std::string plate;                   // steel, plastic, potato, soil; "drum" for the repose angle
-  std::string scene;                   // file name in the suite's scene folder
-  std::string quantity;                // what the device reads, e.g. "SF (Eq 17)"
-  std::string parameter;               // the --set key swept
-  std::vector<std::string> values;     // the coefficient's values; the second is Table 4's (or the scene's)
+  std::string plate;                // steel, plastic, potato, soil; "drum" for the repose angle
+  std::string scene;                // file name in the suite's scene folder
+  std::string quantity;             // what the device reads, e.g. "SF (Eq 17)"
+  std::string parameter;            // the --set key swept
+  std::vector<std::string> values;  // the coefficient's values; the second is Table 4's (or the scene's)
   int replicates = 6;
-  double bench = 0.0;                  // the paper's bench reading (Table 1-3, Fig 8), the column inverted
+  double bench = 0.0;  // the paper's bench reading (Table 1-3, Fig 8), the column inverted
   double bench_sd = std::numeric_limits<double>::quiet_NaN();
-  double bench_other = std::numeric_limits<double>::quiet_NaN();   // the other column (with soil), if any
-  int bench_count = 3;                 // bench measurements averaged
-  double table4 = std::numeric_limits<double>::quiet_NaN();        // the coefficient the paper simulated with
+  double bench_other = std::numeric_limits<double>::quiet_NaN();  // the other column (with soil), if any
+  int bench_count = 3;                                            // bench measurements averaged
+  double table4 = std::numeric_limits<double>::quiet_NaN();       // the coefficient the paper simulated with
 };
 
 // The paper's devices and plates: slide on steel, plastic and potato; drop on steel, plastic, soil and
@@ -45,19 +45,19 @@ std::vector<SuiteEntry> paper_calibration_suite();
 struct SuiteRow {
   SuiteEntry entry;
   std::string out_dir;
-  std::vector<double> given, measured;   // one per run read (the coefficient, the reading)
-  LevelStats at_middle;                  // readings at values[1] (Table 4's or the scene's value)
+  std::vector<double> given, measured;  // one per run read (the coefficient, the reading)
+  LevelStats at_middle;                 // readings at values[1] (Table 4's or the scene's value)
   bool fitted = false;
-  std::string error;                     // why no fit
+  std::string error;  // why no fit
   LineFit line;
-  InversePrediction inverse;             // the coefficient whose reading is the bench's
-  std::vector<std::string> reports;      // the device report's files
+  InversePrediction inverse;         // the coefficient whose reading is the bench's
+  std::vector<std::string> reports;  // the device report's files
 };
 
 struct SuiteSpec {
   std::string scene_dir = "scenes/calibration";
   std::string out_dir = "out/calibration";
-  double replicate_scale = 1.0;          // replicates x scale, at least 2 per value
+  double replicate_scale = 1.0;  // replicates x scale, at least 2 per value
   int jobs = 0;
   double level = 0.95;
   std::vector<SuiteEntry> entries = paper_calibration_suite();

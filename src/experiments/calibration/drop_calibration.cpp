@@ -64,11 +64,13 @@ std::vector<std::string> write_drop_report(const DropCalibrationSpec& spec, cons
     << spec.sweep.parameter << " at each value below, " << spec.sweep.replicates
     << " potatoes per value (one per seed, released in a random orientation); e = sqrt(h / H) from the centre "
        "of mass (src/experiments/calibration/drop_rebound.h).\n\n| "
-    << spec.sweep.parameter << " (given) | runs | measured e, mean [" << pct << " % interval] | SD |\n|---|---|---|---|\n";
+    << spec.sweep.parameter << " (given) | runs | measured e, mean [" << pct
+    << " % interval] | SD |\n|---|---|---|---|\n";
   nlohmann::json levels = nlohmann::json::array();
   for (const DropLevel& l : c.levels) {
-    m << "| " << l.value << " | " << l.runs << " | " << report_number(l.e.mean, 3) << " [" << report_number(l.e.ci.lower, 3)
-      << ", " << report_number(l.e.ci.upper, 3) << "] | " << report_number(l.e.sd, 3) << " |\n";
+    m << "| " << l.value << " | " << l.runs << " | " << report_number(l.e.mean, 3) << " ["
+      << report_number(l.e.ci.lower, 3) << ", " << report_number(l.e.ci.upper, 3) << "] | " << report_number(l.e.sd, 3)
+      << " |\n";
     nlohmann::json j = {{"value", l.value}, {"runs", l.runs}};
     if (l.runs > 0) j["mean_e"] = l.e.mean;
     if (l.runs > 1) {
@@ -80,8 +82,11 @@ std::vector<std::string> write_drop_report(const DropCalibrationSpec& spec, cons
   m << "\nThe measured e is below the given one by what an off-centre impact turns into spin; a single sphere "
        "would give it back exactly.\n";
   if (c.stopped) m << "\nStopped before every run finished.\n";
-  const nlohmann::json j = {{"scene", spec.sweep.scene}, {"parameter", spec.sweep.parameter}, {"levels", levels},
-                            {"runs", runs}, {"stopped", c.stopped}};
+  const nlohmann::json j = {{"scene", spec.sweep.scene},
+                            {"parameter", spec.sweep.parameter},
+                            {"levels", levels},
+                            {"runs", runs},
+                            {"stopped", c.stopped}};
   return write_report(files, t.str(), m.str(), j);
 }
 

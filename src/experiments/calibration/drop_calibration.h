@@ -14,7 +14,7 @@
 namespace spudsim {
 
 struct DropCalibrationSpec {
-  SweepSpec sweep;            // parameter: the plate pair's restitution (interactions[0])
+  SweepSpec sweep;  // parameter: the plate pair's restitution (interactions[0])
   double level = 0.95;
 };
 
@@ -28,13 +28,13 @@ struct DropRun {
 
 struct DropLevel {
   std::string value;
-  int runs = 0;         // measured runs
-  LevelStats e;         // of the rebounds' e
+  int runs = 0;  // measured runs
+  LevelStats e;  // of the rebounds' e
 };
 
 struct DropCalibration {
   std::vector<DropRun> runs;
-  std::vector<DropLevel> levels;   // in the sweep's value order
+  std::vector<DropLevel> levels;  // in the sweep's value order
   bool stopped = false;
 };
 

@@ -24,7 +24,7 @@ DropRebound drop_rebound(const std::string& results_path) {
       if (!started) {
         release = z;
         started = true;
-      } else if (falling && previous_vz < 0.0 && vz >= 0.0) {   // the lowest point of the first impact
+      } else if (falling && previous_vz < 0.0 && vz >= 0.0) {  // the lowest point of the first impact
         falling = false;
         lowest = z;
         r.impact_time = frame.time;
@@ -42,7 +42,7 @@ DropRebound drop_rebound(const std::string& results_path) {
     if (!falling) r.drop_height = release - lowest;
     return r;
   } catch (const Hdf5Error& e) {
-    throw std::runtime_error(e.what());   // the reader's messages name the file
+    throw std::runtime_error(e.what());  // the reader's messages name the file
   }
 }
 

@@ -9,11 +9,11 @@
 namespace spudsim {
 
 struct DropRebound {
-  bool rebounded = false;      // a first impact and a rebound peak were found
-  double drop_height = 0.0;    // m, H
-  double rebound_height = 0.0; // m, h
-  double restitution = 0.0;    // sqrt(h / H); NaN when it did not rebound
-  double impact_time = 0.0;    // s, of the lowest point
+  bool rebounded = false;       // a first impact and a rebound peak were found
+  double drop_height = 0.0;     // m, H
+  double rebound_height = 0.0;  // m, h
+  double restitution = 0.0;     // sqrt(h / H); NaN when it did not rebound
+  double impact_time = 0.0;     // s, of the lowest point
 };
 
 // Throws std::runtime_error naming the file: missing, not a results file, or no clump.

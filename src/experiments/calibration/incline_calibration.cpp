@@ -24,7 +24,7 @@ InclineCalibrationSpec default_incline_spec(const std::string& scene, const std:
   InclineCalibrationSpec s;
   s.sweep.scene = scene;
   s.sweep.parameter = "interactions[0].rolling_friction";
-  s.sweep.values = {"0.269", "0"};   // Table 4's potato-steel RF, and none: the shape's share
+  s.sweep.values = {"0.269", "0"};  // Table 4's potato-steel RF, and none: the shape's share
   s.sweep.replicates = 8;
   s.sweep.out_dir = out_dir;
   return s;
@@ -80,9 +80,9 @@ std::vector<std::string> write_incline_report(const InclineCalibrationSpec& spec
   m << "# Inclined plane: onset of rolling\n\nScene " << spec.sweep.scene << "; " << spec.sweep.parameter
     << " at each value below, " << spec.sweep.replicates << " potatoes per value (one per seed, in a random "
     << "orientation); onset: a speed over the plate above " << spec.settings.speed_threshold << " m/s after "
-    << spec.settings.settle_time << " s. The paper's Table 3 (potato-steel, with soil): RF " << spec.paper_rf
-    << " (SD " << spec.paper_rf_sd << "), an angle of " << number(std::atan(spec.paper_rf) * 180.0 / M_PI, 3)
-    << " degrees.\n\n| " << spec.sweep.parameter << " | runs | moved | onset angle (deg), mean [" << pct
+    << spec.settings.settle_time << " s. The paper's Table 3 (potato-steel, with soil): RF " << spec.paper_rf << " (SD "
+    << spec.paper_rf_sd << "), an angle of " << number(std::atan(spec.paper_rf) * 180.0 / M_PI, 3) << " degrees.\n\n| "
+    << spec.sweep.parameter << " | runs | moved | onset angle (deg), mean [" << pct
     << " % interval] | SD (deg) | tan(mean angle) |\n|---|---|---|---|---|---|\n";
   nlohmann::json levels = nlohmann::json::array();
   for (const InclineLevel& l : c.levels) {
@@ -103,8 +103,11 @@ std::vector<std::string> write_incline_report(const InclineCalibrationSpec& spec
   m << "\nA run at rolling friction 0 shows what the potato's shape alone holds; the difference to the run at "
        "the scene's value is the contact law's share. A potato that never moved held to the end of the tilt.\n";
   if (c.stopped) m << "\nStopped before every run finished.\n";
-  const nlohmann::json j = {{"scene", spec.sweep.scene}, {"parameter", spec.sweep.parameter}, {"levels", levels},
-                            {"runs", runs}, {"stopped", c.stopped}};
+  const nlohmann::json j = {{"scene", spec.sweep.scene},
+                            {"parameter", spec.sweep.parameter},
+                            {"levels", levels},
+                            {"runs", runs},
+                            {"stopped", c.stopped}};
   return write_report(files, t.str(), m.str(), j);
 }
 

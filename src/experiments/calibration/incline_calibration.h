@@ -15,10 +15,10 @@
 namespace spudsim {
 
 struct InclineCalibrationSpec {
-  SweepSpec sweep;            // parameter: the plate pair's rolling friction (interactions[0])
+  SweepSpec sweep;  // parameter: the plate pair's rolling friction (interactions[0])
   InclineSettings settings;
   double level = 0.95;
-  double paper_rf = 0.256, paper_rf_sd = 0.05;   // Table 3, potato-steel (with soil): the bench's value
+  double paper_rf = 0.256, paper_rf_sd = 0.05;  // Table 3, potato-steel (with soil): the bench's value
 };
 
 struct InclineRun {
@@ -31,16 +31,16 @@ struct InclineRun {
 
 struct InclineLevel {
   std::string value;
-  int runs = 0, moved = 0;          // measured runs, and those whose potato moved before the end
-  double mean_deg = 0.0;            // over the runs that moved
-  Interval mean_ci;                 // t interval of the mean (needs 2 or more)
+  int runs = 0, moved = 0;  // measured runs, and those whose potato moved before the end
+  double mean_deg = 0.0;    // over the runs that moved
+  Interval mean_ci;         // t interval of the mean (needs 2 or more)
   double sd_deg = 0.0;
-  double rf_of_mean = 0.0;          // tan(mean angle)
+  double rf_of_mean = 0.0;  // tan(mean angle)
 };
 
 struct InclineCalibration {
   std::vector<InclineRun> runs;
-  std::vector<InclineLevel> levels;   // in the sweep's value order
+  std::vector<InclineLevel> levels;  // in the sweep's value order
   bool stopped = false;
 };
 

@@ -19,7 +19,7 @@ InclineOnset incline_onset(const std::string& results_path, const InclineSetting
     bool have_reference = false;
     Vec3 reference = Vec3::Zero(), previous = Vec3::Zero();
     double previous_time = 0.0;
-    int above = 0;                     // frames in a row above the speed threshold
+    int above = 0;  // frames in a row above the speed threshold
     double first_tilt = 0.0, first_time = 0.0;
     for (std::size_t f = 0; f < reader.frame_count(); ++f) {
       const std::string& name = reader.frame_name(f);
@@ -32,7 +32,7 @@ InclineOnset incline_onset(const std::string& results_path, const InclineSetting
         throw std::runtime_error(results_path + ": no part " + std::to_string(settings.plate) + " in frame " + name);
       const Quat& q = parts->orientation[k];
       const Vec3& origin = parts->position[k];
-      const Vec3 local = q.conjugate() * (frame.position[0] - origin);   // in the plate's frame
+      const Vec3 local = q.conjugate() * (frame.position[0] - origin);  // in the plate's frame
       const double tilt = std::acos(std::clamp((q * Vec3::UnitZ()).z(), -1.0, 1.0)) * 180.0 / M_PI;
       onset.final_tilt_deg = tilt;
       if (time < settings.settle_time) continue;
@@ -62,10 +62,11 @@ InclineOnset incline_onset(const std::string& results_path, const InclineSetting
       }
     }
     if (!have_reference)
-      throw std::runtime_error(results_path + ": no frame after the settle time " + std::to_string(settings.settle_time) + " s");
+      throw std::runtime_error(results_path + ": no frame after the settle time " +
+                               std::to_string(settings.settle_time) + " s");
     return onset;
   } catch (const Hdf5Error& e) {
-    throw std::runtime_error(e.what());   // the reader's messages name the file
+    throw std::runtime_error(e.what());  // the reader's messages name the file
   }
 }
 

@@ -17,18 +17,18 @@
 namespace spudsim {
 
 struct InclineSettings {
-  int plate = 0;              // part index of the plate
-  double settle_time = 0.5;   // s: the potato has landed and settled by then
-  double speed_threshold = 0.01;   // m/s over the plate that counts as starting to move
-  int sustain_frames = 3;          // frames in a row above it
+  int plate = 0;                  // part index of the plate
+  double settle_time = 0.5;       // s: the potato has landed and settled by then
+  double speed_threshold = 0.01;  // m/s over the plate that counts as starting to move
+  int sustain_frames = 3;         // frames in a row above it
 };
 
 struct InclineOnset {
-  bool moved = false;         // the potato moved before the run ended
-  double angle_deg = 0.0;     // plate tilt at the onset frame (NaN if it never moved)
-  double time = 0.0;          // s
-  double final_tilt_deg = 0.0;   // the plate's tilt at the last frame
-  double travel = 0.0;        // m, over the plate from the settle time to the onset frame (or the last)
+  bool moved = false;           // the potato moved before the run ended
+  double angle_deg = 0.0;       // plate tilt at the onset frame (NaN if it never moved)
+  double time = 0.0;            // s
+  double final_tilt_deg = 0.0;  // the plate's tilt at the last frame
+  double travel = 0.0;          // m, over the plate from the settle time to the onset frame (or the last)
 };
 
 // Throws std::runtime_error naming the file: missing, not a results file, no clump, no part `plate`,

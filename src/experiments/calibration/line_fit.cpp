@@ -20,8 +20,8 @@ double t_two_sided(double level, int df) {
 
 LineFit fit_line(const std::vector<double>& x, const std::vector<double>& y) {
   if (x.size() != y.size())
-    throw std::invalid_argument("line fit: " + std::to_string(x.size()) + " x values but " +
-                                std::to_string(y.size()) + " y values");
+    throw std::invalid_argument("line fit: " + std::to_string(x.size()) + " x values but " + std::to_string(y.size()) +
+                                " y values");
   if (x.size() < 3)
     throw std::invalid_argument("line fit: " + std::to_string(x.size()) +
                                 " points; at least 3 are needed for an interval (n - 2 degrees of freedom)");
@@ -72,7 +72,8 @@ Interval intercept_interval(const LineFit& f, double level) {
 }
 
 InversePrediction invert_line(const LineFit& f, double y0, int m, double level) {
-  if (m < 0) throw std::invalid_argument("inverse prediction: m = " + std::to_string(m) + " measurements; expected >= 0");
+  if (m < 0)
+    throw std::invalid_argument("inverse prediction: m = " + std::to_string(m) + " measurements; expected >= 0");
   InversePrediction p;
   const double t = t_two_sided(level, f.n - 2);
   const double b = f.slope, s = f.residual_sd;

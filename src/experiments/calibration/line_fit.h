@@ -12,16 +12,16 @@ struct Interval {
 };
 
 struct LineFit {
-  int n = 0;                       // points
-  double intercept = 0.0;          // a in y = a + b x
-  double slope = 0.0;              // b
+  int n = 0;               // points
+  double intercept = 0.0;  // a in y = a + b x
+  double slope = 0.0;      // b
   double se_intercept = 0.0, se_slope = 0.0;
-  double residual_sd = 0.0;        // s, on n - 2 degrees of freedom
+  double residual_sd = 0.0;  // s, on n - 2 degrees of freedom
   double x_mean = 0.0, y_mean = 0.0;
-  double sxx = 0.0;                // sum of (x - x_mean)^2
+  double sxx = 0.0;  // sum of (x - x_mean)^2
   double r_squared = 0.0;
-  double slope_t = 0.0;            // b / se(b)
-  double slope_p = 1.0;            // two-sided p of "slope = 0" (t on n - 2 df)
+  double slope_t = 0.0;  // b / se(b)
+  double slope_p = 1.0;  // two-sided p of "slope = 0" (t on n - 2 df)
 };
 
 // Throws std::invalid_argument naming the problem: x and y of different lengths, fewer than 3 points
@@ -40,10 +40,10 @@ Interval intercept_interval(const LineFit& f, double level = 0.95);
 // g >= 1 the slope is not significantly different from zero at that level and the set is unbounded:
 // then the response cannot calibrate x, and `bounded` says so.
 struct InversePrediction {
-  double x = 0.0;          // point estimate (NaN when the slope is exactly zero)
-  bool bounded = false;    // g < 1: `interval` is the calibration interval
-  Interval interval;       // meaningful only when bounded
-  double g = 0.0;          // t^2 s^2 / (b^2 Sxx): the slope's relative uncertainty squared, times t^2
+  double x = 0.0;        // point estimate (NaN when the slope is exactly zero)
+  bool bounded = false;  // g < 1: `interval` is the calibration interval
+  Interval interval;     // meaningful only when bounded
+  double g = 0.0;        // t^2 s^2 / (b^2 Sxx): the slope's relative uncertainty squared, times t^2
 };
 InversePrediction invert_line(const LineFit& f, double y0, int m = 0, double level = 0.95);
 

@@ -13,7 +13,7 @@
 namespace spudsim {
 
 struct ReportFiles {
-  std::string csv, md, json;   // out_dir/<stem>.csv, .md, .json
+  std::string csv, md, json;  // out_dir/<stem>.csv, .md, .json
 };
 // Creates out_dir if needed.
 ReportFiles report_files(const std::string& out_dir, const std::string& stem);

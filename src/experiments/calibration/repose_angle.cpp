@@ -36,11 +36,14 @@ double mean_of_finite(const std::array<ProfileAngle, 4>& p, double ProfileAngle:
   return n > 0 ? sum / n : kNaN;
 }
 
-struct Point { double s, top; };   // s: horizontal distance from the axis
+struct Point {
+  double s, top;
+};  // s: horizontal distance from the axis
 
 // The envelope line's angle (degrees) through the highest point per bin of s, each at its own s (not the
 // bin's centre, which would add a saw-tooth of up to a bin width), over [fit_from, fit_to] x half_base.
-double envelope_angle(const std::vector<Point>& points, double half_base, const ReposeSettings& settings, int* bins_used) {
+double envelope_angle(const std::vector<Point>& points, double half_base, const ReposeSettings& settings,
+                      int* bins_used) {
   const int bins = std::max(1, int(std::ceil(half_base / settings.bin_width)));
   std::vector<int> highest(std::size_t(bins), -1);
   for (std::size_t k = 0; k < points.size(); ++k) {
@@ -66,8 +69,10 @@ ReposeMeasurement measure_repose(const std::vector<HeapSphere>& spheres, const R
   ReposeMeasurement m;
   std::vector<HeapSphere> heap;
   for (const HeapSphere& s : spheres) {
-    if (s.centre.z() > settings.ceiling_z) ++m.excluded;
-    else heap.push_back(s);
+    if (s.centre.z() > settings.ceiling_z)
+      ++m.excluded;
+    else
+      heap.push_back(s);
   }
   if (heap.empty()) throw std::invalid_argument("repose angle: every sphere lies above the ceiling");
   m.height = -std::numeric_limits<double>::infinity();

@@ -26,35 +26,35 @@ struct HeapSphere {
 };
 
 struct ReposeSettings {
-  double axis_x = 0.0, axis_y = 0.0;   // m, the heap's vertical axis (the drum's)
-  double floor_z = 0.0;                // m
-  double slab_half_width = 0.05;       // m, of each half profile's slab (about one potato width)
-  double bin_width = 0.02;             // m, of the envelope's bins along the profile
-  double fit_from = 0.2, fit_to = 0.8; // fractions of the half base fitted by the envelope line
+  double axis_x = 0.0, axis_y = 0.0;    // m, the heap's vertical axis (the drum's)
+  double floor_z = 0.0;                 // m
+  double slab_half_width = 0.05;        // m, of each half profile's slab (about one potato width)
+  double bin_width = 0.02;              // m, of the envelope's bins along the profile
+  double fit_from = 0.2, fit_to = 0.8;  // fractions of the half base fitted by the envelope line
   // m: spheres whose centres lie above this are not part of the heap (a potato still wedged in the lifted
   // drum); default: none excluded.
   double ceiling_z = std::numeric_limits<double>::infinity();
 };
 
 struct ProfileAngle {
-  std::string direction;         // "+x", "-x", "+y", "-y"
-  int spheres = 0;               // in the slab on that side
-  double half_base = 0.0;        // m
-  double paper_deg = 0.0;        // atan(H / half_base); NaN without spheres
-  double envelope_deg = 0.0;     // NaN when fewer than 3 bins fall in the fitted range
+  std::string direction;      // "+x", "-x", "+y", "-y"
+  int spheres = 0;            // in the slab on that side
+  double half_base = 0.0;     // m
+  double paper_deg = 0.0;     // atan(H / half_base); NaN without spheres
+  double envelope_deg = 0.0;  // NaN when fewer than 3 bins fall in the fitted range
   int envelope_bins = 0;
 };
 
 struct ReposeMeasurement {
-  double height = 0.0;                  // m, apex above the floor
+  double height = 0.0;  // m, apex above the floor
   std::array<ProfileAngle, 4> profiles;
-  double paper_mean_deg = 0.0;          // mean of the finite profile angles (NaN if none)
+  double paper_mean_deg = 0.0;  // mean of the finite profile angles (NaN if none)
   double envelope_mean_deg = 0.0;
   // The envelope over all azimuths at once (the heap taken as axisymmetric: every sphere's top against
   // its distance from the axis, the highest per bin): on a heap of a few dozen potatoes each half profile
   // holds only a handful of bins, and this pools them. NaN with fewer than 3 bins.
   double envelope_all_deg = 0.0;
-  int excluded = 0;                     // spheres above ceiling_z
+  int excluded = 0;  // spheres above ceiling_z
 };
 
 // Throws std::invalid_argument for no spheres, a negative or non-finite radius, settings out of range

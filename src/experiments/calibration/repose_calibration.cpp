@@ -26,7 +26,8 @@ ReposeFit fit(const std::vector<ReposeRun>& runs, double ReposeMeasurement::*mea
       y.push_back(r.angles.*mean);
     }
   if (x.size() < 3 || std::set<double>(x.begin(), x.end()).size() < 2) {
-    f.error = std::to_string(x.size()) + " measured runs over " + std::to_string(std::set<double>(x.begin(), x.end()).size()) +
+    f.error = std::to_string(x.size()) + " measured runs over " +
+              std::to_string(std::set<double>(x.begin(), x.end()).size()) +
               " values: a line with an interval needs at least 3 runs at 2 or more values";
     return f;
   }
@@ -146,7 +147,9 @@ std::vector<std::string> write_repose_report(const ReposeCalibrationSpec& spec, 
     for (const char* d : {"px", "mx", "py", "my"}) t << "," << method << "_" << d << "_deg";
   t << ",paper_mean_deg,envelope_mean_deg,envelope_all_deg,excluded,error\n";
   std::ostringstream table;
-  table << "| " << spec.sweep.parameter << " | seed | height (mm) | paper method (+x, -x, +y, -y) | mean | envelope (+x, -x, +y, -y) | envelope, all azimuths |\n"
+  table << "| " << spec.sweep.parameter
+        << " | seed | height (mm) | paper method (+x, -x, +y, -y) | mean | envelope (+x, -x, +y, -y) | envelope, all "
+           "azimuths |\n"
         << "|---|---|---|---|---|---|---|\n";
   nlohmann::json runs = nlohmann::json::array();
   for (const ReposeRun& r : c.runs) {
@@ -194,10 +197,14 @@ std::vector<std::string> write_repose_report(const ReposeCalibrationSpec& spec, 
     << describe(c.paper, spec, "Paper method") << describe(c.envelope, spec, "Surface envelope (all azimuths)");
   if (c.stopped) m << "Stopped before every run finished: the fits use the runs that did.\n";
 
-  const nlohmann::json j = {{"scene", spec.sweep.scene},       {"parameter", spec.sweep.parameter},
-                            {"measured_angle_deg", spec.measured_angle}, {"measured_count", spec.measured_count},
-                            {"level", spec.level},              {"runs", runs},
-                            {"paper_method", fit_json(c.paper)}, {"envelope_method", fit_json(c.envelope)},
+  const nlohmann::json j = {{"scene", spec.sweep.scene},
+                            {"parameter", spec.sweep.parameter},
+                            {"measured_angle_deg", spec.measured_angle},
+                            {"measured_count", spec.measured_count},
+                            {"level", spec.level},
+                            {"runs", runs},
+                            {"paper_method", fit_json(c.paper)},
+                            {"envelope_method", fit_json(c.envelope)},
                             {"stopped", c.stopped}};
   return write_report(files, t.str(), m.str(), j);
 }

@@ -15,16 +15,16 @@
 namespace spudsim {
 
 struct ReposeCalibrationSpec {
-  SweepSpec sweep;                 // scene, parameter (default the potato pair's RF), values, replicates, ...
-  ReposeSettings settings;         // the drum's axis and the floor
-  double measured_angle = 24.72;   // deg, to invert (the paper's bench angle)
-  int measured_count = 4;          // angles averaged into it (the paper's four: two directions, two sides)
+  SweepSpec sweep;                // scene, parameter (default the potato pair's RF), values, replicates, ...
+  ReposeSettings settings;        // the drum's axis and the floor
+  double measured_angle = 24.72;  // deg, to invert (the paper's bench angle)
+  int measured_count = 4;         // angles averaged into it (the paper's four: two directions, two sides)
   double level = 0.95;
 };
 
 struct ReposeRun {
-  std::string value;      // as typed
-  double x = 0.0;         // the value as a number
+  std::string value;  // as typed
+  double x = 0.0;     // the value as a number
   std::uint64_t seed = 0;
   bool measured = false;  // the run finished and its heap was measured
   std::string error;      // why not
@@ -33,16 +33,16 @@ struct ReposeRun {
 };
 
 struct ReposeFit {
-  bool fitted = false;              // at least 3 measured runs with two distinct values
+  bool fitted = false;  // at least 3 measured runs with two distinct values
   std::string error;
   LineFit line;
   Interval slope_ci;
-  InversePrediction inverse;        // of measured_angle
+  InversePrediction inverse;  // of measured_angle
 };
 
 struct ReposeCalibration {
-  std::vector<ReposeRun> runs;      // plan order
-  ReposeFit paper, envelope;        // one per angle method
+  std::vector<ReposeRun> runs;  // plan order
+  ReposeFit paper, envelope;    // one per angle method
   bool stopped = false;
 };
 

@@ -23,10 +23,12 @@ SlideCalibrationSpec default_slide_spec(const std::string& scene, const std::str
 
 SlideSettings slide_settings(const SlideCalibrationSpec& spec) {
   std::vector<std::string> overrides = spec.sweep.extra_overrides;
-  if (!spec.sweep.values.empty()) overrides.insert(overrides.begin(), spec.sweep.parameter + "=" + spec.sweep.values[0]);
+  if (!spec.sweep.values.empty())
+    overrides.insert(overrides.begin(), spec.sweep.parameter + "=" + spec.sweep.values[0]);
   const Scene scene = load_scene(spec.sweep.scene, overrides);
   if (scene.model.loads.empty())
-    throw std::runtime_error(spec.sweep.scene + ": no loads: entry; the sliding-friction device pulls the potato "
+    throw std::runtime_error(spec.sweep.scene +
+                             ": no loads: entry; the sliding-friction device pulls the potato "
                              "with one (see scenes/calibration/slide_steel.yaml)");
   SlideSettings s;
   s.load = scene.model.loads.front();
@@ -44,7 +46,7 @@ SlideCalibration measure_slide(const SlideCalibrationSpec& spec, const SlideSett
     r.measured = r.onset.moved;
     if (!r.measured) r.error = "the potato did not move before the run ended (pull too weak or run too short)";
   });
-  std::vector<double> given, measured;   // the line's points: the runs that slid and came to rest
+  std::vector<double> given, measured;  // the line's points: the runs that slid and came to rest
   for (const SlideRun& r : c.runs)
     if (r.measured && !r.onset.rolled && r.onset.at_rest) {
       given.push_back(std::stod(r.value));
@@ -81,8 +83,9 @@ SlideCalibration measure_slide(const SlideCalibrationSpec& spec, const SlideSett
 
 SlideCalibration calibrate_slide(const SlideCalibrationSpec& spec, const SweepRunOptions& options) {
   const SlideSettings settings = slide_settings(spec);
-  return calibrate_by_sweep(spec.sweep, options,
-                            [&](const std::vector<SweepRecord>& records) { return measure_slide(spec, settings, records); });
+  return calibrate_by_sweep(spec.sweep, options, [&](const std::vector<SweepRecord>& records) {
+    return measure_slide(spec, settings, records);
+  });
 }
 
 std::vector<std::string> write_slide_report(const SlideCalibrationSpec& spec, const SlideCalibration& c) {
@@ -108,8 +111,8 @@ std::vector<std::string> write_slide_report(const SlideCalibrationSpec& spec, co
   }
   const int pct = int(std::lround(100 * spec.level));
   std::ostringstream m;
-  m << "# Sliding friction: Eq 17 measured against the pair static friction given\n\nScene " << spec.sweep.scene
-    << "; " << spec.sweep.parameter << " at each value below, " << spec.sweep.replicates
+  m << "# Sliding friction: Eq 17 measured against the pair static friction given\n\nScene " << spec.sweep.scene << "; "
+    << spec.sweep.parameter << " at each value below, " << spec.sweep.replicates
     << " potatoes per value (one per seed, in a random orientation), pulled by the scene's load; the onset is "
     << spec.displacement_threshold * 1000 << " mm of travel along the pull, SF = F / G there (Eq 17). A run in which "
     << "rotation about the contact explains more than " << spec.rolled_share * 100 << " % of that travel rolled or "
@@ -122,8 +125,8 @@ std::vector<std::string> write_slide_report(const SlideCalibrationSpec& spec, co
     m << "| " << l.value << " | " << l.runs << " | " << l.slid << " | " << l.rolled << " | " << l.moving << " | "
       << report_number(l.friction.mean, 3) << " [" << report_number(l.friction.ci.lower, 3) << ", "
       << report_number(l.friction.ci.upper, 3) << "] | " << report_number(l.friction.sd, 3) << " |\n";
-    nlohmann::json j = {{"value", l.value}, {"runs", l.runs}, {"slid", l.slid}, {"rolled", l.rolled},
-                        {"moving_at_start", l.moving}};
+    nlohmann::json j = {
+        {"value", l.value}, {"runs", l.runs}, {"slid", l.slid}, {"rolled", l.rolled}, {"moving_at_start", l.moving}};
     if (l.slid > 0) j["mean_friction"] = l.friction.mean;
     if (l.slid > 1) {
       j["mean_friction_interval"] = {l.friction.ci.lower, l.friction.ci.upper};
@@ -140,7 +143,8 @@ std::vector<std::string> write_slide_report(const SlideCalibrationSpec& spec, co
       << spec.bench_value << " (mean of " << spec.bench_count << ") is reproduced by a given SF of "
       << report_number(c.inverse.x, 3);
     if (c.inverse.bounded)
-      m << " [" << report_number(c.inverse.interval.lower, 3) << ", " << report_number(c.inverse.interval.upper, 3) << "].\n";
+      m << " [" << report_number(c.inverse.interval.lower, 3) << ", " << report_number(c.inverse.interval.upper, 3)
+        << "].\n";
     else
       m << " (unbounded interval: the measured SF does not follow the given one significantly).\n";
     fit["intercept"] = c.line.intercept;
@@ -156,8 +160,12 @@ std::vector<std::string> write_slide_report(const SlideCalibrationSpec& spec, co
     fit["error"] = c.fit_error;
   }
   if (c.stopped) m << "\nStopped before every run finished.\n";
-  const nlohmann::json j = {{"scene", spec.sweep.scene}, {"parameter", spec.sweep.parameter}, {"levels", levels},
-                            {"fit", fit}, {"runs", runs}, {"stopped", c.stopped}};
+  const nlohmann::json j = {{"scene", spec.sweep.scene},
+                            {"parameter", spec.sweep.parameter},
+                            {"levels", levels},
+                            {"fit", fit},
+                            {"runs", runs},
+                            {"stopped", c.stopped}};
   return write_report(files, t.str(), m.str(), j);
 }
 

@@ -16,9 +16,9 @@
 namespace spudsim {
 
 struct SlideCalibrationSpec {
-  SweepSpec sweep;             // parameter: the plate pair's static friction (interactions[0])
-  double displacement_threshold = 0.001;   // m (SlideSettings)
-  double rolled_share = 0.5;               // (SlideSettings)
+  SweepSpec sweep;                        // parameter: the plate pair's static friction (interactions[0])
+  double displacement_threshold = 0.001;  // m (SlideSettings)
+  double rolled_share = 0.5;              // (SlideSettings)
   double level = 0.95;
   double bench_value = 0.455;  // Table 1 to invert: potato-steel, washed (SD 0.041, 3 or more pulls)
   int bench_count = 3;         // measurements averaged into bench_value (the paper's "thrice")
@@ -27,7 +27,7 @@ struct SlideCalibrationSpec {
 struct SlideRun {
   std::string value;
   std::uint64_t seed = 0;
-  bool measured = false;       // the potato moved before the run ended
+  bool measured = false;  // the potato moved before the run ended
   std::string error;
   SlideOnset onset;
 };
@@ -36,16 +36,16 @@ struct SlideLevel {
   std::string value;
   // Measured runs; of them, those that slid, those that rolled or tipped, those not at rest at the start.
   int runs = 0, slid = 0, rolled = 0, moving = 0;
-  LevelStats friction;                   // Eq 17 over the runs that slid
+  LevelStats friction;  // Eq 17 over the runs that slid
 };
 
 struct SlideCalibration {
   std::vector<SlideRun> runs;
-  std::vector<SlideLevel> levels;        // in the sweep's value order
-  bool fitted = false;                   // 3 or more sliding runs over 2 or more values
+  std::vector<SlideLevel> levels;  // in the sweep's value order
+  bool fitted = false;             // 3 or more sliding runs over 2 or more values
   std::string fit_error;
-  LineFit line;                          // measured = a + b given
-  InversePrediction inverse;             // the given SF whose measured value is bench_value
+  LineFit line;               // measured = a + b given
+  InversePrediction inverse;  // the given SF whose measured value is bench_value
   bool stopped = false;
 };
 

@@ -34,11 +34,10 @@ SlideOnset slide_onset(const std::string& results_path, const SlideSettings& set
     Vec3 start = Vec3::Zero();
     Quat start_orientation = Quat::Identity();
     bool have_before = false;
-    Vec3 before = Vec3::Zero();     // the clump's centre in the last frame before the pull
+    Vec3 before = Vec3::Zero();  // the clump's centre in the last frame before the pull
     double before_time = 0.0;
     for (std::size_t k = 0; k < reader.frame_count(); ++k) {
-      const ClumpFrame frame =
-          reader.frame(k, kFrameId | kFrameTemplateId | kFramePosition | kFrameOrientation);
+      const ClumpFrame frame = reader.frame(k, kFrameId | kFrameTemplateId | kFramePosition | kFrameOrientation);
       const double time = frame.time;
       const std::vector<std::uint64_t>& ids = frame.id;
       const auto it = std::find(ids.begin(), ids.end(), settings.load.clump_id);
@@ -79,7 +78,7 @@ SlideOnset slide_onset(const std::string& results_path, const SlideSettings& set
                                " at or after the pull's start (" + std::to_string(settings.load.from) + " s)");
     return onset;
   } catch (const Hdf5Error& e) {
-    throw std::runtime_error(e.what());   // the reader's messages name the file
+    throw std::runtime_error(e.what());  // the reader's messages name the file
   }
 }
 

@@ -21,25 +21,25 @@
 namespace spudsim {
 
 struct SlideSettings {
-  ExternalLoad load;                    // the scene's pull (the first entry of its loads:)
-  double gravity = 9.81;                // m/s^2, |g|
-  double displacement_threshold = 0.001;   // m along the pull
-  double plate_z = 0.0;                 // m, the plate's height
-  double rolled_share = 0.5;            // share of the travel explained by rotation that marks rolling
-  double rest_speed = 0.005;            // m/s: a potato faster than this when the pull begins is not at rest
+  ExternalLoad load;                      // the scene's pull (the first entry of its loads:)
+  double gravity = 9.81;                  // m/s^2, |g|
+  double displacement_threshold = 0.001;  // m along the pull
+  double plate_z = 0.0;                   // m, the plate's height
+  double rolled_share = 0.5;              // share of the travel explained by rotation that marks rolling
+  double rest_speed = 0.005;              // m/s: a potato faster than this when the pull begins is not at rest
 };
 
 struct SlideOnset {
-  bool moved = false;          // the threshold was passed before the run ended
-  double time = 0.0;           // s, the onset frame's (NaN if it never moved)
-  double force = 0.0;          // N, the pull then
-  double weight = 0.0;         // N, m g
-  double friction = 0.0;       // force / weight: Eq 17 (NaN if it never moved)
-  double rotation_deg = 0.0;   // body rotation from the pull's start to the onset (or the last frame)
-  double lever = 0.0;          // m, h: the centre of mass above the plate at the pull's start
-  bool rolled = false;         // rotation explains more than rolled_share of the travel
-  double start_speed = 0.0;    // m/s, of the centre between the last frame before the pull and the first
-  bool at_rest = true;         // start_speed <= rest_speed: otherwise the run measures no friction
+  bool moved = false;         // the threshold was passed before the run ended
+  double time = 0.0;          // s, the onset frame's (NaN if it never moved)
+  double force = 0.0;         // N, the pull then
+  double weight = 0.0;        // N, m g
+  double friction = 0.0;      // force / weight: Eq 17 (NaN if it never moved)
+  double rotation_deg = 0.0;  // body rotation from the pull's start to the onset (or the last frame)
+  double lever = 0.0;         // m, h: the centre of mass above the plate at the pull's start
+  bool rolled = false;        // rotation explains more than rolled_share of the travel
+  double start_speed = 0.0;   // m/s, of the centre between the last frame before the pull and the first
+  bool at_rest = true;        // start_speed <= rest_speed: otherwise the run measures no friction
 };
 
 // Throws std::runtime_error naming the file: missing, not a results file, no frame with the loaded

@@ -39,7 +39,7 @@ std::vector<std::string> chosen_effects(const DiagnosisSpec& spec) {
   std::vector<std::string> names = spec.effects;
   if (names.empty())
     for (const LibraryEffect& e : effect_library()) names.push_back(e.name);
-  for (const std::string& n : names) library_effect(n);   // throws for an unknown name
+  for (const std::string& n : names) library_effect(n);  // throws for an unknown name
   for (const auto& [name, values] : spec.magnitudes)
     if (std::find(names.begin(), names.end(), name) == names.end())
       throw std::invalid_argument("magnitudes given for '" + name + "', which is not among the effects diagnosed");
@@ -111,7 +111,8 @@ HeldOutCheck check_held_out(const std::string& name, const std::vector<Condition
     h.error = "no effect was fitted on the other conditions";
     return h;
   }
-  std::sort(h.joint.begin(), h.joint.end(), [](const JointMagnitude& a, const JointMagnitude& b) { return a.qaic_gain > b.qaic_gain; });
+  std::sort(h.joint.begin(), h.joint.end(),
+            [](const JointMagnitude& a, const JointMagnitude& b) { return a.qaic_gain > b.qaic_gain; });
   const JointMagnitude& best = h.joint.front();
   for (const EffectEnsemble& e : held->candidates)
     if (e.effect == best.effect) {
@@ -132,19 +133,23 @@ HeldOutCheck check_held_out(const std::string& name, const std::vector<Condition
 }  // namespace
 
 std::vector<DiagnosisJob> plan_diagnosis(const DiagnosisSpec& spec, const Measurements& measured) {
-  if (spec.scene.empty() || spec.out_dir.empty()) throw std::invalid_argument("diagnosis: a scene and an output folder are needed");
+  if (spec.scene.empty() || spec.out_dir.empty())
+    throw std::invalid_argument("diagnosis: a scene and an output folder are needed");
   if (spec.replicates < 2)
-    throw std::invalid_argument("diagnosis: replicates must be >= 2 (the run is the unit: one run gives no between-run dispersion)");
+    throw std::invalid_argument(
+        "diagnosis: replicates must be >= 2 (the run is the unit: one run gives no between-run dispersion)");
   if (measured.conditions.empty()) throw std::invalid_argument(measured.file + ": no conditions");
   if (!spec.hold_out.empty()) {
     const bool known = std::any_of(measured.conditions.begin(), measured.conditions.end(),
                                    [&](const ConditionData& c) { return c.name == spec.hold_out; });
     if (!known) throw std::invalid_argument(measured.file + ": no condition named '" + spec.hold_out + "' to hold out");
     if (measured.conditions.size() < 2)
-      throw std::invalid_argument(measured.file + ": holding out '" + spec.hold_out + "' leaves no condition to fit on");
+      throw std::invalid_argument(measured.file + ": holding out '" + spec.hold_out +
+                                  "' leaves no condition to fit on");
   }
   for (const std::string& o : spec.extra_overrides)
-    if (o.rfind("simulation.seed=", 0) == 0) throw std::invalid_argument("--set simulation.seed: the diagnosis sets the seeds");
+    if (o.rfind("simulation.seed=", 0) == 0)
+      throw std::invalid_argument("--set simulation.seed: the diagnosis sets the seeds");
   const std::vector<std::string> effects = chosen_effects(spec);
   std::vector<DiagnosisJob> plan;
   std::vector<std::string> folders;
@@ -152,14 +157,20 @@ std::vector<DiagnosisJob> plan_diagnosis(const DiagnosisSpec& spec, const Measur
     const ConditionData& cond = measured.conditions[c];
     const std::string folder = folder_name(cond.name);
     if (std::find(folders.begin(), folders.end(), folder) != folders.end())
-      throw std::invalid_argument(measured.file + ": conditions '" + cond.name + "' and another share the folder name " + folder);
+      throw std::invalid_argument(measured.file + ": conditions '" + cond.name +
+                                  "' and another share the folder name " + folder);
     folders.push_back(folder);
     std::vector<std::string> base_overrides = condition_overrides(cond);
     base_overrides.insert(base_overrides.end(), spec.extra_overrides.begin(), spec.extra_overrides.end());
-    const Scene base_scene = load_scene(spec.scene, base_overrides);   // throws SceneError naming the key
-    if (!base_scene.device) throw std::invalid_argument(spec.scene + ": no device: section; a diagnosis needs a metering device");
+    const Scene base_scene = load_scene(spec.scene, base_overrides);  // throws SceneError naming the key
+    if (!base_scene.device)
+      throw std::invalid_argument(spec.scene + ": no device: section; a diagnosis needs a metering device");
     if (!spec.restart.empty()) check_restart(spec.restart, base_scene, cond.name + " base", spec.replicates);
-    struct Setting { std::string effect; double magnitude; std::vector<std::string> overrides; };
+    struct Setting {
+      std::string effect;
+      double magnitude;
+      std::vector<std::string> overrides;
+    };
     std::vector<Setting> settings = {{"", 0.0, {}}};
     for (const std::string& name : effects) {
       const LibraryEffect& e = library_effect(name);
@@ -177,7 +188,8 @@ std::vector<DiagnosisJob> plan_diagnosis(const DiagnosisSpec& spec, const Measur
           }
         }
         if (name == "soil_adhesion" && !soil_adhesion_reaches_the_potatoes(with, m))
-          throw std::invalid_argument(spec.scene + ": soil_adhesion sets interactions[0].cohesion_energy_density, but "
+          throw std::invalid_argument(spec.scene +
+                                      ": soil_adhesion sets interactions[0].cohesion_energy_density, but "
                                       "interactions[0] is not the potato-potato pair; list that pair first");
         settings.push_back(std::move(s));
       }
@@ -226,8 +238,8 @@ Diagnosis analyse_diagnosis(const DiagnosisSpec& spec, const Measurements& measu
       if (j.condition != c) continue;
       std::string problem;
       if (results[i].status != JobStatus::kOk) {
-        problem = j.job.value + " seed " + std::to_string(j.job.seed) + ": " + to_string(results[i].status) +
-                  " (log " + j.job.log_path + ")";
+        problem = j.job.value + " seed " + std::to_string(j.job.seed) + ": " + to_string(results[i].status) + " (log " +
+                  j.job.log_path + ")";
       } else {
         try {
           SimulatedRun run = read_simulated_run(j.job.out_dir + "/results.h5");
@@ -291,14 +303,15 @@ Diagnosis run_diagnosis(const DiagnosisSpec& spec, const Measurements& measured,
   for (const DiagnosisJob& j : plan) jobs.push_back(j.job);
   const std::vector<JobResult> results = run_jobs(spec.scene, jobs, spec.jobs, options);
   Diagnosis d = analyse_diagnosis(spec, measured, plan, results);
-  d.stopped = std::any_of(results.begin(), results.end(),
-                          [](const JobResult& r) { return r.status == JobStatus::kInterrupted || r.status == JobStatus::kNotRun; });
+  d.stopped = std::any_of(results.begin(), results.end(), [](const JobResult& r) {
+    return r.status == JobStatus::kInterrupted || r.status == JobStatus::kNotRun;
+  });
   return d;
 }
 
 namespace {
 
-using Json = nlohmann::ordered_json;   // keys in the order written, for people reading diagnosis.json
+using Json = nlohmann::ordered_json;  // keys in the order written, for people reading diagnosis.json
 
 // The report's opening: the bench, the simulation and the runs.
 void write_report_header(std::ostream& m, Json& j, const DiagnosisSpec& spec, const Measurements& measured,
@@ -328,10 +341,14 @@ Json write_residual(std::ostream& m, const EffectRanking& r) {
   if (r.best >= 0 && !r.residual.empty()) {
     m << "- What " << r.ranking[std::size_t(r.best)].effect << " leaves (Holm over the spans):";
     for (const ResidualSpan& s : r.residual) {
-      m << " " << s.name << " F = " << number(s.statistic, 3) << " on " << s.df << " df, Holm p = " << number(s.p_holm, 3)
-        << (s.significant ? " (significant)" : "") << ";";
-      residual_spans.push_back({{"span", s.name}, {"statistic", s.statistic}, {"df", s.df}, {"p", s.p_value},
-                                {"p_holm", s.p_holm}, {"significant", s.significant}});
+      m << " " << s.name << " F = " << number(s.statistic, 3) << " on " << s.df
+        << " df, Holm p = " << number(s.p_holm, 3) << (s.significant ? " (significant)" : "") << ";";
+      residual_spans.push_back({{"span", s.name},
+                                {"statistic", s.statistic},
+                                {"df", s.df},
+                                {"p", s.p_value},
+                                {"p_holm", s.p_holm},
+                                {"significant", s.significant}});
     }
     m << "\n";
     if (!r.residual_summary.empty()) m << "  - From outlet counts, " << r.residual_summary << ".\n";
@@ -357,10 +374,10 @@ Json write_ranking(std::ostream& m, const EffectRanking& r, double level) {
       je["dispersion"] = e.estimate.dispersion;
       je["interval_dispersion"] = e.estimate.interval_dispersion;
       je["interval_dispersion_df"] = e.estimate.interval_dispersion_df;
-      je["critical"] = e.estimate.critical;   // on profile x dispersion / interval_dispersion
+      je["critical"] = e.estimate.critical;  // on profile x dispersion / interval_dispersion
       Json profile = Json::array();
       for (const auto& [mag, dev] : e.estimate.profile) profile.push_back({mag, dev});
-      je["profile"] = profile;   // (m, 2 (l(m_hat) - l(m))) on the fit's grid, phi's scale
+      je["profile"] = profile;  // (m, 2 (l(m_hat) - l(m))) on the fit's grid, phi's scale
     } else {
       m << "-";
     }
@@ -379,8 +396,12 @@ Json write_gaps(std::ostream& m, const ConditionDiagnosis& c) {
     m << "| " << g.model << " | " << percent(g.simulated.single) << " | " << percent(g.simulated.missing) << " | "
       << percent(g.simulated.multiple) << " | " << percent(g.single_gap) << " | " << percent(g.missing_gap) << " | "
       << percent(g.multiple_gap) << " |\n";
-    gaps.push_back({{"model", g.model}, {"single", g.simulated.single}, {"missing", g.simulated.missing},
-                    {"multiple", g.simulated.multiple}, {"single_gap", g.single_gap}, {"missing_gap", g.missing_gap},
+    gaps.push_back({{"model", g.model},
+                    {"single", g.simulated.single},
+                    {"missing", g.simulated.missing},
+                    {"multiple", g.simulated.multiple},
+                    {"single_gap", g.single_gap},
+                    {"missing_gap", g.missing_gap},
                     {"multiple_gap", g.multiple_gap}});
   }
   return gaps;
@@ -401,11 +422,19 @@ Json write_secondary(std::ostream& m, const ConditionDiagnosis& c) {
         << number(a.simulated_mean, 4) << " (" << number(a.simulated_sd, 3) << ", " << a.simulated_runs << ") | "
         << (a.tested ? a.method + ": t = " + number(a.statistic, 3) + " on " + number(a.df, 3) + " df" : a.method)
         << " | " << (a.tested ? number(a.p_holm, 3) + (a.significant ? " (significant)" : "") : "-") << " |";
-      Json jq = {{"quantity", a.quantity}, {"bench_mean", a.bench_mean}, {"bench_runs", a.bench_runs},
-                                   {"base_mean", a.simulated_mean}, {"base_sd", a.simulated_sd},
-                                   {"base_runs", a.simulated_runs}, {"tested", a.tested}, {"method", a.method},
-                                   {"statistic", a.statistic}, {"df", a.df}, {"p", a.p_value}, {"p_holm", a.p_holm},
-                                   {"significant", a.significant}};
+      Json jq = {{"quantity", a.quantity},
+                 {"bench_mean", a.bench_mean},
+                 {"bench_runs", a.bench_runs},
+                 {"base_mean", a.simulated_mean},
+                 {"base_sd", a.simulated_sd},
+                 {"base_runs", a.simulated_runs},
+                 {"tested", a.tested},
+                 {"method", a.method},
+                 {"statistic", a.statistic},
+                 {"df", a.df},
+                 {"p", a.p_value},
+                 {"p_holm", a.p_holm},
+                 {"significant", a.significant}};
       if (!best_model.empty()) {
         const MeasureComparison* e = nullptr;
         for (const MeasureComparison& x : c.secondary_best)
@@ -413,7 +442,7 @@ Json write_secondary(std::ostream& m, const ConditionDiagnosis& c) {
         if (e != nullptr) {
           m << " " << number(e->simulated_mean, 4) << " | " << (e->tested ? number(e->p_holm, 3) : "-") << " |";
           jq["best_effect"] = {{"model", best_model}, {"mean", e->simulated_mean}, {"sd", e->simulated_sd},
-                               {"tested", e->tested}, {"p_holm", e->p_holm}, {"significant", e->significant}};
+                               {"tested", e->tested}, {"p_holm", e->p_holm},       {"significant", e->significant}};
         } else {
           m << " - | - |";
         }
@@ -463,20 +492,30 @@ Json write_condition(std::ostream& m, const ConditionDiagnosis& c, const Diagnos
   jc["verdict_kind"] = int(r.kind);
   jc["named"] = r.named;
   jc["alternative"] = r.alternative;
-  jc["global"] = {{"outlet_statistic", r.global.statistic}, {"outlet_df", r.global.df}, {"p", r.global.p_value},
-                  {"dispersion", r.global.dispersion}, {"rao_scott_spread", r.global.spread}, {"significant", r.global.significant},
-                  {"outlet_p", r.global.outlet_p_value}, {"stage_counts", r.global.stage_counts},
-                  {"combined_statistic", r.global.combined_statistic}, {"combined_df", r.global.combined_df},
+  jc["global"] = {{"outlet_statistic", r.global.statistic},
+                  {"outlet_df", r.global.df},
+                  {"p", r.global.p_value},
+                  {"dispersion", r.global.dispersion},
+                  {"rao_scott_spread", r.global.spread},
+                  {"significant", r.global.significant},
+                  {"outlet_p", r.global.outlet_p_value},
+                  {"stage_counts", r.global.stage_counts},
+                  {"combined_statistic", r.global.combined_statistic},
+                  {"combined_df", r.global.combined_df},
                   {"detectable_missing_gap", r.global.detectable_missing_gap},
-                  {"detectable_multiple_gap", r.global.detectable_multiple_gap}, {"summary", r.global.summary}};
+                  {"detectable_multiple_gap", r.global.detectable_multiple_gap},
+                  {"summary", r.global.summary}};
   jc["localisation"] = {{"summary", c.localisation.summary}, {"located", c.localisation.located}};
   jc["residual"] = {{"significant", r.residual_significant},
                     {"stage", r.residual_stage >= 0 ? Json(stage_name(r.residual_stage)) : nullptr},
-                    {"spans", residual_spans}, {"stages_possible", possible}, {"summary", r.residual_summary}};
+                    {"spans", residual_spans},
+                    {"stages_possible", possible},
+                    {"summary", r.residual_summary}};
   jc["ranking"] = ranking;
   jc["gaps"] = gaps;
   jc["secondary_measures"] = secondary;
-  jc["bench"] = {{"single", bench.single}, {"missing", bench.missing}, {"multiple", bench.multiple}, {"runs", c.bench.size()}};
+  jc["bench"] = {
+      {"single", bench.single}, {"missing", bench.missing}, {"multiple", bench.multiple}, {"runs", c.bench.size()}};
   return jc;
 }
 
@@ -490,13 +529,17 @@ Json write_held_out(std::ostream& m, const HeldOutCheck& h) {
   } else {
     m << "Magnitudes fitted jointly on";
     for (const std::string& c : h.fitted_on) m << " " << c;
-    m << " (one magnitude for all; joint_fit.h):\n\n| effect | joint QAIC gain | magnitude [interval] |\n|---|---|---|\n";
+    m << " (one magnitude for all; joint_fit.h):\n\n| effect | joint QAIC gain | magnitude [interval] "
+         "|\n|---|---|---|\n";
     Json joint = Json::array();
     for (const JointMagnitude& e : h.joint) {
       m << "| " << e.effect << " | " << number(e.qaic_gain, 3) << " | " << number(e.magnitude, 3) << " ["
         << number(e.lower, 3) << ", " << number(e.upper, 3) << "] |\n";
-      joint.push_back({{"effect", e.effect}, {"qaic_gain", e.qaic_gain}, {"magnitude", e.magnitude},
-                       {"interval", {e.lower, e.upper}}, {"lower_bounded", e.lower_bounded},
+      joint.push_back({{"effect", e.effect},
+                       {"qaic_gain", e.qaic_gain},
+                       {"magnitude", e.magnitude},
+                       {"interval", {e.lower, e.upper}},
+                       {"lower_bounded", e.lower_bounded},
                        {"upper_bounded", e.upper_bounded}});
     }
     m << "\nOn " << h.held_out << ", which took no part in that fit (bench minus simulation, percentage points):\n\n"
@@ -509,9 +552,12 @@ Json write_held_out(std::ostream& m, const HeldOutCheck& h) {
       << (h.shrinks ? "explains part of the held-out gap" : "does not improve the held-out fit") << ".\n";
     jh["fitted_on"] = h.fitted_on;
     jh["joint"] = joint;
-    jh["before"] = {{"single_gap", h.before.single_gap}, {"missing_gap", h.before.missing_gap},
+    jh["before"] = {{"single_gap", h.before.single_gap},
+                    {"missing_gap", h.before.missing_gap},
                     {"multiple_gap", h.before.multiple_gap}};
-    jh["after"] = {{"model", h.after.model}, {"single_gap", h.after.single_gap}, {"missing_gap", h.after.missing_gap},
+    jh["after"] = {{"model", h.after.model},
+                   {"single_gap", h.after.single_gap},
+                   {"missing_gap", h.after.missing_gap},
                    {"multiple_gap", h.after.multiple_gap}};
     jh["deviance_at_zero"] = h.deviance_at_zero;
     jh["deviance_at_joint"] = h.deviance_at_joint;
@@ -534,7 +580,8 @@ std::vector<std::string> write_diagnosis_report(const DiagnosisSpec& spec, const
   for (const ConditionDiagnosis& c : d.conditions) conditions.push_back(write_condition(m, c, spec));
   j["conditions"] = conditions;
   if (!spec.hold_out.empty()) j["held_out"] = write_held_out(m, d.held_out);
-  for (const auto& [path, text] : {std::pair<std::string, std::string>{md_path, m.str()}, {json_path, j.dump(2) + "\n"}}) {
+  for (const auto& [path, text] :
+       {std::pair<std::string, std::string>{md_path, m.str()}, {json_path, j.dump(2) + "\n"}}) {
     std::ofstream out(path);
     out << text;
     if (!out) throw std::runtime_error(path + ": cannot write");

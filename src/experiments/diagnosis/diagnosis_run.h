@@ -34,16 +34,16 @@
 namespace spudsim {
 
 struct DiagnosisSpec {
-  std::string measured;                       // measurements file (measurements_file.h)
-  std::string scene;                          // the device scene
-  std::vector<std::string> effects;           // library names; empty: the whole library
-  std::map<std::string, std::vector<double>> magnitudes;   // per effect, > 0; absent: its defaults
-  int replicates = 4;                         // seeds per (condition, effect, magnitude), >= 2
-  std::uint64_t first_seed = 1;               // of the base model; setting k starts at first_seed + k replicates
-  std::vector<std::string> extra_overrides;   // for every run, e.g. simulation.duration=6 (a reduced run)
-  int jobs = 0;                               // child processes at a time; 0: all cores
+  std::string measured;                                   // measurements file (measurements_file.h)
+  std::string scene;                                      // the device scene
+  std::vector<std::string> effects;                       // library names; empty: the whole library
+  std::map<std::string, std::vector<double>> magnitudes;  // per effect, > 0; absent: its defaults
+  int replicates = 4;                                     // seeds per (condition, effect, magnitude), >= 2
+  std::uint64_t first_seed = 1;              // of the base model; setting k starts at first_seed + k replicates
+  std::vector<std::string> extra_overrides;  // for every run, e.g. simulation.duration=6 (a reduced run)
+  int jobs = 0;                              // child processes at a time; 0: all cores
   std::string out_dir;
-  std::string hold_out;                       // a condition's name: left out of the joint fit and checked
+  std::string hold_out;  // a condition's name: left out of the joint fit and checked
   // A checkpoint every run continues from (a filled box: runs spend their time metering, not filling).
   // Only effects that leave the checkpoint's state alone apply (soil adhesion, friction variability), at
   // conditions of the checkpoint's chain speed and fill; replicates need simulation.restart_jitter > 0.
@@ -53,10 +53,10 @@ struct DiagnosisSpec {
 
 // One simulated run of the plan.
 struct DiagnosisJob {
-  std::size_t condition = 0;   // index into Measurements::conditions
-  std::string effect;          // "" for the base model
+  std::size_t condition = 0;  // index into Measurements::conditions
+  std::string effect;         // "" for the base model
   double magnitude = 0.0;
-  SweepJob job;                // overrides, seed, folder (out_dir/<condition>/<effect>=<m>/seed<N>)
+  SweepJob job;  // overrides, seed, folder (out_dir/<condition>/<effect>=<m>/seed<N>)
 };
 
 // The plan in condition, effect, magnitude, seed order. Loads the scene once per (condition, effect,
@@ -65,23 +65,23 @@ struct DiagnosisJob {
 std::vector<DiagnosisJob> plan_diagnosis(const DiagnosisSpec& spec, const Measurements& measured);
 
 struct GapRow {
-  std::string model;            // "base model" or "<effect> at m"
+  std::string model;  // "base model" or "<effect> at m"
   OutletRates simulated;
-  double single_gap = 0.0, missing_gap = 0.0, multiple_gap = 0.0;   // bench - simulated, fractions
+  double single_gap = 0.0, missing_gap = 0.0, multiple_gap = 0.0;  // bench - simulated, fractions
 };
 
 struct ConditionDiagnosis {
   std::string name;
   std::vector<RunCounts> bench, base;
   std::vector<EffectEnsemble> candidates;
-  int failed_runs = 0;          // runs that did not finish or could not be read (left out)
-  int capped_counts = 0;        // simulated stage counts capped (simulated_run.h)
-  std::vector<std::string> problems;   // one line per failed run
-  bool analysed = false;        // enough runs for the statistics (2 base runs, 2 per effect level)
-  std::string error;            // why not
+  int failed_runs = 0;                // runs that did not finish or could not be read (left out)
+  int capped_counts = 0;              // simulated stage counts capped (simulated_run.h)
+  std::vector<std::string> problems;  // one line per failed run
+  bool analysed = false;              // enough runs for the statistics (2 base runs, 2 per effect level)
+  std::string error;                  // why not
   LocalisationResult localisation;
   EffectRanking ranking;
-  std::vector<GapRow> gaps;     // base model, then the best effect
+  std::vector<GapRow> gaps;  // base model, then the best effect
   // the bench's spacings and zone velocity against the base model and the best effect's nearest simulated
   // level (secondary_measures.h; not used in the verdict); empty when the bench has neither
   std::vector<MeasureComparison> secondary_base, secondary_best;
@@ -89,19 +89,19 @@ struct ConditionDiagnosis {
 
 struct HeldOutCheck {
   bool done = false;
-  std::string error;                          // why not
+  std::string error;  // why not
   std::string held_out;
-  std::vector<std::string> fitted_on;         // the other analysed conditions
-  std::vector<JointMagnitude> joint;          // per effect, best joint QAIC gain first
-  GapRow before, after;                       // on the held-out condition
-  double deviance_at_zero = 0.0;              // the held-out condition's own profile deviance at m = 0
-  double deviance_at_joint = 0.0;             // and at the joint estimate: lower = the effect fits it better
-  bool shrinks = false;                       // deviance_at_joint < deviance_at_zero
+  std::vector<std::string> fitted_on;  // the other analysed conditions
+  std::vector<JointMagnitude> joint;   // per effect, best joint QAIC gain first
+  GapRow before, after;                // on the held-out condition
+  double deviance_at_zero = 0.0;       // the held-out condition's own profile deviance at m = 0
+  double deviance_at_joint = 0.0;      // and at the joint estimate: lower = the effect fits it better
+  bool shrinks = false;                // deviance_at_joint < deviance_at_zero
 };
 
 struct Diagnosis {
   std::vector<ConditionDiagnosis> conditions;
-  HeldOutCheck held_out;                      // when spec.hold_out is set
+  HeldOutCheck held_out;  // when spec.hold_out is set
   std::size_t runs = 0, failed = 0;
   bool stopped = false;
 };

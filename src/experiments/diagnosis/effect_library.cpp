@@ -19,14 +19,15 @@ std::string number(double v) {
 std::vector<std::string> size_variation(double m, const Scene& scene) {
   std::vector<std::string> out;
   for (const TemplateFillReport& t : scene.template_fills) {
-    if (t.name.find('#') != std::string::npos) continue;   // already has variants: left as the scene has them
+    if (t.name.find('#') != std::string::npos) continue;  // already has variants: left as the scene has them
     const Vec3& d = t.dimensions;
     out.push_back("templates." + t.name + ".size_sd=[" + number(m * d.x()) + ", " + number(m * d.y()) + ", " +
                   number(m * d.z()) + "]");
     out.push_back("templates." + t.name + ".size_variants=6");
   }
   if (out.empty())
-    throw std::invalid_argument(scene.file + ": size_variation needs a template filled from a mesh or shape "
+    throw std::invalid_argument(scene.file +
+                                ": size_variation needs a template filled from a mesh or shape "
                                 "(templates: {NAME: {shape: ..., fill: ...}}), without size variants of its own");
   return out;
 }
@@ -55,13 +56,15 @@ std::vector<std::string> shape_mix(double m, const Scene& scene) {
   const std::string need = ": shape_mix needs fill[0] to mix two or more templates (fill: [{templates: {A: w, B: w}}])";
   if (scene.fills.empty()) throw std::invalid_argument(scene.file + need);
   const FillSpec& fill = scene.fills.front();
-  std::vector<std::pair<std::string, double>> weights;   // per template as written, in order
+  std::vector<std::pair<std::string, double>> weights;  // per template as written, in order
   for (std::size_t k = 0; k < fill.mix_templates.size(); ++k) {
     const std::string& full = scene.model.templates[std::size_t(fill.mix_templates[k])].name;
     const std::string name = full.substr(0, full.find('#'));
     auto it = std::find_if(weights.begin(), weights.end(), [&](const auto& w) { return w.first == name; });
-    if (it == weights.end()) weights.emplace_back(name, fill.mix_weights[k]);
-    else it->second += fill.mix_weights[k];
+    if (it == weights.end())
+      weights.emplace_back(name, fill.mix_weights[k]);
+    else
+      it->second += fill.mix_weights[k];
   }
   if (weights.size() < 2) throw std::invalid_argument(scene.file + need);
   double total = 0.0;
@@ -72,8 +75,9 @@ std::vector<std::string> shape_mix(double m, const Scene& scene) {
   }
   const double share = weights[rarest].second / total;
   if (!(share + m < 1.0))
-    throw std::invalid_argument(scene.file + ": shape_mix " + number(m) + ": the rarest template (" + weights[rarest].first +
-                                ", share " + number(share) + ") would reach a share of 1 or more");
+    throw std::invalid_argument(scene.file + ": shape_mix " + number(m) + ": the rarest template (" +
+                                weights[rarest].first + ", share " + number(share) +
+                                ") would reach a share of 1 or more");
   std::vector<std::string> out;
   for (std::size_t i = 0; i < weights.size(); ++i) {
     const double w = i == rarest ? share + m : weights[i].second / total * (1.0 - share - m) / (1.0 - share);
@@ -90,7 +94,11 @@ const std::vector<LibraryEffect>& effect_library() {
       {"friction_variability", "- (cv)", "I collecting, II bridging", {0.10, 0.20}, friction_variability},
       // I as well: on the device, 6 mm shakes the seeds off the large spoons as they leave the bed
       // (tests/experiments/diagnosis_end_to_end_regression_test.cpp).
-      {"chain_vibration", "m (amplitude at 20 Hz)", "I collecting, II bridging, III carrying", {0.002, 0.004}, chain_vibration},
+      {"chain_vibration",
+       "m (amplitude at 20 Hz)",
+       "I collecting, II bridging, III carrying",
+       {0.002, 0.004},
+       chain_vibration},
       {"soil_adhesion", "J/m^3", "II bridging and clearing", {5000.0, 10000.0}, soil_adhesion},
       {"shape_mix", "- (added share of the rarest shape)", "I collecting, II bridging", {0.10, 0.20}, shape_mix},
   };

@@ -29,9 +29,9 @@ namespace spudsim {
 
 struct LibraryEffect {
   std::string name;
-  std::string unit;                       // of the magnitude
-  std::string acts_on;                    // the stage(s) it is expected to act on, for the report
-  std::vector<double> default_magnitudes; // > 0, increasing (0, the base model, is always added)
+  std::string unit;                        // of the magnitude
+  std::string acts_on;                     // the stage(s) it is expected to act on, for the report
+  std::vector<double> default_magnitudes;  // > 0, increasing (0, the base model, is always added)
   // The --set overrides of one run at magnitude m > 0. Throws std::invalid_argument naming the scene when
   // the scene cannot take the effect (no potato-potato interactions[0], no device, no filled template).
   std::function<std::vector<std::string>(double m, const Scene& scene)> overrides;

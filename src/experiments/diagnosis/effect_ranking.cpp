@@ -59,7 +59,8 @@ std::vector<ResidualSpan> residual_after(const std::vector<RunCounts>& bench, co
   }
   // One degree of freedom for the fitted magnitude, taken from the span with the most.
   if (!out.empty()) {
-    auto most = std::max_element(out.begin(), out.end(), [](const ResidualSpan& a, const ResidualSpan& b) { return a.df < b.df; });
+    auto most = std::max_element(out.begin(), out.end(),
+                                 [](const ResidualSpan& a, const ResidualSpan& b) { return a.df < b.df; });
     if (most->df > 1) most->df -= 1;
   }
   std::vector<double> ps;
@@ -116,7 +117,7 @@ std::string residual_stages_text(const EffectRanking& r) {
          (out.empty() ? std::string() : ", " + out + " ruled out") + "; stage counts would tell which";
 }
 
-std::uint64_t mix(std::uint64_t x) {   // splitmix64
+std::uint64_t mix(std::uint64_t x) {  // splitmix64
   x += 0x9e3779b97f4a7c15ULL;
   x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
   x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
@@ -137,8 +138,9 @@ std::vector<std::string> caveats_of(const EffectRanking& r) {
   std::vector<std::string> out;
   if (!r.outlet_only || r.kind == VerdictKind::no_significant_gap) return out;
   if (r.kind == VerdictKind::named || r.kind == VerdictKind::ambiguous)
-    out.push_back("from outlet counts only, an unmodelled effect outside the library that changes the outlet counts as " +
-                  r.named + " does is not excluded; stage counts on the bench would test it");
+    out.push_back(
+        "from outlet counts only, an unmodelled effect outside the library that changes the outlet counts as " +
+        r.named + " does is not excluded; stage counts on the bench would test it");
   if (r.fewest_runs < kRunsForNominalCoverage)
     out.push_back("from outlet counts with " + std::to_string(r.fewest_runs) +
                   " runs in the smallest group, the magnitude intervals cover less than their level (about 0.91 "
@@ -159,12 +161,13 @@ EffectRanking verdict_at(EffectRanking r, double threshold) {
   if (r.residual_significant) {
     r.kind = VerdictKind::unexplained;
     r.named = best.effect;
-    r.verdict = r.residual_stage >= 0
-                    ? std::string("unexplained at stage ") + stage_name(r.residual_stage) + " (even " + best.effect +
-                          " leaves a significant gap there" +
-                          (r.residual_summary.empty() ? "" : "; from outlet counts, the only stage that can alone explain it") +
-                          ")"
-                    : "unexplained (even " + best.effect + " leaves a significant gap; " + residual_stages_text(r) + ")";
+    r.verdict =
+        r.residual_stage >= 0
+            ? std::string("unexplained at stage ") + stage_name(r.residual_stage) + " (even " + best.effect +
+                  " leaves a significant gap there" +
+                  (r.residual_summary.empty() ? "" : "; from outlet counts, the only stage that can alone explain it") +
+                  ")"
+            : "unexplained (even " + best.effect + " leaves a significant gap; " + residual_stages_text(r) + ")";
     return r;
   }
   const RankedEffect& second = r.ranking[std::size_t(r.runner_up)];
@@ -259,7 +262,7 @@ EffectRanking rank_effects(const std::vector<RunCounts>& bench, const std::vecto
         r.residual_stage = s.from == kStart && s.to == kOutletStage && r.residual.size() == 1 ? -1 : s.to;
       }
     }
-  if (r.residual_significant && r.residual_stage < 0) {   // outlet counts only: which stages could explain it
+  if (r.residual_significant && r.residual_stage < 0) {  // outlet counts only: which stages could explain it
     const LocalisationResult where = localise_gap(bench, base, {o.alpha, o.assumed_dispersion});
     r.residual_summary = where.summary;
     for (const StageExplanation& e : where.stages)
@@ -361,8 +364,9 @@ ThresholdCalibration calibrate_thresholds_stand_in(const StandInCalibrationDesig
         truth.push_back(d.truths[std::size_t(t)]);
         l.truth = stand_in_effect_name(d.truths[std::size_t(t)].effect);
       }
-      l.ranking = rank_stand_in(d.library, truth, d.bench_runs, d.sim_runs, d.spoons, d.bench_stage_counts,
-                                mix(d.seed * 1000003ULL + std::uint64_t(t + 1) * 100003ULL + std::uint64_t(i)), d.options);
+      l.ranking =
+          rank_stand_in(d.library, truth, d.bench_runs, d.sim_runs, d.spoons, d.bench_stage_counts,
+                        mix(d.seed * 1000003ULL + std::uint64_t(t + 1) * 100003ULL + std::uint64_t(i)), d.options);
       data.push_back(std::move(l));
     }
   return calibrate_thresholds(data, d.target);

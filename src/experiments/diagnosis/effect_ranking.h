@@ -52,26 +52,26 @@
 namespace spudsim {
 
 struct EffectRankingOptions {
-  double alpha = 0.05;                      // global and residual tests
-  double naming_threshold = 2.0;            // QAIC lead needed to name (B&A: a difference under 2 is no evidence)
-  double separation_noncentrality = 4.0;    // lambda a span needs to count as separating two effects
-  double assumed_dispersion = 1.0;          // when no between-run degrees of freedom exist
+  double alpha = 0.05;                    // global and residual tests
+  double naming_threshold = 2.0;          // QAIC lead needed to name (B&A: a difference under 2 is no evidence)
+  double separation_noncentrality = 4.0;  // lambda a span needs to count as separating two effects
+  double assumed_dispersion = 1.0;        // when no between-run degrees of freedom exist
   MagnitudeFitOptions fit;
 };
 
 struct RankedEffect {
-  std::string effect;            // kBaseModel for the base model
-  int candidate = -1;            // index into the candidates; -1: the base model
-  int parameters = 0;            // 0 (base) or 1
-  double qaic_gain = 0.0;        // LR / phi_c - 2; 0 for the base model
-  MagnitudeEstimate estimate;    // empty for the base model
+  std::string effect;          // kBaseModel for the base model
+  int candidate = -1;          // index into the candidates; -1: the base model
+  int parameters = 0;          // 0 (base) or 1
+  double qaic_gain = 0.0;      // LR / phi_c - 2; 0 for the base model
+  MagnitudeEstimate estimate;  // empty for the base model
 };
 inline const char* const kBaseModel = "base model";
 
 struct ResidualSpan {
   int from = kStart, to = 0;
   std::string name;
-  double deviance = 0.0;         // G^2 after the simulation-error factor
+  double deviance = 0.0;  // G^2 after the simulation-error factor
   int df = 0;
   double statistic = 0.0, p_value = 1.0, p_holm = 1.0;
   bool significant = false;
@@ -80,32 +80,32 @@ struct ResidualSpan {
 enum class VerdictKind { no_significant_gap, named, ambiguous, unexplained };
 
 struct EffectRanking {
-  GlobalTestResult global;                 // bench vs base ensemble
-  std::vector<RankedEffect> ranking;       // base model and every candidate, best gain first
-  double dispersion = 1.0;                 // phi_c
-  int best = -1;                           // index into `ranking` of the best effect (never the base model)
-  int runner_up = -1;                      // index into `ranking` of the best other entry (maybe the base model)
-  double lead = 0.0;                       // gain(best) - gain(runner_up)
-  std::vector<ResidualSpan> residual;      // after the best effect
+  GlobalTestResult global;             // bench vs base ensemble
+  std::vector<RankedEffect> ranking;   // base model and every candidate, best gain first
+  double dispersion = 1.0;             // phi_c
+  int best = -1;                       // index into `ranking` of the best effect (never the base model)
+  int runner_up = -1;                  // index into `ranking` of the best other entry (maybe the base model)
+  double lead = 0.0;                   // gain(best) - gain(runner_up)
+  std::vector<ResidualSpan> residual;  // after the best effect
   bool residual_significant = false;
-  int residual_stage = -1;                 // 0..3; -1 none, or outlet counts that leave several stages
+  int residual_stage = -1;  // 0..3; -1 none, or outlet counts that leave several stages
   // outlet counts only, residual significant: the stages that could alone explain the residual (in order), and
   // the reachability summary they come from (empty otherwise)
   std::vector<int> residual_stages_possible;
   std::string residual_summary;
   // the two effects' separating span (best vs runner-up), whatever the verdict
-  int separating_from = kStart, separating_to = -1;   // -1: none reaches the threshold ("another condition")
-  double separating_noncentrality = 0.0;   // of the span that differs most
-  bool separating_observed = false;        // the bench already has that span
+  int separating_from = kStart, separating_to = -1;  // -1: none reaches the threshold ("another condition")
+  double separating_noncentrality = 0.0;             // of the span that differs most
+  bool separating_observed = false;                  // the bench already has that span
   VerdictKind kind = VerdictKind::no_significant_gap;
-  std::string named;                       // the named effect, or A of "ambiguous between A and B"
-  std::string alternative;                 // B
-  double naming_threshold = 0.0;           // the threshold the verdict used
-  std::string verdict;                     // one line
+  std::string named;              // the named effect, or A of "ambiguous between A and B"
+  std::string alternative;        // B
+  double naming_threshold = 0.0;  // the threshold the verdict used
+  std::string verdict;            // one line
   // What the verdict cannot say on these data (docs/diagnosis.md, "Limits of the ranking" and "How large"):
   // set by with_naming_threshold from the two facts below, one sentence each.
-  bool outlet_only = false;                // the bench observes the outlet alone
-  int fewest_runs = 0;                     // the fewest runs of any group (the bench, a candidate's level)
+  bool outlet_only = false;  // the bench observes the outlet alone
+  int fewest_runs = 0;       // the fewest runs of any group (the bench, a candidate's level)
   std::vector<std::string> caveats;
 };
 
@@ -120,19 +120,19 @@ EffectRanking with_naming_threshold(EffectRanking ranking, double threshold);
 
 // ---- threshold calibration ----
 struct LabelledRanking {
-  std::string truth;        // kBaseModel, or the effect the data were generated with
+  std::string truth;  // kBaseModel, or the effect the data were generated with
   EffectRanking ranking;
 };
 
 struct ThresholdCalibration {
   double target = 0.05;
-  double threshold = 0.0;             // the smallest threshold with false_naming_rate <= target
-  double false_naming_rate = 0.0;     // over all datasets
-  double base_naming_rate = 0.0;      // over base-model datasets: any effect named
-  double wrong_naming_rate = 0.0;     // over effect datasets: a wrong effect named
-  double missed_effect_rate = 0.0;    // over effect datasets: the true effect not named
+  double threshold = 0.0;           // the smallest threshold with false_naming_rate <= target
+  double false_naming_rate = 0.0;   // over all datasets
+  double base_naming_rate = 0.0;    // over base-model datasets: any effect named
+  double wrong_naming_rate = 0.0;   // over effect datasets: a wrong effect named
+  double missed_effect_rate = 0.0;  // over effect datasets: the true effect not named
   int base_datasets = 0, effect_datasets = 0;
-  std::vector<std::pair<double, double>> curve;   // (threshold, false-naming rate) at every candidate threshold
+  std::vector<std::pair<double, double>> curve;  // (threshold, false-naming rate) at every candidate threshold
 };
 
 ThresholdCalibration calibrate_thresholds(const std::vector<LabelledRanking>& datasets, double target = 0.05);
@@ -142,7 +142,7 @@ ThresholdCalibration calibrate_thresholds(const std::vector<LabelledRanking>& da
 // as every candidate's magnitude 0).
 struct StandInLibraryEffect {
   StandInEffect effect = StandInEffect::none;
-  std::vector<double> magnitudes;     // increasing, the first 0
+  std::vector<double> magnitudes;  // increasing, the first 0
 };
 struct StandInCalibrationDesign {
   std::vector<StandInLibraryEffect> library;

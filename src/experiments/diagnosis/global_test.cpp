@@ -5,8 +5,8 @@
 #include <cstdio>
 #include <stdexcept>
 
-#include "stats/statistics.h"
 #include "experiments/diagnosis/quasi_multinomial.h"
+#include "stats/statistics.h"
 
 namespace spudsim {
 namespace {
@@ -18,15 +18,14 @@ std::string percent(double fraction) {
 }
 
 // A rate cannot move by more than 100 points: a larger "detectable" gap means none is detectable.
-std::string detectable_text(double gap) {
-  return gap < 1.0 ? percent(gap) : "none (over 100 points: too few spoons)";
-}
+std::string detectable_text(double gap) { return gap < 1.0 ? percent(gap) : "none (over 100 points: too few spoons)"; }
 
 }  // namespace
 
 GlobalTestResult global_test(const std::vector<RunCounts>& bench, const std::vector<RunCounts>& simulation,
                              const GlobalTestOptions& o) {
-  if (bench.empty() || simulation.empty()) throw std::invalid_argument("global test: need at least one run in each group");
+  if (bench.empty() || simulation.empty())
+    throw std::invalid_argument("global test: need at least one run in each group");
   if (!(o.alpha > 0.0 && o.alpha < 1.0) || !(o.power > 0.0 && o.power < 1.0) || !(o.assumed_dispersion > 0.0))
     throw std::invalid_argument("global test: alpha and power must lie in (0, 1), the assumed dispersion be > 0");
   GlobalTestResult r;
@@ -77,7 +76,7 @@ GlobalTestResult global_test(const std::vector<RunCounts>& bench, const std::vec
   if (dispersion_df > 0) {
     const double df2 = dispersion_df / scale;
     lambda = scale * noncentrality_for_power(f_critical(o.alpha, df1, df2), df1, o.power, df2);
-  } else {   // chi^2 critical value by bisection on the survival
+  } else {  // chi^2 critical value by bisection on the survival
     double lo = 0.0, hi = 100.0;
     for (int i = 0; i < 200; ++i) {
       const double mid = 0.5 * (lo + hi);
@@ -97,9 +96,9 @@ GlobalTestResult global_test(const std::vector<RunCounts>& bench, const std::vec
 
   char line[512];
   const char* verdict = r.significant ? "significant gap:" : "no significant gap:";
-  const std::string rates = "M1 " + percent(r.bench_rates.missing) + " (bench) vs " + percent(r.simulation_rates.missing) +
-                            " (simulation), multiples " + percent(r.bench_rates.multiple) + " vs " +
-                            percent(r.simulation_rates.multiple);
+  const std::string rates = "M1 " + percent(r.bench_rates.missing) + " (bench) vs " +
+                            percent(r.simulation_rates.missing) + " (simulation), multiples " +
+                            percent(r.bench_rates.multiple) + " vs " + percent(r.simulation_rates.multiple);
   std::snprintf(line, sizeof line, "%s %s = %.3g on (%.3g, %.3g) df, p = %.3g, dispersion %.3g%s",
                 r.stage_counts ? "the outlet alone:" : verdict, dispersion_df > 0 ? "F" : "chi^2", r.statistic,
                 r.df / scale, dispersion_df / scale, r.outlet_p_value, r.dispersion,
@@ -108,15 +107,16 @@ GlobalTestResult global_test(const std::vector<RunCounts>& bench, const std::vec
   if (r.stage_counts) {
     std::string names;
     for (const SpanTestResult& span : r.spans) names += (names.empty() ? "" : ", ") + span.name;
-    std::snprintf(line, sizeof line, "%s over the observed stages (%s): Fisher's X = %.3g on %d df, p = %.3g; ", verdict,
-                  names.c_str(), r.combined_statistic, r.combined_df, r.p_value);
+    std::snprintf(line, sizeof line, "%s over the observed stages (%s): Fisher's X = %.3g on %d df, p = %.3g; ",
+                  verdict, names.c_str(), r.combined_statistic, r.combined_df, r.p_value);
     outlet_text = line + outlet_text;
   }
   r.summary = rates + ": " + outlet_text;
   if (!r.significant)
-    r.summary += "; the smallest gap detectable with " + percent(o.power) + " power: " +
-                 detectable_text(r.detectable_missing_gap) + " in M1, " + detectable_text(r.detectable_multiple_gap) +
-                 " in the multiple rate" + (r.stage_counts ? " (by the outlet test)" : "");
+    r.summary += "; the smallest gap detectable with " + percent(o.power) +
+                 " power: " + detectable_text(r.detectable_missing_gap) + " in M1, " +
+                 detectable_text(r.detectable_multiple_gap) + " in the multiple rate" +
+                 (r.stage_counts ? " (by the outlet test)" : "");
   return r;
 }
 

@@ -45,17 +45,17 @@ struct GlobalTestOptions {
 };
 
 struct GlobalTestResult {
-  OutletCounts bench, simulation;     // pooled over runs
+  OutletCounts bench, simulation;  // pooled over runs
   OutletRates bench_rates, simulation_rates;
   int bench_runs = 0, simulation_runs = 0;
   // The outlet test (the 2 x 3 table of missing / single / multiple):
-  double deviance = 0.0;              // G^2
-  int df = 0;                         // df1
-  double dispersion = 1.0;            // phi
-  int dispersion_df = 0;              // df2; 0: phi assumed, not estimated
-  double spread = 0.0;                // Rao-Scott a^2 of the outlet test: its df are (df, dispersion_df) / (1 + a^2)
+  double deviance = 0.0;    // G^2
+  int df = 0;               // df1
+  double dispersion = 1.0;  // phi
+  int dispersion_df = 0;    // df2; 0: phi assumed, not estimated
+  double spread = 0.0;      // Rao-Scott a^2 of the outlet test: its df are (df, dispersion_df) / (1 + a^2)
   bool dispersion_estimated = false;
-  double statistic = 0.0;             // F (or chi^2 when the dispersion is assumed)
+  double statistic = 0.0;  // F (or chi^2 when the dispersion is assumed)
   double outlet_p_value = 1.0;
   // With stage counts on the bench: every observed span's test and their combination.
   bool stage_counts = false;
@@ -64,11 +64,11 @@ struct GlobalTestResult {
   int combined_df = 0;                // 2 x those spans
   // The decision: the combined p with stage counts, else the outlet's.
   double p_value = 1.0;
-  bool significant = false;           // p_value < alpha
+  bool significant = false;  // p_value < alpha
   double alpha = 0.05, power = 0.8;
-  double detectable_missing_gap = 0.0;    // smallest detectable |change| in M1, fraction
-  double detectable_multiple_gap = 0.0;   // same for the multiple rate, fraction
-  std::string summary;                // one line for a report
+  double detectable_missing_gap = 0.0;   // smallest detectable |change| in M1, fraction
+  double detectable_multiple_gap = 0.0;  // same for the multiple rate, fraction
+  std::string summary;                   // one line for a report
 };
 
 // bench, simulation: at least one run each, every run with an outlet count per passage (or totals); the

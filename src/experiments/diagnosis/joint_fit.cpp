@@ -26,7 +26,8 @@ JointMagnitude joint_magnitude(const std::vector<MagnitudeEstimate>& per_conditi
   j.conditions = int(per_condition.size());
   int df2 = 0;
   for (const MagnitudeEstimate& e : per_condition) {
-    if (e.effect != j.effect) throw std::invalid_argument("joint_magnitude: estimates of " + j.effect + " and " + e.effect);
+    if (e.effect != j.effect)
+      throw std::invalid_argument("joint_magnitude: estimates of " + j.effect + " and " + e.effect);
     if (e.profile.empty()) throw std::invalid_argument(e.effect + ": an empty likelihood profile");
     df2 += e.interval_dispersion_df;
   }
@@ -47,7 +48,7 @@ JointMagnitude joint_magnitude(const std::vector<MagnitudeEstimate>& per_conditi
   std::size_t best = std::size_t(std::min_element(ds.begin(), ds.end()) - ds.begin());
   double d_min = ds[best];
   j.magnitude = ms[best];
-  if (best > 0 && best + 1 < n) {   // a parabola through the best point and its neighbours
+  if (best > 0 && best + 1 < n) {  // a parabola through the best point and its neighbours
     const double h = ms[best + 1] - ms[best];
     const double curvature = ds[best + 1] - 2.0 * ds[best] + ds[best - 1];
     if (curvature > 0.0 && std::abs(ms[best] - ms[best - 1] - h) < 1e-9 * (1.0 + h)) {

@@ -23,9 +23,9 @@ struct JointMagnitude {
   int conditions = 0;
   double magnitude = 0.0;
   double lower = 0.0, upper = 0.0;
-  bool lower_bounded = false, upper_bounded = false;   // as MagnitudeEstimate
-  double likelihood_ratio = 0.0;   // D(0)
-  double qaic_gain = 0.0;          // LR - 2
+  bool lower_bounded = false, upper_bounded = false;  // as MagnitudeEstimate
+  double likelihood_ratio = 0.0;                      // D(0)
+  double qaic_gain = 0.0;                             // LR - 2
   double critical = 0.0;
 };
 

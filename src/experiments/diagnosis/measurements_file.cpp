@@ -18,9 +18,12 @@ std::vector<int> seed_list(const Field& f, int minimum, const char* meaning) {
   for (const Field& item : f.items()) {
     const long long v = item.integer();
     if (v < minimum)
-      item.fail(std::string("expected ") + meaning + (minimum < 0 ? " (a count >= 0, or -1 for not seen)" : " (a count >= 0)") +
-                ", got " + std::to_string(v));
-    if (v > 1000) item.fail(std::string("expected ") + meaning + ", got " + std::to_string(v) + " (more than 1000 seeds in a spoon)");
+      item.fail(std::string("expected ") + meaning +
+                (minimum < 0 ? " (a count >= 0, or -1 for not seen)" : " (a count >= 0)") + ", got " +
+                std::to_string(v));
+    if (v > 1000)
+      item.fail(std::string("expected ") + meaning + ", got " + std::to_string(v) +
+                " (more than 1000 seeds in a spoon)");
     out.push_back(int(v));
   }
   return out;
@@ -101,7 +104,8 @@ ConditionData read_condition(const Field& f) {
   c.chain_speed = f.at("chain_speed").positive();
   if (const auto v = f.get("forward_speed")) c.forward_speed = v->positive();
   if (const auto v = f.get("fill_level")) c.fill_level = v->non_negative();
-  if (const auto v = f.get("lot")) c.lot = v->choice({"washed", "with_soil"}) == 0 ? PotatoLot::washed : PotatoLot::with_soil;
+  if (const auto v = f.get("lot"))
+    c.lot = v->choice({"washed", "with_soil"}) == 0 ? PotatoLot::washed : PotatoLot::with_soil;
   const Field runs = f.at("runs");
   const std::vector<Field> items = runs.items();
   if (items.empty()) runs.fail("expected at least one run, got an empty list");

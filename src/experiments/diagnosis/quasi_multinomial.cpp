@@ -70,7 +70,7 @@ SpanTestResult test_span(const std::vector<RunCounts>& bench, const std::vector<
   for (const RunCounts& r : simulation) ts.push_back(span_table(r, from, to));
   DispersionEstimate d = between_run_dispersion(tb);
   d += between_run_dispersion(ts);
-  s.dispersion = std::max(d.phi(assumed_dispersion), 1e-12);   // 1e-12: runs identical to their pooled proportions
+  s.dispersion = std::max(d.phi(assumed_dispersion), 1e-12);  // 1e-12: runs identical to their pooled proportions
   s.dispersion_df = d.df;
   CountTable pb(span_rows(from), span_cols(to)), ps(span_rows(from), span_cols(to));
   for (const CountTable& t : tb) pb += t;
@@ -133,12 +133,12 @@ double rao_scott_spread(const std::vector<CountTable>& bench, const std::vector<
     std::vector<int> seen;
     for (int c = 0; c < cols; ++c)
       if (pooled_b(r, c) + pooled_s(r, c) > 0.0) seen.push_back(c);
-    const int q = int(seen.size()) - 1;   // the last category seen is the redundant one
+    const int q = int(seen.size()) - 1;  // the last category seen is the redundant one
     if (q < 1) continue;
     Eigen::VectorXd p(q);
-    for (int j = 0; j < q; ++j) p[j] = (pooled_b(r, seen[std::size_t(j)]) + pooled_s(r, seen[std::size_t(j)])) / (nb + ns);
-    const Eigen::MatrixXd multinomial =
-        (Eigen::MatrixXd(p.asDiagonal()) - p * p.transpose()) * (1.0 / nb + 1.0 / ns);
+    for (int j = 0; j < q; ++j)
+      p[j] = (pooled_b(r, seen[std::size_t(j)]) + pooled_s(r, seen[std::size_t(j)])) / (nb + ns);
+    const Eigen::MatrixXd multinomial = (Eigen::MatrixXd(p.asDiagonal()) - p * p.transpose()) * (1.0 / nb + 1.0 / ns);
     Eigen::MatrixXd between = Eigen::MatrixXd::Zero(q, q);
     bool any = false;
     for (const auto* group : {&bench, &simulation}) {
@@ -175,7 +175,7 @@ namespace {
 double gamma_q(double a, double x) {
   if (x <= 0.0) return 1.0;
   const double gln = std::lgamma(a);
-  if (x < a + 1.0) {   // series for P
+  if (x < a + 1.0) {  // series for P
     double ap = a, sum = 1.0 / a, del = sum;
     for (int n = 0; n < 100000; ++n) {
       ap += 1.0;
@@ -185,7 +185,7 @@ double gamma_q(double a, double x) {
     }
     return 1.0 - sum * std::exp(-x + a * std::log(x) - gln);
   }
-  const double tiny = 1e-300;   // continued fraction for Q (modified Lentz)
+  const double tiny = 1e-300;  // continued fraction for Q (modified Lentz)
   double b = x + 1.0 - a, c = 1.0 / tiny, d = 1.0 / b, h = d;
   for (int i = 1; i < 100000; ++i) {
     const double an = -i * (i - a);

@@ -14,8 +14,8 @@
 namespace spudsim {
 
 struct DispersionEstimate {
-  double pearson = 0.0;   // sum over runs, rows, cells of (n - N_row p)^2 / (N_row p)
-  int df = 0;             // sum over rows of (runs with N_row > 0 - 1) (categories seen in the group - 1)
+  double pearson = 0.0;  // sum over runs, rows, cells of (n - N_row p)^2 / (N_row p)
+  int df = 0;            // sum over rows of (runs with N_row > 0 - 1) (categories seen in the group - 1)
   // pearson / df; `fallback` when df = 0 (a single run per group has no between-run information).
   double phi(double fallback = 1.0) const { return df > 0 ? pearson / df : fallback; }
   DispersionEstimate& operator+=(const DispersionEstimate& o) {
@@ -43,10 +43,10 @@ GroupDeviance two_group_deviance(const CountTable& a, const CountTable& b);
 // spread = a^2 >= 0 (rao_scott_spread) turns it into Rao & Scott's second-order test: the same statistic on
 // (df1, df2) / (1 + a^2) degrees of freedom (chi^2: G^2 / phi / (1 + a^2) on df1 / (1 + a^2)).
 struct QuasiTest {
-  double statistic = 0.0;   // F, or chi^2 when df2 = 0
+  double statistic = 0.0;  // F, or chi^2 when df2 = 0
   double p_value = 1.0;
   int df1 = 0, df2 = 0;
-  double df1_effective = 0.0, df2_effective = 0.0;   // (df1, df2) / (1 + a^2)
+  double df1_effective = 0.0, df2_effective = 0.0;  // (df1, df2) / (1 + a^2)
 };
 QuasiTest quasi_test(double deviance, int df1, double phi, int df2, double spread = 0.0);
 
@@ -69,16 +69,16 @@ double rao_scott_spread(const std::vector<CountTable>& bench, const std::vector<
 // chi-square of that span's tables in both groups (df2; `assumed_dispersion` when df2 = 0), with Rao and
 // Scott's second-order df (quasi_test, rao_scott_spread).
 struct SpanTestResult {
-  int from = kStart, to = 0;      // the span (stage_data.h)
-  std::string name;               // span_name(from, to)
-  double deviance = 0.0;          // G^2
-  int df = 0;                     // df1
-  double dispersion = 1.0;        // phi of this span's tables
-  int dispersion_df = 0;          // df2
-  double spread = 0.0;            // a^2 of the design effects (rao_scott_spread); the test's df are (df1, df2) / (1 + a^2)
+  int from = kStart, to = 0;  // the span (stage_data.h)
+  std::string name;           // span_name(from, to)
+  double deviance = 0.0;      // G^2
+  int df = 0;                 // df1
+  double dispersion = 1.0;    // phi of this span's tables
+  int dispersion_df = 0;      // df2
+  double spread = 0.0;        // a^2 of the design effects (rao_scott_spread); the test's df are (df1, df2) / (1 + a^2)
   double statistic = 0.0, p_value = 1.0;
-  double p_holm = 1.0;            // Holm-adjusted, when several spans are tested (stage_localisation.h)
-  bool significant = false;       // p_holm < alpha
+  double p_holm = 1.0;       // Holm-adjusted, when several spans are tested (stage_localisation.h)
+  bool significant = false;  // p_holm < alpha
 };
 SpanTestResult test_span(const std::vector<RunCounts>& bench, const std::vector<RunCounts>& simulation, int from,
                          int to, double assumed_dispersion);

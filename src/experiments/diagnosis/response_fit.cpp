@@ -6,8 +6,8 @@
 #include <limits>
 #include <stdexcept>
 
-#include "stats/statistics.h"
 #include "experiments/diagnosis/quasi_multinomial.h"
+#include "stats/statistics.h"
 
 namespace spudsim {
 namespace {
@@ -16,14 +16,14 @@ constexpr double kPseudoCount = 0.1;
 
 // One row of one span table across the ensemble's levels, over its possible cells.
 struct RowData {
-  std::vector<int> cells;                    // possible columns
-  std::vector<double> x;                     // levels, standardised m / m_L
-  std::vector<std::vector<double>> sim;      // per level, counts per cell (with the pseudo-count)
-  std::vector<double> bench;                 // bench counts per cell
-  int ref = 0;                               // index into cells of the reference category
+  std::vector<int> cells;                // possible columns
+  std::vector<double> x;                 // levels, standardised m / m_L
+  std::vector<std::vector<double>> sim;  // per level, counts per cell (with the pseudo-count)
+  std::vector<double> bench;             // bench counts per cell
+  int ref = 0;                           // index into cells of the reference category
   int degree = 1;
-  Eigen::VectorXd beta;                      // warm start
-  int span = 0, row = 0;                     // where it lies: spans[span], row of that span's table
+  Eigen::VectorXd beta;   // warm start
+  int span = 0, row = 0;  // where it lies: spans[span], row of that span's table
 };
 
 int parameters(const RowData& r) { return int(r.cells.size() - 1) * (r.degree + 1); }
@@ -84,7 +84,7 @@ double accumulate(const RowData& r, const Eigen::VectorXd& beta, double x, const
 // Maximises the row's log-likelihood over beta (sim levels, plus the bench at x_bench when it is >= 0).
 double fit_row(RowData& r, double x_bench) {
   const int np = parameters(r);
-  if (np == 0) {   // one possible cell: probability 1
+  if (np == 0) {  // one possible cell: probability 1
     return 0.0;
   }
   if (r.beta.size() != np) r.beta = Eigen::VectorXd::Zero(np);
@@ -122,9 +122,11 @@ struct Model {
   double m_max = 1.0;
 };
 
-Model build_model(const std::vector<RunCounts>* bench, const EffectEnsemble& e, const std::vector<std::pair<int, int>>& spans) {
+Model build_model(const std::vector<RunCounts>* bench, const EffectEnsemble& e,
+                  const std::vector<std::pair<int, int>>& spans) {
   if (e.levels.size() < 2) throw std::invalid_argument("fit_magnitude: " + e.effect + ": need at least 2 magnitudes");
-  if (e.levels[0].magnitude != 0.0) throw std::invalid_argument("fit_magnitude: " + e.effect + ": the first magnitude must be 0");
+  if (e.levels[0].magnitude != 0.0)
+    throw std::invalid_argument("fit_magnitude: " + e.effect + ": the first magnitude must be 0");
   for (std::size_t l = 1; l < e.levels.size(); ++l)
     if (!(e.levels[l].magnitude > e.levels[l - 1].magnitude))
       throw std::invalid_argument("fit_magnitude: " + e.effect + ": magnitudes must increase");
@@ -137,12 +139,13 @@ Model build_model(const std::vector<RunCounts>* bench, const EffectEnsemble& e, 
       for (const RunCounts& run : lv.runs)
         for (const PassageCounts& p : run.passages)
           if ((from != kStart && p.held[from] < 0) || p.held[to] < 0)
-            throw std::invalid_argument("fit_magnitude: " + e.effect + ": a simulated run lacks " + span_name(from, to));
+            throw std::invalid_argument("fit_magnitude: " + e.effect + ": a simulated run lacks " +
+                                        span_name(from, to));
       level_tables.push_back(sum_span_tables(lv.runs, from, to));
     }
     const CountTable b = bench ? sum_span_tables(*bench, from, to) : CountTable(span_rows(from), span_cols(to));
     for (int row = 0; row < span_rows(from); ++row) {
-      if (bench && !(b.row_total(row) > 0.0)) continue;   // no bench data: the row does not depend on m
+      if (bench && !(b.row_total(row) > 0.0)) continue;  // no bench data: the row does not depend on m
       RowData r;
       r.span = int(span);
       r.row = row;
@@ -180,7 +183,7 @@ DispersionEstimate directional_dispersion(const Model& model, const std::vector<
   const double h = 1e-4;
   for (std::size_t i = 0; i < model.rows.size(); ++i) {
     const RowData& r = model.rows[i];
-    if (parameters(r) == 0) continue;   // one possible cell: no direction
+    if (parameters(r) == 0) continue;  // one possible cell: no direction
     std::vector<double> lo, hi;
     probabilities(r, r.beta, x_hat - h, lo);
     probabilities(r, r.beta, x_hat + h, hi);
@@ -189,7 +192,7 @@ DispersionEstimate directional_dispersion(const Model& model, const std::vector<
   }
   DispersionEstimate d;
   auto add_group = [&](const std::vector<RunCounts>& runs) {
-    std::vector<std::vector<CountTable>> tables(spans.size());   // [span][run]
+    std::vector<std::vector<CountTable>> tables(spans.size());  // [span][run]
     for (std::size_t s = 0; s < spans.size(); ++s)
       for (const RunCounts& run : runs) tables[s].push_back(span_table(run, spans[s].first, spans[s].second));
     std::vector<std::vector<double>> pooled(model.rows.size());
@@ -247,10 +250,11 @@ std::vector<std::pair<int, int>> spans_of(const std::vector<RunCounts>& bench) {
 double interval_critical(double level, int dispersion_df) {
   const double alpha = 1.0 - level;
   if (dispersion_df > 0) return f_critical(alpha, 1.0, dispersion_df);
-  return std::pow(normal_quantile(1.0 - 0.5 * alpha), 2);   // chi^2_1: the dispersion taken as known
+  return std::pow(normal_quantile(1.0 - 0.5 * alpha), 2);  // chi^2_1: the dispersion taken as known
 }
 
-MagnitudeEstimate fit_magnitude(const std::vector<RunCounts>& bench, const EffectEnsemble& e, const MagnitudeFitOptions& o) {
+MagnitudeEstimate fit_magnitude(const std::vector<RunCounts>& bench, const EffectEnsemble& e,
+                                const MagnitudeFitOptions& o) {
   if (bench.empty()) throw std::invalid_argument("fit_magnitude: no bench runs");
   if (!(o.level > 0.0 && o.level < 1.0) || o.grid < 3) throw std::invalid_argument("fit_magnitude: bad options");
   const auto spans = spans_of(bench);
@@ -293,9 +297,17 @@ MagnitudeEstimate fit_magnitude(const std::vector<RunCounts>& bench, const Effec
   double f1 = profile(c1), f2 = profile(c2);
   for (int i = 0; i < 40; ++i) {
     if (f1 > f2) {
-      b = c2; c2 = c1; f2 = f1; c1 = b - golden * (b - a); f1 = profile(c1);
+      b = c2;
+      c2 = c1;
+      f2 = f1;
+      c1 = b - golden * (b - a);
+      f1 = profile(c1);
     } else {
-      a = c1; c1 = c2; f1 = f2; c2 = a + golden * (b - a); f2 = profile(c2);
+      a = c1;
+      c1 = c2;
+      f1 = f2;
+      c2 = a + golden * (b - a);
+      f2 = profile(c2);
     }
   }
   out.magnitude = 0.5 * (a + b);
@@ -309,7 +321,7 @@ MagnitudeEstimate fit_magnitude(const std::vector<RunCounts>& bench, const Effec
   for (int i = 0; i < o.grid; ++i) out.profile.emplace_back(ms[i], 2.0 * (out.log_likelihood - ls[i]));
 
   // The interval's dispersion: the design effect of the magnitude's own direction, on its own df.
-  profile(out.magnitude);   // every row's curve at m_hat
+  profile(out.magnitude);  // every row's curve at m_hat
   const DispersionEstimate directional = directional_dispersion(model, spans, bench, e, out.magnitude / model.m_max);
   out.interval_dispersion = directional.df > 0 ? std::max(directional.phi(), 1e-12) : out.dispersion;
   out.interval_dispersion_df = directional.df > 0 ? directional.df : out.dispersion_df;
@@ -342,7 +354,8 @@ MagnitudeEstimate fit_magnitude(const std::vector<RunCounts>& bench, const Effec
     }
   if (!out.lower_bounded) out.note = "one-sided: the data cannot exclude magnitude 0 at this level";
   if (!out.upper_bounded)
-    out.note += std::string(out.note.empty() ? "" : "; ") + "the upper limit lies beyond the largest simulated magnitude";
+    out.note +=
+        std::string(out.note.empty() ? "" : "; ") + "the upper limit lies beyond the largest simulated magnitude";
   return out;
 }
 
@@ -354,7 +367,8 @@ std::vector<double> predicted_span(const EffectEnsemble& e, int from, int to, do
     double seen = 0.0;
     for (const MagnitudeLevel& lv : e.levels) seen += sum_span_tables(lv.runs, from, to).row_total(row);
     if (!(seen > 0.0)) {
-      for (int c = 0; c < span_cols(to); ++c) out[std::size_t(row * span_cols(to) + c)] = std::numeric_limits<double>::quiet_NaN();
+      for (int c = 0; c < span_cols(to); ++c)
+        out[std::size_t(row * span_cols(to) + c)] = std::numeric_limits<double>::quiet_NaN();
       continue;
     }
     fit_row(r, -1.0);

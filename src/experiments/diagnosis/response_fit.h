@@ -38,37 +38,37 @@
 namespace spudsim {
 
 struct MagnitudeLevel {
-  double magnitude = 0.0;          // the effect's parameter (its own unit)
-  std::vector<RunCounts> runs;     // simulated runs at it, every stage observed
+  double magnitude = 0.0;       // the effect's parameter (its own unit)
+  std::vector<RunCounts> runs;  // simulated runs at it, every stage observed
 };
 
 struct EffectEnsemble {
-  std::string effect;                   // name
-  std::vector<MagnitudeLevel> levels;   // increasing magnitudes, the first 0 (the base model), at least 2
+  std::string effect;                  // name
+  std::vector<MagnitudeLevel> levels;  // increasing magnitudes, the first 0 (the base model), at least 2
 };
 
 struct MagnitudeFitOptions {
-  double level = 0.95;               // interval level
-  double assumed_dispersion = 1.0;   // when no between-run degrees of freedom exist
+  double level = 0.95;              // interval level
+  double assumed_dispersion = 1.0;  // when no between-run degrees of freedom exist
   int grid = 41;
 };
 
 struct MagnitudeEstimate {
   std::string effect;
-  double magnitude = 0.0;                  // m_hat
-  double lower = 0.0, upper = 0.0;         // profile interval
-  bool lower_bounded = false;              // false: the interval reaches 0 (one-sided)
-  bool upper_bounded = false;              // false: it reaches the largest simulated magnitude (unbounded above)
-  double log_likelihood = 0.0;             // l_p(m_hat), quasi (divided by phi)
-  double log_likelihood_at_zero = 0.0;     // l_p(0)
-  double likelihood_ratio = 0.0;           // 2 (l_p(m_hat) - l_p(0)) >= 0: the evidence against "no effect"
-  double dispersion = 1.0;                 // phi, pooled over every category (the likelihoods' scale)
+  double magnitude = 0.0;               // m_hat
+  double lower = 0.0, upper = 0.0;      // profile interval
+  bool lower_bounded = false;           // false: the interval reaches 0 (one-sided)
+  bool upper_bounded = false;           // false: it reaches the largest simulated magnitude (unbounded above)
+  double log_likelihood = 0.0;          // l_p(m_hat), quasi (divided by phi)
+  double log_likelihood_at_zero = 0.0;  // l_p(0)
+  double likelihood_ratio = 0.0;        // 2 (l_p(m_hat) - l_p(0)) >= 0: the evidence against "no effect"
+  double dispersion = 1.0;              // phi, pooled over every category (the likelihoods' scale)
   int dispersion_df = 0;
-  double interval_dispersion = 1.0;        // the design effect of the magnitude's direction
+  double interval_dispersion = 1.0;  // the design effect of the magnitude's direction
   int interval_dispersion_df = 0;
-  double critical = 0.0;                   // the interval's threshold on profile x dispersion / interval_dispersion
-  std::vector<int> spans_from, spans_to;   // the spans used
-  std::vector<std::pair<double, double>> profile;   // (m, 2 (l_p(m_hat) - l_p(m))) on the grid, phi's scale
+  double critical = 0.0;                  // the interval's threshold on profile x dispersion / interval_dispersion
+  std::vector<int> spans_from, spans_to;  // the spans used
+  std::vector<std::pair<double, double>> profile;  // (m, 2 (l_p(m_hat) - l_p(m))) on the grid, phi's scale
   std::string note;
 };
 

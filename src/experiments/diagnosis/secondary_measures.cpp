@@ -4,10 +4,10 @@
 #include <functional>
 #include <optional>
 
-#include "stats/statistics.h"
 #include "device/spacing_indices.h"
 #include "experiments/calibration/level_stats.h"
 #include "experiments/diagnosis/stage_localisation.h"
+#include "stats/statistics.h"
 
 namespace spudsim {
 namespace {
@@ -16,7 +16,7 @@ using RunValue = std::function<std::optional<double>(const RunCounts&)>;
 
 struct Sample {
   int n = 0;
-  double mean = 0.0, variance = 0.0;   // variance: 0 for one value
+  double mean = 0.0, variance = 0.0;  // variance: 0 for one value
 };
 
 Sample sample_of(const std::vector<RunCounts>& runs, const RunValue& value) {
@@ -100,7 +100,7 @@ std::vector<MeasureComparison> compare_secondary_measures(const std::vector<RunC
   quantities.emplace_back("precision", index(&SpacingIndices::precision));
 
   const bool classify = x_ref > 0.0;
-  if (!classify) quantities.resize(1);   // the bench's spacings cannot be classified: one row says so below
+  if (!classify) quantities.resize(1);  // the bench's spacings cannot be classified: one row says so below
   std::vector<MeasureComparison> out;
   for (const auto& [name, value] : quantities) {
     MeasureComparison c = compare(name, bench, simulated, value);

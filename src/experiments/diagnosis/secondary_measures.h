@@ -25,13 +25,13 @@
 namespace spudsim {
 
 struct MeasureComparison {
-  std::string quantity;          // "zone speed (m/s)", "miss index", ...
+  std::string quantity;  // "zone speed (m/s)", "miss index", ...
   int bench_runs = 0, simulated_runs = 0;
   double bench_mean = 0.0, simulated_mean = 0.0, simulated_sd = 0.0;
   bool tested = false;
-  std::string method;            // "Welch" or "prediction interval (one bench run)"; why not, when not tested
+  std::string method;  // "Welch" or "prediction interval (one bench run)"; why not, when not tested
   double statistic = 0.0, df = 0.0, p_value = 1.0, p_holm = 1.0;
-  bool significant = false;      // p_holm < alpha
+  bool significant = false;  // p_holm < alpha
 };
 
 // Every quantity the bench has in at least one run, in the order of the list above. Spacing indices need a

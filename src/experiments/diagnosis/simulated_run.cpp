@@ -13,10 +13,10 @@ namespace {
 
 void read_secondary_measures(const ResultsReader& reader, RunCounts& run) {
   if (const std::optional<double> x = reader.device_attributes().theoretical_spacing) run.theoretical_spacing = *x;
-  std::vector<double> x = reader.deliveries().ground_x;   // empty where the file has none
+  std::vector<double> x = reader.deliveries().ground_x;  // empty where the file has none
   std::sort(x.begin(), x.end());
   for (std::size_t i = 0; i + 1 < x.size(); ++i) run.spacings.push_back(x[i + 1] - x[i]);
-  const ActivitySeries activity = reader.activity();   // empty where the file has none
+  const ActivitySeries activity = reader.activity();  // empty where the file has none
   const std::vector<double>& time = activity.time;
   const std::vector<int>& count = activity.count;
   const std::vector<double>& speed = activity.mean_speed;
@@ -46,12 +46,13 @@ SimulatedRun read_simulated_run(const std::string& path) {
       throw std::runtime_error(path + ": /device/passages: held has " + std::to_string(4 * held.size()) +
                                " values for " + std::to_string(complete.size()) + " passages (expected 4 each)");
     for (std::size_t i = 0; i < complete.size(); ++i) {
-      if (complete[i] == 0) continue;   // stage IV not final (the run ended while it was carried)
+      if (complete[i] == 0) continue;  // stage IV not final (the run ended while it was carried)
       PassageCounts p;
       for (int s = 0; s < kStageCount; ++s) {
         int n = held[i][std::size_t(s)];
-        if (n < 0) throw std::runtime_error(path + ": /device/passages: complete passage " + std::to_string(i) +
-                                            " has no count at stage " + std::to_string(s + 1));
+        if (n < 0)
+          throw std::runtime_error(path + ": /device/passages: complete passage " + std::to_string(i) +
+                                   " has no count at stage " + std::to_string(s + 1));
         if (s > 0 && n > p.held[std::size_t(s - 1)]) {
           n = p.held[std::size_t(s - 1)];
           ++out.capped;
@@ -62,7 +63,7 @@ SimulatedRun read_simulated_run(const std::string& path) {
     }
     read_secondary_measures(reader, run);
   } catch (const Hdf5Error& e) {
-    throw std::runtime_error(e.what());   // the reader's messages name the file
+    throw std::runtime_error(e.what());  // the reader's messages name the file
   }
   if (const std::string problem = check_run(run); !problem.empty()) throw std::runtime_error(path + ": " + problem);
   return out;

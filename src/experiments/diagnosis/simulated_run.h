@@ -22,7 +22,7 @@ constexpr double kZoneSettledTime = 1.0;
 
 struct SimulatedRun {
   RunCounts run;
-  int capped = 0;   // stage counts lowered to the previous stage's
+  int capped = 0;  // stage counts lowered to the previous stage's
 };
 SimulatedRun read_simulated_run(const std::string& results_path);
 

@@ -6,11 +6,16 @@ namespace spudsim {
 
 const char* stage_name(int stage) {
   switch (stage) {
-    case 0: return "I collecting";
-    case 1: return "II bridging";
-    case 2: return "III carrying";
-    case 3: return "IV throwing";
-    default: return "before collecting";
+    case 0:
+      return "I collecting";
+    case 1:
+      return "II bridging";
+    case 2:
+      return "III carrying";
+    case 3:
+      return "IV throwing";
+    default:
+      return "before collecting";
   }
 }
 
@@ -62,8 +67,9 @@ std::string check_run(const RunCounts& run) {
     const auto& h = run.passages[i].held;
     int previous = -1, previous_stage = -1;
     for (int k = 0; k < kStageCount; ++k) {
-      if (h[k] < -1) return "passage " + std::to_string(i) + ": " + stage_name(k) + " count " + std::to_string(h[k]) +
-                            " is negative (-1 marks a count not observed)";
+      if (h[k] < -1)
+        return "passage " + std::to_string(i) + ": " + stage_name(k) + " count " + std::to_string(h[k]) +
+               " is negative (-1 marks a count not observed)";
       if (h[k] < 0) continue;
       if (previous >= 0 && h[k] > previous)
         return "passage " + std::to_string(i) + ": " + stage_name(k) + " holds " + std::to_string(h[k]) +

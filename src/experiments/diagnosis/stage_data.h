@@ -19,11 +19,11 @@
 
 namespace spudsim {
 
-constexpr int kStageCount = 4;           // I collecting, II bridging, III carrying, IV throwing
-constexpr int kOutletStage = 3;          // stage IV: seeds delivered at the outlet
-constexpr int kStart = -1;               // "before collecting": a span from kStart has one row
-constexpr int kHeldStates = 4;           // 0, 1, 2, 3+ seeds after stages I-III
-constexpr int kOutletCategories = 3;     // 0 (missing), 1 (single), 2+ (multiple) at the outlet
+constexpr int kStageCount = 4;        // I collecting, II bridging, III carrying, IV throwing
+constexpr int kOutletStage = 3;       // stage IV: seeds delivered at the outlet
+constexpr int kStart = -1;            // "before collecting": a span from kStart has one row
+constexpr int kHeldStates = 4;        // 0, 1, 2, 3+ seeds after stages I-III
+constexpr int kOutletCategories = 3;  // 0 (missing), 1 (single), 2+ (multiple) at the outlet
 
 // "I collecting", "II bridging", "III carrying", "IV throwing".
 const char* stage_name(int stage);
@@ -31,39 +31,39 @@ const char* stage_name(int stage);
 std::string span_name(int from, int to);
 
 struct PassageCounts {
-  std::array<int, kStageCount> held{{-1, -1, -1, -1}};   // seeds after stages I..IV; -1: not observed
+  std::array<int, kStageCount> held{{-1, -1, -1, -1}};  // seeds after stages I..IV; -1: not observed
 };
 
 struct OutletCounts {
-  long long missing = 0;    // passages delivering no seed (M1 = missing / total)
-  long long single = 0;     // exactly one (D = single / total)
-  long long multiple = 0;   // two or more
+  long long missing = 0;   // passages delivering no seed (M1 = missing / total)
+  long long single = 0;    // exactly one (D = single / total)
+  long long multiple = 0;  // two or more
   long long total() const { return missing + single + multiple; }
 };
 
 struct OutletRates {
-  double missing = 0.0, single = 0.0, multiple = 0.0;   // fractions (0-1), not percent
+  double missing = 0.0, single = 0.0, multiple = 0.0;  // fractions (0-1), not percent
 };
 
 struct ZoneVelocity {
-  double mean = 0.0, sd = 0.0;   // m/s
+  double mean = 0.0, sd = 0.0;  // m/s
 };
 
 struct RunCounts {
-  std::vector<PassageCounts> passages;   // in passage order; empty when only the totals are known
-  OutletCounts totals;                   // used only when `passages` is empty
-  std::vector<double> spacings;          // m, drop spacings on the ground (optional; secondary_measures.h)
-  std::optional<ZoneVelocity> zone_velocity;   // of the population-activity zone over the run (optional)
-  std::optional<double> theoretical_spacing;   // m, simulated runs: forward speed x assembly spacing / chain speed
+  std::vector<PassageCounts> passages;        // in passage order; empty when only the totals are known
+  OutletCounts totals;                        // used only when `passages` is empty
+  std::vector<double> spacings;               // m, drop spacings on the ground (optional; secondary_measures.h)
+  std::optional<ZoneVelocity> zone_velocity;  // of the population-activity zone over the run (optional)
+  std::optional<double> theoretical_spacing;  // m, simulated runs: forward speed x assembly spacing / chain speed
 };
 
 // A test condition: one setting of the machine, with its runs.
 enum class PotatoLot { unspecified, washed, with_soil };
 struct ConditionData {
   std::string name;
-  double chain_speed = 0.0;                 // m/s
-  std::optional<double> forward_speed;      // m/s
-  std::optional<double> fill_level;         // potatoes in the seed box
+  double chain_speed = 0.0;             // m/s
+  std::optional<double> forward_speed;  // m/s
+  std::optional<double> fill_level;     // potatoes in the seed box
   PotatoLot lot = PotatoLot::unspecified;
   std::vector<RunCounts> runs;
 };
@@ -77,7 +77,7 @@ inline int held_state(int seeds) { return seeds >= kHeldStates - 1 ? kHeldStates
 // Throws std::invalid_argument for a passage with an unobserved outlet count.
 OutletCounts outlet_counts(const RunCounts& run);
 OutletCounts sum_outlet_counts(const std::vector<RunCounts>& runs);
-OutletRates outlet_rates(const OutletCounts& counts);   // fractions; throws for an empty count
+OutletRates outlet_rates(const OutletCounts& counts);  // fractions; throws for an empty count
 
 // Checks what the measurements-file reader checks, for data built in code: counts >= -1, a stage count never
 // larger than the previous observed one after stage I, an outlet count on every passage. "" when valid,
@@ -90,7 +90,7 @@ std::vector<int> observed_stages(const std::vector<RunCounts>& runs);
 // ---- count tables ----
 struct CountTable {
   int rows = 0, cols = 0;
-  std::vector<double> n;   // rows x cols, row-major
+  std::vector<double> n;  // rows x cols, row-major
 
   CountTable() = default;
   CountTable(int r, int c) : rows(r), cols(c), n(std::size_t(r) * std::size_t(c), 0.0) {}

@@ -132,15 +132,16 @@ StageExplanation explain_by_stage(int stage, const std::vector<double>& before, 
     }
     if (worst >= 0) {
       const bool above = bench_rate[worst] > hi[worst];
-      e.reason = "the bench has " + pct(bench_rate[worst]) + " " + kCategory[worst] + "; a change of " + stage_name(stage) +
-                 " alone can give at " + (above ? "most " : "least ") + pct(above ? hi[worst] : lo[worst]);
+      e.reason = "the bench has " + pct(bench_rate[worst]) + " " + kCategory[worst] + "; a change of " +
+                 stage_name(stage) + " alone can give at " + (above ? "most " : "least ") +
+                 pct(above ? hi[worst] : lo[worst]);
       if (above && worst == 2 && stage > 0)
         e.reason += ", since only " + pct(std::accumulate(before.begin() + 2, before.end(), 0.0)) +
                     " of the simulated spoons hold 2 or more seeds after " + stage_name(stage - 1);
     } else {
-      e.reason = "the bench's combination of rates (M1 " + pct(e.bench.missing) + ", multiples " + pct(e.bench.multiple) +
-                 ") lies outside what " + stage_name(stage) + " alone can reach (closest: M1 " + pct(q[0]) +
-                 ", multiples " + pct(q[2]) + ")";
+      e.reason = "the bench's combination of rates (M1 " + pct(e.bench.missing) + ", multiples " +
+                 pct(e.bench.multiple) + ") lies outside what " + stage_name(stage) + " alone can reach (closest: M1 " +
+                 pct(q[0]) + ", multiples " + pct(q[2]) + ")";
     }
   }
   return e;
@@ -183,14 +184,15 @@ LocalisationResult localise_gap(const std::vector<RunCounts>& bench, const std::
       result.spans[i].significant = adjusted[i] < o.alpha;
       if (result.spans[i].significant) result.located.push_back(result.spans[i].name);
     }
-    result.summary = result.located.empty() ? "no stage differs significantly after Holm's correction"
-                                            : "the gap lies in: ";
+    result.summary =
+        result.located.empty() ? "no stage differs significantly after Holm's correction" : "the gap lies in: ";
     for (std::size_t i = 0; i < result.located.size(); ++i) result.summary += (i ? ", " : "") + result.located[i];
     return result;
   }
 
   if (sim_observed.size() < std::size_t(kStageCount))
-    throw std::invalid_argument("localise_gap: explaining outlet counts needs simulated runs with every stage observed");
+    throw std::invalid_argument(
+        "localise_gap: explaining outlet counts needs simulated runs with every stage observed");
   const CountTable c0 = sum_span_tables(simulation, kStart, 0);
   const Matrix k1 = kernel_of(sum_span_tables(simulation, 0, 1), 1);
   const Matrix k2 = kernel_of(sum_span_tables(simulation, 1, 2), 2);

@@ -32,25 +32,25 @@
 namespace spudsim {
 
 struct StageExplanation {
-  int stage = 0;                  // 0..3, the stage whose kernel alone is changed
+  int stage = 0;  // 0..3, the stage whose kernel alone is changed
   bool can_explain = false;
   double statistic = 0.0, p_value = 1.0;
-  OutletRates bench;              // the bench's outlet rates
-  OutletRates closest;            // the closest reachable outlet distribution
-  OutletRates reachable_min, reachable_max;   // per category, over the reachable set
-  std::string reason;             // why it is ruled out ("" when it can explain)
+  OutletRates bench;                         // the bench's outlet rates
+  OutletRates closest;                       // the closest reachable outlet distribution
+  OutletRates reachable_min, reachable_max;  // per category, over the reachable set
+  std::string reason;                        // why it is ruled out ("" when it can explain)
 };
 
 struct LocalisationOptions {
   double alpha = 0.05;
-  double assumed_dispersion = 1.0;   // when no group has two runs
+  double assumed_dispersion = 1.0;  // when no group has two runs
 };
 
 struct LocalisationResult {
-  bool stage_counts = false;                  // the bench has counts of some stage before the outlet
-  std::vector<SpanTestResult> spans;          // with stage counts: the tests, in stage order
-  std::vector<StageExplanation> stages;       // outlet counts only: one per stage I..IV
-  std::vector<std::string> located;           // spans with a significant difference / stages that can explain
+  bool stage_counts = false;             // the bench has counts of some stage before the outlet
+  std::vector<SpanTestResult> spans;     // with stage counts: the tests, in stage order
+  std::vector<StageExplanation> stages;  // outlet counts only: one per stage I..IV
+  std::vector<std::string> located;      // spans with a significant difference / stages that can explain
   std::string summary;
 };
 

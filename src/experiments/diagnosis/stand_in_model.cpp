@@ -10,7 +10,7 @@ namespace {
 class Draws {
  public:
   explicit Draws(std::uint64_t seed) : rng_(seed) {}
-  double uniform() { return double(rng_() >> 11) * 0x1.0p-53; }   // [0, 1)
+  double uniform() { return double(rng_() >> 11) * 0x1.0p-53; }  // [0, 1)
   bool bernoulli(double p) { return uniform() < p; }
   double normal() {
     if (has_spare_) {
@@ -32,7 +32,7 @@ class Draws {
   bool has_spare_ = false;
 };
 
-std::uint64_t mix(std::uint64_t seed, std::uint64_t i) {   // splitmix64 of the pair
+std::uint64_t mix(std::uint64_t seed, std::uint64_t i) {  // splitmix64 of the pair
   std::uint64_t z = seed + 0x9E3779B97F4A7C15ull * (i + 1);
   z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
   z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
@@ -43,24 +43,38 @@ std::uint64_t mix(std::uint64_t seed, std::uint64_t i) {   // splitmix64 of the 
 
 const char* stand_in_effect_name(StandInEffect e) {
   switch (e) {
-    case StandInEffect::none: return "none";
-    case StandInEffect::size_variation: return "size_variation";
-    case StandInEffect::friction_variability: return "friction_variability";
-    case StandInEffect::soil_adhesion: return "soil_adhesion";
-    case StandInEffect::chain_vibration: return "chain_vibration";
-    case StandInEffect::bounce_out: return "bounce_out";
-    case StandInEffect::collect_shift: return "collect_shift";
+    case StandInEffect::none:
+      return "none";
+    case StandInEffect::size_variation:
+      return "size_variation";
+    case StandInEffect::friction_variability:
+      return "friction_variability";
+    case StandInEffect::soil_adhesion:
+      return "soil_adhesion";
+    case StandInEffect::chain_vibration:
+      return "chain_vibration";
+    case StandInEffect::bounce_out:
+      return "bounce_out";
+    case StandInEffect::collect_shift:
+      return "collect_shift";
   }
   return "?";
 }
 
 int stand_in_effect_stage(StandInEffect e) {
   switch (e) {
-    case StandInEffect::size_variation: case StandInEffect::collect_shift: return 0;
-    case StandInEffect::friction_variability: case StandInEffect::soil_adhesion: return 1;
-    case StandInEffect::chain_vibration: return 2;
-    case StandInEffect::bounce_out: return 3;
-    default: return -1;
+    case StandInEffect::size_variation:
+    case StandInEffect::collect_shift:
+      return 0;
+    case StandInEffect::friction_variability:
+    case StandInEffect::soil_adhesion:
+      return 1;
+    case StandInEffect::chain_vibration:
+      return 2;
+    case StandInEffect::bounce_out:
+      return 3;
+    default:
+      return -1;
   }
 }
 
@@ -71,13 +85,26 @@ RunCounts simulate_stand_in_run(const StandInParams& p, const std::vector<Effect
   for (const EffectSetting& e : effects) {
     if (!(e.magnitude >= 0.0)) throw std::invalid_argument("stand-in run: effect magnitudes must be >= 0");
     switch (e.effect) {
-      case StandInEffect::none: break;
-      case StandInEffect::size_variation: size += e.magnitude; break;
-      case StandInEffect::friction_variability: friction += e.magnitude; break;
-      case StandInEffect::soil_adhesion: soil += e.magnitude; break;
-      case StandInEffect::chain_vibration: vibration += e.magnitude; break;
-      case StandInEffect::bounce_out: bounce += e.magnitude; break;
-      case StandInEffect::collect_shift: shift += e.magnitude; break;
+      case StandInEffect::none:
+        break;
+      case StandInEffect::size_variation:
+        size += e.magnitude;
+        break;
+      case StandInEffect::friction_variability:
+        friction += e.magnitude;
+        break;
+      case StandInEffect::soil_adhesion:
+        soil += e.magnitude;
+        break;
+      case StandInEffect::chain_vibration:
+        vibration += e.magnitude;
+        break;
+      case StandInEffect::bounce_out:
+        bounce += e.magnitude;
+        break;
+      case StandInEffect::collect_shift:
+        shift += e.magnitude;
+        break;
     }
   }
   const double clear = p.clear_extra * std::max(0.0, 1.0 - soil);
@@ -113,7 +140,8 @@ RunCounts simulate_stand_in_run(const StandInParams& p, const std::vector<Effect
 std::vector<RunCounts> simulate_stand_in_runs(const StandInParams& params, const std::vector<EffectSetting>& effects,
                                               int runs, int spoons, std::uint64_t seed) {
   std::vector<RunCounts> out;
-  for (int i = 0; i < runs; ++i) out.push_back(simulate_stand_in_run(params, effects, spoons, mix(seed, std::uint64_t(i))));
+  for (int i = 0; i < runs; ++i)
+    out.push_back(simulate_stand_in_run(params, effects, spoons, mix(seed, std::uint64_t(i))));
   return out;
 }
 

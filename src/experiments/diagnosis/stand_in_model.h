@@ -32,24 +32,31 @@
 
 namespace spudsim {
 
-enum class StandInEffect { none, size_variation, friction_variability, soil_adhesion, chain_vibration, bounce_out,
-                           collect_shift };
+enum class StandInEffect {
+  none,
+  size_variation,
+  friction_variability,
+  soil_adhesion,
+  chain_vibration,
+  bounce_out,
+  collect_shift
+};
 const char* stand_in_effect_name(StandInEffect e);
-int stand_in_effect_stage(StandInEffect e);   // the stage it acts on (0..3); -1 for none
+int stand_in_effect_stage(StandInEffect e);  // the stage it acts on (0..3); -1 for none
 
 struct StandInParams {
-  double cut[3] = {-2.3, 0.35, 1.6};   // latent cut points of 0 | 1 | 2 | 3 seeds collected
-  double run_sd = 0.2;                 // sd of the run-level random effect on the latent
-  double rho = 0.7;                    // AR(1) correlation of neighbouring spoons' latents
-  double clear_extra = 0.96;           // II: probability an extra seed falls back
-  double bridge_slip = 0.004;          // II: probability the spoon loses everything
-  double carry_loss = 0.004;           // III: per seed
-  double throw_loss = 0.002;           // IV: per seed
+  double cut[3] = {-2.3, 0.35, 1.6};  // latent cut points of 0 | 1 | 2 | 3 seeds collected
+  double run_sd = 0.2;                // sd of the run-level random effect on the latent
+  double rho = 0.7;                   // AR(1) correlation of neighbouring spoons' latents
+  double clear_extra = 0.96;          // II: probability an extra seed falls back
+  double bridge_slip = 0.004;         // II: probability the spoon loses everything
+  double carry_loss = 0.004;          // III: per seed
+  double throw_loss = 0.002;          // IV: per seed
 };
 
 struct EffectSetting {
   StandInEffect effect = StandInEffect::none;
-  double magnitude = 0.0;   // >= 0; see the top of this file for the units of each
+  double magnitude = 0.0;  // >= 0; see the top of this file for the units of each
 };
 
 // One run of `spoons` passages with every stage observed.

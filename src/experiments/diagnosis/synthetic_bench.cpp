@@ -13,7 +13,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr std::uint64_t kFirstBenchSeed = 1000000000ull;   // far above any diagnosis' seeds
+constexpr std::uint64_t kFirstBenchSeed = 1000000000ull;  // far above any diagnosis' seeds
 
 std::string number(double v) {
   std::ostringstream s;
@@ -29,22 +29,25 @@ std::vector<SweepJob> plan_synthetic_bench(const SyntheticBenchSpec& spec) {
   if (spec.runs < 1) throw std::invalid_argument("synthetic bench: runs must be >= 1");
   if (spec.out_dir.empty()) throw std::invalid_argument("synthetic bench: no output folder");
   if (!spec.effect.empty()) {
-    library_effect(spec.effect);   // throws for an unknown name
-    if (!(spec.magnitude > 0.0)) throw std::invalid_argument("synthetic bench: " + spec.effect + " needs a magnitude > 0");
+    library_effect(spec.effect);  // throws for an unknown name
+    if (!(spec.magnitude > 0.0))
+      throw std::invalid_argument("synthetic bench: " + spec.effect + " needs a magnitude > 0");
   }
   std::vector<SweepJob> plan;
   for (std::size_t c = 0; c < spec.conditions.size(); ++c) {
     const ConditionData& cond = spec.conditions[c];
-    if (!(cond.chain_speed > 0.0)) throw std::invalid_argument("synthetic bench: condition " + cond.name + ": chain speed > 0 needed");
+    if (!(cond.chain_speed > 0.0))
+      throw std::invalid_argument("synthetic bench: condition " + cond.name + ": chain speed > 0 needed");
     std::vector<std::string> overrides = condition_overrides(cond);
     overrides.insert(overrides.end(), spec.extra_overrides.begin(), spec.extra_overrides.end());
     const Scene scene = load_scene(spec.scene, overrides);
-    if (!scene.device) throw std::invalid_argument(spec.scene + ": no device: section; a bench needs a metering device");
+    if (!scene.device)
+      throw std::invalid_argument(spec.scene + ": no device: section; a bench needs a metering device");
     if (!spec.effect.empty()) {
       const std::vector<std::string> effect = library_effect(spec.effect).overrides(spec.magnitude, scene);
       overrides.insert(overrides.end(), effect.begin(), effect.end());
     }
-    const Scene with_effect = load_scene(spec.scene, overrides);   // throws SceneError naming the key
+    const Scene with_effect = load_scene(spec.scene, overrides);  // throws SceneError naming the key
     if (!spec.restart.empty()) check_restart(spec.restart, with_effect, cond.name, spec.runs);
     for (int r = 0; r < spec.runs; ++r) {
       SweepJob j;
@@ -99,21 +102,22 @@ std::string measurements_yaml(const Measurements& m, bool stage_counts, const st
     y << "  - name: " << c.name << "\n    chain_speed: " << number(c.chain_speed) << "\n";
     if (c.forward_speed) y << "    forward_speed: " << number(*c.forward_speed) << "\n";
     if (c.fill_level) y << "    fill_level: " << number(*c.fill_level) << "\n";
-    if (c.lot != PotatoLot::unspecified) y << "    lot: " << (c.lot == PotatoLot::washed ? "washed" : "with_soil") << "\n";
+    if (c.lot != PotatoLot::unspecified)
+      y << "    lot: " << (c.lot == PotatoLot::washed ? "washed" : "with_soil") << "\n";
     y << "    runs:\n";
     for (const RunCounts& run : c.runs) {
       y << "      - outlet: " << list(run, 3) << "\n";
       if (stage_counts)
-        y << "        stages: {collecting: " << list(run, 0) << ", bridging: " << list(run, 1) << ", carrying: "
-          << list(run, 2) << "}\n";
+        y << "        stages: {collecting: " << list(run, 0) << ", bridging: " << list(run, 1)
+          << ", carrying: " << list(run, 2) << "}\n";
       if (!run.spacings.empty()) {
         y << "        spacings: [";
         for (std::size_t i = 0; i < run.spacings.size(); ++i) y << (i ? ", " : "") << number(run.spacings[i]);
         y << "]\n";
       }
       if (run.zone_velocity)
-        y << "        zone_velocity: {mean: " << number(run.zone_velocity->mean) << ", sd: "
-          << number(run.zone_velocity->sd) << "}\n";
+        y << "        zone_velocity: {mean: " << number(run.zone_velocity->mean)
+          << ", sd: " << number(run.zone_velocity->sd) << "}\n";
     }
   }
   return y.str();

@@ -23,8 +23,8 @@ struct SyntheticBenchSpec {
   bool stage_counts = false;                 // also write collecting / bridging / carrying counts (a camera)
   std::vector<std::string> extra_overrides;  // every run (e.g. simulation.duration)
   int jobs = 0;
-  std::string out_dir;                       // the runs' folders
-  std::string restart;                       // a checkpoint every run continues from (see DiagnosisSpec)
+  std::string out_dir;  // the runs' folders
+  std::string restart;  // a checkpoint every run continues from (see DiagnosisSpec)
 };
 
 // The runs' plan: one SweepJob per (condition, run). Loads the scene with each condition's overrides;
