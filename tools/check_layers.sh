@@ -5,7 +5,9 @@
 #
 #   tools/check_layers.sh          prints each offending line (file:line: text) and exits 1, or exits 0
 #
-# The table below is the link graph of CMakeLists.txt, transitively closed; keep the two alike.
+# The table below is the link graph of CMakeLists.txt, transitively closed; keep the two alike. One entry
+# is narrower than its links: render links io (and through it device), but includes no device/ header, so
+# that it draws from what the results files hold only.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 declare -A folder=([stats]=src/stats [core]=src/core [device]=src/device [io]=src/io [run]=src/run
@@ -18,7 +20,7 @@ declare -A sees=(
   [run]="run io device core stats"
   [verify]="verify core"
   [experiments]="experiments run io device core stats verify"
-  [render]="render io device core stats"
+  [render]="render io core stats"
   [app]="app experiments render run io device core stats verify"
 )
 status=0

@@ -2,21 +2,9 @@
 
 namespace spudsim {
 
-std::vector<Vec3> chain_joints(const MeteringDevice& device, double t) {
-  const ChainSpec& chain = device.spec.chain;
-  const double moved = device.drive->coordinate(t);
-  std::vector<Vec3> out;
-  out.reserve(std::size_t(chain.links));
-  for (int j = 0; j < chain.links; ++j) {
-    const Vec2 p = device.path->at(j * chain.pitch + moved).position;  // (u, w) in the chain plane
-    out.push_back(chain.plane_origin + Vec3(p.x(), 0.0, p.y()));       // chain_link_motion.h's mapping
-  }
-  return out;
-}
-
-Polyline chain_polyline(const MeteringDevice& device, double t, double dot_size) {
+Polyline chain_polyline(const std::vector<Vec3>& joints, double dot_size) {
   Polyline line;
-  line.points = chain_joints(device, t);
+  line.points = joints;
   if (!line.points.empty()) line.points.push_back(line.points.front());  // the loop closed
   line.colours.assign(line.points.size(), kChainColour);
   line.dot_size = dot_size;

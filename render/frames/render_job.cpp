@@ -99,7 +99,7 @@ std::vector<RenderedFrame> render_frames(const RenderRequest& request,
     // Named by the time asked for (frame times are whole steps, e.g. 6.0007 s for 6 s), so a script asking
     // for 6 s finds frame_t06.000s.png; the picture is labelled with its frame's own time.
     RenderedFrame r{c.requested, c.time, (fs::path(request.out_dir) / frame_file_name(c.requested)).string(), 0.0};
-    write_png(r.path, renderer.render(frames[k], camera, bounds, style, extras.chain_at(frames[k].time, style.draw)));
+    write_png(r.path, renderer.render(frames[k], camera, bounds, style, extras.chain_at(frames[k], style.draw)));
     r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::ostringstream m;
     m << std::fixed << std::setprecision(3) << "t = " << c.requested << " s (frame at " << c.time << " s) -> " << r.path

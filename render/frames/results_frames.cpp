@@ -1,6 +1,7 @@
 #include "render/frames/results_frames.h"
 
 #include <algorithm>
+#include <optional>
 
 #include "render/render_error.h"
 
@@ -17,17 +18,25 @@ ResultsReader open_results(const std::string& path) {
   }
 }
 
-// /templates/<k>: each template's spheres in its principal body frame.
-std::vector<TemplateShape> read_templates(const ResultsReader& reader) {
+// /templates/<k>: each template's spheres in its principal body frame, and its surface (empty: none) into
+// `surfaces`.
+std::vector<TemplateShape> read_templates(const ResultsReader& reader, std::vector<TriangleMesh>& surfaces) {
   std::vector<TemplateShape> out;
-  for (ResultsTemplate& t : reader.templates()) out.push_back({std::move(t.name), std::move(t.spheres), {}});
+  for (ResultsTemplate& t : reader.templates()) {
+    out.push_back({std::move(t.name), std::move(t.spheres), {}});
+    surfaces.push_back(std::move(t.surface));
+  }
   return out;
 }
 
-// /parts/<k>: each part's mesh in its own frame (the reader checks the triangles against the vertices).
-std::vector<PartShape> read_parts(const ResultsReader& reader) {
+// /parts/<k>: each part's mesh in its own frame (the reader checks the triangles against the vertices),
+// and whether the file says it moves (nullopt: it does not say) into `moves`.
+std::vector<PartShape> read_parts(const ResultsReader& reader, std::vector<std::optional<bool>>& moves) {
   std::vector<PartShape> out;
-  for (ResultsPart& p : reader.parts()) out.push_back({std::move(p.name), std::move(p.mesh), false});
+  for (ResultsPart& p : reader.parts()) {
+    out.push_back({std::move(p.name), std::move(p.mesh), false});
+    moves.push_back(p.moves);
+  }
   return out;
 }
 
@@ -54,14 +63,18 @@ ResultsFrames::ResultsFrames(const std::string& path) : path_(path), reader_(ope
       times_.push_back(reader_.frame_time(k));
     }
     if (frames_.empty()) throw RenderError(path + ": no frames saved");
-    geometry_.templates = read_templates(reader_);
-    geometry_.parts = read_parts(reader_);
-    ResultsHeader header = reader_.header();
-    scene_ = StoredScene{std::move(header.scene_file), std::move(header.scene_text), std::move(header.overrides)};
+    geometry_.templates = read_templates(reader_, surfaces_);
+    std::vector<std::optional<bool>> moves;
+    geometry_.parts = read_parts(reader_, moves);
+    zones_ = reader_.sensor_zones();
+    const ResultsHeader header = reader_.header();
     const FrameState first = frame(0), last = frame(frames_.size() - 1);
     for (std::size_t k = 0; k < geometry_.parts.size(); ++k)
-      geometry_.parts[k].moves = !(first.parts[k].position == last.parts[k].position &&
-                                   first.parts[k].orientation.coeffs() == last.parts[k].orientation.coeffs());
+      geometry_.parts[k].moves =
+          moves[k].value_or(!(first.parts[k].position == last.parts[k].position &&
+                              first.parts[k].orientation.coeffs() == last.parts[k].orientation.coeffs()));
+    has_chain_joints_ = !first.chain_joints.empty() || !last.chain_joints.empty();
+    metering_ = !zones_.empty() || has_chain_joints_ || reader_.has_device();
     interval_ = header.output_interval ? *header.output_interval : median_spacing(times_);
   } catch (const Hdf5Error& e) {
     throw RenderError(e.what());  // the reader's messages name the file (and the group)
@@ -96,6 +109,7 @@ FrameState ResultsFrames::frame(std::size_t index) const {
     } else {
       f.parts.assign(p, Pose{});  // a file of static parts only: the parts' own frames
     }
+    f.chain_joints = reader_.frame_chain_joints(k);
     return f;
   } catch (const Hdf5Error& e) {
     throw RenderError(e.what());  // "<path>: /frames/NNNNNN: ...", from the reader

@@ -115,9 +115,9 @@ StreamResult render_stream(const RenderRequest& request, const StreamWindow& win
   std::snprintf(label, sizeof label, "t = %.2f - %.2f s", results.times()[frames.front()],
                 results.times()[frames.back()]);
   style.label = label;
-  // The potatoes are not drawn, so their look does not matter: spheres (no scene rebuilt for surfaces).
+  // The potatoes are not drawn, so their look does not matter: spheres (no surfaces attached).
   const SceneExtras extras = scene_extras(results, PotatoLook::kSpheres, on_message);
-  std::vector<Polyline> lines = extras.chain_at(device.time, style.draw);  // first: the paths are drawn over it
+  std::vector<Polyline> lines = extras.chain_at(device, style.draw);  // first: the paths are drawn over it
   const std::vector<Polyline> trajectories = speed_polylines(paths, style.speed_lo, style.speed_hi);
   lines.insert(lines.end(), trajectories.begin(), trajectories.end());
   const FrameRenderer renderer(request.width, request.height, extras.geometry);

@@ -40,7 +40,7 @@ VideoResult render_video(const RenderRequest& request, const VideoOptions& video
   for (std::size_t k = 0; k < chosen.frames.size(); ++k) {
     const auto drawing = Clock::now();
     const FrameState& frame = chosen.frames[k];
-    const Image image = renderer.render(frame, camera, chosen.bounds, style, extras.chain_at(frame.time, style.draw));
+    const Image image = renderer.render(frame, camera, chosen.bounds, style, extras.chain_at(frame, style.draw));
     r.render_seconds += since(drawing);
     encoder.add_frame(image);
     if (on_progress) on_progress(k + 1, chosen.frames.size(), chosen.frames[k].time, chosen.frames.back().time);

@@ -1,8 +1,8 @@
 // `spudsim render RESULTS.h5 --out DIR [--times 1,3,6 | --preset fig9] [--view main|side|left]
 // [--camera "eye=..;target=..;fov=.."] [--ortho] [--color speed|shape|id] [--speed-range 0,2]
 // [--part-opacity 0.35] [--size 1280x720] [--potatoes spheres|mesh]`: PNG frames of a finished (or
-// running) run, drawn off-screen from results.h5 (render/), with the scene it keeps rebuilt for the
-// chain and the potatoes' surfaces. The same look options serve three other pictures:
+// running) run, drawn off-screen from results.h5 (render/), with the chain and the potatoes' surfaces it
+// keeps. The same look options serve three other pictures:
 //   --stream T0,T1 [--stream-zone lo,hi]   DIR/stream_tT0-T1s.png, the stream display (Figs 12, 14)
 //   --video FILE.mp4 [--fps 25] [--step N] an MP4 through ffmpeg, with a progress bar
 //   --preview SCENE.yaml                   DIR/preview.png, the scene at t = 0 (no results file)
@@ -50,7 +50,7 @@ CLI::App* add_render_subcommand(CLI::App& app, RenderArguments& args) {
   render->add_option("--size", args.size, "image size WIDTHxHEIGHT (pixels)")->capture_default_str();
   render
       ->add_option("--potatoes", args.potatoes,
-                   "spheres (each potato as its template's spheres) or mesh (as its surface, from the run's scene)")
+                   "spheres (each potato as its template's spheres) or mesh (as its surface, from the results file)")
       ->capture_default_str();
 
   CLI::Option* stream =

@@ -1,29 +1,68 @@
 #include "app/scene_preview.h"
 
+#include <unistd.h>
+
+#include <atomic>
 #include <chrono>
 #include <filesystem>
 #include <sstream>
 
+#include "io/results_writer.h"
 #include "io/scene.h"
 #include "render/frames/png_writer.h"
-#include "render/frames/world_snapshot.h"
 #include "render/render_error.h"
 #include "run/simulation.h"
 
 namespace spudsim {
 
+namespace fs = std::filesystem;
+
 namespace {
 
-Eigen::AlignedBox3d aligned(const Box3& b) { return Eigen::AlignedBox3d(b.lo, b.hi); }
+// A folder of our own under the system's temporary one, removed with everything in it on leaving.
+class TemporaryFolder {
+ public:
+  TemporaryFolder() {
+    static std::atomic<int> count{0};
+    path_ =
+        fs::temp_directory_path() / ("spudsim_preview_" + std::to_string(::getpid()) + "_" + std::to_string(count++));
+    std::error_code ignored;  // a folder that cannot be made fails the snapshot's write, which says so
+    fs::create_directories(path_, ignored);
+  }
+  ~TemporaryFolder() {
+    std::error_code ignored;
+    fs::remove_all(path_, ignored);
+  }
+  TemporaryFolder(const TemporaryFolder&) = delete;
+  TemporaryFolder& operator=(const TemporaryFolder&) = delete;
+  const fs::path& path() const { return path_; }
+
+ private:
+  fs::path path_;
+};
+
+// The legend's colour of a zone by its name in the file; a zone of another name (a file written by other
+// code) in grey.
+Rgb zone_colour(const std::string& name) {
+  // Saturated colours outside the templates' muted palette (colour_map.h), so a wire never reads as a
+  // potato of some template, and apart from the grey parts.
+  if (name == "activity_zone") return {0.0, 0.62, 0.0};
+  if (name == "clearing_zone") return {0.85, 0.0, 0.75};
+  if (name == "bulk_density_zone") return {0.0, 0.75, 0.9};
+  return {0.3, 0.3, 0.3};
+}
 
 }  // namespace
 
-std::vector<ZoneBox> sensor_zones(const SensorSpec& spec) {
-  // Saturated colours outside the templates' muted palette (colour_map.h), so a wire never reads as a
-  // potato of some template, and apart from the grey parts.
-  return {{"activity zone", aligned(spec.activity_zone), {0.0, 0.62, 0.0}},
-          {"clearing zone", aligned(spec.clearing_zone), {0.85, 0.0, 0.75}},
-          {"bulk density zone", aligned(spec.bulk_density_zone), {0.0, 0.75, 0.9}}};
+std::vector<ZoneBox> sensor_zones(const std::vector<ResultsZone>& zones) {
+  std::vector<ZoneBox> out;
+  for (const ResultsZone& z : zones) {
+    std::string legend = z.name;
+    for (char& c : legend)
+      if (c == '_') c = ' ';
+    out.push_back({legend, Eigen::AlignedBox3d(z.lo, z.hi), zone_colour(z.name)});
+  }
+  return out;
 }
 
 std::vector<Polyline> box_edges(const Eigen::AlignedBox3d& box, const Rgb& colour) {
@@ -72,14 +111,24 @@ PreviewResult render_preview(const std::string& scene_path, const RenderRequest&
     }
   }();
 
-  const SceneExtras extras = scene_extras(scene, world_geometry(sim.world().model()), potatoes, on_message);
+  // The t = 0 state as a results file of one frame, read back as any run's.
+  const TemporaryFolder folder;
+  const std::string snapshot = (folder.path() / "preview.h5").string();
+  try {
+    ResultsWriter writer = ResultsWriter::create(snapshot, scene);
+    writer.write_frame(sim.world());
+  } catch (const Hdf5Error& e) {
+    throw RenderError(scene_path + ": cannot write its t = 0 snapshot: " + e.what());
+  }
+  const ResultsFrames results(snapshot);
+  const SceneExtras extras = scene_extras(results, potatoes, on_message);
   const ResultsGeometry& geometry = extras.geometry;
-  const FrameState frame = world_frame(sim.world());
+  const FrameState frame = results.frame(0);
   PreviewResult out;
   out.parts = geometry.parts.size();
   out.clumps = frame.position.size();
-  if (sim.sensors() != nullptr) out.zones = sensor_zones(sim.sensors()->spec());
-  std::vector<Polyline> lines = extras.chain_at(frame.time, style.draw);  // first: the zones' wires are drawn over it
+  out.zones = sensor_zones(results.zones());
+  std::vector<Polyline> lines = extras.chain_at(frame, style.draw);  // first: the zones' wires are drawn over it
   Eigen::AlignedBox3d bounds = frame_bounds(geometry, frame);
   for (const ZoneBox& z : out.zones) {
     const std::vector<Polyline> edges = box_edges(z.box, z.colour);
@@ -92,7 +141,7 @@ PreviewResult render_preview(const std::string& scene_path, const RenderRequest&
   make_output_folder(request.out_dir);
   style.label = "preview, t = 0";
   const FrameRenderer renderer(request.width, request.height, geometry);
-  out.path = (std::filesystem::path(request.out_dir) / preview_file_name()).string();
+  out.path = (fs::path(request.out_dir) / preview_file_name()).string();
   write_png(out.path, renderer.render(frame, camera, bounds, style, lines));
   std::ostringstream m;
   m << "preview of " << scene_path << ": " << out.parts << " parts, " << out.clumps << " clumps, " << out.zones.size()

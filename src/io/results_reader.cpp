@@ -93,6 +93,22 @@ std::vector<Quat> quats(const std::string& path, const std::string& where, hid_t
   return out;
 }
 
+// `prefix`vertices and `prefix`triangles of `group` as a mesh, each triangle's indices checked against the
+// vertices (int32 indices, exact as doubles).
+TriangleMesh mesh_of(const std::string& path, const std::string& where, hid_t group, const std::string& prefix) {
+  TriangleMesh mesh;
+  mesh.vertices = vec3s(path, where, group, prefix + "vertices");
+  const std::vector<double> t = read_doubles(group, prefix + "triangles");
+  for (std::size_t i = 0; i + 2 < t.size(); i += 3) {
+    const std::array<int, 3> tri = {int(t[i]), int(t[i + 1]), int(t[i + 2])};
+    for (const int v : tri)
+      if (v < 0 || std::size_t(v) >= mesh.vertices.size())
+        fail(path, where + "/" + prefix + "triangles", "vertex index " + std::to_string(v) + " out of range");
+    mesh.triangles.push_back(tri);
+  }
+  return mesh;
+}
+
 std::vector<int> to_ints(const std::vector<double>& v) {  // int32 datasets, exact as doubles
   std::vector<int> out;
   out.reserve(v.size());
@@ -198,6 +214,7 @@ std::vector<ResultsTemplate> ResultsReader::templates() const {
           const std::vector<double> v = read_doubles(t.get(), "principal_inertia");
           if (v.size() == 3) r.principal_inertia = Vec3(v[0], v[1], v[2]);
         }
+        if (link_exists(t.get(), "surface_vertices")) r.surface = mesh_of(path_, where, t.get(), "surface_");
         return r;
       }));
     }
@@ -217,14 +234,11 @@ std::vector<ResultsPart> ResultsReader::parts() const {
         ResultsPart r;
         r.name = string_attribute(p.get(), "name", "part" + k);
         r.material = string_attribute(p.get(), "material");
-        r.mesh.vertices = vec3s(path_, where, p.get(), "vertices");
-        const std::vector<double> t = read_doubles(p.get(), "triangles");  // int32 indices, exact as doubles
-        for (std::size_t i = 0; i + 2 < t.size(); i += 3) {
-          const std::array<int, 3> tri = {int(t[i]), int(t[i + 1]), int(t[i + 2])};
-          for (const int v : tri)
-            if (v < 0 || std::size_t(v) >= r.mesh.vertices.size())
-              fail(path_, where + "/triangles", "vertex index " + std::to_string(v) + " out of range");
-          r.mesh.triangles.push_back(tri);
+        r.mesh = mesh_of(path_, where, p.get(), "");
+        if (link_exists(p.get(), "moves")) {
+          const std::vector<double> v = read_doubles(p.get(), "moves");
+          if (v.size() != 1) fail(path_, where + "/moves", "expected one value");
+          r.moves = v[0] != 0.0;
         }
         return r;
       }));
@@ -241,6 +255,29 @@ std::vector<std::string> ResultsReader::part_names() const {
     for (const std::string& k : numbered_members(group.get())) {
       const H5Id p = open_group(group.get(), k);
       out.push_back(string_attribute(p.get(), "name", "part" + k));
+    }
+    return out;
+  });
+}
+
+std::vector<ResultsZone> ResultsReader::sensor_zones() const {
+  return guarded(path_, "/sensor_zones", [&] {
+    std::vector<ResultsZone> out;
+    if (!link_exists(file_.get(), "sensor_zones")) return out;
+    const H5Id group = open_group(file_.get(), "sensor_zones");
+    for (const std::string& k : numbered_members(group.get())) {
+      const std::string where = "/sensor_zones/" + k;
+      out.push_back(guarded(path_, where, [&] {
+        const H5Id z = open_group(group.get(), k);
+        ResultsZone r;
+        r.name = string_attribute(z.get(), "name", "zone" + k);
+        const std::vector<Vec3> lo = vec3s(path_, where, z.get(), "lo"), hi = vec3s(path_, where, z.get(), "hi");
+        if (lo.size() != 1) fail(path_, where + "/lo", "expected 3 values");
+        if (hi.size() != 1) fail(path_, where + "/hi", "expected 3 values");
+        r.lo = lo[0];
+        r.hi = hi[0];
+        return r;
+      }));
     }
     return out;
   });
@@ -308,6 +345,15 @@ std::optional<PartsFrame> ResultsReader::frame_parts(std::size_t k) const {
     p.force = vec3s(path_, where, parts.get(), "force");
     p.torque = vec3s(path_, where, parts.get(), "torque");
     return p;
+  });
+}
+
+std::vector<Vec3> ResultsReader::frame_chain_joints(std::size_t k) const {
+  const std::string& name = frame_name(k);
+  const std::string where = "/frames/" + name;
+  return guarded(path_, where, [&] {
+    const H5Id g = open_group(frames_.get(), name);
+    return link_exists(g.get(), "chain_joints") ? vec3s(path_, where, g.get(), "chain_joints") : std::vector<Vec3>();
   });
 }
 

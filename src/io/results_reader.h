@@ -9,7 +9,9 @@
 // where so documented). The /device series and /impacts read as empty where the file lacks the group (a
 // series says whether it was there: `present`), and a /device dataset the file lacks reads as empty
 // (hand-made files, and files from before a series was added: bulk_density came later), so callers check
-// the lengths they rely on. A frame's clump fields and
+// the lengths they rely on. The datasets added within layout version 1 (results_writer.h's [*]: the
+// templates' surfaces, the parts' moves, /sensor_zones, the frames' chain_joints) read as empty (or
+// nullopt) where the file lacks them: files written before they came. A frame's clump fields and
 // part poses, the templates' spheres and the parts' meshes are required: their absence is an error.
 #include <array>
 #include <cstdint>
@@ -53,13 +55,23 @@ struct ResultsTemplate {
   double mass = std::numeric_limits<double>::quiet_NaN();    // kg; NaN where the file has none
   double volume = std::numeric_limits<double>::quiet_NaN();  // m^3; NaN where the file has none
   Vec3 principal_inertia = Vec3::Constant(std::numeric_limits<double>::quiet_NaN());  // kg m^2; NaN: none
+  // m, the potato's surface in the same body frame (surface_vertices, surface_triangles; triangles checked
+  // against the vertices); empty where the file has none (a template given as spheres, an older file).
+  TriangleMesh surface;
 };
 
 // /parts/<k>: one kinematic part, its mesh in its own frame.
 struct ResultsPart {
-  std::string name;      // the scene's part name; "part<k>" where the file has none
-  std::string material;  // material name; "" where the file has none
-  TriangleMesh mesh;     // vertices (m) in the part frame; triangles checked against them
+  std::string name;           // the scene's part name; "part<k>" where the file has none
+  std::string material;       // material name; "" where the file has none
+  TriangleMesh mesh;          // vertices (m) in the part frame; triangles checked against them
+  std::optional<bool> moves;  // its motion is not static; nullopt where the file does not say (older files)
+};
+
+// /sensor_zones/<k>: one world box of a metering run's sensors.
+struct ResultsZone {
+  std::string name;  // activity_zone, clearing_zone or bulk_density_zone; "zone<k>" where the file has none
+  Vec3 lo = Vec3::Zero(), hi = Vec3::Zero();  // m, world
 };
 
 // Which clump fields ResultsReader::frame reads (a bit set; the fields left out stay empty).
@@ -166,6 +178,7 @@ class ResultsReader {
   std::vector<ResultsTemplate> templates() const;  // in k order (empty without /templates)
   std::vector<ResultsPart> parts() const;          // in k order (empty without /parts)
   std::vector<std::string> part_names() const;     // parts()' names, without reading the meshes
+  std::vector<ResultsZone> sensor_zones() const;   // in k order (empty without /sensor_zones)
 
   // Frames: every group under /frames in time order (none without /frames), an incomplete last one
   // (a run killed while writing it) included.
@@ -177,6 +190,9 @@ class ResultsReader {
   std::size_t frame_clumps(std::size_t k) const;  // n, from the dims of position (no values read)
   ClumpFrame frame(std::size_t k, unsigned fields = kFrameAllFields) const;
   std::optional<PartsFrame> frame_parts(std::size_t k) const;  // nullopt: the frame has no parts group
+  // m, the chain's link joints at frame k's time, link 0 first; empty where the frame has none (not a
+  // metering run, or a file written before they were kept).
+  std::vector<Vec3> frame_chain_joints(std::size_t k) const;
   // Where one clump field of frame k lies in the file, "/frames/NNNNNN/position" (`field` one bit), for a
   // sidecar that points into it (results.xdmf).
   std::string frame_dataset(std::size_t k, FrameFields field) const;

@@ -1,10 +1,13 @@
 #include "io/results_writer.h"
 
+#include "device/chain_joints.h"
 #include "io/device_results.h"
 #include "io/impact_results.h"
 #include "io/results_reader.h"
+#include "io/template_surfaces.h"
 
 #include <cstdio>
+#include <iterator>
 
 #include "io/version.h"
 
@@ -85,7 +88,16 @@ void write_header(hid_t file, const Scene& scene) {
   write_attribute(file, "output_interval", scene.run.output_interval);
 }
 
-void write_templates(hid_t file, const Model& model) {
+void write_mesh(hid_t parent, const std::string& prefix, const TriangleMesh& mesh) {
+  write_vec3s(parent, prefix + "vertices", mesh.vertices, "m");
+  std::vector<std::int32_t> triangles;
+  for (const auto& t : mesh.triangles) triangles.insert(triangles.end(), t.begin(), t.end());
+  write_int32s(parent, prefix + "triangles", triangles.data(), {mesh.triangles.size(), 3}, "-");
+}
+
+void write_templates(hid_t file, const Scene& scene) {
+  const Model& model = scene.model;
+  const std::vector<TemplateSurface> surfaces = template_surfaces(scene);
   const H5Id group = create_group(file, "templates");
   for (std::size_t k = 0; k < model.templates.size(); ++k) {
     const ClumpTemplate& t = model.templates[k];
@@ -103,6 +115,7 @@ void write_templates(hid_t file, const Model& model) {
     write_doubles(g.get(), "mass", &t.mass, {}, "kg");
     write_doubles(g.get(), "volume", &t.volume, {}, "m^3");
     write_doubles(g.get(), "principal_inertia", t.principal_inertia.data(), {3}, "kg m^2");
+    if (!surfaces[k].mesh.triangles.empty()) write_mesh(g.get(), "surface_", surfaces[k].mesh);
   }
 }
 
@@ -113,17 +126,30 @@ void write_parts(hid_t file, const Model& model) {
     const H5Id g = create_group(group.get(), std::to_string(k));
     write_attribute(g.get(), "name", p.name);
     write_attribute(g.get(), "material", model.materials.material(std::size_t(p.material)).name);
-    write_vec3s(g.get(), "vertices", p.mesh.vertices, "m");
-    std::vector<std::int32_t> triangles;
-    for (const auto& t : p.mesh.triangles) triangles.insert(triangles.end(), t.begin(), t.end());
-    write_int32s(g.get(), "triangles", triangles.data(), {p.mesh.triangles.size(), 3}, "-");
+    write_mesh(g.get(), "", p.mesh);
+    const std::int32_t moves = dynamic_cast<const StaticMotion*>(p.motion.get()) == nullptr ? 1 : 0;
+    write_int32s(g.get(), "moves", &moves, {}, "-");
+  }
+}
+
+// A metering scene's sensor zones, in the order the layout comment gives.
+void write_sensor_zones(hid_t file, const SensorSpec& sensors) {
+  const std::pair<const char*, const Box3*> zones[] = {{"activity_zone", &sensors.activity_zone},
+                                                       {"clearing_zone", &sensors.clearing_zone},
+                                                       {"bulk_density_zone", &sensors.bulk_density_zone}};
+  const H5Id group = create_group(file, "sensor_zones");
+  for (std::size_t k = 0; k < std::size(zones); ++k) {
+    const H5Id g = create_group(group.get(), std::to_string(k));
+    write_attribute(g.get(), "name", std::string(zones[k].first));
+    write_doubles(g.get(), "lo", zones[k].second->lo.data(), {3}, "m");
+    write_doubles(g.get(), "hi", zones[k].second->hi.data(), {3}, "m");
   }
 }
 
 }  // namespace
 
-ResultsWriter::ResultsWriter(std::string path, H5Id file, std::size_t frames)
-    : path_(std::move(path)), file_(std::move(file)), frames_(frames) {
+ResultsWriter::ResultsWriter(std::string path, H5Id file, std::size_t frames, std::optional<MeteringDevice> device)
+    : path_(std::move(path)), file_(std::move(file)), frames_(frames), device_(std::move(device)) {
   frames_group_ =
       link_exists(file_.get(), "frames") ? open_group(file_.get(), "frames") : create_group(file_.get(), "frames");
 }
@@ -133,9 +159,10 @@ ResultsWriter ResultsWriter::create(const std::string& path, const Scene& scene)
   const H5Id fapl = file_access();
   H5Id file(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.get()), H5Fclose, "create " + path);
   write_header(file.get(), scene);
-  write_templates(file.get(), scene.model);
+  write_templates(file.get(), scene);
   write_parts(file.get(), scene.model);
-  ResultsWriter w(path, std::move(file), 0);
+  if (scene.device) write_sensor_zones(file.get(), scene.sensors);
+  ResultsWriter w(path, std::move(file), 0, scene.device);
   H5Fflush(w.file_.get(), H5F_SCOPE_GLOBAL);
   return w;
 }
@@ -165,7 +192,7 @@ ResultsWriter ResultsWriter::reopen(const std::string& path, const Scene& scene,
       }
     }
   }
-  return ResultsWriter(path, std::move(file), kept);
+  return ResultsWriter(path, std::move(file), kept, scene.device);
 }
 
 void ResultsWriter::write_frame(const World& world) {
@@ -192,6 +219,7 @@ void ResultsWriter::write_frame(const World& world) {
   write_quats(parts.get(), "orientation", orientation);
   write_vec3s(parts.get(), "force", force, "N");
   write_vec3s(parts.get(), "torque", torque, "N m");
+  if (device_) write_vec3s(frame.get(), "chain_joints", chain_joints(*device_, time), "m");
   // Written last: a frame holding `step` is complete; reopen() drops any frame without it.
   write_uint64s(frame.get(), "step", &step, {}, "-");
   ++frames_;

@@ -1,6 +1,7 @@
 // ResultsReader (io/results_reader.h): a file the writer made read back value for value (header, templates,
-// parts, frames and their parts, /impacts), /device series as write_device_group lays them out, the layout
-// version (a newer one refused, none read as 1), and the files it refuses, each naming the path.
+// parts, frames and their parts, /impacts), /device series as write_device_group lays them out, the datasets
+// added within layout 1 (surfaces, parts' moves, sensor zones, chain joints) and a file without them, the
+// layout version (a newer one refused, none read as 1), and the files it refuses, each naming the path.
 #include "io/results_reader.h"
 
 #include <gmock/gmock.h>
@@ -10,7 +11,10 @@
 #include <filesystem>
 #include <fstream>
 
+#include "device/chain_joints.h"
+#include "device/potato_shapes.h"
 #include "io/results_writer.h"
+#include "io/template_surfaces.h"
 #include "io/version.h"
 #include "run/simulation.h"
 #include "test_support.h"
@@ -151,6 +155,7 @@ TEST(ResultsReader, ReadsBackWhatTheWriterWrote) {
     EXPECT_EQ(templates[k].mass, t.mass);
     EXPECT_EQ(templates[k].volume, t.volume);
     expect_equal(templates[k].principal_inertia, t.principal_inertia);
+    EXPECT_TRUE(templates[k].surface.vertices.empty()) << "given as spheres: no surface";
   }
 
   const std::vector<ResultsPart> parts = reader.parts();
@@ -163,7 +168,10 @@ TEST(ResultsReader, ReadsBackWhatTheWriterWrote) {
     EXPECT_EQ(parts[k].material, "steel");
     expect_all_equal(parts[k].mesh.vertices, p.mesh.vertices);
     EXPECT_EQ(parts[k].mesh.triangles, p.mesh.triangles);
+    EXPECT_EQ(parts[k].moves, std::optional<bool>(k == 1));  // the floor is static, `tilting` rotates
   }
+  EXPECT_TRUE(reader.sensor_zones().empty()) << "no device: no zones";
+  EXPECT_TRUE(reader.frame_chain_joints(0).empty()) << "no device: no chain";
 
   ASSERT_TRUE(reader.has_frames());
   ASSERT_EQ(reader.frame_count(), 3u);
@@ -233,6 +241,123 @@ TEST(ResultsReader, ReadsBackWhatTheWriterWrote) {
   EXPECT_TRUE(reader.activity().time.empty());
   EXPECT_FALSE(reader.device_attributes().theoretical_spacing.has_value());
   EXPECT_FALSE(reader.loads().present);
+}
+
+// A metering scene with a filled `shape:` template (two size variants), a sphere template and a static
+// floor besides the spoons.
+const char* kMeteringScene = R"(materials: {builtin: paper_table4}
+templates:
+  oval: {material: potato, shape: oval, fill: {spheres: 3, cell: 0.004},
+         size_sd: [0.004, 0.003, 0.002], size_variants: 2}
+  ball: {material: potato, spheres: [[0, 0, 0, 0.03]]}
+parts:
+  - {name: floor, material: steel, mesh: {rectangle: {size: [0.2, 0.2]}}, pose: {position: [0, -0.6, 0]}}
+particles:
+  - {template: oval#1, position: [0, -0.6, 0.2]}
+  - {template: ball, position: [0.1, -0.6, 0.2]}
+device: {spoons: {material: plastic}}
+simulation: {dt: 5.0e-5, duration: 0.002, output_interval: 0.001, gravity: [0, 0, 0]}
+)";
+
+void expect_same_mesh(const TriangleMesh& a, const TriangleMesh& b) {
+  expect_all_equal(a.vertices, b.vertices);
+  EXPECT_EQ(a.triangles, b.triangles);
+}
+
+// What the pictures need, in the file: each filled template's surface (the mesh io/template_surfaces.h
+// builds, bit for bit), which parts move, the sensor zones and each frame's chain joints (the device's at
+// the frame's time, bit for bit).
+TEST(ResultsReader, SurfacesMovesZonesAndChainJointsRoundTrip) {
+  const fs::path dir = temp_dir();
+  const Scene scene = load_scene(write_file(dir, "metering.yaml", kMeteringScene));
+  ASSERT_TRUE(scene.device);
+  const std::string path = (dir / "results.h5").string();
+  std::vector<double> times;
+  {
+    Simulation sim = Simulation::from_scene(scene);
+    ResultsWriter writer = ResultsWriter::create(path, scene);
+    for (int frame = 0; frame < 2; ++frame) {
+      for (int i = 0; i < (frame == 0 ? 0 : 20); ++i) sim.world().step();
+      writer.write_frame(sim.world());
+      times.push_back(sim.world().time());
+    }
+  }
+  const ResultsReader reader(path);
+
+  const std::vector<ResultsTemplate> templates = reader.templates();
+  const std::vector<TemplateSurface> surfaces = template_surfaces(scene);
+  ASSERT_EQ(templates.size(), 3u);  // oval#0, oval#1, ball
+  for (std::size_t k = 0; k < 2; ++k) {
+    SCOPED_TRACE(templates[k].name);
+    EXPECT_EQ(surfaces[k].missing, "");
+    ASSERT_FALSE(templates[k].surface.triangles.empty());
+    expect_same_mesh(templates[k].surface, surfaces[k].mesh);
+    // In the body frame of the variant's own spheres (inscribed in it), as filled: the mesh's volume.
+    for (const Sphere& sphere : templates[k].spheres) EXPECT_TRUE(point_in_mesh(templates[k].surface, sphere.centre));
+    const double volume = scene.template_fills[k].fill.mesh_volume;
+    EXPECT_NEAR(mesh_mass_properties(templates[k].surface).volume, volume, 1e-9 * volume);
+  }
+  EXPECT_NE(templates[0].surface.vertices[0], templates[1].surface.vertices[0]) << "each variant its own size";
+  EXPECT_TRUE(templates[2].surface.triangles.empty());
+  EXPECT_THAT(surfaces[2].missing, HasSubstr("given as spheres"));
+
+  const std::vector<ResultsPart> parts = reader.parts();
+  ASSERT_EQ(parts.size(), 13u);  // the floor and 12 spoons
+  EXPECT_EQ(parts[0].moves, std::optional<bool>(false));
+  for (const int k : scene.device->spoon_parts) EXPECT_EQ(parts[std::size_t(k)].moves, std::optional<bool>(true));
+
+  const std::vector<ResultsZone> zones = reader.sensor_zones();
+  ASSERT_EQ(zones.size(), 3u);
+  const std::pair<const char*, Box3> want[] = {{"activity_zone", scene.sensors.activity_zone},
+                                               {"clearing_zone", scene.sensors.clearing_zone},
+                                               {"bulk_density_zone", scene.sensors.bulk_density_zone}};
+  for (std::size_t k = 0; k < 3; ++k) {
+    EXPECT_EQ(zones[k].name, want[k].first);
+    expect_equal(zones[k].lo, want[k].second.lo);
+    expect_equal(zones[k].hi, want[k].second.hi);
+  }
+
+  ASSERT_EQ(reader.frame_count(), 2u);
+  for (std::size_t f = 0; f < 2; ++f) {
+    SCOPED_TRACE("frame " + std::to_string(f));
+    const std::vector<Vec3> joints = reader.frame_chain_joints(f);
+    ASSERT_EQ(joints.size(), std::size_t(scene.device->spec.chain.links));
+    expect_all_equal(joints, chain_joints(*scene.device, times[f]));
+  }
+  EXPECT_NE(reader.frame_chain_joints(0)[0], reader.frame_chain_joints(1)[0]) << "the chain moved";
+}
+
+// A file written before those datasets came reads as before, with them empty or unknown.
+TEST(ResultsReader, AFileWithoutTheAddedDatasetsReadsThemAsAbsent) {
+  const fs::path dir = temp_dir();
+  const Scene scene = load_scene(write_file(dir, "metering.yaml", kMeteringScene));
+  const std::string path = (dir / "results.h5").string();
+  {
+    Simulation sim = Simulation::from_scene(scene);
+    ResultsWriter writer = ResultsWriter::create(path, scene);
+    writer.write_frame(sim.world());
+  }
+  {
+    const H5Id file = open_rw(path);
+    for (const char* name :
+         {"templates/0/surface_vertices", "templates/0/surface_triangles", "templates/1/surface_vertices",
+          "templates/1/surface_triangles", "sensor_zones", "frames/000000/chain_joints"})
+      ASSERT_GE(H5Ldelete(file.get(), name, H5P_DEFAULT), 0) << name;
+    for (std::size_t k = 0; k < scene.model.parts.size(); ++k)
+      ASSERT_GE(H5Ldelete(file.get(), ("parts/" + std::to_string(k) + "/moves").c_str(), H5P_DEFAULT), 0);
+  }
+  const ResultsReader reader(path);
+  for (const ResultsTemplate& t : reader.templates()) {
+    EXPECT_TRUE(t.surface.vertices.empty());
+    EXPECT_FALSE(t.spheres.empty());
+  }
+  for (const ResultsPart& p : reader.parts()) {
+    EXPECT_FALSE(p.moves.has_value());
+    EXPECT_FALSE(p.mesh.triangles.empty());
+  }
+  EXPECT_TRUE(reader.sensor_zones().empty());
+  EXPECT_TRUE(reader.frame_chain_joints(0).empty());
+  EXPECT_EQ(reader.frame(0).id.size(), 2u);
 }
 
 // /device as write_device_group (io/device_results.cpp) lays it out: the same names, types and shapes.

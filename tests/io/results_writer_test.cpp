@@ -206,6 +206,73 @@ TEST(ResultsWriter, ReopenRefusesResultsOfAnotherScene) {
   EXPECT_NO_THROW(ResultsWriter::reopen(path, other, 0));
 }
 
+// The datasets added within layout 1 for the pictures: their shapes and units, only where they apply, and
+// the chain's joints in frames written after a reopen too.
+TEST(ResultsWriter, SurfacesMovesZonesAndChainJointsWithTheirUnits) {
+  const auto dir = temp_dir();
+  {  // No device, spheres only: no surfaces, zones or joints; the floor's moves is 0.
+    const Scene scene = load(dir);
+    const std::string path = (dir / "plain.h5").string();
+    {
+      Simulation sim = Simulation::from_scene(scene);
+      ResultsWriter w = ResultsWriter::create(path, scene);
+      w.write_frame(sim.world());
+    }
+    const H5Id file = open_read(path);
+    EXPECT_FALSE(link_exists(file.get(), "sensor_zones"));
+    EXPECT_FALSE(link_exists(file.get(), "templates/0/surface_vertices"));
+    EXPECT_FALSE(link_exists(file.get(), "frames/000000/chain_joints"));
+    const H5Id part = open_group(file.get(), "parts/0");
+    EXPECT_EQ(read_doubles(part.get(), "moves"), (std::vector<double>{0}));
+    EXPECT_EQ(dataset_dims(part.get(), "moves"), (std::vector<hsize_t>{}));
+    EXPECT_EQ(units_of(part.get(), "moves"), "-");
+  }
+  const std::string path = (dir / "metering.yaml").string();
+  std::ofstream(path) << "materials: {builtin: paper_table4}\n"
+                         "templates:\n"
+                         "  oval: {material: potato, shape: oval, fill: {spheres: 3, cell: 0.004}}\n"
+                         "device: {spoons: {material: plastic}}\n"
+                         "simulation: {dt: 5.0e-5, duration: 0.002, output_interval: 0.001}\n";
+  const Scene scene = load_scene(path);
+  const std::string results = (dir / "metering.h5").string();
+  Simulation sim = Simulation::from_scene(scene);
+  {
+    ResultsWriter w = ResultsWriter::create(results, scene);
+    w.write_frame(sim.world());
+  }
+  for (int i = 0; i < 10; ++i) sim.world().step();
+  {
+    ResultsWriter w = ResultsWriter::reopen(results, scene, 0);
+    w.write_frame(sim.world());
+  }
+  const H5Id file = open_read(results);
+  const H5Id tmpl = open_group(file.get(), "templates/0");
+  const std::vector<hsize_t> v = dataset_dims(tmpl.get(), "surface_vertices");
+  ASSERT_EQ(v.size(), 2u);
+  EXPECT_GT(v[0], 100u);
+  EXPECT_EQ(v[1], 3u);
+  EXPECT_EQ(dataset_dims(tmpl.get(), "surface_triangles").at(1), 3u);
+  EXPECT_EQ(units_of(tmpl.get(), "surface_vertices"), "m");
+  EXPECT_EQ(units_of(tmpl.get(), "surface_triangles"), "-");
+  const H5Id spoon = open_group(file.get(), "parts/0");  // spoon_00: the scene has no other parts
+  EXPECT_EQ(read_string_attribute(spoon.get(), "name"), "spoon_00");
+  EXPECT_EQ(read_doubles(spoon.get(), "moves"), (std::vector<double>{1}));
+  const H5Id zones = open_group(file.get(), "sensor_zones");
+  EXPECT_EQ(member_names(zones.get()), (std::vector<std::string>{"0", "1", "2"}));
+  const H5Id zone = open_group(zones.get(), "2");
+  EXPECT_EQ(read_string_attribute(zone.get(), "name"), "bulk_density_zone");
+  EXPECT_EQ(read_doubles(zone.get(), "lo"),
+            (std::vector<double>{scene.sensors.bulk_density_zone.lo.x(), scene.sensors.bulk_density_zone.lo.y(),
+                                 scene.sensors.bulk_density_zone.lo.z()}));
+  EXPECT_EQ(units_of(zone.get(), "hi"), "m");
+  for (const char* frame : {"frames/000000", "frames/000001"}) {
+    SCOPED_TRACE(frame);
+    const H5Id g = open_group(file.get(), frame);
+    EXPECT_EQ(dataset_dims(g.get(), "chain_joints"), (std::vector<hsize_t>{72, 3}));
+    EXPECT_EQ(units_of(g.get(), "chain_joints"), "m");
+  }
+}
+
 TEST(ResultsWriter, SceneTextLargerThan64KiB) {
   const auto dir = temp_dir();
   const Scene scene = load(dir, "# " + std::string(100000, 'x') + "\n");

@@ -1,14 +1,17 @@
-// The roller chain, which the results file does not hold: rebuilt from the scene it keeps and drawn at
-// each frame's time as the polygon of its link joints (a dark line, a dot at each joint). A tiny device
-// run (the committed models, copied beside the scene and named relative to it; no potatoes): the joints
-// one pitch apart, the first spoon on its link's chord, chain pixels along the path in a frame, a stream
-// display and a preview; with a model gone since the run, no chain and one line saying why.
+// The roller chain of a metering run, drawn from the joints its results file keeps for each frame
+// (/frames/NNNNNN/chain_joints) as the polygon of its link joints (a dark line, a dot at each joint). A tiny
+// device run (the committed models, copied beside the scene and named relative to it; no potatoes): the
+// file's joints the device's at the frame's time, one pitch apart, the first spoon on its link's chord,
+// chain pixels along the path in a frame, a stream display and a preview; a file without the joints
+// (written before they were kept), no chain and one line saying why.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <filesystem>
 
 #include "app/scene_preview.h"
+#include "device/chain_joints.h"
+#include "io/hdf5_handle.h"
 #include "render/frames/chain_lines.h"
 #include "render/frames/png_reader.h"
 #include "render/frames/render_job.h"
@@ -60,23 +63,37 @@ TEST(RenderChain, JointPolygonDrawnAlongThePathAtTheFramesTime) {
   const std::string scene = (dir / "device.yaml").string();  // run_inline_scene's copy of the scene
   const ResultsFrames results(path);
   ASSERT_EQ(results.times().size(), 3u);
+  EXPECT_TRUE(results.metering());
+  EXPECT_TRUE(results.has_chain_joints());
   std::vector<std::string> lines;
   const auto sink = [&](const std::string& l) { lines.push_back(l); };
   const SceneExtras extras = scene_extras(results, PotatoLook::kSpheres, sink);
   EXPECT_TRUE(lines.empty());
-  ASSERT_TRUE(extras.device);
 
-  // At t = 0.1 s: 72 joints, each link a chord of one pitch (to 0.1 mm: exact on a wrap and a span, a
-  // little off for the link that straddles where they meet: chain_path.h), and spoon_00 (on link 0: first_link) at
-  // the midpoint of that link's joints, where the file has it.
+  // At t = 0.1 s: the file's 72 joints are the device's at the frame's time, bit for bit, and the chain
+  // drawn goes through them and closes; each link a chord of one pitch (to 0.1 mm: exact on a wrap and a
+  // span, a little off for the link that straddles where they meet: chain_path.h), and spoon_00 (on link
+  // 0: first_link) at the midpoint of that link's joints, where the file has it.
   const FrameState frame = results.frame(1);
-  const std::vector<Vec3> joints = chain_joints(*extras.device, frame.time);
+  const Scene run = load_scene(scene);
+  ASSERT_TRUE(run.device);
+  const std::vector<Vec3> device_joints = chain_joints(*run.device, frame.time);
+  const std::vector<Vec3>& joints = frame.chain_joints;
   ASSERT_EQ(joints.size(), 72u);
+  ASSERT_EQ(device_joints.size(), 72u);
+  RenderStyle style = request_style(RenderRequest{});
+  const std::vector<Polyline> chain = extras.chain_at(frame, style.draw);
+  ASSERT_EQ(chain.size(), 1u);
+  ASSERT_EQ(chain[0].points.size(), 73u);  // closed
   for (std::size_t j = 0; j < joints.size(); ++j) {
+    EXPECT_EQ(joints[j], device_joints[j]) << j;
+    EXPECT_EQ(chain[0].points[j], device_joints[j]) << j;
     EXPECT_NEAR((joints[(j + 1) % joints.size()] - joints[j]).norm(), 0.0254, 1e-4) << j;
     EXPECT_DOUBLE_EQ(joints[j].y(), 0.0);  // the x-z plane
   }
-  const std::size_t spoon = std::size_t(extras.device->spoon_parts[0]);
+  EXPECT_EQ(chain[0].points.back(), device_joints.front());
+  EXPECT_EQ(chain[0].dot_size, 2.0 * style.draw.line_width + 1.0);
+  const std::size_t spoon = std::size_t(run.device->spoon_parts[0]);
   EXPECT_EQ(results.geometry().parts[spoon].name, "spoon_00");
   EXPECT_LT((0.5 * (joints[0] + joints[1]) - frame.parts[spoon].position).norm(), 1e-9);
 
@@ -100,7 +117,7 @@ TEST(RenderChain, JointPolygonDrawnAlongThePathAtTheFramesTime) {
     seen += any_near(image, at.x(), at.y(), 1, is_chain);
   }
   EXPECT_GE(seen, 68) << "of 72 joints";
-  RenderStyle style = request_style(r);
+  style = request_style(r);
   const Image bare = FrameRenderer(r.width, r.height, extras.geometry).render(frame, camera, chosen.bounds, style);
   EXPECT_EQ(chain_pixels(bare), 0);
   EXPECT_GT(chain_pixels(image), 72 * 9);  // at least the dots
@@ -113,10 +130,23 @@ TEST(RenderChain, JointPolygonDrawnAlongThePathAtTheFramesTime) {
   EXPECT_EQ(lines.size(), 1u) << "only the frame's own line";
 }
 
-TEST(RenderChain, SkippedWithOneLineWhenTheSceneCannotBeRebuilt) {
+// A file written before the joints were kept: drawn without the chain, with one line saying why, however
+// the scene's files stand now (the render never reads them).
+TEST(RenderChain, SkippedWithOneLineForAFileWithoutJoints) {
   const std::filesystem::path dir = temp_dir();
   const std::string path = run_inline_scene(dir, "device", device_scene(dir));
   std::filesystem::remove(dir / "models" / "spoon_assembly.obj");
+  {
+    silence_hdf5_errors();
+    const H5Id file(H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT), H5Fclose, "open " + path);
+    ASSERT_GE(H5Ldelete(file.get(), "sensor_zones", H5P_DEFAULT), 0);
+    for (const char* frame : {"000000", "000001", "000002"})
+      ASSERT_GE(H5Ldelete(file.get(), ("frames/" + std::string(frame) + "/chain_joints").c_str(), H5P_DEFAULT), 0);
+  }
+  const ResultsFrames results(path);
+  EXPECT_TRUE(results.metering()) << "its /device group says so";
+  EXPECT_FALSE(results.has_chain_joints());
+  EXPECT_TRUE(results.frame(1).chain_joints.empty());
   RenderRequest r;
   r.results = path;
   r.out_dir = (dir / "frames").string();
@@ -126,8 +156,7 @@ TEST(RenderChain, SkippedWithOneLineWhenTheSceneCannotBeRebuilt) {
   std::vector<std::string> lines;
   const std::vector<RenderedFrame> written = render_frames(r, [&](const std::string& l) { lines.push_back(l); });
   ASSERT_EQ(lines.size(), 2u);  // the warning, then the frame
-  EXPECT_THAT(lines[0], HasSubstr("chain not drawn: cannot rebuild the run's scene: "));
-  EXPECT_THAT(lines[0], HasSubstr("spoon_assembly.obj"));
+  EXPECT_THAT(lines[0], HasSubstr("chain not drawn: " + path + " holds no chain joints"));
   EXPECT_EQ(chain_pixels(read_png(written.at(0).path)), 0);
 }
 

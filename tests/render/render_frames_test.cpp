@@ -108,6 +108,32 @@ TEST(RenderJob, AnIncompleteFrameIsLeftOut) {
   EXPECT_NEAR(results.times().back(), 0.01, 1e-12);
 }
 
+// Which parts move: the file's /parts/<k>/moves (the motion is not static), so one frame is enough (a
+// preview's snapshot); a file without it (written before it came), whether the pose changes between the
+// first and the last frame.
+TEST(RenderPixels, MovingPartsFromTheFileOrFromTheirPoses) {
+  const std::filesystem::path dir = temp_dir();
+  const std::string path = two_ball_results(dir);
+  const auto moves = [&] {
+    const ResultsFrames results(path);
+    return std::vector<bool>{results.geometry().parts[0].moves, results.geometry().parts[1].moves};
+  };
+  const auto remove = [&](const std::vector<std::string>& names) {
+    silence_hdf5_errors();
+    const H5Id file(H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT), H5Fclose, "open " + path);
+    for (const std::string& name : names) ASSERT_GE(H5Ldelete(file.get(), name.c_str(), H5P_DEFAULT), 0) << name;
+  };
+  const std::string old_file = (dir / "old.h5").string();
+  std::filesystem::copy_file(path, old_file);
+  remove({"frames/000001", "frames/000002"});
+  EXPECT_EQ(moves(), (std::vector<bool>{false, true})) << "one frame: as the file says";
+  remove({"parts/0/moves", "parts/1/moves"});
+  EXPECT_EQ(moves(), (std::vector<bool>{false, false})) << "one frame, nothing said: no pose changes";
+  std::filesystem::rename(old_file, path);
+  remove({"parts/0/moves", "parts/1/moves"});
+  EXPECT_EQ(moves(), (std::vector<bool>{false, true})) << "three frames, nothing said: the pusher's pose changes";
+}
+
 TEST(RenderPixels, ColourByShapeAndByIdUseThePalette) {
   const std::filesystem::path dir = temp_dir();
   const ResultsFrames results(two_ball_results(dir));

@@ -1,8 +1,11 @@
-// `spudsim render --preview SCENE` (src/app/scene_preview.h): a tiny scene drawn at t = 0 with no run,
-// the particle where the camera must see it and the background elsewhere; the paper's baseline scene
+// `spudsim render --preview SCENE` (src/app/scene_preview.h): a tiny scene drawn at t = 0 with no run (its
+// snapshot in a temporary folder, removed after), the particle where the camera must see it and the
+// background elsewhere; the paper's baseline scene
 // with its sensor zones drawn as wireframe boxes in their colours; the wireframe's edges; the errors.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+
+#include <unistd.h>
 
 #include <filesystem>
 
@@ -45,6 +48,10 @@ TEST(RenderPreview, TheParticleAtItsPixelAndNothingRuns) {
   const std::string path = render_preview(scene, r, [](const std::string&) {}).path;
   EXPECT_EQ(path, (dir / "preview" / "preview.png").string());
   EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir / "preview"), {}), 1);  // no results, no checkpoint
+  // The t = 0 snapshot it drew from went to a temporary folder, removed since.
+  const std::string snapshots = "spudsim_preview_" + std::to_string(::getpid()) + "_";
+  for (const auto& e : std::filesystem::directory_iterator(std::filesystem::temp_directory_path()))
+    EXPECT_NE(e.path().filename().string().rfind(snapshots, 0), 0u) << e.path();
   const Image image = read_png(path);
   ASSERT_EQ(image.width, 320);
   const Camera camera = parse_camera(kCamera);

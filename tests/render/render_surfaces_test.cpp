@@ -1,8 +1,10 @@
 // Potatoes drawn as their surface meshes (--potatoes mesh): a tiny run of one oval potato filled from its
-// built-in shape, whose surface is rebuilt from the scene the results file keeps, in the template's
+// built-in shape, whose surface the results file keeps (/templates/<k>/surface_*) in the template's
 // principal body frame; the mesh and sphere pictures differ (the fill's spheres are inscribed, so the
-// tips are the surface's alone) but both cover the potato's centre. A template of plain spheres, and a
-// mesh file gone since the run, fall back to spheres with one line naming the template.
+// tips are the surface's alone) but both cover the potato's centre. A template of plain spheres falls back
+// to spheres with one line naming the template; a mesh file's surface is the file's own, drawn whether the
+// mesh file is still there or not; and a file written before the surfaces were kept draws spheres, with one
+// line.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -10,6 +12,7 @@
 #include <filesystem>
 
 #include "device/potato_shapes.h"
+#include "io/hdf5_handle.h"
 #include "io/mesh_loader.h"
 #include "render/frames/frame_renderer.h"
 #include "render/frames/png_reader.h"
@@ -23,8 +26,8 @@ namespace {
 using ::testing::HasSubstr;
 
 // Zero gravity, no contacts: the oval rests at the origin as written (its long axis along x, in the main
-// view's plane), a ball to its right. The run overrides the fill (4 -> 3 spheres): the rebuild must apply
-// the stored overrides to find the file's spheres.
+// view's plane), a ball to its right. The run overrides the fill (4 -> 3 spheres): the surface the writer
+// keeps is that of the template as the overrides left it.
 const char* kOvalAndBall = R"(materials: {builtin: paper_table4}
 templates:
   oval: {material: potato, shape: oval, fill: {spheres: 4, cell: 0.004}}
@@ -59,7 +62,8 @@ TEST(RenderSurfaces, ShapeTemplateDrawnAsItsMeshInTheBodyFrame) {
   EXPECT_TRUE(extras.geometry.templates[1].surface.triangles.empty());
   ASSERT_EQ(lines.size(), 1u);  // the ball, given as spheres, and nothing else
   EXPECT_THAT(lines[0], HasSubstr("--potatoes mesh: ball drawn as spheres: given as spheres"));
-  EXPECT_FALSE(extras.device);  // no device: section, no chain
+  EXPECT_FALSE(results.metering());  // no device: section, no chain
+  EXPECT_TRUE(extras.chain_at(results.frame(0), DrawStyle{}).empty());
 
   // The body frame: the stored spheres (inscribed in the mesh by the fill) inside the surface, their
   // centroid near the origin (the fill's centre of mass, which under-fills the tips: a few mm off at
@@ -100,7 +104,7 @@ TEST(RenderSurfaces, ShapeTemplateDrawnAsItsMeshInTheBodyFrame) {
   EXPECT_FALSE(is_white(pixel(mesh, int(at.x()), int(at.y()))));
   EXPECT_TRUE(is_white(pixel(spheres, int(at.x()), int(at.y()))));
 
-  // The job and the command line take the option; the sphere look asks for no scene and warns of nothing.
+  // The job and the command line take the option; the sphere look attaches no surface and warns of nothing.
   RenderRequest r;
   r.results = results.path();
   r.out_dir = (dir / "frames").string();
@@ -115,7 +119,7 @@ TEST(RenderSurfaces, ShapeTemplateDrawnAsItsMeshInTheBodyFrame) {
   EXPECT_THAT(render_error_of([&] { render_frames(r, [](const std::string&) {}); }),
               HasSubstr("--potatoes cubes: expected spheres"));
   lines.clear();
-  scene_extras(results, PotatoLook::kSpheres, sink);
+  EXPECT_TRUE(scene_extras(results, PotatoLook::kSpheres, sink).geometry.templates[0].surface.triangles.empty());
   EXPECT_TRUE(lines.empty());
   const std::string out = command_output(std::string(SPUDSIM_EXECUTABLE) + " render " + results.path() + " --out " +
                                          (dir / "cli").string() + " --times 0 --size 64x48 --potatoes mesh 2>&1");
@@ -124,9 +128,10 @@ TEST(RenderSurfaces, ShapeTemplateDrawnAsItsMeshInTheBodyFrame) {
 }
 
 // A `mesh:` template whose file lies beside the scene, named relative to it, its potato far from the
-// file's origin and turned (long axis along y): rebuilt from there into the body frame; once the file is
-// gone, drawn as spheres with one line naming the template and the file.
-TEST(RenderSurfaces, MeshFileBesideTheSceneAndItsFallbackWhenGone) {
+// file's origin and turned (long axis along y): kept in the results file in the body frame, and drawn from
+// there even once the mesh file is gone. A file without the surfaces (written before they were kept, made
+// here by deleting them) draws spheres, with one line naming the template.
+TEST(RenderSurfaces, MeshFileSurfaceFromTheResultsFileAndAnOlderFileWithout) {
   const std::filesystem::path dir = temp_dir();
   TriangleMesh potato = make_potato_mesh(PotatoShape::kRound, {0.08, 0.07, 0.06}, 6);
   const Pose placed{Vec3(0.2, -0.1, 0.05), Quat(Eigen::AngleAxisd(M_PI / 2, Vec3::UnitZ()))};
@@ -140,6 +145,7 @@ particles:
 simulation: {dt: 5.0e-5, duration: 0.001, output_interval: 0.001, gravity: [0, 0, 0]}
 )";
   const std::string path = run_inline_scene(dir, "spud", yaml);
+  std::filesystem::remove(dir / "spud.obj");  // the render reads the results file only
   std::vector<std::string> lines;
   const auto sink = [&](const std::string& l) { lines.push_back(l); };
   const TemplateShape there = scene_extras(ResultsFrames(path), PotatoLook::kMesh, sink).geometry.templates[0];
@@ -150,13 +156,28 @@ simulation: {dt: 5.0e-5, duration: 0.001, output_interval: 0.001, gravity: [0, 0
   const Bounds b = bounding_box(there.surface);
   EXPECT_NEAR(b.hi.x() - b.lo.x(), 0.08, 1e-3);
 
-  std::filesystem::remove(dir / "spud.obj");
-  const SceneExtras gone = scene_extras(ResultsFrames(path), PotatoLook::kMesh, sink);
-  EXPECT_TRUE(gone.geometry.templates[0].surface.triangles.empty());
+  {
+    silence_hdf5_errors();
+    const H5Id file(H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT), H5Fclose, "open " + path);
+    for (const char* name : {"templates/0/surface_vertices", "templates/0/surface_triangles"})
+      ASSERT_GE(H5Ldelete(file.get(), name, H5P_DEFAULT), 0) << name;
+  }
+  const SceneExtras old = scene_extras(ResultsFrames(path), PotatoLook::kMesh, sink);
+  EXPECT_TRUE(old.geometry.templates[0].surface.triangles.empty());
   ASSERT_EQ(lines.size(), 1u);
-  EXPECT_THAT(lines[0], HasSubstr("--potatoes mesh: spud drawn as spheres: cannot rebuild the run's scene: "));
-  EXPECT_THAT(lines[0], HasSubstr((dir / "spud.obj").string()));
-  EXPECT_THAT(lines[0], HasSubstr((dir / "spud.yaml").string()));  // the original scene, not the copy
+  EXPECT_THAT(lines[0], HasSubstr("--potatoes mesh: spud drawn as spheres: the results file holds no surfaces"));
+  // It still renders, as spheres.
+  RenderRequest r;
+  r.results = path;
+  r.out_dir = (dir / "frames").string();
+  r.times = {0.0};
+  r.width = 64;
+  r.height = 48;
+  r.potatoes = "mesh";
+  lines.clear();
+  EXPECT_EQ(render_frames(r, sink).size(), 1u);
+  ASSERT_EQ(lines.size(), 2u);  // the warning, then the frame
+  EXPECT_THAT(lines[0], HasSubstr("spud drawn as spheres"));
 }
 
 }  // namespace
