@@ -9,6 +9,7 @@
 set -euo pipefail
 cd "$(dirname "$0")"
 ./setup.sh build
+tools/format.sh --check   # the committed .clang-format holds for every C++ file (tools/format.sh applies it)
 ctest --test-dir build --output-on-failure -j"$(nproc)"
 if [ "${1:-}" != "--fast" ]; then
   SPUDSIM_SANITIZE=ON ./setup.sh build-asan

@@ -119,3 +119,8 @@ simulation:
     friction_load: compressive_only      # or absolute_normal
     clip_attractive_normal: false
     rolling_model: edem                  # or liggghts
+  guard:                                 # the blow-up guard (run/blow_up_guard.h); these are its defaults
+    mode: stop                           # stop (checkpoint, last frame, exit 3), warn (a line a clump) or off
+    max_speed: 50                        # m/s, of any clump
+    max_overlap: 0.2                     # of the smaller sphere radius, any contact
+    max_step_travel: 0.5                 # of the clump's smallest sphere radius, in one step (tunnelling)

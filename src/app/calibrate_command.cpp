@@ -35,6 +35,8 @@ CLI::App* add_device(CLI::App* calibrate, const std::string& device, const std::
   sub->add_option("--first-seed", args.first_seed, "simulation.seed of the first replicate")->capture_default_str();
   sub->add_option("--set", args.overrides, "override a scene value in every run");
   sub->add_option("--jobs", args.jobs, "runs at a time (0: all cores)")->capture_default_str();
+  sub->add_option("--threads", args.threads, "threads per run (0: the cores shared out between the runs at a time)")
+      ->capture_default_str();
   sub->add_option("--out", args.out, "folder (default out/<scene name>_" + device + "_calibration/)");
   return sub;
 }
@@ -92,6 +94,8 @@ CLI::App* add_calibrate_subcommand(CLI::App& app, CalibrateArgumentSet& set) {
   all_cmd->add_option("--scenes", all.scenes, "folder of the device scenes")->capture_default_str();
   all_cmd->add_option("--scale", all.scale, "replicates x this (at least 2 per value)")->capture_default_str();
   all_cmd->add_option("--jobs", all.jobs, "runs at a time (0: all cores)")->capture_default_str();
+  all_cmd->add_option("--threads", all.threads, "threads per run (0: the cores shared out between the runs at a time)")
+      ->capture_default_str();
   all_cmd->add_option("--out", all.out, "folder of the table, the plot and each device's report")
       ->capture_default_str();
   return calibrate;
@@ -99,8 +103,9 @@ CLI::App* add_calibrate_subcommand(CLI::App& app, CalibrateArgumentSet& set) {
 
 namespace {
 
-SweepRunOptions progress_options() {
+SweepRunOptions progress_options(int threads_per_run) {
   SweepRunOptions options;
+  options.threads_per_run = threads_per_run;
   options.stop = &g_stop_signal;
   spread_over_ranks(options);  // under mpirun: this rank's share of the runs (app/mpi_ranks.h)
   options.on_end = [](const SweepJob& job, const JobResult& r, std::size_t ended, std::size_t all) {
@@ -154,7 +159,7 @@ int incline_command(const InclineArguments& args) {
   }
   if (!sweep_is_valid(spec.sweep)) return 2;
   try {
-    const InclineCalibration c = calibrate_incline(spec, progress_options());
+    const InclineCalibration c = calibrate_incline(spec, progress_options(args.threads));
     warn_unmeasured(c.runs);
     for (const std::string& path : write_incline_report(spec, c)) std::cout << "report " << path << "\n";
     for (const InclineLevel& l : c.levels)
@@ -172,7 +177,7 @@ int drop_command(const DropArguments& args) {
   set_sweep(spec.sweep, args, "drop");
   if (!sweep_is_valid(spec.sweep)) return 2;
   try {
-    const DropCalibration c = calibrate_drop(spec, progress_options());
+    const DropCalibration c = calibrate_drop(spec, progress_options(args.threads));
     warn_unmeasured(c.runs);
     for (const std::string& path : write_drop_report(spec, c)) std::cout << "report " << path << "\n";
     for (const DropLevel& l : c.levels)
@@ -198,7 +203,7 @@ int slide_command(const SlideArguments& args) {
   }
   if (!sweep_is_valid(spec.sweep)) return 2;
   try {
-    const SlideCalibration c = calibrate_slide(spec, progress_options());
+    const SlideCalibration c = calibrate_slide(spec, progress_options(args.threads));
     warn_unmeasured(c.runs);
     for (const std::string& path : write_slide_report(spec, c)) std::cout << "report " << path << "\n";
     for (const SlideLevel& l : c.levels)
@@ -228,7 +233,7 @@ int all_command(const CalibrateAllArguments& args) {
     return 2;
   }
   try {
-    const SuiteResult r = run_calibration_suite(spec, progress_options());
+    const SuiteResult r = run_calibration_suite(spec, progress_options(args.threads));
     for (const std::string& path : write_suite_report(spec, r)) std::cout << "report " << path << "\n";
     try {
       std::cout << "plot " << plot_calibration_summary(spec.out_dir + "/calibration.csv", spec.out_dir) << "\n";
@@ -267,7 +272,7 @@ int calibrate_command(const CalibrateArgumentSet& set, const std::string& device
             << spec.sweep.scene << " over " << spec.sweep.parameter << ", " << effective_jobs(spec.sweep.jobs)
             << " at a time, into " << spec.sweep.out_dir << "/" << std::endl;
   try {
-    const ReposeCalibration c = calibrate_repose(spec, progress_options());
+    const ReposeCalibration c = calibrate_repose(spec, progress_options(args.threads));
     warn_unmeasured(c.runs);
     for (const std::string& path : write_repose_report(spec, c)) std::cout << "report " << path << "\n";
     for (const auto* f : {&c.paper, &c.envelope}) {

@@ -20,6 +20,7 @@ struct RunArguments {
   std::vector<std::string> overrides;  // --set key=value
   std::string restart;                 // --restart CHECKPOINT
   bool quiet = false;
+  int threads = 0;  // --threads N; 0: every core
 };
 
 struct SweepArguments {
@@ -30,6 +31,7 @@ struct SweepArguments {
   std::uint64_t first_seed = 1;        // --first-seed S
   std::vector<std::string> overrides;  // --set key=value, for every run
   int jobs = 0;                        // --jobs J; 0: all cores
+  int threads = 0;                     // --threads T per run; 0: the cores shared out between the runs at a time
   std::string out;                     // --out DIR; empty: out/<scene name>_<parameter leaf>_sweep/
   double anova_start = 1.0;            // --anova-start S (s): activity samples before it are left out of anova.md
   std::string restart;                 // --restart CHECKPOINT: every run continues from it
@@ -40,7 +42,8 @@ struct ExportArguments {
   std::string out;      // --out DIR: the CSV files are written there (created)
 };
 
-// Returns the process exit status: 0 done, 1 failed, 2 bad scene, 128 + signal when stopped by a signal.
+// Returns the process exit status: 0 done, 1 failed, 2 bad scene, 3 stopped by the blow-up guard, 128 + signal
+// when stopped by a signal.
 int run_command(const RunArguments& args);
 // 0 when every verification case passes; 1 when one fails or none are built in.
 int verify_command();
@@ -99,6 +102,7 @@ struct ReposeArguments {
   double ceiling_z = 0.3;                 // m: the drum's height; potatoes above it are still in the drum
   std::vector<std::string> overrides;
   int jobs = 0;
+  int threads = 0;  // --threads T per run; 0: the cores shared out between the runs at a time
   std::string out;  // empty: out/<scene name>_repose_calibration/
 };
 struct InclineArguments {
@@ -111,6 +115,7 @@ struct InclineArguments {
   double settle = 0.5;            // s: the potato has landed and settled by then
   std::vector<std::string> overrides;
   int jobs = 0;
+  int threads = 0;  // --threads T per run; 0: the cores shared out between the runs at a time
   std::string out;  // empty: out/<scene name>_incline_calibration/
 };
 struct DropArguments {
@@ -121,6 +126,7 @@ struct DropArguments {
   std::uint64_t first_seed = 1;
   std::vector<std::string> overrides;
   int jobs = 0;
+  int threads = 0;  // --threads T per run; 0: the cores shared out between the runs at a time
   std::string out;  // empty: out/<scene name>_drop_calibration/
 };
 struct SlideArguments {
@@ -135,12 +141,14 @@ struct SlideArguments {
   double rolled_share = 0.5;  // share of the travel rotation explains that marks rolling
   std::vector<std::string> overrides;
   int jobs = 0;
+  int threads = 0;  // --threads T per run; 0: the cores shared out between the runs at a time
   std::string out;  // empty: out/<scene name>_slide_calibration/
 };
 struct CalibrateAllArguments {
   std::string scenes = "scenes/calibration";  // folder of the device scenes
   double scale = 1.0;                         // replicates x scale (at least 2 per value)
   int jobs = 0;
+  int threads = 0;  // --threads T per run; 0: the cores shared out between the runs at a time
   std::string out = "out/calibration";
 };
 // Every device's arguments: `calibrate repose|incline|drop|slide|all`.
@@ -165,6 +173,7 @@ struct DiagnoseArguments {
   std::uint64_t first_seed = 1;
   std::vector<std::string> overrides;  // --set, every run
   int jobs = 0;
+  int threads = 0;  // --threads T per run; 0: the cores shared out between the runs at a time
   double naming_threshold = 2.0;
   std::string hold_out;  // --hold-out CONDITION: checked on the others' joint fit
   std::string out;       // empty: out/<scene name>_diagnosis/
@@ -183,6 +192,7 @@ struct SyntheticBenchArguments {
   bool stages = false;
   std::vector<std::string> overrides;
   int jobs = 0;
+  int threads = 0;      // --threads T per run; 0: the cores shared out between the runs at a time
   std::string restart;  // --restart CHECKPOINT: every run continues from it
 };
 CLI::App* add_synthetic_bench_subcommand(CLI::App& app, SyntheticBenchArguments& args);

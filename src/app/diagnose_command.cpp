@@ -33,6 +33,8 @@ CLI::App* add_diagnose_subcommand(CLI::App& app, DiagnoseArguments& args) {
   d->add_option("--first-seed", args.first_seed, "simulation.seed of the first replicate")->capture_default_str();
   d->add_option("--set", args.overrides, "override a scene value in every run, e.g. simulation.duration=6");
   d->add_option("--jobs", args.jobs, "runs at a time (0: all cores)")->capture_default_str();
+  d->add_option("--threads", args.threads, "threads per run (0: the cores shared out between the runs at a time)")
+      ->capture_default_str();
   d->add_option("--naming-threshold", args.naming_threshold, "QAIC lead needed to name an effect")
       ->capture_default_str();
   d->add_option("--hold-out", args.hold_out,
@@ -97,6 +99,7 @@ int diagnose_command(const DiagnoseArguments& args) {
   std::cout << "diagnose: " << plan.size() << " runs of " << spec.scene << " (" << measured.conditions.size()
             << " conditions), " << effective_jobs(spec.jobs) << " at a time, into " << spec.out_dir << "/" << std::endl;
   SweepRunOptions options;
+  options.threads_per_run = args.threads;
   options.stop = &g_stop_signal;
   spread_over_ranks(options);  // under mpirun: this rank's share of the runs (app/mpi_ranks.h)
   options.on_end = [](const SweepJob& job, const JobResult& r, std::size_t ended, std::size_t all) {

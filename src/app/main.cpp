@@ -22,6 +22,9 @@ int main(int argc, char** argv) {
       ->allow_extra_args(false);
   run->add_option("--restart", run_args.restart, "continue from this checkpoint");
   run->add_flag("--quiet", run_args.quiet, "no progress bar; a line every 10 % instead");
+  run->add_option("--threads", run_args.threads, "threads to step on (0: every core); the results do not depend on it")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
 
   CLI::App* verify = app.add_subcommand("verify", "run the built-in verification cases");
 
@@ -44,6 +47,10 @@ int main(int argc, char** argv) {
       ->take_all()
       ->allow_extra_args(false);
   sweep->add_option("--jobs", sweep_args.jobs, "runs at a time (0: all cores)")->capture_default_str();
+  sweep
+      ->add_option("--threads", sweep_args.threads,
+                   "threads per run (0: the cores shared out between the runs at a time)")
+      ->capture_default_str();
   sweep->add_option("--out", sweep_args.out, "sweep folder (default out/<scene name>_<parameter>_sweep/)");
   sweep->add_option("--restart", sweep_args.restart, spudsim::kRestartHelp);
   sweep

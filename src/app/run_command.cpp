@@ -1,6 +1,8 @@
 // `spudsim run SCENE`: load, report, run with progress, and say where the results are.
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
+#include <thread>
 
 #include "app/commands.h"
 #include "app/progress.h"
@@ -25,6 +27,7 @@ int run_command(const RunArguments& args) {
   RunOptions options;
   options.out_dir = args.out.empty() ? "out/" + scene.name : args.out;
   options.restart = args.restart;
+  options.threads = args.threads > 0 ? args.threads : int(std::max(1u, std::thread::hardware_concurrency()));
   options.stop = &g_stop_signal;
   ProgressReporter progress(std::cerr, progress_mode(args.quiet));
   options.on_step = [&](const RunProgress& p) {
@@ -34,11 +37,22 @@ int run_command(const RunArguments& args) {
     if (args.quiet) return;
     progress.message(line);
   };
+  options.on_warning = [&](const std::string& line) { progress.message(line); };
   install_stop_handlers();
 
   RunSummary summary;
   try {
     summary = run_scene(scene, options);
+  } catch (const BlowUpError& e) {
+    progress.finish();
+    if (e.blow_up().step == 0) {  // the scene placed clumps into each other: nothing ran
+      std::cerr << "error: " << args.scene << ": " << e.what() << "\n";
+      return 2;
+    }
+    std::cerr << "error: " << e.what() << "\n"
+              << "the run stopped there; its last frame and " << options.out_dir
+              << "/checkpoint.bin hold that step (simulation.guard sets the limits, mode warn or off)\n";
+    return 3;
   } catch (const std::exception& e) {
     progress.finish();
     std::cerr << "error: " << e.what() << "\n";

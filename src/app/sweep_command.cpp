@@ -98,6 +98,7 @@ int sweep_command(const SweepArguments& args) {
             << " at a time, into " << spec.out_dir << "/" << std::endl;
 
   SweepRunOptions options;
+  options.threads_per_run = args.threads;
   options.stop = &g_stop_signal;
   spread_over_ranks(options);  // under mpirun: this rank's share of the runs (app/mpi_ranks.h)
   options.on_end = [&](const SweepJob& job, const JobResult& r, std::size_t ended, std::size_t all) {

@@ -27,6 +27,8 @@ CLI::App* add_synthetic_bench_subcommand(CLI::App& app, SyntheticBenchArguments&
   s->add_flag("--stages", args.stages, "also write collecting, bridging and carrying counts (a high-speed camera)");
   s->add_option("--set", args.overrides, "override a scene value in every run, e.g. simulation.duration=6");
   s->add_option("--jobs", args.jobs, "runs at a time (0: all cores)")->capture_default_str();
+  s->add_option("--threads", args.threads, "threads per run (0: the cores shared out between the runs at a time)")
+      ->capture_default_str();
   s->add_option("--restart", args.restart, kRestartHelp);
   return s;
 }
@@ -74,6 +76,7 @@ int synthetic_bench_command(const SyntheticBenchArguments& args) {
     return 2;
   }
   SweepRunOptions options;
+  options.threads_per_run = args.threads;
   options.stop = &g_stop_signal;
   spread_over_ranks(options);  // under mpirun: this rank's share of the runs (app/mpi_ranks.h)
   options.on_end = [](const SweepJob& job, const JobResult& r, std::size_t ended, std::size_t all) {

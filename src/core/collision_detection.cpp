@@ -99,6 +99,8 @@ void keep_genuine_contacts(std::vector<TriangleCandidate>& candidates, double to
 
 }  // namespace
 
+struct CollisionDetection::Candidates : std::vector<TriangleCandidate> {};
+
 struct CollisionDetection::Bullet {
   btDefaultCollisionConfiguration configuration;
   btCollisionDispatcher dispatcher{&configuration};
@@ -108,7 +110,8 @@ struct CollisionDetection::Bullet {
   std::vector<std::unique_ptr<btSphereShape>> sphere_shapes;        // the compounds' children
   std::vector<std::unique_ptr<btCollisionObject>> clumps;
   std::vector<PartShape> parts;
-  std::vector<TriangleCandidate> scratch;
+  std::vector<TriangleCandidate> scratch;  // the lists' upkeep
+  std::vector<Candidates> chunk_scratch;   // detect's, one per thread chunk
 };
 
 namespace {
@@ -402,7 +405,7 @@ void CollisionDetection::rebuild_lists(const ParticleState& particles, const Sph
 
 void CollisionDetection::detect(const ParticleState& particles, const SphereArrays& spheres,
                                 const std::vector<ClumpTemplate>& templates, const std::vector<PartState>& parts,
-                                ContactList& out) {
+                                ContactList& out, ThreadPool& pool) {
   out.clear();
   if (!lists_match(spheres, parts.size())) {
     rebuild_lists(particles, spheres, templates, parts);
@@ -410,10 +413,38 @@ void CollisionDetection::detect(const ParticleState& particles, const SphereArra
     rebuild_moved_clumps(particles, spheres, templates, parts);  // only the clumps that moved
     refresh_moved_parts(particles, spheres, templates, parts);   // only the machine parts that moved
   }
-  for (const std::uint64_t key : near_pairs_) sphere_sphere(int(key_high(key)), int(key_low(key)), spheres, out);
-  for (const NearWall& wall : near_walls_) sphere_part(wall, spheres, parts, out);
+  const int chunks = pool.size();
+  chunk_contacts_.resize(std::size_t(chunks));
+  bullet_->chunk_scratch.resize(std::size_t(chunks));
+  std::vector<std::uint64_t> triangle_tests(std::size_t(chunks), 0);
+  pool.for_chunks(near_pairs_.size(), [&](std::size_t begin, std::size_t end, int chunk) {
+    ContactList& mine = chunks == 1 ? out : chunk_contacts_[std::size_t(chunk)];
+    mine.sphere_sphere.clear();
+    for (std::size_t k = begin; k < end; ++k)
+      sphere_sphere(int(key_high(near_pairs_[k])), int(key_low(near_pairs_[k])), spheres, mine);
+  });
+  pool.for_chunks(near_walls_.size(), [&](std::size_t begin, std::size_t end, int chunk) {
+    ContactList& mine = chunks == 1 ? out : chunk_contacts_[std::size_t(chunk)];
+    mine.sphere_wall.clear();
+    for (std::size_t k = begin; k < end; ++k)
+      sphere_part(near_walls_[k], spheres, parts, mine, bullet_->chunk_scratch[std::size_t(chunk)],
+                  triangle_tests[std::size_t(chunk)]);
+  });
+  if (chunks > 1)
+    for (const ContactList& mine : chunk_contacts_) {  // chunk order is key order
+      out.sphere_sphere.insert(out.sphere_sphere.end(), mine.sphere_sphere.begin(), mine.sphere_sphere.end());
+      out.sphere_wall.insert(out.sphere_wall.end(), mine.sphere_wall.begin(), mine.sphere_wall.end());
+    }
+  for (const std::uint64_t n : triangle_tests) counters_.triangle_tests += n;
   counters_.sphere_pair_tests += near_pairs_.size();
   counters_.wall_pair_tests += near_walls_.size();
+}
+
+void CollisionDetection::detect(const ParticleState& particles, const SphereArrays& spheres,
+                                const std::vector<ClumpTemplate>& templates, const std::vector<PartState>& parts,
+                                ContactList& out) {
+  ThreadPool serial(1);
+  detect(particles, spheres, templates, parts, out, serial);
 }
 
 // near_walls_[0, sorted) is sorted by key; sorts the rest and merges the two.
@@ -481,12 +512,13 @@ void CollisionDetection::sphere_sphere(int i, int j, const SphereArrays& spheres
 }
 
 void CollisionDetection::sphere_part(const NearWall& wall, const SphereArrays& spheres,
-                                     const std::vector<PartState>& parts, ContactList& out) {
+                                     const std::vector<PartState>& parts, ContactList& out, Candidates& scratch,
+                                     std::uint64_t& triangle_tests) const {
   const int s = int(key_high(wall.key));
   const int part = int(key_low(wall.key));
   const PartShape& ps = bullet_->parts[part];
   const PartState& part_state = parts[part];
-  auto& candidates = bullet_->scratch;
+  std::vector<TriangleCandidate>& candidates = scratch;
   const double r = spheres.radius[s];
   const Vec3 local = part_state.pose.to_local(spheres.centre[s]);
   candidates.clear();
@@ -495,7 +527,7 @@ void CollisionDetection::sphere_part(const NearWall& wall, const SphereArrays& s
     const std::array<Vec3, 3>& v = ps.triangles[triangle];
     add_if_touching(local, r, v[0], v[1], v[2], triangle, candidates);
   }
-  counters_.triangle_tests += wall.count;
+  triangle_tests += wall.count;
   if (candidates.empty()) return;
   keep_genuine_contacts(candidates, 1e-9 + 1e-6 * r);
   for (const TriangleCandidate& c : candidates) {

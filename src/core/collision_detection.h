@@ -25,6 +25,7 @@
 #include "core/contact_list.h"
 #include "core/kinematic_part.h"
 #include "core/particle_state.h"
+#include "core/thread_pool.h"
 
 namespace spudsim {
 
@@ -54,7 +55,11 @@ class CollisionDetection {
   // Removes the clumps with keep[c] == false (a sink); the others keep their order. Lists are rebuilt.
   void remove_clumps(const std::vector<bool>& keep);
 
-  // Finds all contacts at the current poses. `out` is cleared and refilled, sorted by key.
+  // Finds all contacts at the current poses. `out` is cleared and refilled, sorted by key. The lists'
+  // upkeep runs on the caller's thread; the exact tests of the listed pairs on `pool`'s, each chunk into
+  // a list of its own, joined in chunk order: the same contacts in the same order for any thread count.
+  void detect(const ParticleState& particles, const SphereArrays& spheres, const std::vector<ClumpTemplate>& templates,
+              const std::vector<PartState>& parts, ContactList& out, ThreadPool& pool);
   void detect(const ParticleState& particles, const SphereArrays& spheres, const std::vector<ClumpTemplate>& templates,
               const std::vector<PartState>& parts, ContactList& out);
 
@@ -98,8 +103,12 @@ class CollisionDetection {
   template <typename Predicate>
   void drop_walls_if(Predicate drop);
   void sort_new_walls(std::size_t sorted);
+  // The contacts of a listed (sphere, part) pair; `scratch` is the chunk's candidate buffer,
+  // `triangle_tests` its counter.
+  struct Candidates;
   void sphere_part(const NearWall& wall, const SphereArrays& spheres, const std::vector<PartState>& parts,
-                   ContactList& out);
+                   ContactList& out, Candidates& scratch, std::uint64_t& triangle_tests) const;
+  std::vector<ContactList> chunk_contacts_;  // per thread chunk: its contacts before they are joined
 };
 
 }  // namespace spudsim

@@ -14,8 +14,11 @@ Vec3 angular_momentum_from_velocity(const ClumpTemplate& t, const Quat& orientat
   return orientation * Vec3(body.cwiseProduct(t.principal_inertia));
 }
 
-void integrate_clumps(const std::vector<ClumpTemplate>& templates, double dt, ParticleState& p) {
-  for (std::size_t i = 0; i < p.size(); ++i) {
+namespace {
+
+void integrate_range(const std::vector<ClumpTemplate>& templates, double dt, ParticleState& p, std::size_t begin,
+                     std::size_t end) {
+  for (std::size_t i = begin; i < end; ++i) {
     const ClumpTemplate& t = templates[p.template_id[i]];
     p.velocity[i] += (dt / t.mass) * p.force[i];  // Eq 8
     p.position[i] += dt * p.velocity[i];
@@ -37,6 +40,17 @@ void integrate_clumps(const std::vector<ClumpTemplate>& templates, double dt, Pa
     p.orientation[i] = (quat_from_rotation_vector(dt * omega_new) * p.orientation[i]).normalized();
     p.angular_velocity[i] = angular_velocity_from_momentum(t, p.orientation[i], L);
   }
+}
+
+}  // namespace
+
+void integrate_clumps(const std::vector<ClumpTemplate>& templates, double dt, ParticleState& p) {
+  integrate_range(templates, dt, p, 0, p.size());
+}
+
+void integrate_clumps(const std::vector<ClumpTemplate>& templates, double dt, ParticleState& p, ThreadPool& pool) {
+  pool.for_chunks(p.size(),
+                  [&](std::size_t begin, std::size_t end, int) { integrate_range(templates, dt, p, begin, end); });
 }
 
 }  // namespace spudsim

@@ -22,10 +22,14 @@
 
 #include "core/clump_template.h"
 #include "core/particle_state.h"
+#include "core/thread_pool.h"
 
 namespace spudsim {
 
 void integrate_clumps(const std::vector<ClumpTemplate>& templates, double dt, ParticleState& particles);
+// The same over `pool`'s threads: each clump is independent of the others, so the bits do not change.
+void integrate_clumps(const std::vector<ClumpTemplate>& templates, double dt, ParticleState& particles,
+                      ThreadPool& pool);
 
 // omega = R I^-1 R^T L for one clump.
 Vec3 angular_velocity_from_momentum(const ClumpTemplate& t, const Quat& orientation, const Vec3& momentum);

@@ -142,14 +142,14 @@ void World::step() {
   const auto t0 = Clock::now();
   update_sphere_centres();
   const auto t1 = Clock::now();
-  collision_.detect(particles_, spheres_, model_.templates, part_states_, contacts_);  // Bullet + spheres
+  collision_.detect(particles_, spheres_, model_.templates, part_states_, contacts_, *pool_);  // Bullet + spheres
   const auto t2 = Clock::now();
   compute_contact_forces({model_.templates, model_.parts, pair_table_, model_.contact, model_.gravity, model_.dt,
                           current_friction_factors()},
-                         contacts_, spheres_, particles_, part_states_, history_);  // Eqs 1-15
-  apply_external_loads(model_.loads, time_, particles_);                            // pulls on clumps
+                         contacts_, spheres_, particles_, part_states_, history_, *pool_, force_scratch_);  // Eqs 1-15
+  apply_external_loads(model_.loads, time_, particles_);  // pulls on clumps
   const auto t3 = Clock::now();
-  integrate_clumps(model_.templates, model_.dt, particles_);  // Eqs 8-9
+  integrate_clumps(model_.templates, model_.dt, particles_, *pool_);  // Eqs 8-9
   ++step_count_;
   time_ = double(step_count_) * model_.dt;  // no drift from summing dt
   move_parts();                             // poses at the new time
@@ -178,12 +178,19 @@ void World::move_parts() {
 }
 
 void World::update_sphere_centres() {
-  for (std::size_t c = 0; c < particles_.size(); ++c) {
-    const ClumpTemplate& t = model_.templates[particles_.template_id[c]];
-    const Eigen::Matrix3d R = particles_.orientation[c].toRotationMatrix();
-    int s = spheres_.first_sphere[c];
-    for (const Sphere& sphere : t.spheres) spheres_.centre[s++] = particles_.position[c] + R * sphere.centre;
-  }
+  pool_->for_chunks(particles_.size(), [&](std::size_t begin, std::size_t end, int) {
+    for (std::size_t c = begin; c < end; ++c) {
+      const ClumpTemplate& t = model_.templates[particles_.template_id[c]];
+      const Eigen::Matrix3d R = particles_.orientation[c].toRotationMatrix();
+      int s = spheres_.first_sphere[c];
+      for (const Sphere& sphere : t.spheres) spheres_.centre[s++] = particles_.position[c] + R * sphere.centre;
+    }
+  });
+}
+
+void World::set_threads(int threads) {
+  if (threads < 1) throw std::invalid_argument("threads must be >= 1, got " + std::to_string(threads));
+  if (threads != pool_->size()) pool_ = std::make_unique<ThreadPool>(threads);
 }
 
 }  // namespace spudsim

@@ -63,6 +63,12 @@ class World {
   std::uint64_t next_id() const { return next_id_; }
   void set_next_id(std::uint64_t id) { next_id_ = id; }
 
+  // The threads step() runs its parallel stages on (sphere centres, the contact tests, the contact law,
+  // integration); 1 (the default) runs everything on the caller's thread. The results are the same bits
+  // for every count (thread_pool.h). Throws std::invalid_argument for threads < 1.
+  void set_threads(int threads);
+  int threads() const { return pool_->size(); }
+
  private:
   void move_parts();             // kinematic parts: pose and velocity at the current time
   void update_sphere_centres();  // clump poses -> world sphere centres
@@ -79,6 +85,8 @@ class World {
   std::vector<PartState> part_states_;
   ContactList contacts_;
   ContactHistory history_;
+  std::unique_ptr<ThreadPool> pool_ = std::make_unique<ThreadPool>(1);
+  ContactForceScratch force_scratch_;
   double time_ = 0.0;
   std::uint64_t step_count_ = 0;
   std::uint64_t next_id_ = 0;

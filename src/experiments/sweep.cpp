@@ -125,8 +125,17 @@ const char* to_string(JobStatus status) {
   return "?";
 }
 
-std::vector<std::string> job_command(const std::string& executable, const std::string& scene, const SweepJob& job) {
-  std::vector<std::string> argv = {executable, "run", scene, "--quiet", "--out", job.out_dir};
+int threads_per_run(int threads, int jobs, int cores) {
+  if (threads > 0) return threads;
+  cores = std::max(cores, 1);
+  const int at_a_time = jobs > 0 ? std::min(jobs, cores) : cores;
+  return std::max(1, cores / at_a_time);
+}
+
+std::vector<std::string> job_command(const std::string& executable, const std::string& scene, const SweepJob& job,
+                                     int threads) {
+  std::vector<std::string> argv = {executable, "run",       scene,       "--quiet",
+                                   "--out",    job.out_dir, "--threads", std::to_string(threads)};
   if (!job.restart.empty()) {
     argv.push_back("--restart");
     argv.push_back(job.restart);
@@ -157,7 +166,7 @@ struct Child {
 // Ctrl-C reaches only the sweep, which forwards it exactly once), an empty signal mask and default
 // dispositions. Returns nothing with `error` set when it cannot start.
 std::unique_ptr<ChildProcess> spawn_job(const std::string& executable, const std::string& scene, const SweepJob& job,
-                                        std::string& error) {
+                                        int threads, std::string& error) {
   std::error_code ec;
   fs::create_directories(job.out_dir, ec);
   if (ec) {
@@ -174,7 +183,7 @@ std::unique_ptr<ChildProcess> spawn_job(const std::string& executable, const std
   options.own_process_group = true;
   options.default_signals = true;
   try {
-    return std::make_unique<ChildProcess>(job_command(executable, scene, job), options);
+    return std::make_unique<ChildProcess>(job_command(executable, scene, job, threads), options);
   } catch (const ChildProcessError& e) {
     error = "cannot start " + executable + " (log " + job.log_path + "): " + std::strerror(e.error_number());
     return nullptr;
@@ -192,6 +201,7 @@ std::vector<JobResult> execute_jobs(const std::string& scene, const std::vector<
     if (ec) throw std::runtime_error("sweep: cannot find this executable through /proc/self/exe: " + ec.message());
   }
   const std::size_t limit = std::size_t(effective_jobs(jobs));
+  const int threads = threads_per_run(options.threads_per_run, jobs, int(std::thread::hardware_concurrency()));
   std::vector<JobResult> results(plan.size());
   std::vector<Child> running;
   std::size_t next = 0, ended = 0;
@@ -230,7 +240,7 @@ std::vector<JobResult> execute_jobs(const std::string& scene, const std::vector<
       }
       if (options.on_start) options.on_start(plan[job]);
       std::string error;
-      std::unique_ptr<ChildProcess> process = spawn_job(executable, scene, plan[job], error);
+      std::unique_ptr<ChildProcess> process = spawn_job(executable, scene, plan[job], threads, error);
       if (!process) {
         results[job].status = JobStatus::kFailed;
         results[job].error = error;

@@ -98,7 +98,15 @@ struct SweepRunOptions {
   std::function<void()> on_poll;
   // Empty: run_jobs runs the plan here (execute_jobs). The executor gets these options with this field empty.
   JobExecutor executor;
+  // Threads each run steps on (`spudsim run --threads`); 0: the cores shared out between the runs at a
+  // time (threads_per_run), so 1 while there are as many runs as cores.
+  int threads_per_run = 0;
 };
+
+// The threads per run for `jobs` runs at a time (0: one per core) on `cores` cores, unless `threads`
+// (> 0) says: the cores shared out, at least 1. An ensemble of many runs is fastest one thread a run
+// (runs scale perfectly, threads do not); a few long runs on many cores take the cores left over.
+int threads_per_run(int threads, int jobs, int cores);
 
 // Whether runs of `scene` (loaded with a job's overrides) can continue from `checkpoint`: it is readable
 // (CheckpointError naming the file otherwise), comes from a scene with the same state (clumps, parts and
@@ -107,8 +115,10 @@ struct SweepRunOptions {
 // bit for bit alike). Throws std::invalid_argument naming `job` and what to change.
 void check_restart(const std::string& checkpoint, const Scene& scene, const std::string& job, int replicates);
 
-// The child's argument vector: executable run SCENE --quiet --out DIR [--restart CHECKPOINT] --set O1 --set O2 ...
-std::vector<std::string> job_command(const std::string& executable, const std::string& scene, const SweepJob& job);
+// The child's argument vector: executable run SCENE --quiet --out DIR --threads T [--restart CHECKPOINT]
+// --set O1 --set O2 ...
+std::vector<std::string> job_command(const std::string& executable, const std::string& scene, const SweepJob& job,
+                                     int threads = 1);
 
 // Resolves jobs = 0 to the number of cores (at least 1).
 int effective_jobs(int jobs);

@@ -151,6 +151,12 @@ void write_summary_json(const std::string& path, const Scene& scene, const Meter
                            {"sphere_part_pair_tests", totals.collision.wall_pair_tests},
                            {"sphere_triangle_tests", totals.collision.triangle_tests}};
   j["interrupted"] = totals.interrupted;
+  j["guard"] = {{"largest_speed", totals.guard.speed},
+                {"largest_overlap_fraction", totals.guard.overlap_fraction},
+                {"largest_step_travel_fraction", totals.guard.step_travel_fraction},
+                {"max_speed", scene.run.guard.max_speed},
+                {"max_overlap", scene.run.guard.max_overlap},
+                {"max_step_travel", scene.run.guard.max_step_travel}};
   j["chain_speed"] = sensors.device().spec.chain.speed;
   j["forward_speed"] = sensors.device().forward_speed();
 

@@ -31,6 +31,7 @@ struct RunTotals {
   CollisionCounters collision;  // list rebuilds and pair tests, over this run (or restart)
   std::uint64_t steps = 0;
   bool interrupted = false;
+  GuardExtremes guard;  // the blow-up guard's largest speed, overlap and step travel
 };
 
 // summary.json: scene, seed, version, wall time; the stage table's totals; D, M1 and multiple rate of the

@@ -133,6 +133,10 @@
 //                                     core/friction_variability.h; off by default; not in the state hash
 //     contact: {coulomb_cap: tangential_spring|total_tangential, friction_load: compressive_only|absolute_normal,
 //               clip_attractive_normal: false, rolling_model: edem|liggghts}   (each optional; defaults first)
+//     guard: {mode: stop|warn|off, max_speed: 50 m/s, max_overlap: 0.2, max_step_travel: 0.5}   the blow-up
+//               guard (run/blow_up_guard.h): overlap over the smaller radius, one step's travel over the
+//               clump's smallest radius; stop writes the step as the last frame and checkpoint, exit 3;
+//               not in the state hash
 // Every error (unknown key, wrong type, missing key, missing mesh, value out of range, dt past the Rayleigh
 // limit, a fill region too small for one clump) throws SceneError naming the file, line, key path and
 // expectation. A fill whose first pass places nothing (region taken) throws FillError (simulation.h).
@@ -150,6 +154,30 @@
 
 namespace spudsim {
 
+// `simulation.guard`: what counts as a blown-up step, and what then happens (run/blow_up_guard.h). The
+// limits sit above what the paper's baseline device does (measured over its 20 s, 2026-12-19: largest
+// speed 9.3 m/s, largest overlap 0.53 of the smaller radius, largest step travel 0.048 of the smallest
+// radius; summary.json "guard" reports them for every run) and far below what a blown-up step gives
+// (hundreds of m/s, spheres inside spheres). A calibration that must reject designs which pinch sets
+// max_overlap lower. Clumps placed into each other by the scene are caught before the first step, at a
+// far tighter limit (max_initial_overlap): no placement needs them to overlap.
+enum class GuardMode { kStop, kWarn, kOff };
+struct GuardSettings {
+  GuardMode mode = GuardMode::kStop;  // stop: checkpoint, last frame, exit non-zero; warn: one line a clump
+  double max_speed = 50.0;            // m/s, of a clump's centre of mass
+  double max_overlap = 0.8;           // -, a contact's overlap over the smaller sphere radius
+  double max_initial_overlap = 0.05;  // -, the same between the scene's own clumps, before the first step
+  double max_step_travel = 0.5;       // -, a step's travel over the clump's smallest sphere radius (tunnelling)
+};
+
+// The largest values the guard saw over a run (or a restart), for summary.json: how far a run stayed from
+// the limits.
+struct GuardExtremes {
+  double speed = 0.0;                 // m/s
+  double overlap_fraction = 0.0;      // -, overlap over the smaller sphere radius
+  double step_travel_fraction = 0.0;  // -, one step's travel over the clump's smallest sphere radius
+};
+
 struct RunSettings {
   double duration = 0.0;                      // s, simulated time of the whole run
   double output_interval = 0.0;               // s, between results frames (rounded to whole steps)
@@ -163,6 +191,7 @@ struct RunSettings {
   // 0.05 m/s is the approach of a fall of 0.13 mm: far below any bruising drop, well above the rattle of
   // a settled bed (its mean speeds are ~1e-3 m/s).
   double impact_speed_floor = 0.05;
+  GuardSettings guard;
 };
 
 // What was read for one part's mesh, for the run report.

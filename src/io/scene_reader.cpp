@@ -30,7 +30,7 @@ std::uint64_t scene_hash(const YAML::Node& root, const Model& model, bool contac
   YAML::Node copy = YAML::Clone(root);
   if (copy["simulation"].IsMap())
     for (const char* key :
-         {"duration", "output_interval", "checkpoint_interval", "impact_speed_floor", "broadphase_margin"})
+         {"duration", "output_interval", "checkpoint_interval", "impact_speed_floor", "broadphase_margin", "guard"})
       copy["simulation"].remove(key);
   if (!contact_parameters) {
     copy.remove("materials");

@@ -22,6 +22,21 @@ void read_contact(const Field& f, ContactLawOptions& o) {
         c->choice({"edem", "liggghts"}) == 0 ? RollingModel::kEdemOwnAngularVelocity : RollingModel::kLiggghtsRelative;
 }
 
+void read_guard(const Field& f, GuardSettings& g) {
+  f.allow_only({"mode", "max_speed", "max_overlap", "max_initial_overlap", "max_step_travel"});
+  if (const auto m = f.get("mode")) g.mode = GuardMode(m->choice({"stop", "warn", "off"}));
+  if (const auto v = f.get("max_speed")) g.max_speed = v->positive();  // m/s
+  if (const auto v = f.get("max_overlap")) {
+    g.max_overlap = v->positive();
+    if (g.max_overlap > 1.0) v->fail("expected a fraction of the radius in (0, 1], got " + v->text());
+  }
+  if (const auto v = f.get("max_initial_overlap")) {
+    g.max_initial_overlap = v->positive();
+    if (g.max_initial_overlap > 1.0) v->fail("expected a fraction of the radius in (0, 1], got " + v->text());
+  }
+  if (const auto v = f.get("max_step_travel")) g.max_step_travel = v->positive();
+}
+
 // Fails at `dt` when it exceeds the stable fraction of the smallest Rayleigh time of the templates.
 void check_rayleigh(const Field& dt_field, const Model& model) {
   const double rayleigh = rayleigh_time(model.materials, model.templates);  // s; infinite without templates
@@ -39,7 +54,9 @@ void check_rayleigh(const Field& dt_field, const Model& model) {
 
 void read_simulation(const Field& f, Model& model, RunSettings& run) {
   f.allow_only({"dt", "duration", "gravity", "output_interval", "checkpoint_interval", "seed", "restart_jitter",
-                "impact_speed_floor", "max_rayleigh_fraction", "contact", "broadphase_margin", "friction_variability"});
+                "impact_speed_floor", "max_rayleigh_fraction", "contact", "broadphase_margin", "friction_variability",
+                "guard"});
+  if (const auto g = f.get("guard")) read_guard(*g, run.guard);
   const Field dt = f.at("dt");
   model.dt = dt.positive();                    // s
   run.duration = f.at("duration").positive();  // s

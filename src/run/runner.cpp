@@ -6,6 +6,7 @@
 #include <cmath>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 
 #include "io/device_results.h"
 #include "io/results_writer.h"
@@ -51,6 +52,13 @@ RunSummary run_scene(const Scene& scene, const RunOptions& options) {
   const FillLog log = [&options](const FillEvent& e) { print_message(options, fill_line(e)); };
   Simulation sim =
       restart ? Simulation::from_checkpoint(scene, options.restart, log) : Simulation::from_scene(scene, log);
+  sim.world().set_threads(options.threads);
+  sim.set_warning_log([&options](const std::string& line) {
+    if (options.on_warning)
+      options.on_warning(line);
+    else
+      std::cerr << line << std::endl;
+  });
   World& world = sim.world();
   summary.first_step = world.step_count();
   if (restart)
@@ -64,13 +72,21 @@ RunSummary run_scene(const Scene& scene, const RunOptions& options) {
                                  : ResultsWriter::create(summary.results_path, scene);
   if (!append) results.write_frame(world);
 
+  std::optional<BlowUp> blow_up;
   const auto start = std::chrono::steady_clock::now();
   while (world.step_count() < schedule.total_steps) {
     if (options.stop != nullptr && *options.stop != 0) {
       summary.interrupted = true;
       break;
     }
-    sim.step();  // World::step(), then the fill passes due
+    try {
+      sim.step();  // every stage of the run's step (run/simulation.cpp)
+    } catch (const BlowUpError& e) {
+      // The step is complete: its state is the last frame and the checkpoint, then the run fails.
+      blow_up = e.blow_up();
+      results.write_frame(world);
+      break;
+    }
     const std::uint64_t step = world.step_count();
     if (step % schedule.steps_per_output == 0 || step == schedule.total_steps) results.write_frame(world);
     if (schedule.steps_per_checkpoint != 0 && step % schedule.steps_per_checkpoint == 0 && step != schedule.total_steps)
@@ -89,7 +105,7 @@ RunSummary run_scene(const Scene& scene, const RunOptions& options) {
     summary.summary_path = (std::filesystem::path(options.out_dir) / "summary.json").string();
     write_summary_json(summary.summary_path, scene, *sensors,
                        RunTotals{summary.wall_seconds, world.stage_times(), world.collision_counters(),
-                                 summary.last_step - summary.first_step, summary.interrupted},
+                                 summary.last_step - summary.first_step, summary.interrupted, sim.guard_extremes()},
                        &impacts);
   }
   results.close();
@@ -97,6 +113,7 @@ RunSummary run_scene(const Scene& scene, const RunOptions& options) {
     summary.xdmf_path = (std::filesystem::path(options.out_dir) / "results.xdmf").string();
     write_xdmf(summary.xdmf_path, summary.results_path);
   }
+  if (blow_up) throw BlowUpError(*blow_up);  // after every output is written
   return summary;
 }
 

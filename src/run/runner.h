@@ -9,6 +9,7 @@
 
 #include "core/world.h"
 #include "io/scene.h"
+#include "run/blow_up_guard.h"
 
 namespace spudsim {
 
@@ -29,6 +30,7 @@ struct RunProgress {
 struct RunOptions {
   std::string out_dir;  // created if missing; holds results.h5 and checkpoint.bin
   std::string restart;  // checkpoint to continue from; empty for a new run
+  int threads = 1;      // threads the World steps on (World::set_threads); the results do not depend on it
   // Polled after every step: non-zero means stop (set by a SIGINT/SIGTERM handler).
   const volatile std::sig_atomic_t* stop = nullptr;
   std::function<void(const RunProgress&)> on_step;  // after every step, e.g. for a progress bar
@@ -37,6 +39,9 @@ struct RunOptions {
   // so it does not run into a progress bar drawn there). A caller with a progress bar should set this
   // to print between bar redraws.
   std::function<void(const std::string&)> on_message;
+  // A warning line (the blow-up guard's warn mode), without newline; unlike on_message, a quiet run shows
+  // it too. Unset: written to stderr.
+  std::function<void(const std::string&)> on_warning;
 };
 
 struct RunSummary {
@@ -48,7 +53,9 @@ struct RunSummary {
   std::string summary_path, xdmf_path;  // metering runs (a `device:` section) only; else empty
 };
 
-// Throws SceneError/CheckpointError/Hdf5Error for bad inputs; a stop request is not an error.
+// Throws SceneError/CheckpointError/Hdf5Error for bad inputs; a stop request is not an error. When the
+// blow-up guard stops the run (simulation.guard), every output is written first (the blown-up step as the
+// last frame and the checkpoint), then BlowUpError is thrown.
 RunSummary run_scene(const Scene& scene, const RunOptions& options);
 
 }  // namespace spudsim

@@ -1,6 +1,7 @@
 #include "run/simulation.h"
 
 #include <algorithm>
+#include <cstdio>
 
 namespace spudsim {
 
@@ -8,11 +9,26 @@ namespace spudsim {
 // before the sink removes clumps (they index the clumps as they were), and fills run last, between
 // steps, so that a pass sees the bed the step left and never changes a step half done.
 void Simulation::step() {
-  impacts_.before_step(*world_);     // the velocities the step's new contacts will be judged by
-  world_->step();                    // the engine: spheres, contacts, forces, integration, parts
-  impacts_.observe(*world_);         // the impacts that began in this step
-  remove_delivered_seeds();          // the device's sensors, and the outlet as a sink
-  fills_.insert_due(*world_, rng_);  // `fill:` passes and top-ups due at the new time
+  impacts_.before_step(*world_);                       // the velocities the step's new contacts will be judged by
+  world_->step();                                      // the engine: spheres, contacts, forces, integration, parts
+  const std::optional<BlowUp> blow_up = guard_step();  // on the step's own contacts, before any removal
+  impacts_.observe(*world_);                           // the impacts that began in this step
+  remove_delivered_seeds();                            // the device's sensors, and the outlet as a sink
+  fills_.insert_due(*world_, rng_);                    // `fill:` passes and top-ups due at the new time
+  if (blow_up) throw BlowUpError(*blow_up);            // the step complete: the run stops on a sound state
+}
+
+std::optional<BlowUp> Simulation::guard_step() {
+  std::optional<BlowUp> b = guard_.check(*world_);
+  if (!b || guard_.settings().mode == GuardMode::kStop) return b;
+  if (warned_.insert(b->id).second) {  // warn: once a clump, and run on
+    const std::string line = "warning: " + describe(*b);
+    if (warn_)
+      warn_(line);
+    else
+      std::fprintf(stderr, "%s\n", line.c_str());
+  }
+  return std::nullopt;
 }
 
 void Simulation::remove_delivered_seeds() {
@@ -24,11 +40,17 @@ Simulation::Simulation(const Scene& scene, FillLog log)
       world_(std::make_unique<World>(scene.model)),
       rng_(scene.run.seed),
       fills_(scene, std::move(log)),
-      impacts_(scene.run.impact_speed_floor) {}
+      impacts_(scene.run.impact_speed_floor),
+      guard_(scene.run.guard) {}
 
 Simulation Simulation::from_scene(const Scene& scene, FillLog log) {
   Simulation s(scene, std::move(log));
   for (const ClumpInit& c : scene.particles) s.world_->add_clump(c);
+  // Clumps the scene places into each other would be shot apart by the first step: refuse them now.
+  if (const std::optional<BlowUp> b = s.guard_.check_placement(*s.world_)) {
+    if (s.guard_.settings().mode == GuardMode::kStop) throw BlowUpError(*b);
+    std::fprintf(stderr, "warning: %s\n", describe(*b).c_str());
+  }
   if (!scene.fills.empty()) s.world_->set_next_id(std::max(s.world_->next_id(), s.fills_.ids_end()));
   s.fills_.insert_due(*s.world_, s.rng_);  // the passes at t = 0
   s.start_sensors();

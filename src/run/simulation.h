@@ -4,8 +4,10 @@
 // passes). Construction either places the scene's initial clumps or restores a checkpoint, the two ways
 // a run can begin.
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <random>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -13,6 +15,7 @@
 #include "device/metering_sensors.h"
 #include "io/checkpoint.h"
 #include "io/scene.h"
+#include "run/blow_up_guard.h"
 #include "run/fill_passes.h"
 #include "run/impact_recorder.h"
 
@@ -32,13 +35,18 @@ class Simulation {
   static Simulation from_checkpoint(Scene&&, const std::string&, FillLog = {}) = delete;
 
   // One step of the run, every stage in order (see step() in simulation.cpp). Scenes with `fill:` or
-  // `device:` must be advanced with this, not world().step(). Throws FillError.
+  // `device:` must be advanced with this, not world().step(). Throws FillError, and BlowUpError when the
+  // guard (simulation.guard) stops the run: the step is then complete, so a checkpoint of it is sound.
   void step();
+  // Where the guard's warn mode says what it found (one line a clump); unset: standard error.
+  void set_warning_log(std::function<void(const std::string&)> log) { warn_ = std::move(log); }
   // The device's sensors (null without a `device:` section). They start empty at a restart: a restarted
   // run records the passages that begin after it.
   const MeteringSensors* sensors() const { return sensors_.get(); }
   // The impacts every clump has received in this run segment (from the start, or from a restart).
   const ImpactRecorder& impacts() const { return impacts_; }
+  // The largest speed, overlap and step travel the blow-up guard has seen in this run segment.
+  const GuardExtremes& guard_extremes() const { return guard_.extremes(); }
 
   World& world() { return *world_; }
   const World& world() const { return *world_; }
@@ -60,6 +68,8 @@ class Simulation {
   void apply_restart_jitter();  // simulation.restart_jitter
   // The sensors read the state after the step; the seeds they saw leave through the outlet are removed.
   void remove_delivered_seeds();
+  // The guard's verdict on the engine's step; acted on at the end of the step (stop) or at once (warn).
+  std::optional<BlowUp> guard_step();
 
   const Scene* scene_;
   std::unique_ptr<World> world_;  // World is neither copyable nor movable (it owns Bullet objects)
@@ -67,6 +77,9 @@ class Simulation {
   FillPasses fills_;
   std::unique_ptr<MeteringSensors> sensors_;  // with a `device:` section
   ImpactRecorder impacts_;
+  BlowUpGuard guard_;
+  std::function<void(const std::string&)> warn_;
+  std::set<std::uint64_t> warned_;  // clumps the warn mode has named
 };
 
 }  // namespace spudsim

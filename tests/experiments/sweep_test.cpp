@@ -67,10 +67,19 @@ TEST(SweepPlan, OneJobPerValueAndReplicateWithItsFolderOverridesAndSeed) {
 
 TEST(SweepPlan, TheChildCommandIsRunQuietIntoTheJobFolder) {
   const SweepJob job = plan_sweep(spec_3x2("o"))[3];
-  EXPECT_THAT(job_command("/bin/spudsim", "scene.yaml", job),
-              ElementsAre("/bin/spudsim", "run", "scene.yaml", "--quiet", "--out", job.out_dir, "--set",
-                          "interactions[0].rolling_friction=0.06", "--set", "simulation.seed=8", "--set",
+  EXPECT_THAT(job_command("/bin/spudsim", "scene.yaml", job, 3),
+              ElementsAre("/bin/spudsim", "run", "scene.yaml", "--quiet", "--out", job.out_dir, "--threads", "3",
+                          "--set", "interactions[0].rolling_friction=0.06", "--set", "simulation.seed=8", "--set",
                           "simulation.duration=0.02"));
+}
+
+TEST(SweepPlan, TheCoresAreSharedBetweenTheRunsAtATimeAndTheirThreads) {
+  EXPECT_EQ(threads_per_run(0, 0, 16), 1);  // a run per core
+  EXPECT_EQ(threads_per_run(0, 4, 16), 4);
+  EXPECT_EQ(threads_per_run(0, 3, 16), 5);   // whole threads: a core is left over
+  EXPECT_EQ(threads_per_run(0, 32, 16), 1);  // more runs than cores: one thread each
+  EXPECT_EQ(threads_per_run(2, 1, 16), 2);   // said: as said
+  EXPECT_EQ(threads_per_run(0, 1, 0), 1);    // a machine that does not say its cores
 }
 
 TEST(SweepPlan, ARestartGoesToEveryChild) {
@@ -78,9 +87,9 @@ TEST(SweepPlan, ARestartGoesToEveryChild) {
   spec.restart = "filled.bin";
   const SweepJob job = plan_sweep(spec)[3];
   EXPECT_THAT(job_command("/bin/spudsim", "scene.yaml", job),
-              ElementsAre("/bin/spudsim", "run", "scene.yaml", "--quiet", "--out", job.out_dir, "--restart",
-                          "filled.bin", "--set", "interactions[0].rolling_friction=0.06", "--set", "simulation.seed=8",
-                          "--set", "simulation.duration=0.02"));
+              ElementsAre("/bin/spudsim", "run", "scene.yaml", "--quiet", "--out", job.out_dir, "--threads", "1",
+                          "--restart", "filled.bin", "--set", "interactions[0].rolling_friction=0.06", "--set",
+                          "simulation.seed=8", "--set", "simulation.duration=0.02"));
 }
 
 std::string plan_error(const SweepSpec& spec) {

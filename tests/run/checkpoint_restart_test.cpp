@@ -47,6 +47,10 @@ simulation:
   output_interval: 0.005
   checkpoint_interval: 0.02
   seed: 11
+  # Clumps 0 and 3 start pressed 1.4 mm (18 % of a radius) into each other, which the guard refuses by
+  # default (simulation.guard.max_initial_overlap 0.05): this pile was made so and its runs are compared
+  # with each other only.
+  guard: {max_initial_overlap: 0.2}
 )";
 
 std::string scene_file(const std::filesystem::path& dir) {
