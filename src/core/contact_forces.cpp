@@ -102,11 +102,43 @@ void sphere_sphere_effect(const ContactForceInputs& in, const SphereSphereContac
   }
 }
 
+// Adds one contact's effect to its two clumps (and its history to `next`), in the order of the original
+// fused loop, so that the serial and the threaded paths form every sum alike.
+void add_pair_effect(const SphereSphereContact& c, const PairEffect& e, const SphereArrays& spheres, bool edem,
+                     ParticleState& p, std::vector<PairHistory>& next) {
+  const int a = spheres.body[c.sphere_a], b = spheres.body[c.sphere_b];
+  next.push_back(PairHistory{c.key(), e.displacement});
+  p.force[a] += e.force_on_a;
+  p.force[b] -= e.force_on_a;
+  p.torque[a] += e.torque_a;
+  p.torque[b] -= e.torque_b;
+  if (edem) {
+    p.rolling_resistance[a] += e.resistance_a;
+    p.rolling_resistance[b] += e.resistance_b;
+  } else {
+    p.rolling_torque[a] += e.rolling_torque;
+    p.rolling_torque[b] -= e.rolling_torque;
+  }
+}
+
 void sphere_sphere_forces(const ContactForceInputs& in, const ContactList& contacts, const SphereArrays& spheres,
                           const FrictionFactors* factors, ParticleState& p, ContactHistory& history, ThreadPool& pool,
                           std::vector<PairEffect>& effects) {
   const std::vector<SphereSphereContact>& list = contacts.sphere_sphere;
   const std::vector<PairHistory>& old = history.pairs;
+  const bool edem = in.options.rolling_model == RollingModel::kEdemOwnAngularVelocity;
+  std::vector<PairHistory> next;
+  next.reserve(list.size());
+  if (pool.size() == 1) {  // one thread: each effect added as it is found, no buffer to fill and read back
+    std::size_t cursor = 0;
+    PairEffect e;
+    for (const SphereSphereContact& c : list) {
+      sphere_sphere_effect(in, c, spheres, factors, p, take_pair_history(old, cursor, c.key()), e);
+      add_pair_effect(c, e, spheres, edem, p, next);
+    }
+    history.pairs.swap(next);
+    return;
+  }
   effects.resize(list.size());
   pool.for_chunks(list.size(), [&](std::size_t begin, std::size_t end, int) {
     if (begin == end) return;
@@ -118,26 +150,8 @@ void sphere_sphere_forces(const ContactForceInputs& in, const ContactList& conta
     for (std::size_t k = begin; k < end; ++k)
       sphere_sphere_effect(in, list[k], spheres, factors, p, take_pair_history(old, cursor, list[k].key()), effects[k]);
   });
-  std::vector<PairHistory> next;
-  next.reserve(list.size());
-  const bool edem = in.options.rolling_model == RollingModel::kEdemOwnAngularVelocity;
-  for (std::size_t k = 0; k < list.size(); ++k) {  // in contact order: the sums do not depend on threads
-    const SphereSphereContact& c = list[k];
-    const PairEffect& e = effects[k];
-    const int a = spheres.body[c.sphere_a], b = spheres.body[c.sphere_b];
-    next.push_back(PairHistory{c.key(), e.displacement});
-    p.force[a] += e.force_on_a;
-    p.force[b] -= e.force_on_a;
-    p.torque[a] += e.torque_a;
-    p.torque[b] -= e.torque_b;
-    if (edem) {
-      p.rolling_resistance[a] += e.resistance_a;
-      p.rolling_resistance[b] += e.resistance_b;
-    } else {
-      p.rolling_torque[a] += e.rolling_torque;
-      p.rolling_torque[b] -= e.rolling_torque;
-    }
-  }
+  for (std::size_t k = 0; k < list.size(); ++k)  // in contact order: the sums do not depend on threads
+    add_pair_effect(list[k], effects[k], spheres, edem, p, next);
   history.pairs.swap(next);
 }
 

@@ -6,8 +6,9 @@
 namespace spudsim {
 
 namespace {
-// Spins a worker makes on the generation counter before it sleeps: about 50-100 us, longer than the
-// serial stretches between the parallel regions of one step.
+// Spins (each a sched_yield) a worker makes on the generation counter before it sleeps: a few
+// milliseconds, far longer than the serial stretches between the parallel regions of one step, so the
+// worker is awake when the next region starts; a longer pause (output, the end of a run) puts it to sleep.
 constexpr int kSpins = 20000;
 }  // namespace
 

@@ -6,8 +6,9 @@
 //
 // Why the standard library and not OpenMP or oneTBB: the team is tiny and fixed, the loops are flat, and
 // std::thread + atomics is what ThreadSanitizer understands exactly (GCC's OpenMP runtime gives it false
-// reports); no dependency is added. Workers spin briefly between the regions of a step (a region lasts
-// tens of microseconds, a sleep and wake-up as long) and then block, so an idle pool costs no CPU.
+// reports); no dependency is added. Workers spin (yielding) between the regions of a step (a region lasts
+// tens of microseconds, a sleep and wake-up about as long) and block after a few idle milliseconds, so an
+// idle pool costs no CPU.
 #include <atomic>
 #include <condition_variable>
 #include <cstddef>
