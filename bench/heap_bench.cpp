@@ -1,4 +1,4 @@
-// `spudsim_bench heap`: spudsim on the inputs of ../shared/bench/liggghts/heap_ms.in (LIGGGHTS 3.8):
+// `spudsim_bench heap`: spudsim on the inputs of bench/liggghts/heap_ms.in (LIGGGHTS 3.8):
 // 310 clumps of 10 overlapping spheres poured into a 0.4 x 0.4 m steel box, inserted like
 // `fix insert/pack ... insert_every 900 particles_in_region 310`, settled, then timed on one core.
 #include <chrono>

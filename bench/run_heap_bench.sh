@@ -10,7 +10,7 @@
 # the pairwise ratio spudsim/LIGGGHTS, and appends the table, dated, to docs/benchmarks.md.
 #
 # Environment: RUNS (5), CORE (0), BUILD_DIR (build-bench), LIGGGHTS (liggghts),
-#   LIGGGHTS_INPUT (../shared/bench/liggghts/heap_ms.in), DOC (docs/benchmarks.md; DOC=none: do not
+#   LIGGGHTS_INPUT (bench/liggghts/heap_ms.in), DOC (docs/benchmarks.md; DOC=none: do not
 #   append), SKIP_BUILD=1 (use the existing spudsim_bench), SPUDSIM_ARGS (extra arguments to the bench),
 #   LABEL (a note for the docs heading, e.g. which patch the spudsim build carries).
 set -euo pipefail
@@ -19,7 +19,7 @@ RUNS=${RUNS:-5}
 CORE=${CORE:-0}
 BUILD_DIR=${BUILD_DIR:-$ROOT/build-bench}
 LIGGGHTS=${LIGGGHTS:-liggghts}
-LIGGGHTS_INPUT=${LIGGGHTS_INPUT:-$ROOT/../shared/bench/liggghts/heap_ms.in}
+LIGGGHTS_INPUT=${LIGGGHTS_INPUT:-$ROOT/bench/liggghts/heap_ms.in}
 DOC=${DOC:-$ROOT/docs/benchmarks.md}
 SPUDSIM_ARGS=${SPUDSIM_ARGS:-}
 LABEL=${LABEL:-}

@@ -1,4 +1,4 @@
-# The LIGGGHTS 3.8 benchmark bed ../../../shared/bench/liggghts/heap_ms.in as a scene: 310 ten-sphere potatoes
+# The LIGGGHTS 3.8 benchmark bed ../../bench/liggghts/heap_ms.in as a scene: 310 ten-sphere potatoes
 # poured into a 0.4 x 0.4 x 1.0 m steel box by random insertion (fix insert/pack ... insert_every 900
 # particles_in_region 310 maxattempt 500 orientation random vel constant 0 0 -0.5 overlapcheck yes all_in yes),
 # with LIGGGHTS' contact conventions. bench/heap_bench.cpp builds the same model in code for timing.

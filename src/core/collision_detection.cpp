@@ -416,7 +416,8 @@ void CollisionDetection::detect(const ParticleState& particles, const SphereArra
   const int chunks = pool.size();
   chunk_contacts_.resize(std::size_t(chunks));
   bullet_->chunk_scratch.resize(std::size_t(chunks));
-  std::vector<std::uint64_t> triangle_tests(std::size_t(chunks), 0);
+  std::vector<std::uint64_t>& triangle_tests = chunk_triangle_tests_;
+  triangle_tests.assign(std::size_t(chunks), 0);
   pool.for_chunks(near_pairs_.size(), [&](std::size_t begin, std::size_t end, int chunk) {
     ContactList& mine = chunks == 1 ? out : chunk_contacts_[std::size_t(chunk)];
     mine.sphere_sphere.clear();

@@ -108,7 +108,8 @@ class CollisionDetection {
   struct Candidates;
   void sphere_part(const NearWall& wall, const SphereArrays& spheres, const std::vector<PartState>& parts,
                    ContactList& out, Candidates& scratch, std::uint64_t& triangle_tests) const;
-  std::vector<ContactList> chunk_contacts_;  // per thread chunk: its contacts before they are joined
+  std::vector<ContactList> chunk_contacts_;          // per thread chunk: its contacts before they are joined
+  std::vector<std::uint64_t> chunk_triangle_tests_;  // per thread chunk: its triangle tests this step
 };
 
 }  // namespace spudsim

@@ -17,11 +17,15 @@ std::string number(double v) {
   return s;
 }
 
-// The smallest sphere radius of each template (m).
-double smallest_radius(const ClumpTemplate& t) {
-  double r = INFINITY;
-  for (const Sphere& s : t.spheres) r = std::min(r, s.radius);
-  return r;
+// The smallest sphere radius of each template (m): a few templates, looked up per clump.
+std::vector<double> smallest_radii(const std::vector<ClumpTemplate>& templates) {
+  std::vector<double> out;
+  for (const ClumpTemplate& t : templates) {
+    double r = INFINITY;
+    for (const Sphere& s : t.spheres) r = std::min(r, s.radius);
+    out.push_back(r);
+  }
+  return out;
 }
 
 // What clump c touches in the World's contacts: "clump 12, part spoon_4".
@@ -67,22 +71,16 @@ std::optional<BlowUp> BlowUpGuard::check_placement(const World& world) const {
   const Model& model = world.model();
   double worst = 0.0, worst_depth = 0.0;
   int worst_a = -1, worst_b = -1;
-  const auto spheres_of = [&](std::size_t c) {
-    const ClumpTemplate& t = model.templates[std::size_t(p.template_id[c])];
-    const Mat3 R = p.orientation[c].toRotationMatrix();
-    std::vector<Sphere> out;
-    for (const Sphere& s : t.spheres) out.push_back({p.position[c] + R * s.centre, s.radius});
-    return out;
-  };
+  const SphereArrays& s = world.spheres();  // add_clump placed each clump's spheres
   for (std::size_t a = 0; a < p.size(); ++a)
     for (std::size_t b = a + 1; b < p.size(); ++b) {
       const double reach = model.templates[std::size_t(p.template_id[a])].bounding_radius +
                            model.templates[std::size_t(p.template_id[b])].bounding_radius;
       if ((p.position[a] - p.position[b]).squaredNorm() >= reach * reach) continue;
-      for (const Sphere& sa : spheres_of(a))
-        for (const Sphere& sb : spheres_of(b)) {
-          const double depth = sa.radius + sb.radius - (sa.centre - sb.centre).norm();
-          const double fraction = depth / std::min(sa.radius, sb.radius);
+      for (int i = s.first_sphere[a]; i < s.first_sphere[a + 1]; ++i)
+        for (int j = s.first_sphere[b]; j < s.first_sphere[b + 1]; ++j) {
+          const double depth = s.radius[i] + s.radius[j] - (s.centre[i] - s.centre[j]).norm();
+          const double fraction = depth / std::min(s.radius[i], s.radius[j]);
           if (fraction > worst) {
             worst = fraction;
             worst_depth = depth;
@@ -109,6 +107,7 @@ std::optional<BlowUp> BlowUpGuard::check(const World& world) {
   const ParticleState& p = world.particles();
   const Model& model = world.model();
   // Every clump and contact is looked at, so that the extremes are the run's; the first breach is named.
+  const std::vector<double> smallest = smallest_radii(model.templates);
   std::optional<BlowUp> first;
   const auto breach = [&](int c, const std::function<std::string()>& what) {
     if (first) return;
@@ -127,7 +126,7 @@ std::optional<BlowUp> BlowUpGuard::check(const World& world) {
       continue;
     }
     const double speed = p.velocity[c].norm();
-    const double r = smallest_radius(model.templates[std::size_t(p.template_id[c])]);
+    const double r = smallest[std::size_t(p.template_id[c])];
     const double travel = speed * model.dt;
     extremes_.speed = std::max(extremes_.speed, speed);
     extremes_.step_travel_fraction = std::max(extremes_.step_travel_fraction, travel / r);

@@ -24,7 +24,7 @@ int add_sphere_template(Model& model, double radius);
 // centres `spacing` (m) apart (non-overlapping when spacing >= 2r): a body that cannot roll on a plate.
 int add_tripod_template(Model& model, double radius, double spacing);
 
-// Adds the 10-sphere potato of ../shared/bench/liggghts/heap_ms.in (bounding box 90 x 74 x 63 mm: two rows
+// Adds the 10-sphere potato of bench/liggghts/heap_ms.in (bounding box 90 x 74 x 63 mm: two rows
 // of 5 spheres along x at y = +-5.5 mm, x = -24 -12 0 12 24 mm, r = 21 28 31.5 28 21 mm), with material 0.
 int add_reference_potato_template(Model& model);
 std::vector<Sphere> reference_potato_spheres();  // in its input frame, m

@@ -4,6 +4,7 @@
 // pile of clumps in a box.
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -76,12 +77,12 @@ TEST(ThreadPool, ChunksCoverTheRangeInOrderAndAnErrorComesBack) {
     for (std::size_t i = begin; i < end; ++i) owner[i] = chunk;
   });
   EXPECT_EQ(owner, (std::vector<int>{0, 0, 0, 1, 1, 1, 2, 2, 2, 2}));
-  int calls = 0;
+  std::atomic<int> calls{0};
   pool.for_chunks(0, [&](std::size_t begin, std::size_t end, int) {  // empty chunks are called too
     EXPECT_EQ(begin, end);
-    __atomic_add_fetch(&calls, 1, __ATOMIC_RELAXED);
+    ++calls;
   });
-  EXPECT_EQ(calls, 3);
+  EXPECT_EQ(calls.load(), 3);
   EXPECT_THROW(pool.for_chunks(9,
                                [](std::size_t, std::size_t, int chunk) {
                                  if (chunk == 2) throw std::runtime_error("chunk 2");
