@@ -5,6 +5,7 @@ project(spudsim VERSION 0.1.0 LANGUAGES C CXX)
 option(SPUDSIM_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(SPUDSIM_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 option(SPUDSIM_WERROR "Treat warnings as errors" OFF)
+option(SPUDSIM_FUZZ "Build the libFuzzer targets in fuzz/ (clang; everything under ASan + UBSan)" OFF)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -36,6 +37,15 @@ if(SPUDSIM_WERROR)
 endif()
 if(SPUDSIM_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(SPUDSIM_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "SPUDSIM_FUZZ needs clang (libFuzzer): CXX=clang++-14 CC=clang-14 cmake ... (fuzz/README.md)")
+  endif()
+  # Coverage for the fuzzer everywhere, the sanitizers everywhere; -fsanitize=fuzzer only on the targets.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -117,6 +127,19 @@ if(MPI_C_FOUND)
   target_compile_definitions(spudsim_app PUBLIC SPUDSIM_HAVE_MPI=1)
 endif()
 
+# Fuzz targets: one per input format (fuzz/fuzz_entries.h), all run by fuzz/run_fuzz.sh.
+if(SPUDSIM_FUZZ)
+  add_custom_target(fuzz_all)
+  foreach(format scene measurements checkpoint mesh results)
+    add_executable(fuzz_${format} fuzz/targets/fuzz_${format}.cpp fuzz/fuzz_entries.cpp)
+    target_include_directories(fuzz_${format} PRIVATE ${PROJECT_SOURCE_DIR}/fuzz)
+    target_compile_definitions(fuzz_${format} PRIVATE SPUDSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    target_link_libraries(fuzz_${format} PRIVATE spudsim_experiments)
+    target_link_options(fuzz_${format} PRIVATE -fsanitize=fuzzer)
+    add_dependencies(fuzz_all fuzz_${format})
+  endforeach()
+endif()
+
 file(GLOB SPUDSIM_BENCH_SOURCES CONFIGURE_DEPENDS bench/*.cpp)
 if(SPUDSIM_BENCH_SOURCES)
   add_executable(spudsim_bench ${SPUDSIM_BENCH_SOURCES})
@@ -128,9 +151,11 @@ if(SPUDSIM_BUILD_TESTS AND CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
   find_package(GTest REQUIRED)
   # One folder per layer under test (tests/core, tests/device, ...); the shared fixtures at the top.
   file(GLOB_RECURSE SPUDSIM_TEST_SOURCES CONFIGURE_DEPENDS tests/*.cpp)
-  add_executable(spudsim_tests ${SPUDSIM_TEST_SOURCES})
+  # fuzz/fuzz_entries.cpp: the fuzz targets' entries, replayed on the committed inputs (fuzz_regressions_test).
+  add_executable(spudsim_tests ${SPUDSIM_TEST_SOURCES} fuzz/fuzz_entries.cpp)
   target_link_libraries(spudsim_tests PRIVATE spudsim_app GTest::gmock GTest::gtest GTest::gtest_main)
-  target_include_directories(spudsim_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)   # "test_support.h"
+  target_include_directories(spudsim_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests    # "test_support.h"
+                                                   ${PROJECT_SOURCE_DIR}/fuzz)    # "fuzz_entries.h"
   target_compile_definitions(spudsim_tests PRIVATE SPUDSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   # The sweep test runs the real executable as its child processes.
   target_compile_definitions(spudsim_tests PRIVATE SPUDSIM_EXECUTABLE="$<TARGET_FILE:spudsim>")

@@ -3,8 +3,10 @@
 // verification-case check.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -37,6 +39,18 @@ inline std::string write_file(const std::filesystem::path& dir, const std::strin
 inline std::string file_text(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
   return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+struct Shell {
+  int status = -1;
+  std::string output;
+};
+
+// Runs `command` with stdout and stderr to a file in `dir`; the exit status and the output.
+inline Shell shell(const std::filesystem::path& dir, const std::string& command) {
+  const std::filesystem::path log = dir / "shell.log";
+  const int raw = std::system((command + " > '" + log.string() + "' 2>&1").c_str());
+  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, file_text(log)};
 }
 
 // Three balls dropped on a steel plate, 0.01 s (100 steps): a whole run through the executable takes a

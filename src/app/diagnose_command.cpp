@@ -1,6 +1,7 @@
 // `spudsim diagnose --measured FILE --scene SCENE ...`: the sim-to-real gap diagnosis
 // (experiments/diagnosis/diagnosis_run.h): the base model and the effect library simulated at every
 // measured condition, in parallel, then the report.
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -59,9 +60,9 @@ bool parse_magnitudes(const std::string& text, std::map<std::string, std::vector
     try {
       std::size_t used = 0;
       values.push_back(std::stod(item, &used));
-      if (used != item.size()) throw std::invalid_argument(item);
+      if (used != item.size() || !std::isfinite(values.back())) throw std::invalid_argument(item);
     } catch (const std::exception&) {
-      std::cerr << "error: --magnitudes " << text << ": '" << item << "' is not a number\n";
+      std::cerr << "error: --magnitudes " << text << ": '" << item << "' is not a finite number\n";
       return false;
     }
   }
@@ -82,6 +83,11 @@ int diagnose_command(const DiagnoseArguments& args) {
   spec.first_seed = args.first_seed;
   spec.extra_overrides = args.overrides;
   spec.jobs = args.jobs;
+  if (!std::isfinite(args.naming_threshold) || args.naming_threshold < 0) {
+    std::cerr << "error: --naming-threshold " << args.naming_threshold
+              << ": expected a finite QAIC lead >= 0 (the default is 2)\n";
+    return 2;
+  }
   spec.ranking.naming_threshold = args.naming_threshold;
   spec.hold_out = args.hold_out;
   spec.restart = args.restart;

@@ -37,11 +37,21 @@ struct MassPropertiesOptions {
   // Grid cells per smallest sphere radius for the voxel integration used when spheres overlap; the
   // error falls roughly as the square of the cell size (see tests/core/clump_template_test.cpp).
   int cells_per_min_radius = 24;
+  // At most this many point-in-sphere tests for the whole grid (about a second). A template with a tiny
+  // sphere, or one far from the others, would ask for far more (a 1 mm sphere on a potato: 10^10 cells).
+  // Past it the grid is coarsened to the largest sphere's radius / 32 and only the cells inside each
+  // sphere's box are visited, so far-apart spheres cost nothing between them.
+  double max_point_tests = 3.0e8;
 };
+
+// The largest extent a clump template may span (m). Nothing in a seed metering device is a kilometre across:
+// a template that is came from a unit mistake, and its grid would not fit in memory or in an int.
+constexpr double kMaxTemplateExtent = 1000.0;
 
 // Builds a template from spheres given in any frame. Mass, centre of mass and inertia are exact for
 // spheres that do not overlap (parallel-axis sums) and integrated on a grid over the union when they do.
-// Throws std::invalid_argument for an empty list, a non-positive radius or density.
+// Throws std::invalid_argument for an empty list, a non-positive or non-finite radius, centre or density,
+// spheres spanning more than kMaxTemplateExtent, or mass properties that come out non-finite.
 ClumpTemplate make_clump_template(const std::string& name, const std::vector<Sphere>& spheres_in_input_frame,
                                   double density, int material, const MassPropertiesOptions& options = {});
 

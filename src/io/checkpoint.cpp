@@ -1,5 +1,7 @@
 #include "io/checkpoint.h"
 
+#include "io/bounded_read.h"
+
 #include <algorithm>
 #include <cstdio>
 #include <fstream>
@@ -179,11 +181,11 @@ void write_checkpoint(const std::string& path, const Checkpoint& c) {
 }
 
 Checkpoint read_checkpoint(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw CheckpointError(path + ": cannot open checkpoint");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return decode_checkpoint(s.str(), path);
+  // 8 GiB: some 10^7 potatoes with their contact history, far past what one machine simulates.
+  std::string why;
+  const std::optional<std::string> bytes = read_file_bounded(path, std::uintmax_t(8) << 30, why);
+  if (!bytes) throw CheckpointError(path + ": cannot open checkpoint: " + why);
+  return decode_checkpoint(*bytes, path);
 }
 
 void restore_checkpoint(const Checkpoint& c, std::uint64_t scene_hash, World& world, std::mt19937_64& rng,
@@ -214,6 +216,14 @@ void restore_checkpoint(const Checkpoint& c, std::uint64_t scene_hash, World& wo
   for_each_clump_field([&](const ClumpField& f, auto member) {
     if (f.saved) p.*member = saved.*member;
   });
+  for (std::size_t i = 0; i < saved.size(); ++i) {
+    const bool finite = saved.position[i].allFinite() && saved.orientation[i].coeffs().allFinite() &&
+                        saved.velocity[i].allFinite() && saved.angular_momentum[i].allFinite() &&
+                        saved.angular_velocity[i].allFinite();
+    if (!finite)
+      throw CheckpointError(source + ": corrupt: clump " + std::to_string(i) + " (id " + std::to_string(saved.id[i]) +
+                            ") has a non-finite position, orientation or velocity");
+  }
   for (std::size_t i = 0; i < saved.size(); ++i)
     if (saved.id[i] >= c.next_id)
       throw CheckpointError(source + ": corrupt: clump " + std::to_string(i) + " has id " +

@@ -25,9 +25,16 @@ void H5Id::reset() {
 
 void silence_hdf5_errors() { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
 
+H5Id untimed_creation(hid_t property_class) {
+  H5Id plist(H5Pcreate(property_class), H5Pclose, "create object creation properties");
+  // Without this HDF5 stamps every object with its creation time, and two identical runs differ in bytes.
+  if (H5Pset_obj_track_times(plist.get(), false) < 0) throw Hdf5Error("HDF5: cannot switch off object timestamps");
+  return plist;
+}
+
 H5Id create_group(hid_t parent, const std::string& name) {
-  return H5Id(H5Gcreate2(parent, name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose,
-              "create group " + name);
+  const H5Id gcpl = untimed_creation(H5P_GROUP_CREATE);
+  return H5Id(H5Gcreate2(parent, name.c_str(), H5P_DEFAULT, gcpl.get(), H5P_DEFAULT), H5Gclose, "create group " + name);
 }
 
 H5Id open_group(hid_t parent, const std::string& name) {
@@ -54,7 +61,8 @@ H5Id string_type(std::size_t length) {
 void write_dataset(hid_t parent, const std::string& name, hid_t file_type, hid_t memory_type, const void* data,
                    const std::vector<hsize_t>& dims, const std::string& units) {
   const H5Id space = make_space(dims);
-  const H5Id set(H5Dcreate2(parent, name.c_str(), file_type, space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+  const H5Id dcpl = untimed_creation(H5P_DATASET_CREATE);
+  const H5Id set(H5Dcreate2(parent, name.c_str(), file_type, space.get(), H5P_DEFAULT, dcpl.get(), H5P_DEFAULT),
                  H5Dclose, "create dataset " + name);
   hsize_t count = 1;
   for (hsize_t d : dims) count *= d;

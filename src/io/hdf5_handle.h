@@ -40,6 +40,9 @@ class H5Id {
 // Turns off HDF5's automatic error printing for this process (our exceptions carry the message).
 void silence_hdf5_errors();
 
+// Creation properties of the given class (H5P_GROUP_CREATE, H5P_DATASET_CREATE, H5P_FILE_CREATE) with
+// object timestamps off, so that identical runs write identical bytes.
+H5Id untimed_creation(hid_t property_class);
 H5Id create_group(hid_t parent, const std::string& name);
 H5Id open_group(hid_t parent, const std::string& name);
 bool link_exists(hid_t parent, const std::string& name);

@@ -4,11 +4,136 @@
 #include <assimp/scene.h>
 
 #include <assimp/Importer.hpp>
+#include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <vector>
 
 namespace spudsim {
 
 namespace {
+
+// Bounds on what a mesh file may hold. The largest shipped mesh has about 10^4 vertices; a machine part
+// has no use for more than 10^7, and a file claiming more is corrupt (or would exhaust memory).
+constexpr std::uintmax_t kMaxMeshFileBytes = std::uintmax_t(1) << 30;  // 1 GiB
+constexpr unsigned kMaxVerticesPerMesh = 10'000'000;
+constexpr unsigned kMaxNodeDepth = 256;
+// A vertex farther than this from the file's origin (after units) is corrupt or in a wrong unit: a
+// machine is metres across, and float coordinates this far off have lost millimetre resolution anyway.
+constexpr double kMaxVertexDistance = 1.0e4;  // m
+
+std::string vertex_text(const aiVector3D& v) {
+  return "(" + std::to_string(v.x) + ", " + std::to_string(v.y) + ", " + std::to_string(v.z) + ")";
+}
+
+// Assimp's readers can leave a truncated or inconsistent file half-read (a face index past the vertices, a
+// vertex array shorter than announced). Its post-processing steps trust those arrays and can crash, so the
+// raw scene is checked here first, with the file named in every message.
+void validate_raw_scene(const aiScene& scene, const std::string& path, double scale) {
+  if (scene.mNumMeshes > 0 && scene.mMeshes == nullptr) throw MeshError("mesh file " + path + " is corrupt");
+  for (unsigned m = 0; m < scene.mNumMeshes; ++m) {
+    const aiMesh* mesh = scene.mMeshes[m];
+    if (mesh == nullptr) throw MeshError("mesh file " + path + " is corrupt: mesh " + std::to_string(m) + " missing");
+    const std::string where = "mesh file " + path + ", mesh " + std::to_string(m);
+    if (mesh->mNumVertices > kMaxVerticesPerMesh)
+      throw MeshError(where + " announces " + std::to_string(mesh->mNumVertices) + " vertices; at most " +
+                      std::to_string(kMaxVerticesPerMesh) + " are read");
+    if (mesh->mNumVertices > 0 && mesh->mVertices == nullptr) throw MeshError(where + " has no vertex data");
+    for (unsigned v = 0; v < mesh->mNumVertices; ++v) {
+      const aiVector3D& p = mesh->mVertices[v];
+      if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
+        throw MeshError(where + ": vertex " + std::to_string(v) + " is not finite " + vertex_text(p));
+      const double distance = scale * std::sqrt(double(p.x) * p.x + double(p.y) * p.y + double(p.z) * p.z);
+      if (!(distance <= kMaxVertexDistance))
+        throw MeshError(where + ": vertex " + std::to_string(v) + " " + vertex_text(p) + " lies " +
+                        std::to_string(distance) + " m from the origin (more than 10 km: corrupt, or a wrong unit)");
+    }
+    if (mesh->mNumFaces > 0 && mesh->mFaces == nullptr) throw MeshError(where + " has no face data");
+    for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
+      const aiFace& face = mesh->mFaces[f];
+      if (face.mNumIndices > 0 && face.mIndices == nullptr)
+        throw MeshError(where + ": face " + std::to_string(f) + " has no indices");
+      for (unsigned i = 0; i < face.mNumIndices; ++i)
+        if (face.mIndices[i] >= mesh->mNumVertices)
+          throw MeshError(where + ": face " + std::to_string(f) + " refers to vertex " +
+                          std::to_string(face.mIndices[i]) + ", but the mesh has " +
+                          std::to_string(mesh->mNumVertices) + " vertices");
+    }
+  }
+}
+
+void validate_nodes(const aiScene& scene, const aiNode& node, unsigned depth, const std::string& path) {
+  if (depth > kMaxNodeDepth) throw MeshError("mesh file " + path + " nests its nodes deeper than 256 levels");
+  if (node.mNumMeshes > 0 && node.mMeshes == nullptr) throw MeshError("mesh file " + path + " is corrupt");
+  for (unsigned m = 0; m < node.mNumMeshes; ++m)
+    if (node.mMeshes[m] >= scene.mNumMeshes)
+      throw MeshError("mesh file " + path + " refers to mesh " + std::to_string(node.mMeshes[m]) + " of " +
+                      std::to_string(scene.mNumMeshes));
+  if (node.mNumChildren > 0 && node.mChildren == nullptr) throw MeshError("mesh file " + path + " is corrupt");
+  for (unsigned c = 0; c < node.mNumChildren; ++c) {
+    if (node.mChildren[c] == nullptr) throw MeshError("mesh file " + path + " is corrupt");
+    validate_nodes(scene, *node.mChildren[c], depth + 1, path);
+  }
+}
+
+std::size_t ply_type_bytes(const std::string& type) {
+  if (type == "char" || type == "uchar" || type == "int8" || type == "uint8") return 1;
+  if (type == "short" || type == "ushort" || type == "int16" || type == "uint16") return 2;
+  if (type == "int" || type == "uint" || type == "float" || type == "int32" || type == "uint32" || type == "float32")
+    return 4;
+  if (type == "double" || type == "float64") return 8;
+  return 0;
+}
+
+// A binary PLY announces its element counts in a text header. Assimp reads the announced records whether
+// or not the file holds them (a 37-byte body for 1000 vertices crashed its post-processing), so the body
+// is checked against the smallest size the header implies (every list taken as empty).
+void check_binary_ply_length(const std::string& path, std::uintmax_t file_bytes) {
+  std::ifstream in(path, std::ios::binary);
+  std::string line;
+  if (!std::getline(in, line) || line.rfind("ply", 0) != 0) return;  // not a PLY: assimp decides
+  bool binary = false;
+  std::size_t header_bytes = line.size() + 1;
+  long double needed = 0, element_count = 0, record_bytes = 0;
+  std::string element;
+  for (int lines = 0; std::getline(in, line) && lines < 100000; ++lines) {
+    header_bytes += line.size() + 1;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    std::istringstream words(line);
+    std::string word;
+    words >> word;
+    if (word == "format") {
+      std::string format;
+      words >> format;
+      binary = format.rfind("binary", 0) == 0;
+    } else if (word == "element") {
+      if (!element.empty()) needed += element_count * record_bytes;
+      long double count = -1;
+      words >> element >> count;
+      if (!words || count < 0) return;  // a malformed header: assimp's reader refuses it
+      element_count = count;
+      record_bytes = 0;
+    } else if (word == "property") {
+      std::string type;
+      words >> type;
+      if (type == "list") words >> type;  // the count's type: an empty list is just its count
+      const std::size_t bytes = ply_type_bytes(type);
+      if (bytes == 0) return;  // likewise
+      record_bytes += bytes;
+    } else if (word == "end_header") {
+      if (!element.empty()) needed += element_count * record_bytes;
+      if (!binary) return;
+      const long double body = (long double)(file_bytes) - (long double)(header_bytes);
+      if (body < needed)
+        throw MeshError("mesh file " + path + " is truncated: its PLY header announces at least " +
+                        std::to_string((unsigned long long)(needed)) + " bytes of data, but " +
+                        std::to_string((long long)(body)) + " bytes follow the header");
+      return;
+    }
+  }
+  // No end_header: assimp's reader refuses the file.
+}
 
 void collect(const aiScene& scene, const aiNode& node, const aiMatrix4x4& parent, double scale, TriangleMesh& out) {
   const aiMatrix4x4 transform = parent * node.mTransformation;
@@ -45,14 +170,25 @@ Bounds bounding_box(const TriangleMesh& mesh) {
 LoadedMesh load_mesh(const std::string& path, double metres_per_unit) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) throw MeshError("mesh file not found: " + path);
+  const std::uintmax_t bytes = std::filesystem::file_size(path, ec);
+  if (ec || bytes > kMaxMeshFileBytes)
+    throw MeshError("mesh file " + path + " is larger than 1 GiB (or its size cannot be read)");
+  if (!std::isfinite(metres_per_unit) || metres_per_unit <= 0)
+    throw MeshError("mesh file " + path + ": unit times scale must be a positive finite number");
+  check_binary_ply_length(path, bytes);
   Assimp::Importer importer;
+  // Read without post-processing, check the raw arrays, then post-process: see validate_raw_scene.
+  const aiScene* raw = importer.ReadFile(path, 0);
+  if (raw == nullptr) throw MeshError("cannot read mesh file " + path + ": " + importer.GetErrorString());
+  if ((raw->mFlags & AI_SCENE_FLAGS_INCOMPLETE) != 0 || raw->mRootNode == nullptr)
+    throw MeshError("mesh file " + path + " is incomplete or corrupt");
+  validate_raw_scene(*raw, path, metres_per_unit);
+  validate_nodes(*raw, *raw->mRootNode, 0, path);
   importer.SetPropertyInteger(AI_CONFIG_PP_RVC_FLAGS, aiComponent_NORMALS | aiComponent_TANGENTS_AND_BITANGENTS |
                                                           aiComponent_COLORS | aiComponent_TEXCOORDS);
   const aiScene* scene =
-      importer.ReadFile(path, aiProcess_RemoveComponent | aiProcess_Triangulate | aiProcess_JoinIdenticalVertices);
-  if (scene == nullptr) throw MeshError("cannot read mesh file " + path + ": " + importer.GetErrorString());
-  if ((scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE) != 0 || scene->mRootNode == nullptr)
-    throw MeshError("mesh file " + path + " is incomplete or corrupt");
+      importer.ApplyPostProcessing(aiProcess_RemoveComponent | aiProcess_Triangulate | aiProcess_JoinIdenticalVertices);
+  if (scene == nullptr) throw MeshError("cannot process mesh file " + path + ": " + importer.GetErrorString());
   LoadedMesh out;
   collect(*scene, *scene->mRootNode, aiMatrix4x4(), metres_per_unit, out.mesh);
   if (out.mesh.triangles.empty()) throw MeshError("mesh file " + path + " holds no triangles");

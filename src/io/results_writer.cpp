@@ -157,7 +157,8 @@ ResultsWriter::ResultsWriter(std::string path, H5Id file, std::size_t frames, st
 ResultsWriter ResultsWriter::create(const std::string& path, const Scene& scene) {
   silence_hdf5_errors();
   const H5Id fapl = file_access();
-  H5Id file(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.get()), H5Fclose, "create " + path);
+  const H5Id fcpl = untimed_creation(H5P_FILE_CREATE);  // the root group's timestamps too
+  H5Id file(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, fcpl.get(), fapl.get()), H5Fclose, "create " + path);
   write_header(file.get(), scene);
   write_templates(file.get(), scene);
   write_parts(file.get(), scene.model);

@@ -31,7 +31,10 @@ void read_chain(const Field& f, ChainSpec& c) {
                 "tensioner", "plane_origin", "vibration"});
   if (const auto v = f.get("pitch")) c.pitch = v->positive();
   if (const auto v = f.get("links")) c.links = read_count(*v, 3, 100000, "a whole number of links >= 3");
-  if (const auto v = f.get("speed")) c.speed = v->positive();
+  if (const auto v = f.get("speed")) {
+    c.speed = v->positive();
+    v->between(1e-3, 20.0, "the paper's chains run at 0.26-0.64 m/s; past 20 m/s the value is a unit mistake");
+  }
   if (const auto v = f.get("speed_model"))
     c.speed_model = v->choice({"chordal", "uniform"}) == 0 ? ChainSpeedModel::kChordal : ChainSpeedModel::kUniform;
   if (const auto v = f.get("path_model"))

@@ -48,6 +48,8 @@ Override parse(const std::string& typed, const SceneSource& source) {
       const std::string digits = close == std::string::npos ? "" : path.substr(i + 1, close - i - 1);
       if (digits.empty() || digits.find_first_not_of("0123456789") != std::string::npos)
         bad(source, typed, path, "expected a list index [N]");
+      // Nine digits at most: no scene holds a billion items, and stoull would throw past 2^64.
+      if (digits.size() > 9) bad(source, typed, path, "list index " + digits + " is out of range");
       o.steps.emplace_back(std::size_t(std::stoull(digits)));
       i = close + 1;
     } else {

@@ -51,6 +51,9 @@ TriangleMesh read_rectangle(const Field& rectangle) {
     if (c.size() != 2) cells->fail("expected [nx, ny], whole numbers >= 1");
     const long long cx = c[0].integer(), cy = c[1].integer();
     if (cx < 1 || cy < 1 || cx > 100000 || cy > 100000) cells->fail("expected [nx, ny], whole numbers in [1, 100000]");
+    // Two triangles a cell, about 100 bytes each with their vertices: 10^6 cells is 100 MB already.
+    if (cx * cy > 1000000)
+      cells->fail("asks for " + std::to_string(cx * cy) + " cells; at most 1000000 (nx * ny) are allowed");
     nx = int(cx);
     ny = int(cy);
   }

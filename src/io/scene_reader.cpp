@@ -4,6 +4,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "io/bounded_read.h"
 #include "io/hash.h"
 #include "io/scene.h"
 #include "io/scene_error.h"
@@ -14,12 +15,14 @@ namespace spudsim {
 
 namespace {
 
+// A scene is text of a few kB; 64 MiB leaves room for long particle lists.
+constexpr std::uintmax_t kMaxSceneBytes = std::uintmax_t(64) << 20;
+
 std::string read_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw SceneError(path, 0, "", "cannot open scene file");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
+  std::string why;
+  std::optional<std::string> text = read_file_bounded(path, kMaxSceneBytes, why);
+  if (!text) throw SceneError(path, 0, "", "cannot open scene file: " + why);
+  return std::move(*text);
 }
 
 // What determines the dynamics: the effective YAML minus the keys that only say how long to run, how

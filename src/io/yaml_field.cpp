@@ -1,5 +1,7 @@
 #include "io/yaml_field.h"
 
+#include <sstream>
+
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -101,8 +103,45 @@ std::vector<Field> Field::items() const {
   return out;
 }
 
+bool is_valid_utf8(const std::string& s) {
+  std::size_t i = 0;
+  while (i < s.size()) {
+    const auto c = static_cast<unsigned char>(s[i]);
+    int extra = 0;
+    unsigned code = 0;
+    if (c < 0x80) {
+      ++i;
+      continue;
+    } else if ((c & 0xE0) == 0xC0) {
+      extra = 1;
+      code = c & 0x1F;
+    } else if ((c & 0xF0) == 0xE0) {
+      extra = 2;
+      code = c & 0x0F;
+    } else if ((c & 0xF8) == 0xF0) {
+      extra = 3;
+      code = c & 0x07;
+    } else {
+      return false;
+    }
+    if (i + std::size_t(extra) >= s.size()) return false;  // the sequence runs past the end
+    for (int k = 1; k <= extra; ++k) {
+      const auto d = static_cast<unsigned char>(s[i + std::size_t(k)]);
+      if ((d & 0xC0) != 0x80) return false;
+      code = (code << 6) | (d & 0x3F);
+    }
+    // Overlong forms, surrogates and code points past U+10FFFF are invalid.
+    static const unsigned kMin[4] = {0, 0x80, 0x800, 0x10000};
+    if (code < kMin[extra] || code > 0x10FFFF || (code >= 0xD800 && code <= 0xDFFF)) return false;
+    i += std::size_t(extra) + 1;
+  }
+  return true;
+}
+
 std::string Field::text() const {
   if (!node_.IsScalar()) fail("expected a text value, got " + kind());
+  // Names end up in JSON and HDF5 attributes, whose writers refuse (or garble) invalid UTF-8 after the run.
+  if (!is_valid_utf8(node_.Scalar())) fail("is not valid UTF-8 text");
   return node_.Scalar();
 }
 
@@ -120,6 +159,17 @@ double Field::number() const {
 double Field::positive() const {
   const double v = number();
   if (!(v > 0.0)) fail("expected a number > 0, got " + node_.Scalar());
+  return v;
+}
+
+double Field::between(double lo, double hi, const std::string& why) const {
+  const double v = number();
+  if (!(v >= lo && v <= hi)) {
+    std::ostringstream range;
+    range << "expected a number in [" << lo << ", " << hi << "]" << (why.empty() ? "" : " (" + why + ")") << ", got "
+          << node_.Scalar();
+    fail(range.str());
+  }
   return v;
 }
 

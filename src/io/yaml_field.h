@@ -54,7 +54,9 @@ class Field {
   double number() const;        // finite real
   double positive() const;      // > 0
   double non_negative() const;  // >= 0
-  long long integer() const;    // whole number
+  // In [lo, hi]; `why` says where the bounds come from in the message ("a chain faster than 20 m/s is a unit mistake").
+  double between(double lo, double hi, const std::string& why = "") const;
+  long long integer() const;  // whole number
   std::uint64_t unsigned_integer() const;
   bool boolean() const;                              // true/false (yaml-cpp also takes yes/no/on/off)
   std::vector<double> numbers(std::size_t n) const;  // a sequence of exactly n numbers
@@ -80,5 +82,8 @@ class Field {
 
 // Lists choices as "a, b or c" for messages.
 std::string list_choices(const std::vector<std::string>& choices);
+
+// Whether `s` is well-formed UTF-8 (no overlong forms, surrogates or code points past U+10FFFF).
+bool is_valid_utf8(const std::string& s);
 
 }  // namespace spudsim

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <iostream>
 #include <optional>
+#include <stdexcept>
 
 #include "io/device_results.h"
 #include "io/results_writer.h"
@@ -61,6 +62,13 @@ RunSummary run_scene(const Scene& scene, const RunOptions& options) {
   });
   World& world = sim.world();
   summary.first_step = world.step_count();
+  if (restart && world.step_count() >= schedule.total_steps)
+    throw std::runtime_error(options.restart + ": the checkpoint is at t = " + std::to_string(world.time()) +
+                             " s (step " + std::to_string(world.step_count()) +
+                             "), and simulation.duration = " + std::to_string(scene.run.duration) +
+                             " s ends there or before: the restart would do no steps. Give a longer duration, "
+                             "e.g. --set simulation.duration=" +
+                             std::to_string(world.time() + scene.run.duration) + "; nothing was written");
   if (restart)
     print_message(options,
                   "restart from " + options.restart + " at t = " + std::to_string(world.time()) + " s" +

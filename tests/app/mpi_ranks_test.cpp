@@ -20,18 +20,6 @@ namespace {
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 
-struct Shell {
-  int status = -1;
-  std::string output;
-};
-
-// Runs `command` with stdout and stderr to a file in `dir`; the exit status and the output.
-Shell shell(const fs::path& dir, const std::string& command) {
-  const fs::path log = dir / "shell.log";
-  const int raw = std::system((command + " > '" + log.string() + "' 2>&1").c_str());
-  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, file_text(log)};
-}
-
 // The launcher with what it needs in a container: root allowed, more ranks than cores, no leak check of
 // Open MPI's own allocations under the sanitizers, and a scratch TMPDIR the test can inspect.
 std::string mpirun(const fs::path& tmp, int ranks) {

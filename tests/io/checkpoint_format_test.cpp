@@ -3,8 +3,10 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 #include "io/checkpoint.h"
@@ -170,6 +172,38 @@ TEST(CheckpointFormat, RestoreChecksTemplatesAndDt) {
     bad.dt = 2e-5;
     World world(scene.model);
     EXPECT_THROW(restore_checkpoint(bad, scene.state_hash, world, rng, "ck.bin"), CheckpointError);
+  }
+}
+
+// A forged checkpoint (checksum recomputed by encode_checkpoint) with a NaN in the state ran on before.
+TEST(CheckpointFormat, ANonFiniteStateIsRefusedOnRestore) {
+  const auto dir = temp_dir();
+  Scene scene;
+  const Checkpoint c = sample(dir, &scene);
+  std::mt19937_64 rng;
+  for (int field = 0; field < 3; ++field) {
+    Checkpoint bad = c;
+    if (field == 0) bad.clumps.position[1].x() = std::nan("");
+    if (field == 1) bad.clumps.velocity[1].z() = std::numeric_limits<double>::infinity();
+    if (field == 2) bad.clumps.orientation[1].w() = std::nan("");
+    const Checkpoint forged = decode_checkpoint(encode_checkpoint(bad), "forged.bin");
+    World world(scene.model);
+    try {
+      restore_checkpoint(forged, scene.state_hash, world, rng, "forged.bin");
+      FAIL() << "no CheckpointError for field " << field;
+    } catch (const CheckpointError& e) {
+      EXPECT_THAT(e.what(), HasSubstr("forged.bin: corrupt: clump 1 (id " + std::to_string(c.clumps.id[1]) +
+                                      ") has a non-finite position, orientation or velocity"));
+    }
+  }
+}
+
+TEST(CheckpointFormat, ADeviceIsNotReadForEver) {
+  try {
+    read_checkpoint("/dev/zero");
+    FAIL() << "no CheckpointError";
+  } catch (const CheckpointError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("/dev/zero: cannot open checkpoint: not a regular file"));
   }
 }
 

@@ -1,5 +1,7 @@
 #include "experiments/diagnosis/measurements_file.h"
 
+#include "io/bounded_read.h"
+
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -143,11 +145,10 @@ Measurements parse_measurements(const std::string& text, const std::string& file
 }
 
 Measurements read_measurements(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw SceneError(path, 0, "", "cannot open the measurements file");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return parse_measurements(s.str(), path);
+  std::string why;
+  const std::optional<std::string> text = read_file_bounded(path, std::uintmax_t(64) << 20, why);
+  if (!text) throw SceneError(path, 0, "", "cannot open the measurements file: " + why);
+  return parse_measurements(*text, path);
 }
 
 }  // namespace spudsim
