@@ -43,10 +43,14 @@ if(SPUDSIM_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
     message(FATAL_ERROR "SPUDSIM_FUZZ needs clang (libFuzzer): CXX=clang++-14 CC=clang-14 cmake ... (fuzz/README.md)")
   endif()
-  # Coverage for the fuzzer everywhere, the sanitizers everywhere; -fsanitize=fuzzer only on the targets.
-  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
-                      -fno-sanitize-recover=undefined)
+  # The sanitizers everywhere; the fuzzer's coverage on the formats (io/, below) and the targets. The
+  # geometry kernels that loading a potato template runs (sphere fill, union integration) are left
+  # uninstrumented: under coverage tracing and the sanitizers one template took 47 s instead of 0.15 s,
+  # which would make every shipped scene a timeout. The gcc sanitizer build tests them (run_tests.sh).
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+  set_source_files_properties(src/device/sphere_fill.cpp src/core/clump_template.cpp src/device/potato_shapes.cpp
+                              PROPERTIES COMPILE_OPTIONS "-fno-sanitize=address,undefined")
 endif()
 
 # ---- the layers: one static library per folder, each linking only the layers below it ----
@@ -85,6 +89,9 @@ target_include_directories(spudsim_io PUBLIC ${HDF5_INCLUDE_DIRS})
 target_compile_definitions(spudsim_io PUBLIC SPUDSIM_VERSION="${PROJECT_VERSION}")   # io/version.h
 target_link_libraries(spudsim_io PUBLIC spudsim_device yaml-cpp ${HDF5_C_LIBRARIES} PkgConfig::ASSIMP
                       nlohmann_json::nlohmann_json)
+if(SPUDSIM_FUZZ)
+  target_compile_options(spudsim_io PRIVATE -fsanitize=fuzzer-no-link)
+endif()
 
 spudsim_layer(run src/run)
 target_link_libraries(spudsim_run PUBLIC spudsim_io)
@@ -131,10 +138,15 @@ endif()
 if(SPUDSIM_FUZZ)
   add_custom_target(fuzz_all)
   foreach(format scene measurements checkpoint mesh results)
-    add_executable(fuzz_${format} fuzz/targets/fuzz_${format}.cpp fuzz/fuzz_entries.cpp)
-    target_include_directories(fuzz_${format} PRIVATE ${PROJECT_SOURCE_DIR}/fuzz)
+    # The formats live in io/, and the measurements file in experiments/: that one file is compiled in
+    # rather than the whole experiments layer (and run and verify under it), which halves the fuzz build.
+    add_executable(fuzz_${format} fuzz/targets/fuzz_${format}.cpp fuzz/fuzz_entries.cpp
+                                  src/experiments/diagnosis/measurements_file.cpp
+                                  src/experiments/diagnosis/stage_data.cpp)
+    target_include_directories(fuzz_${format} PRIVATE ${PROJECT_SOURCE_DIR}/fuzz ${PROJECT_BINARY_DIR}/layers/experiments)
     target_compile_definitions(fuzz_${format} PRIVATE SPUDSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-    target_link_libraries(fuzz_${format} PRIVATE spudsim_experiments)
+    target_link_libraries(fuzz_${format} PRIVATE spudsim_io)
+    target_compile_options(fuzz_${format} PRIVATE -fsanitize=fuzzer-no-link)
     target_link_options(fuzz_${format} PRIVATE -fsanitize=fuzzer)
     add_dependencies(fuzz_all fuzz_${format})
   endforeach()

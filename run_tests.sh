@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The test command (README, .ci/run): installs dependencies, builds, and runs the whole suite twice,
-# once optimised and once under AddressSanitizer + UndefinedBehaviorSanitizer. The seed-count regression
+# once optimised and once under AddressSanitizer + UndefinedBehaviorSanitizer, then fuzzes each input
+# format for 20 s (fuzz/run_fuzz.sh; the leaks suppressed are inside Debian's assimp and HDF5 only). The seed-count regression
 # runs of the full device (tests/run/metering_regression_test.cpp, minutes of simulation) run in the optimised
 # build only: under the sanitizers they would take most of an hour and check no memory use the short
 # device tests (tests/run/device_run_test.cpp) do not.
@@ -14,5 +15,8 @@ ctest --test-dir build --output-on-failure -j"$(nproc)"
 if [ "${1:-}" != "--fast" ]; then
   SPUDSIM_SANITIZE=ON ./setup.sh build-asan
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+    LSAN_OPTIONS=suppressions=$PWD/fuzz/lsan_suppressions.txt \
     ctest --test-dir build-asan --output-on-failure -j"$(nproc)" -E Regression
+  # The fuzz targets (fuzz/README.md): 20 s each under clang's ASan + UBSan; any crash, leak or hang fails.
+  fuzz/run_fuzz.sh
 fi

@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -15,7 +16,7 @@
 #include "io/results_reader.h"
 #include "io/scene.h"
 #include "io/scene_error.h"
-#include "run/simulation.h"
+#include "core/world.h"
 
 #ifndef SPUDSIM_SOURCE_DIR
 #error "SPUDSIM_SOURCE_DIR must name the repository (for models/ and the corpus)"
@@ -61,6 +62,10 @@ const std::string& scratch_dir() {
     fs::create_directory_symlink(fs::path(SPUDSIM_SOURCE_DIR) / "models", d / "models", ec);
     fs::create_directory_symlink(fs::path(SPUDSIM_SOURCE_DIR) / "tests", d / "tests", ec);
     silence_hdf5_errors();
+    std::atexit([] {
+      std::error_code ignored;
+      fs::remove_all(fs::temp_directory_path() / ("spudsim_fuzz_" + std::to_string(getpid())), ignored);
+    });
     return d.string();
   }();
   return dir;

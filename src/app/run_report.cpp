@@ -30,6 +30,7 @@ void print_scene_report(std::ostream& out, const Scene& scene) {
   out << "scene " << scene.file << ": " << count(scene.particles.size(), "clump") << ", "
       << count(m.templates.size(), "template") << ", " << count(m.parts.size(), "part") << "\n";
   for (const std::string& o : scene.overrides) out << "  --set " << o << "\n";
+  for (const std::string& w : scene.warnings) out << "warning: " << w << "\n";
 
   // The sphere that sets the Rayleigh time (timestep.h), named so the user knows what limits dt.
   double rayleigh = std::numeric_limits<double>::infinity();

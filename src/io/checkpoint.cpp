@@ -1,13 +1,12 @@
 #include "io/checkpoint.h"
 
-#include "io/bounded_read.h"
-
 #include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
 
 #include "io/binary_io.h"
+#include "io/bounded_read.h"
 #include "io/hash.h"
 
 namespace spudsim {

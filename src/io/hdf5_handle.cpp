@@ -88,6 +88,13 @@ std::vector<T> read_all(hid_t parent, const std::string& name, hid_t memory_type
   const H5Id set = open_dataset(parent, name);
   const H5Id space(H5Dget_space(set.get()), H5Sclose, "get the dataspace of " + name);
   const hssize_t count = H5Sget_simple_extent_npoints(space.get());
+  // A corrupt file can announce any size: no more values than the file's bytes could hold (spudsim
+  // writes its datasets uncompressed) are allocated.
+  hsize_t file_bytes = 0;
+  const H5Id file(H5Iget_file_id(set.get()), H5Fclose, "get the file of " + name);
+  if (H5Fget_filesize(file.get(), &file_bytes) < 0 || (count > 0 && hsize_t(count) > file_bytes / sizeof(T)))
+    throw Hdf5Error("HDF5: dataset " + name + " announces " + std::to_string(count) + " values, more than the file's " +
+                    std::to_string(file_bytes) + " bytes hold: the file is corrupt");
   std::vector<T> v(std::size_t(count > 0 ? count : 0));
   if (!v.empty() && H5Dread(set.get(), memory_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()) < 0)
     throw Hdf5Error("HDF5: cannot read dataset " + name);
@@ -149,7 +156,10 @@ std::string read_string_attribute(hid_t object, const std::string& name) {
   const H5Id type(H5Aget_type(attr.get()), H5Tclose, "get the type of attribute " + name);
   if (H5Tget_class(type.get()) != H5T_STRING || H5Tis_variable_str(type.get()) > 0)
     throw Hdf5Error("HDF5: attribute " + name + " is not a fixed-length string");
-  std::string s(H5Tget_size(type.get()), '\0');
+  const std::size_t size = H5Tget_size(type.get());
+  if (size == 0 || size > (std::size_t(256) << 20))  // the longest, the scene's text, is some kB
+    throw Hdf5Error("HDF5: attribute " + name + " announces a string of " + std::to_string(size) + " bytes");
+  std::string s(size, '\0');
   if (H5Aread(attr.get(), type.get(), s.data()) < 0) throw Hdf5Error("HDF5: cannot read attribute " + name);
   s.resize(s.find('\0') == std::string::npos ? s.size() : s.find('\0'));
   return s;

@@ -3,12 +3,26 @@
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
+#include <poll.h>
+#include <signal.h>
+#include <sys/prctl.h>
+#include <sys/wait.h>
+#include <unistd.h>
 #include <assimp/Importer.hpp>
+
+#include <cctype>
+#include <cerrno>
+#include <chrono>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <mutex>
 #include <sstream>
 #include <vector>
+
+#include "io/hash.h"
 
 namespace spudsim {
 
@@ -86,43 +100,71 @@ std::size_t ply_type_bytes(const std::string& type) {
   return 0;
 }
 
-// A binary PLY announces its element counts in a text header. Assimp reads the announced records whether
-// or not the file holds them (a 37-byte body for 1000 vertices crashed its post-processing), so the body
-// is checked against the smallest size the header implies (every list taken as empty).
-void check_binary_ply_length(const std::string& path, std::uintmax_t file_bytes) {
+// A PLY's text header announces its elements and their counts. Assimp's PLY reader trusts it: a binary
+// body shorter than announced crashed its post-processing, a damaged keyword crashed the reader itself,
+// and an ASCII header without end_header made it loop for ever. So the header is parsed strictly here
+// first, and a binary body is checked against the smallest size the header implies (lists taken empty).
+void check_ply_header(const std::string& path, std::uintmax_t file_bytes) {
   std::ifstream in(path, std::ios::binary);
   std::string line;
-  if (!std::getline(in, line) || line.rfind("ply", 0) != 0) return;  // not a PLY: assimp decides
-  bool binary = false;
+  std::string extension = std::filesystem::path(path).extension().string();
+  for (char& c : extension) c = char(std::tolower(static_cast<unsigned char>(c)));
+  const bool have_line = bool(std::getline(in, line));
+  // Assimp reads a file as PLY by its extension or by a leading "ply": either way the header is checked.
+  if (extension != ".ply" && (!have_line || line.rfind("ply", 0) != 0)) return;
+  if (!have_line || (line != "ply" && line != "ply\r"))
+    throw MeshError("mesh file " + path + ": a PLY file begins with the line 'ply'");
+  const auto malformed = [&](int number, const std::string& why) {
+    throw MeshError("mesh file " + path + ": its PLY header is malformed at line " + std::to_string(number) + " ('" +
+                    line.substr(0, 80) + "'): " + why);
+  };
+  bool binary = false, have_format = false, in_element = false;
   std::size_t header_bytes = line.size() + 1;
   long double needed = 0, element_count = 0, record_bytes = 0;
-  std::string element;
-  for (int lines = 0; std::getline(in, line) && lines < 100000; ++lines) {
+  int number = 1;
+  while (std::getline(in, line)) {
+    ++number;
     header_bytes += line.size() + 1;
+    if (number > 10000 || header_bytes > (std::size_t(1) << 20)) malformed(number, "no end_header in its first 1 MiB");
     if (!line.empty() && line.back() == '\r') line.pop_back();
     std::istringstream words(line);
-    std::string word;
+    std::string word, extra;
     words >> word;
+    if (word == "comment" || word == "obj_info") continue;
     if (word == "format") {
-      std::string format;
-      words >> format;
-      binary = format.rfind("binary", 0) == 0;
+      std::string format, version;
+      words >> format >> version;
+      if ((format != "ascii" && format != "binary_little_endian" && format != "binary_big_endian") ||
+          version != "1.0" || (words >> extra))
+        malformed(number, "expected 'format ascii|binary_little_endian|binary_big_endian 1.0'");
+      binary = format != "ascii";
+      have_format = true;
     } else if (word == "element") {
-      if (!element.empty()) needed += element_count * record_bytes;
-      long double count = -1;
-      words >> element >> count;
-      if (!words || count < 0) return;  // a malformed header: assimp's reader refuses it
-      element_count = count;
+      if (in_element) needed += element_count * record_bytes;
+      std::string name, count;
+      words >> name >> count;
+      if (name.empty() || count.empty() || count.find_first_not_of("0123456789") != std::string::npos ||
+          count.size() > 12 || (words >> extra))
+        malformed(number, "expected 'element NAME COUNT' with a whole COUNT");
+      element_count = std::stold(count);
       record_bytes = 0;
+      in_element = true;
     } else if (word == "property") {
-      std::string type;
+      if (!in_element) malformed(number, "a property before any element");
+      std::string type, name;
       words >> type;
-      if (type == "list") words >> type;  // the count's type: an empty list is just its count
-      const std::size_t bytes = ply_type_bytes(type);
-      if (bytes == 0) return;  // likewise
-      record_bytes += bytes;
+      if (type == "list") {
+        std::string item_type;
+        words >> type >> item_type;  // the count's type: an empty list is just its count
+        if (ply_type_bytes(item_type) == 0) malformed(number, "unknown list item type");
+      }
+      words >> name;
+      if (ply_type_bytes(type) == 0 || name.empty() || (words >> extra))
+        malformed(number, "expected 'property TYPE NAME' or 'property list COUNT_TYPE ITEM_TYPE NAME'");
+      record_bytes += ply_type_bytes(type);
     } else if (word == "end_header") {
-      if (!element.empty()) needed += element_count * record_bytes;
+      if (!have_format) malformed(number, "end_header before any format line");
+      if (in_element) needed += element_count * record_bytes;
       if (!binary) return;
       const long double body = (long double)(file_bytes) - (long double)(header_bytes);
       if (body < needed)
@@ -130,9 +172,12 @@ void check_binary_ply_length(const std::string& path, std::uintmax_t file_bytes)
                         std::to_string((unsigned long long)(needed)) + " bytes of data, but " +
                         std::to_string((long long)(body)) + " bytes follow the header");
       return;
+    } else {
+      malformed(number, "expected format, element, property, comment, obj_info or end_header");
     }
   }
-  // No end_header: assimp's reader refuses the file.
+  line.clear();
+  malformed(number + 1, "the file ends before end_header");
 }
 
 void collect(const aiScene& scene, const aiNode& node, const aiMatrix4x4& parent, double scale, TriangleMesh& out) {
@@ -167,15 +212,10 @@ Bounds bounding_box(const TriangleMesh& mesh) {
   return b;
 }
 
-LoadedMesh load_mesh(const std::string& path, double metres_per_unit) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) throw MeshError("mesh file not found: " + path);
-  const std::uintmax_t bytes = std::filesystem::file_size(path, ec);
-  if (ec || bytes > kMaxMeshFileBytes)
-    throw MeshError("mesh file " + path + " is larger than 1 GiB (or its size cannot be read)");
-  if (!std::isfinite(metres_per_unit) || metres_per_unit <= 0)
-    throw MeshError("mesh file " + path + ": unit times scale must be a positive finite number");
-  check_binary_ply_length(path, bytes);
+namespace {
+
+// Assimp itself, in the process that calls it: read raw, check, post-process, collect.
+TriangleMesh read_with_assimp(const std::string& path, double metres_per_unit) {
   Assimp::Importer importer;
   // Read without post-processing, check the raw arrays, then post-process: see validate_raw_scene.
   const aiScene* raw = importer.ReadFile(path, 0);
@@ -189,10 +229,164 @@ LoadedMesh load_mesh(const std::string& path, double metres_per_unit) {
   const aiScene* scene =
       importer.ApplyPostProcessing(aiProcess_RemoveComponent | aiProcess_Triangulate | aiProcess_JoinIdenticalVertices);
   if (scene == nullptr) throw MeshError("cannot process mesh file " + path + ": " + importer.GetErrorString());
+  TriangleMesh mesh;
+  collect(*scene, *scene->mRootNode, aiMatrix4x4(), metres_per_unit, mesh);
+  return mesh;
+}
+
+constexpr int kMeshReadSeconds = 120;  // a 1 GiB file reads in well under that
+
+bool write_all(int fd, const void* data, std::size_t size) {
+  const char* p = static_cast<const char*>(data);
+  while (size > 0) {
+    const ssize_t n = ::write(fd, p, size);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) return false;
+    p += n;
+    size -= std::size_t(n);
+  }
+  return true;
+}
+
+// The child's report on the pipe: 'M', vertex count, vertices, triangle count, triangles; or 'E' and a message.
+void report_from_child(int fd, const std::string& path, double metres_per_unit, pid_t parent) {
+  // A crash in assimp should end the child at once, as the parent's message says: not run the handlers
+  // inherited from the parent (a sanitizer's report, a fuzzer's artifact writer), which can take seconds.
+  for (const int sig : {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT}) ::signal(sig, SIG_DFL);
+  // Nor outlive its reader: it dies with the parent, and by itself past the parent's deadline (a reader
+  // stuck in a loop would otherwise spin on after the parent has given up or been killed).
+  ::prctl(PR_SET_PDEATHSIG, SIGKILL);
+  if (::getppid() != parent) ::_exit(1);  // the parent died before the line above
+  ::signal(SIGALRM, SIG_DFL);
+  ::alarm(kMeshReadSeconds + 5);
+  std::string message;
+  try {
+    const TriangleMesh mesh = read_with_assimp(path, metres_per_unit);
+    const std::uint64_t nv = mesh.vertices.size(), nt = mesh.triangles.size();
+    const bool ok = write_all(fd, "M", 1) && write_all(fd, &nv, sizeof nv) &&
+                    write_all(fd, mesh.vertices.data(), nv * sizeof(Vec3)) && write_all(fd, &nt, sizeof nt) &&
+                    write_all(fd, mesh.triangles.data(), nt * sizeof(mesh.triangles[0]));
+    ::_exit(ok ? 0 : 1);
+  } catch (const std::exception& e) {
+    message = e.what();
+  }
+  write_all(fd, "E", 1);
+  write_all(fd, message.data(), message.size());
+  ::_exit(0);
+}
+
+// Assimp's readers crash on some malformed files (a binary PLY with a damaged header segfaults inside
+// ReadFile) and its code is not ours to fix, so it runs in a forked child: a crash, or a read that does
+// not end, becomes a MeshError naming the file, and the caller's process and its output survive.
+TriangleMesh read_isolated(const std::string& path, double metres_per_unit) {
+  int fds[2];
+  if (::pipe(fds) != 0) throw MeshError("mesh file " + path + ": cannot create a pipe to read it");
+  const pid_t parent = ::getpid();
+  const pid_t pid = ::fork();
+  if (pid < 0) {
+    ::close(fds[0]);
+    ::close(fds[1]);
+    throw MeshError("mesh file " + path + ": cannot fork to read it");
+  }
+  if (pid == 0) {
+    ::close(fds[0]);
+    report_from_child(fds[1], path, metres_per_unit, parent);
+  }
+  ::close(fds[1]);
+  std::string bytes;
+  char buffer[1 << 16];
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(kMeshReadSeconds);
+  bool timed_out = false;
+  for (;;) {
+    const auto left =
+        std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
+    if (left.count() <= 0) {
+      timed_out = true;
+      break;
+    }
+    pollfd p{fds[0], POLLIN, 0};
+    const int ready = ::poll(&p, 1, int(left.count()));
+    if (ready < 0 && errno == EINTR) continue;
+    if (ready <= 0) {
+      timed_out = ready == 0;
+      break;
+    }
+    const ssize_t n = ::read(fds[0], buffer, sizeof buffer);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) break;
+    bytes.append(buffer, std::size_t(n));
+  }
+  ::close(fds[0]);
+  if (timed_out) ::kill(pid, SIGKILL);
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {}
+  if (timed_out)
+    throw MeshError("mesh file " + path + ": assimp did not finish reading it in " + std::to_string(kMeshReadSeconds) +
+                    " s");
+  if (WIFSIGNALED(status))
+    throw MeshError("mesh file " + path + ": assimp crashed reading it (signal " + std::to_string(WTERMSIG(status)) +
+                    "): the file is corrupt or in a form assimp cannot read");
+  if (!bytes.empty() && bytes[0] == 'E') throw MeshError(bytes.substr(1));
+  TriangleMesh mesh;
+  std::size_t at = 1;
+  const auto take = [&](void* out, std::size_t n) {
+    if (bytes.size() < at + n) throw MeshError("mesh file " + path + ": reading it ended early");
+    if (n > 0) std::memcpy(out, bytes.data() + at, n);
+    at += n;
+  };
+  if (bytes.empty() || bytes[0] != 'M' || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
+    throw MeshError("mesh file " + path + ": reading it failed");
+  std::uint64_t nv = 0, nt = 0;
+  take(&nv, sizeof nv);
+  if (nv > bytes.size() / sizeof(Vec3)) throw MeshError("mesh file " + path + ": reading it ended early");
+  mesh.vertices.resize(std::size_t(nv));
+  take(mesh.vertices.data(), std::size_t(nv) * sizeof(Vec3));
+  take(&nt, sizeof nt);
+  if (nt > bytes.size() / sizeof(mesh.triangles[0])) throw MeshError("mesh file " + path + ": reading it ended early");
+  mesh.triangles.resize(std::size_t(nt));
+  take(mesh.triangles.data(), std::size_t(nt) * sizeof(mesh.triangles[0]));
+  return mesh;
+}
+
+}  // namespace
+
+LoadedMesh load_mesh(const std::string& path, double metres_per_unit) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) throw MeshError("mesh file not found: " + path);
+  const std::uintmax_t bytes = std::filesystem::file_size(path, ec);
+  if (ec || bytes > kMaxMeshFileBytes)
+    throw MeshError("mesh file " + path + " is larger than 1 GiB (or its size cannot be read)");
+  if (!std::isfinite(metres_per_unit) || metres_per_unit <= 0)
+    throw MeshError("mesh file " + path + ": unit times scale must be a positive finite number");
+  check_ply_header(path, bytes);
+  // A process that loads many scenes (a sweep's plan, a calibration, the fuzzer) reads the same meshes
+  // again and again, each time through a forked assimp: the meshes read in this process are kept, keyed
+  // by the file's bytes (not its name, so an edited file is read again) and the unit.
+  std::ifstream in(path, std::ios::binary);
+  std::string content(static_cast<std::size_t>(bytes), '\0');
+  in.read(content.data(), std::streamsize(content.size()));
+  Fnv1a key;
+  key.text(content);
+  key.bytes(&metres_per_unit, sizeof metres_per_unit);
+  static std::mutex mutex;
+  static std::map<std::uint64_t, LoadedMesh> loaded;
+  static std::size_t loaded_bytes = 0;
+  {
+    const std::lock_guard<std::mutex> lock(mutex);
+    if (const auto it = loaded.find(key.value()); it != loaded.end()) return it->second;
+  }
   LoadedMesh out;
-  collect(*scene, *scene->mRootNode, aiMatrix4x4(), metres_per_unit, out.mesh);
+  out.mesh = read_isolated(path, metres_per_unit);
   if (out.mesh.triangles.empty()) throw MeshError("mesh file " + path + " holds no triangles");
   out.bounds = bounding_box(out.mesh);
+  const std::lock_guard<std::mutex> lock(mutex);
+  const std::size_t size = out.mesh.vertices.size() * sizeof(Vec3) + out.mesh.triangles.size() * 12;
+  if (loaded_bytes + size > (std::size_t(256) << 20)) {  // at most 256 MB kept
+    loaded.clear();
+    loaded_bytes = 0;
+  }
+  loaded.emplace(key.value(), out);
+  loaded_bytes += size;
   return out;
 }
 

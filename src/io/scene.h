@@ -274,6 +274,9 @@ struct Scene {
   // sensors the run records.
   std::optional<MeteringDevice> device;
   SensorSpec sensors;
+  // What the load found questionable but not wrong, each naming the file, line and key ("warning: " is
+  // the printer's). `spudsim run` prints them with the scene report.
+  std::vector<std::string> warnings;
 };
 
 // Reads and checks a scene file; `overrides` are "key.path[i].leaf=value" strings applied before parsing.

@@ -139,9 +139,58 @@ void read_sensors(const Field& f, SensorSpec& s) {
 
 }  // namespace
 
+namespace {
+
+// `build_parts: {material, parts: [seed_box, ...]}`: the static parts built from device.layout, the chain
+// and the spoons (device_meshes), so one scene file describes a whole device variant and a calibration can
+// vary its dimensions by --set. The meshes are in the world frame, as the generated OBJ files are.
+void add_built_parts(const Field& f, const MeteringDevice& device, const SpoonAssemblyDims& spoon,
+                     const DeviceLayoutDims& layout, Model& model, std::vector<MeshReport>& meshes) {
+  f.allow_only({"material", "parts"});
+  const Field material = f.at("material");
+  const int material_id = read_material_name(material, model.materials);
+  std::vector<int> clump_materials;
+  for (const ClumpTemplate& t : model.templates) clump_materials.push_back(t.material);
+  require_interactions(material, material_id, clump_materials, model.materials);
+  DeviceMeshes built;
+  try {
+    built = device_meshes(*device.path, spoon, layout, "III", "I", "II");
+  } catch (const std::invalid_argument& e) {
+    f.fail(std::string("cannot build the parts from device.layout: ") + e.what());
+  }
+  const Field parts = f.at("parts");
+  const std::vector<Field> names = parts.items();
+  if (names.empty())
+    parts.fail("expected a list of parts to build, e.g. [seed_box, chain_rack, seed_separator, carrying_box]");
+  for (const Field& name : names) {
+    const std::size_t which = name.choice({"seed_box", "chain_rack", "seed_separator", "carrying_box", "spoon_guides"});
+    const TriangleMesh* meshes_by_name[] = {&built.seed_box, &built.chain_rack, &built.seed_separator,
+                                            &built.carrying_box, &built.spoon_guides};
+    KinematicPart part;
+    part.name = name.text();
+    for (const KinematicPart& p : model.parts)
+      if (p.name == part.name) name.fail("a part named '" + part.name + "' exists already");
+    part.material = material_id;
+    part.mesh = *meshes_by_name[which];
+    part.motion = std::make_shared<StaticMotion>(Pose{});
+    MeshReport r;
+    r.part = part.name;
+    r.source = "device.build_parts (from device.layout)";
+    r.vertices = part.mesh.vertices.size();
+    r.triangles = part.mesh.triangles.size();
+    const Bounds b = bounding_box(part.mesh);
+    r.lo = b.lo;
+    r.hi = b.hi;
+    model.parts.push_back(std::move(part));
+    meshes.push_back(r);
+  }
+}
+
+}  // namespace
+
 void read_device(const Field& f, const std::string& scene_dir, Model& model, std::vector<MeshReport>& meshes,
                  Scene& scene) {
-  f.allow_only({"chain", "spoons", "forward_speed_ratio", "layout", "sensors"});
+  f.allow_only({"chain", "spoons", "forward_speed_ratio", "layout", "build_parts", "sensors"});
   DeviceSpec spec;
   if (const auto c = f.get("chain")) read_chain(*c, spec.chain);
   const Field spoons = f.at("spoons");
@@ -191,6 +240,14 @@ void read_device(const Field& f, const std::string& scene_dir, Model& model, std
     r.lo = b.lo;
     r.hi = b.hi;
     meshes.push_back(r);
+  }
+  if (const auto b = f.get("build_parts")) {
+    add_built_parts(*b, *scene.device, spec.spoons.dims, layout, model, meshes);
+  } else if (const auto l = f.get("layout")) {
+    scene.warnings.push_back(
+        l->warning("sets the sensor zones only: the seed box, racks, separator and carrying box are the "
+                   "scene's parts: meshes, not built from these dimensions. Add device.build_parts to build "
+                   "them from device.layout"));
   }
   scene.sensors = default_sensor_spec(*scene.device, layout);
   if (const auto s = f.get("sensors")) {

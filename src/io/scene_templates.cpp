@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
+#include <map>
+#include <mutex>
 #include <random>
 #include <sstream>
 #include <stdexcept>
@@ -12,6 +14,7 @@
 #include "core/packing.h"
 #include "device/potato_shapes.h"
 #include "device/sphere_fill.h"
+#include "io/hash.h"
 #include "io/mesh_loader.h"
 #include "io/scene_sections.h"
 
@@ -132,12 +135,40 @@ TriangleMesh scaled_mesh(const TriangleMesh& mesh, const Vec3& s) {
   return out;
 }
 
+// fill_with_spheres is deterministic and costs a good part of a second a template, and a process that loads
+// many scenes (a sweep's planning, calibration, the fuzzer) loads the same potatoes again and again: the
+// fills already made in this process are kept, keyed by every bit of their inputs.
+SphereFill cached_fill(const TriangleMesh& mesh, int spheres, const SphereFillOptions& options) {
+  Fnv1a h;
+  h.u64(mesh.vertices.size());
+  h.bytes(mesh.vertices.data(), mesh.vertices.size() * sizeof(Vec3));
+  h.u64(mesh.triangles.size());
+  h.bytes(mesh.triangles.data(), mesh.triangles.size() * sizeof(mesh.triangles[0]));
+  h.u64(std::uint64_t(spheres));
+  h.bytes(&options.cell, sizeof options.cell);
+  h.bytes(&options.radius_scale, sizeof options.radius_scale);
+  h.bytes(&options.mass_options.cells_per_min_radius, sizeof options.mass_options.cells_per_min_radius);
+  h.bytes(&options.mass_options.max_point_tests, sizeof options.mass_options.max_point_tests);
+  h.bytes(&options.max_mass_grid, sizeof options.max_mass_grid);
+  static std::mutex mutex;
+  static std::map<std::uint64_t, SphereFill> fills;
+  {
+    const std::lock_guard<std::mutex> lock(mutex);
+    if (const auto it = fills.find(h.value()); it != fills.end()) return it->second;
+  }
+  SphereFill fill = fill_with_spheres(mesh, spheres, options);
+  const std::lock_guard<std::mutex> lock(mutex);
+  if (fills.size() >= 64) fills.clear();  // a bound on memory; 64 fills is some 100 kB
+  fills.emplace(h.value(), fill);
+  return fill;
+}
+
 // Fills `mesh` and builds the template; with match_mass its mass is density x the mesh volume.
 ClumpTemplate filled_template(const std::string& name, const TriangleMesh& mesh, const FillChoice& choice,
                               double density, int material, const Field& fill_field, TemplateFillReport& report) {
   SphereFill fill;
   try {
-    fill = fill_with_spheres(mesh, choice.spheres, choice.options);
+    fill = cached_fill(mesh, choice.spheres, choice.options);
   } catch (const std::invalid_argument& e) {
     fill_field.fail(std::string("cannot fill the mesh: ") + e.what());
   }

@@ -35,6 +35,14 @@ std::string list_choices(const std::vector<std::string>& choices) {
 
 void Field::fail(const std::string& what) const { fail_at(node_.Mark(), path_, what); }
 
+std::string Field::warning(const std::string& what) const {
+  try {
+    fail(what);
+  } catch (const SceneError& e) {
+    return e.what();  // one format for errors and warnings: fail_at's
+  }
+}
+
 void Field::fail_at(const YAML::Mark& mark, const std::string& path, const std::string& what) const {
   // A value supplied (or a map created) by --set has no line in the file: name the override instead.
   for (const auto& [override_path, typed] : source_->overrides)

@@ -35,6 +35,8 @@ class Field {
 
   // Throws SceneError at this node: "<file>: line N: <path>: <what>".
   [[noreturn]] void fail(const std::string& what) const;
+  // The same text as fail's, for a warning that does not stop the load.
+  std::string warning(const std::string& what) const;
 
   // ---- maps ----
   bool is_map() const { return node_.IsMap(); }

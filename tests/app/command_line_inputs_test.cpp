@@ -33,8 +33,8 @@ TEST(CommandLineInputs, RunRefusesADeviceAsItsSceneOrCheckpoint) {
   EXPECT_EQ(scene.status, 2) << scene.output;
   EXPECT_THAT(scene.output, HasSubstr("error: /dev/zero: cannot open scene file: not a regular file"));
   const std::string balls = write_file(dir, "balls.yaml", kThreeBallsScene);
-  const Shell checkpoint = shell(dir, std::string(SPUDSIM_EXECUTABLE) + " run " + balls + " --restart /dev/zero --out " +
-                                          (dir / "out").string() + " --quiet");
+  const Shell checkpoint = shell(dir, std::string(SPUDSIM_EXECUTABLE) + " run " + balls +
+                                          " --restart /dev/zero --out " + (dir / "out").string() + " --quiet");
   EXPECT_NE(checkpoint.status, 0) << checkpoint.output;
   EXPECT_THAT(checkpoint.output, HasSubstr("/dev/zero: cannot open checkpoint: not a regular file"));
 }

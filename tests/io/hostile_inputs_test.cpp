@@ -41,6 +41,29 @@ TEST(HostileInputs, ATruncatedBinaryPlyIsRefusedBeforeAssimpProcessesIt) {
                                  "data, but 37 bytes follow the header"));
 }
 
+TEST(HostileInputs, APlyWithADamagedHeaderThatCrashedAssimpIsRefused) {
+  // Found by fuzz_mesh: a binary PLY whose header has a damaged keyword segfaulted inside assimp's own
+  // reader. The strict header check refuses it first; assimp also runs in a child process, so a crash
+  // that gets past the checks is an error too. The fuzz input's first byte picks the extension (2: .ply).
+  const std::string input =
+      file_text(std::string(SPUDSIM_SOURCE_DIR) + "/fuzz/regressions/mesh/assimp_ply_reader_segv_on_damaged_header");
+  ASSERT_GT(input.size(), 1u);
+  EXPECT_THAT(
+      mesh_error_of("damaged.ply", input.substr(1)),
+      HasSubstr("damaged.ply: its PLY header is malformed at line 8 ('prkperty list uchar int\"vertex_indices'): "
+                "expected format, element, property, comment, obj_info or end_header"));
+}
+
+TEST(HostileInputs, APlyHeaderWithoutEndHeaderIsRefusedNotReadForEver) {
+  // Found by fuzz_mesh: assimp's ASCII PLY reader loops for ever on a header whose end_header is damaged.
+  const std::string ply =
+      "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+      "element face 1\nproperty list uchar int vertex_indices\n\xff\xffd_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n";
+  EXPECT_THAT(mesh_error_of("endless.ply", ply),
+              HasSubstr("endless.ply: its PLY header is malformed at line 9 ('\xff\xffd_header'): expected format, "
+                        "element, property, comment, obj_info or end_header"));
+}
+
 TEST(HostileInputs, AFaceIndexPastTheVerticesIsRefused) {
   const std::string ply =
       "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
@@ -102,8 +125,8 @@ TEST(HostileInputs, ATemplateWithATinySphereLoadsWithTheUnionsVolume) {
   const ClumpTemplate t = make_clump_template("tiny", spheres, 1000.0, 0);
   // Union of two spheres R, r at distance d: V = V_R + V_r - lens, lens by the standard formula.
   const double R = 0.030, r = 0.025, d = 0.020;
-  const double lens = M_PI * std::pow(R + r - d, 2) * (d * d + 2 * d * r - 3 * r * r + 2 * d * R + 6 * r * R - 3 * R * R) /
-                      (12 * d);
+  const double lens =
+      M_PI * std::pow(R + r - d, 2) * (d * d + 2 * d * r - 3 * r * r + 2 * d * R + 6 * r * R - 3 * R * R) / (12 * d);
   const double exact = 4.0 / 3.0 * M_PI * (R * R * R + r * r * r) - lens;
   EXPECT_NEAR(t.volume / exact, 1.0, 5e-3);
   EXPECT_TRUE(t.principal_inertia.allFinite());

@@ -90,7 +90,9 @@ TEST(MeshLoader, CorruptFilesAreErrors) {
     load_mesh(write_file(dir, "garbage.ply", "ply\nformat nonsense\n"), 1.0);
     FAIL() << "no MeshError";
   } catch (const MeshError& e) {
-    EXPECT_THAT(e.what(), HasSubstr("cannot read mesh file " + (dir / "garbage.ply").string()));
+    EXPECT_THAT(e.what(), HasSubstr("mesh file " + (dir / "garbage.ply").string() +
+                                    ": its PLY header is malformed at line 2 ('format nonsense'): expected 'format "
+                                    "ascii|binary_little_endian|binary_big_endian 1.0'"));
   }
 }
 

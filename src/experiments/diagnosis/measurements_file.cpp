@@ -1,11 +1,10 @@
 #include "experiments/diagnosis/measurements_file.h"
 
-#include "io/bounded_read.h"
-
 #include <fstream>
 #include <set>
 #include <sstream>
 
+#include "io/bounded_read.h"
 #include "io/scene_error.h"
 #include "io/yaml_field.h"
 

@@ -1,0 +1,105 @@
+// `device.build_parts`: the static parts of the metering device built from `device.layout` at load, so one
+// scene file (and --set) describes a device variant; and the warning when layout keys would change nothing.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <regex>
+#include <string>
+
+#include "io/mesh_loader.h"
+#include "io/scene.h"
+#include "io/scene_error.h"
+#include "test_support.h"
+
+namespace spudsim {
+namespace {
+
+using ::testing::HasSubstr;
+
+// The paper's baseline without its four mesh-file static parts, its relative paths made absolute.
+std::string baseline_without_static_parts() {
+  std::string text = file_text(std::string(SPUDSIM_SOURCE_DIR) + "/scenes/paper/baseline.yaml");
+  for (const char* part : {"seed_box", "chain_rack", "seed_separator", "carrying_box"})
+    text = std::regex_replace(text, std::regex("  - \\{name: " + std::string(part) + ",[^\n]*\n"), "");
+  text = std::regex_replace(text, std::regex("\nparts:\n"), "\n");
+  return std::regex_replace(text, std::regex("\\.\\./\\.\\./models/"), std::string(SPUDSIM_SOURCE_DIR) + "/models/");
+}
+
+const KinematicPart& part_named(const Scene& s, const std::string& name) {
+  for (const KinematicPart& p : s.model.parts)
+    if (p.name == name) return p;
+  throw std::runtime_error("no part " + name);
+}
+
+// The lowest z of the rear wall's vertices between the side walls (0.30 m apart, which reach lower):
+// where the floor meets the rear wall.
+double rear_floor_height(const TriangleMesh& box, double box_rear) {
+  double z = 1e9;
+  for (const Vec3& v : box.vertices)
+    if (std::abs(v.x() - box_rear) < 1e-9 && std::abs(v.y()) < 0.15 - 1e-6) z = std::min(z, v.z());
+  return z;
+}
+
+const std::vector<std::string> kBuildAll = {
+    "device.build_parts={material: steel, parts: [seed_box, chain_rack, seed_separator, carrying_box]}"};
+
+TEST(SceneBuiltParts, AtTheDefaultsTheBuiltPartsAreTheGeneratedMeshes) {
+  const std::string path = write_file(temp_dir(), "device.yaml", baseline_without_static_parts());
+  const Scene built = load_scene(path, kBuildAll);
+  const Scene shipped = load_scene(std::string(SPUDSIM_SOURCE_DIR) + "/scenes/paper/baseline.yaml");
+  for (const char* name : {"seed_box", "chain_rack", "seed_separator", "carrying_box"}) {
+    SCOPED_TRACE(name);
+    const TriangleMesh& a = part_named(built, name).mesh;
+    const TriangleMesh& b = part_named(shipped, name).mesh;
+    EXPECT_EQ(a.triangles.size(), b.triangles.size());
+    const Bounds ba = bounding_box(a), bb = bounding_box(b);
+    // The OBJ files hold mm with 4 decimals and assimp reads floats: 1e-6 m.
+    EXPECT_LT((ba.lo - bb.lo).norm(), 1e-6);
+    EXPECT_LT((ba.hi - bb.hi).norm(), 1e-6);
+  }
+  EXPECT_TRUE(built.warnings.empty());
+}
+
+TEST(SceneBuiltParts, TheLayoutKeysMoveTheBuiltGeometry) {
+  const std::string path = write_file(temp_dir(), "device.yaml", baseline_without_static_parts());
+  std::vector<std::string> steep = kBuildAll;
+  steep.push_back("device.layout={floor_slope_deg: 35, box_rear: -0.70}");
+  const Scene at_15 = load_scene(path, kBuildAll);
+  const Scene at_35 = load_scene(path, steep);
+  const double z15 = rear_floor_height(part_named(at_15, "seed_box").mesh, -0.85);
+  const double z35 = rear_floor_height(part_named(at_35, "seed_box").mesh, -0.70);
+  // The floor rises towards the rear wall: at 35 deg over a shorter box it meets the wall higher than at
+  // 15 deg over the full length (by some 0.2 m: tan 35 x 0.7 m against tan 15 x 0.85 m, less the guard).
+  EXPECT_GT(z35 - z15, 0.15) << z15 << " " << z35;
+  EXPECT_LT(z35 - z15, 0.35) << z15 << " " << z35;
+}
+
+TEST(SceneBuiltParts, LayoutKeysWithMeshFilePartsWarnThatTheyMoveOnlyTheSensors) {
+  const std::string path = std::string(SPUDSIM_SOURCE_DIR) + "/scenes/paper/baseline.yaml";
+  const Scene s = load_scene(path, {"device.layout={floor_slope_deg: 35}"});
+  ASSERT_EQ(s.warnings.size(), 1u);
+  EXPECT_THAT(s.warnings[0], HasSubstr("device.layout: sets the sensor zones only: the seed box, racks, separator "
+                                       "and carrying box are the scene's parts: meshes, not built from these "
+                                       "dimensions. Add device.build_parts to build them from device.layout"));
+  EXPECT_TRUE(load_scene(path).warnings.empty());
+}
+
+TEST(SceneBuiltParts, AClashWithAMeshPartAndAnUnknownPartAreErrors) {
+  const std::string baseline = std::string(SPUDSIM_SOURCE_DIR) + "/scenes/paper/baseline.yaml";
+  try {
+    load_scene(baseline, {"device.build_parts={material: steel, parts: [seed_box]}"});
+    FAIL() << "no SceneError";
+  } catch (const SceneError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("device.build_parts.parts[0]: a part named 'seed_box' exists already"));
+  }
+  try {
+    load_scene(baseline, {"device.build_parts={material: steel, parts: [hopper]}"});
+    FAIL() << "no SceneError";
+  } catch (const SceneError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("device.build_parts.parts[0]: "));
+    EXPECT_THAT(e.what(), HasSubstr("seed_box"));
+  }
+}
+
+}  // namespace
+}  // namespace spudsim
