@@ -23,11 +23,11 @@ fingerprint_run() {   # $1 = label, then the arguments of `spudsim run`
   echo "$label checkpoint.bin: $(sha256sum < "$d/checkpoint.bin" | cut -c1-16)"
   if [ -f "$d/summary.json" ]; then
     # Less what measures the machine, not the run (wall and stage times, the version), and the blow-up
-    # guard's extremes (added with the guard; they describe the same run).
+    # guard's extremes and the strays count (added later; they describe the same run).
     echo "$label summary.json: $(python3 -c '
 import json, sys
 j = json.load(open(sys.argv[1]))
-for k in ("wall_time_s", "stage_seconds", "spudsim_version", "guard"): j.pop(k, None)
+for k in ("wall_time_s", "stage_seconds", "spudsim_version", "guard", "strays"): j.pop(k, None)
 print(json.dumps(j, sort_keys=True))' "$d/summary.json" | sha256sum | cut -c1-16)"
   fi
   # Every dataset's values, in name order; attributes excluded (they hold the version and wall times).

@@ -195,6 +195,11 @@ void write_summary_json(const std::string& path, const Scene& scene, const Meter
       break;
     }
   j["deliveries"] = sensors.deliveries().size();
+  // Strays: deliveries seen in no spoon's carrying cell (passage -1), potatoes that reached the outlet
+  // outside a spoon. The device fidelity issue (#17) wants none; D counts only the passages' seeds.
+  std::size_t strays = 0;
+  for (const Delivery& d : sensors.deliveries()) strays += d.passage < 0 ? 1 : 0;
+  j["strays"] = strays;
   j["lost"] = sensors.lost();
   if (impacts != nullptr) j["impacts"] = impact_summary_json(summarize_impacts(impacts->totals), impacts->speed_floor);
 

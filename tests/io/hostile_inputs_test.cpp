@@ -132,6 +132,19 @@ TEST(HostileInputs, ATemplateWithATinySphereLoadsWithTheUnionsVolume) {
   EXPECT_TRUE(t.principal_inertia.allFinite());
 }
 
+TEST(HostileInputs, ATemplateWithAFarSphereLoadsWithTheUnionsVolume) {
+  // Two overlapping spheres and one 0.5 m away: the dense grid spanned the whole 0.5 m at r / 24 (10^10
+  // cells). The bounded grid visits each sphere's box only: the two-sphere union plus the far sphere.
+  const double R = 0.030, r = 0.025, d = 0.020, far = 0.021;
+  const std::vector<Sphere> spheres = {{Vec3(0, 0, 0), R}, {Vec3(d, 0, 0), r}, {Vec3(0.5, 0, 0), far}};
+  const ClumpTemplate t = make_clump_template("far", spheres, 1000.0, 0);
+  const double lens =
+      M_PI * std::pow(R + r - d, 2) * (d * d + 2 * d * r - 3 * r * r + 2 * d * R + 6 * r * R - 3 * R * R) / (12 * d);
+  const double exact = 4.0 / 3.0 * M_PI * (R * R * R + r * r * r + far * far * far) - lens;
+  EXPECT_NEAR(t.volume / exact, 1.0, 5e-3);
+  EXPECT_TRUE(t.principal_inertia.allFinite());
+}
+
 TEST(HostileInputs, SpheresTwoThousandKilometresApartAreAUnitMistake) {
   // 2^31 mm overflowed the int voxel count: mass 0, NaN inertia, NaN positions from frame 0.
   const std::string scene =

@@ -107,6 +107,7 @@ TEST(DeviceRun, OneSeedPassesEveryStage) {
   EXPECT_EQ(j["stage_totals"]["collecting"]["seeds"].get<double>(), 1.0);
   EXPECT_DOUBLE_EQ(j["missing_per_32_after_collecting"].get<double>(), 32.0 * (collected - 1) / collected);
   EXPECT_EQ(j["deliveries"].get<int>(), 1);
+  EXPECT_EQ(j["strays"].get<int>(), 0);  // it was delivered from its spoon
   EXPECT_EQ(j["impacts"]["potatoes_hit"].get<int>(), 1);
   EXPECT_DOUBLE_EQ(j["impacts"]["max_energy_J"].get<double>(), impacts[0].max_energy);
   EXPECT_DOUBLE_EQ(j["impacts"]["part_energy_share"].get<double>(), 1.0);
