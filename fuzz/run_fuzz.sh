@@ -43,6 +43,7 @@ for t in "${TARGETS[@]}"; do
   limits=(-timeout=5 -rss_limit_mb=4096 -max_len=65536 -print_final_stats=1 -seed=${FUZZ_SEED:-1})
   if [ "$RUNS_PER_TARGET" -gt 0 ]; then limits+=(-runs="$RUNS_PER_TARGET"); else limits+=(-max_total_time="$SECONDS_PER_TARGET"); fi
   [ "$JOBS" -gt 1 ] && limits+=(-fork="$JOBS" -ignore_crashes=0)
+  [ -d "fuzz/corpus/$t" ] || { echo "fuzz/corpus/$t is missing: the seed corpus is part of the repository" >&2; exit 2; }
   seeds=("fuzz/corpus/$t")
   [ -d "fuzz/regressions/$t" ] && seeds+=("fuzz/regressions/$t")
   echo "== fuzz_$t (${limits[*]})"
