@@ -3,7 +3,11 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <map>
+#include <mutex>
 #include <stdexcept>
+#include <utility>
 
 namespace spudsim {
 
@@ -130,7 +134,36 @@ MassProperties voxel_union(const std::vector<Sphere>& spheres, const MassPropert
 }  // namespace
 
 MassProperties union_mass_properties(const std::vector<Sphere>& spheres, const MassPropertiesOptions& options) {
-  return any_overlap(spheres) ? voxel_union(spheres, options) : disjoint_spheres(spheres);
+  if (!any_overlap(spheres)) return disjoint_spheres(spheres);
+  // The grid integration of a potato takes a good part of a second, and a process that loads many scenes
+  // (a sweep's plan, a calibration, the fuzzer) integrates the same templates again and again: the results
+  // are kept, keyed by every bit of the spheres and options (a pure function, so nothing changes).
+  std::uint64_t key = 1469598103934665603ull;
+  const auto mix = [&key](const void* data, std::size_t size) {
+    const auto* p = static_cast<const unsigned char*>(data);
+    for (std::size_t i = 0; i < size; ++i) key = (key ^ p[i]) * 1099511628211ull;
+  };
+  for (const Sphere& s : spheres) {
+    mix(s.centre.data(), 3 * sizeof(double));
+    mix(&s.radius, sizeof s.radius);
+  }
+  mix(&options.cells_per_min_radius, sizeof options.cells_per_min_radius);
+  mix(&options.max_point_tests, sizeof options.max_point_tests);
+  static std::mutex mutex;
+  static std::map<std::uint64_t, std::pair<std::vector<Sphere>, MassProperties>> integrated;
+  {
+    const std::lock_guard<std::mutex> lock(mutex);
+    const auto it = integrated.find(key);
+    if (it != integrated.end() && it->second.first.size() == spheres.size() &&
+        std::equal(spheres.begin(), spheres.end(), it->second.first.begin(),
+                   [](const Sphere& a, const Sphere& b) { return a.centre == b.centre && a.radius == b.radius; }))
+      return it->second.second;
+  }
+  const MassProperties mp = voxel_union(spheres, options);
+  const std::lock_guard<std::mutex> lock(mutex);
+  if (integrated.size() >= 256) integrated.clear();
+  integrated[key] = {spheres, mp};
+  return mp;
 }
 
 ClumpTemplate make_clump_template(const std::string& name, const std::vector<Sphere>& spheres_in_input_frame,
