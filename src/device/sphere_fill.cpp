@@ -264,9 +264,11 @@ Grid grid_around(const TriangleMesh& mesh, double cell) {
   g.h = cell > 0.0 ? cell : extent.minCoeff() / 40.0;
   const double cells =
       std::ceil(extent.x() / g.h + 2.0) * std::ceil(extent.y() / g.h + 2.0) * std::ceil(extent.z() / g.h + 2.0);
-  if (!(cells <= 2e7))
+  // 2e6 voxels: 15 times a shipped potato's (1.5 mm cells, about 1.3e5), a few seconds of greedy cover.
+  // The fuzzer found 2e7 too many: a potato mesh scaled by 4.5 at 1.5 mm took over a minute to load.
+  if (!(cells <= 2e6))
     throw std::invalid_argument("fill_with_spheres: cell " + std::to_string(g.h) + " m gives " + std::to_string(cells) +
-                                " voxels, more than 2e7: use a larger cell");
+                                " voxels, more than 2e6: use a larger cell (or check the mesh's unit and scale)");
   g.nx = int(std::ceil(extent.x() / g.h)) + 2;
   g.ny = int(std::ceil(extent.y() / g.h)) + 2;
   g.nz = int(std::ceil(extent.z() / g.h)) + 2;

@@ -65,7 +65,7 @@ struct SphereFill {
 // covered sooner). Deterministic: no RNG, ties go to the lowest voxel index (x fastest, then y, z).
 // Throws std::invalid_argument, naming the problem, for sphere_count < 1, a mesh that is not a closed
 // manifold or is inward-wound, a negative or non-finite cell, a cell that leaves no interior voxel or
-// more than 2e7 voxels, radius_scale <= 0 or max_mass_grid < 8.
+// more than 2e6 voxels, radius_scale <= 0 or max_mass_grid < 8.
 SphereFill fill_with_spheres(const TriangleMesh& mesh, int sphere_count, const SphereFillOptions& options = {});
 
 }  // namespace spudsim

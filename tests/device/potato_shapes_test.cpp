@@ -431,7 +431,7 @@ TEST(SphereFill, RejectsBadInputWithMessages) {
   options.cell = -1e-3;
   EXPECT_THAT(invalid_argument_message([&] { fill_with_spheres(mesh, 10, options); }), HasSubstr("cell must be"));
   options.cell = 1e-5;
-  EXPECT_THAT(invalid_argument_message([&] { fill_with_spheres(mesh, 10, options); }), HasSubstr("more than 2e7"));
+  EXPECT_THAT(invalid_argument_message([&] { fill_with_spheres(mesh, 10, options); }), HasSubstr("more than 2e6"));
   options.cell = 0.05;  // 4 x 4 x 4 voxels (padded), every centre outside the 82 x 75.5 x 65 mm potato
   EXPECT_THAT(invalid_argument_message([&] { fill_with_spheres(mesh, 10, options); }),
               HasSubstr("no voxel centre of cell"));

@@ -145,6 +145,21 @@ TEST(HostileInputs, ATemplateWithAFarSphereLoadsWithTheUnionsVolume) {
   EXPECT_TRUE(t.principal_inertia.allFinite());
 }
 
+TEST(HostileInputs, AFillOfAMeshTooLargeForItsCellIsRefusedNotRunForMinutes) {
+  // Found by fuzz_scene: every_key.yaml's potato mesh scaled by 4.5 at 1.5 mm cells asked for 1.2e7 voxels
+  // per size variant and took over a minute to load.
+  const std::string every_key = std::string(SPUDSIM_SOURCE_DIR) + "/scenes/examples/every_key.yaml";
+  try {
+    load_scene(every_key, {"templates.potato_cad.mesh.scale=4.5"});
+    FAIL() << "no SceneError";
+  } catch (const SceneError& e) {
+    EXPECT_THAT(e.what(),
+                HasSubstr("templates.potato_cad.fill: cannot fill the mesh: fill_with_spheres: cell 0.001500 m "
+                          "gives "));
+    EXPECT_THAT(e.what(), HasSubstr("voxels, more than 2e6: use a larger cell (or check the mesh's unit and scale)"));
+  }
+}
+
 TEST(HostileInputs, SpheresTwoThousandKilometresApartAreAUnitMistake) {
   // 2^31 mm overflowed the int voxel count: mass 0, NaN inertia, NaN positions from frame 0.
   const std::string scene =
