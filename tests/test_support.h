@@ -79,11 +79,12 @@ struct SceneFailure {
   std::string message;  // SceneError::what()
 };
 
-// Writes `text` as a scene file and returns the SceneError it raises (fails the test if none).
-inline SceneFailure scene_error_of(const std::string& text) {
+// Writes `text` as a scene file and returns the SceneError loading it (with `overrides`) raises (fails the
+// test if none).
+inline SceneFailure scene_error_of(const std::string& text, const std::vector<std::string>& overrides = {}) {
   const std::string path = write_file(temp_dir(), "scene.yaml", text);
   try {
-    load_scene(path);
+    load_scene(path, overrides);
   } catch (const SceneError& e) {
     return {path, e.what()};
   }

@@ -16,12 +16,13 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <sstream>
 #include <vector>
 
+#include "io/bounded_read.h"
 #include "io/hash.h"
 
 namespace spudsim {
@@ -104,8 +105,9 @@ std::size_t ply_type_bytes(const std::string& type) {
 // body shorter than announced crashed its post-processing, a damaged keyword crashed the reader itself,
 // and an ASCII header without end_header made it loop for ever. So the header is parsed strictly here
 // first, and a binary body is checked against the smallest size the header implies (lists taken empty).
-void check_ply_header(const std::string& path, std::uintmax_t file_bytes) {
-  std::ifstream in(path, std::ios::binary);
+void check_ply_header(const std::string& path, const std::string& content) {
+  const std::uintmax_t file_bytes = content.size();
+  std::istringstream in(content);
   std::string line;
   std::string extension = std::filesystem::path(path).extension().string();
   for (char& c : extension) c = char(std::tolower(static_cast<unsigned char>(c)));
@@ -353,18 +355,16 @@ TriangleMesh read_isolated(const std::string& path, double metres_per_unit) {
 LoadedMesh load_mesh(const std::string& path, double metres_per_unit) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) throw MeshError("mesh file not found: " + path);
-  const std::uintmax_t bytes = std::filesystem::file_size(path, ec);
-  if (ec || bytes > kMaxMeshFileBytes)
-    throw MeshError("mesh file " + path + " is larger than 1 GiB (or its size cannot be read)");
+  std::string why;
+  const std::optional<std::string> bytes = read_file_bounded(path, kMaxMeshFileBytes, why);
+  if (!bytes) throw MeshError("mesh file " + path + ": cannot read it: " + why);
+  const std::string& content = *bytes;
   if (!std::isfinite(metres_per_unit) || metres_per_unit <= 0)
     throw MeshError("mesh file " + path + ": unit times scale must be a positive finite number");
-  check_ply_header(path, bytes);
+  check_ply_header(path, content);
   // A process that loads many scenes (a sweep's plan, a calibration, the fuzzer) reads the same meshes
   // again and again, each time through a forked assimp: the meshes read in this process are kept, keyed
   // by the file's bytes (not its name, so an edited file is read again) and the unit.
-  std::ifstream in(path, std::ios::binary);
-  std::string content(static_cast<std::size_t>(bytes), '\0');
-  in.read(content.data(), std::streamsize(content.size()));
   Fnv1a key;
   key.text(content);
   key.bytes(&metres_per_unit, sizeof metres_per_unit);

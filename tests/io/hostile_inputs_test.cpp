@@ -92,19 +92,8 @@ const std::string kBallScene =
     "  - {template: potato, position: [0, 0, 0.1]}\n"
     "simulation: {duration: 0.005, dt: 1.0e-6, output_interval: 0.005}\n";
 
-std::string scene_error_with(const std::string& text, const std::vector<std::string>& overrides) {
-  const std::string path = write_file(temp_dir(), "scene.yaml", text);
-  try {
-    load_scene(path, overrides);
-  } catch (const SceneError& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "no SceneError";
-  return "";
-}
-
 TEST(HostileInputs, AListIndexPastTwoToTheSixtyFourIsAnErrorNotAnAbort) {
-  EXPECT_THAT(scene_error_with(kBallScene, {"particles[99999999999999999999].template=x"}),
+  EXPECT_THAT(scene_error_of(kBallScene, {"particles[99999999999999999999].template=x"}).message,
               HasSubstr("--set particles[99999999999999999999].template=x: particles[99999999999999999999]"
                         ".template: list index 99999999999999999999 is out of range"));
 }
@@ -113,7 +102,7 @@ TEST(HostileInputs, ARectangleOfTenBillionCellsIsRefusedBeforeItIsAllocated) {
   const std::string scene = kBallScene +
                             "parts:\n  - {name: floor, material: steel, mesh: {rectangle: {size: [1, 1], cells: "
                             "[100000, 100000]}}}\n";
-  EXPECT_THAT(scene_error_with(scene, {}),
+  EXPECT_THAT(scene_error_of(scene).message,
               HasSubstr("line 8: parts[0].mesh.rectangle.cells: asks for 10000000000 cells; at most 1000000 (nx * "
                         "ny) are allowed"));
 }
@@ -168,8 +157,8 @@ TEST(HostileInputs, SpheresTwoThousandKilometresApartAreAUnitMistake) {
       "  potato: {material: potato, unit: mm, spheres: [[0, 0, 0, 30], [20, 0, 0, 25], [2147483648, 0, 0, 20]]}\n"
       "particles:\n  - {template: potato, position: [0, 0, 0.1]}\n"
       "simulation: {duration: 0.005, dt: 1.0e-6, output_interval: 0.005}\n";
-  EXPECT_THAT(scene_error_with(scene, {}), HasSubstr("line 3: templates.potato: clump template 'potato': its spheres "
-                                                     "span 2147483.698000 m, more than 1 km (a unit mistake?"));
+  EXPECT_THAT(scene_error_of(scene).message, HasSubstr("line 3: templates.potato: clump template 'potato': its spheres "
+                                                       "span 2147483.698000 m, more than 1 km (a unit mistake?"));
 }
 
 TEST(HostileInputs, ADeviceNotAFileIsNotReadForEver) {
@@ -205,9 +194,9 @@ TEST(HostileInputs, NamesThatAreNotUtf8AreRefusedAtLoad) {
   } catch (const SceneError& e) {
     EXPECT_THAT(e.what(), HasSubstr("m.yaml: line 2: conditions[0].name: is not valid UTF-8 text"));
   }
-  EXPECT_THAT(scene_error_with(kBallScene + "parts:\n  - {name: \"fl\xc3\", material: steel, mesh: {rectangle: "
-                                            "{size: [1, 1]}}}\n",
-                               {}),
+  EXPECT_THAT(scene_error_of(kBallScene + "parts:\n  - {name: \"fl\xc3\", material: steel, mesh: {rectangle: {size: "
+                                          "[1, 1]}}}\n")
+                  .message,
               HasSubstr("parts[0].name: is not valid UTF-8 text"));
 }
 
