@@ -205,6 +205,16 @@ std::vector<ClumpInit> random_packing(const World& world, const PackingRequest& 
   // Candidates' spheres all lie inside the region, so only triangles reaching into it matter.
   std::optional<PartClearance> walls;
   if (request.clear_of_parts) walls.emplace(world, request.region_lo, request.region_hi, 2.0 * max_entry);
+  // The floors under the region: every part triangle in its column, down to the lowest part.
+  std::optional<PartClearance> floors;
+  if (request.over_parts) {
+    double lowest = request.region_lo.z();
+    for (std::size_t p = 0; p < world.model().parts.size(); ++p)
+      for (const Vec3& x : world.model().parts[p].mesh.vertices)
+        lowest = std::min(lowest, world.parts()[p].pose.to_world(x).z());
+    const Vec3 lo(request.region_lo.x(), request.region_lo.y(), lowest - 1e-3);
+    floors.emplace(world, lo, request.region_hi, 2.0 * max_entry);
+  }
 
   // The template of the clump being placed (a mix: drawn before its first candidate, -1 until then).
   int current = mixed ? -1 : request.template_id;
@@ -228,6 +238,7 @@ std::vector<ClumpInit> random_packing(const World& world, const PackingRequest& 
     const Vec3 span = centre_hi - centre_lo;
     Vec3 c;
     for (int a = 0; a < 3; ++a) c[a] = std::min(centre_lo[a] + uniform01(rng) * span[a], centre_hi[a]);
+    if (floors && !floors->over_a_triangle(c)) continue;
     Quat q = Quat::Identity();
     if (by_spheres) {
       if (request.random_orientation) q = uniform_random_rotation(rng);

@@ -32,6 +32,10 @@ struct PackingRequest {
   // pushed out in a few steps at tens of m/s: an explosion the fill must not cause. The test uses what
   // the overlap test uses: the clump's own spheres with overlap_by_spheres, else its bounding sphere.
   bool clear_of_parts = false;
+  // Also reject candidates whose centre does not lie over a part's surface: the vertical line down from
+  // it must meet a part's triangle. A fill region drawn as a box round a seed box with a sloping floor
+  // then places nothing under the floor (whence it falls out of the machine), whatever the slope.
+  bool over_parts = false;
   // A template mix: when non-empty, template_id is not used and each clump's template is drawn from these
   // indices with these weights (> 0, finite, one each). Draw order: before the first candidate of each
   // clump still wanted, one uniform01 draw u; the template is the first k with u x (w_0 + ... + w_n-1) <

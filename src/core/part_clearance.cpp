@@ -48,6 +48,25 @@ bool PartClearance::overlaps(const Vec3& centre, double radius) const {
   return false;
 }
 
+bool PartClearance::over_a_triangle(const Vec3& point) const {
+  if (triangles_.empty()) return false;
+  const auto c = coords(point);
+  for (int k = 0; k <= c[2]; ++k)
+    for (const int t : cells_[cell_index(c[0], c[1], k)]) {
+      const std::array<Vec3, 3>& tri = triangles_[std::size_t(t)];
+      // Barycentric coordinates of (x, y) in the triangle's projection on the x-y plane; a wall (no
+      // projected area) is skipped.
+      const Vec3 e1 = tri[1] - tri[0], e2 = tri[2] - tri[0];
+      const double det = e1.x() * e2.y() - e1.y() * e2.x();
+      if (std::abs(det) < 1e-14) continue;
+      const double dx = point.x() - tri[0].x(), dy = point.y() - tri[0].y();
+      const double u = (dx * e2.y() - dy * e2.x()) / det, v = (e1.x() * dy - e1.y() * dx) / det;
+      if (u < 0.0 || v < 0.0 || u + v > 1.0) continue;
+      if (tri[0].z() + u * e1.z() + v * e2.z() < point.z()) return true;
+    }
+  return false;
+}
+
 std::array<int, 3> PartClearance::coords(const Vec3& p) const {
   std::array<int, 3> c{};
   for (int a = 0; a < 3; ++a) c[a] = std::clamp(int(std::floor((p[a] - origin_[a]) / cell_size_[a])), 0, dims_[a] - 1);

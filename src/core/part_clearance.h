@@ -18,6 +18,9 @@ class PartClearance {
   // True when a sphere (centre, radius) inside lo..hi overlaps a triangle: distance < radius (touching
   // is clear, as for spheres in packing.h).
   bool overlaps(const Vec3& centre, double radius) const;
+  // True when the vertical line down from `point` meets a triangle below it (one the box lo..hi holds):
+  // the point lies over a floor, not under it or outside the walls' footprint.
+  bool over_a_triangle(const Vec3& point) const;
   std::size_t triangles() const { return triangles_.size(); }
 
  private:

@@ -92,10 +92,12 @@ void append_mesh(TriangleMesh& to, const TriangleMesh& from) {
 TriangleMesh spoon_assembly_mesh(const SpoonAssemblyDims& d) {
   if (!(d.small_spoon_diameter > d.small_spoon_hole && d.small_spoon_hole >= 0.0 && d.small_spoon_depth > 0.0 &&
         d.large_spoon_width > 0.0 && d.large_spoon_depth > 0.0 && d.large_spoon_length > 0.0 &&
-        d.mount_height >= d.small_spoon_depth && d.end_plate_lip >= 0.0 && std::isfinite(d.small_spoon_offset)))
+        d.mount_height >= d.small_spoon_depth && d.end_plate_lip >= 0.0 && std::isfinite(d.small_spoon_offset) &&
+        d.rack_cheek_reach >= 0.0 && d.rack_cheek_gap >= 0.0))
     throw std::invalid_argument(
         "spoon assembly: need diameter > hole >= 0, positive depths, width and length, and "
-        "mount_height >= small spoon depth (the cup must not reach through the chain)");
+        "mount_height >= small spoon depth (the cup must not reach through the chain), and "
+        "non-negative rack_cheek_reach and rack_cheek_gap");
   if (d.resolution < 6) throw std::invalid_argument("spoon assembly: resolution must be >= 6");
   TriangleMesh mesh;
   // Small spoon: a spherical cap with its rim in the plane z = mount_height, opening outward (+z),
@@ -128,6 +130,19 @@ TriangleMesh spoon_assembly_mesh(const SpoonAssemblyDims& d) {
                   return Vec3(back + (d.end_plate_lip - back) * v, rl * std::sin(psi),
                               d.mount_height + d.large_spoon_length);
                 }));
+  }
+  if (d.rack_cheek_reach > 0.0) {
+    // Scoop rack cheeks: flat plates in y = +-(width / 2 + gap), from the trough's back (x = -depth) to
+    // rack_cheek_reach ahead of its rims, and from the cup's bottom (clear of the chain racks just
+    // outward of the chain) to the trough's outer end.
+    const double x0 = -d.large_spoon_depth, x1 = d.rack_cheek_reach, z1 = d.mount_height + d.large_spoon_length;
+    const double z0 = d.mount_height - d.small_spoon_depth;
+    const int cells = std::max(2, d.resolution / 4);
+    for (double sign : {-1.0, 1.0}) {
+      const double y = sign * (0.5 * d.large_spoon_width + d.rack_cheek_gap);
+      append_mesh(mesh,
+                  quad_mesh(Vec3(x0, y, z0), Vec3(x1, y, z0), Vec3(x1, y, z1), Vec3(x0, y, z1), cells, 2 * cells));
+    }
   }
   return mesh;
 }
@@ -172,6 +187,18 @@ DeviceMeshes device_meshes(const ChainPath& path, const SpoonAssemblyDims& spoon
   for (double y : {-half, half})
     append_mesh(out.seed_box, quad_mesh(Vec3(d.box_rear, y, side_bottom), Vec3(side_front, y, side_bottom),
                                         Vec3(side_front, y, d.box_top), Vec3(d.box_rear, y, d.box_top), 2 * n, 2 * n));
+
+  if (d.close_outlet_sides) {
+    if (!(d.carrying_width < d.box_width && d.outlet_side_slope_deg >= 0.0 && d.outlet_side_slope_deg < 80.0))
+      throw std::invalid_argument(
+          "device: close_outlet_sides needs carrying_width < box_width and outlet_side_slope_deg in [0, 80)");
+    const Vec2 e = c3 + guard_radius * Vec2(std::cos(a1), std::sin(a1));
+    const Vec2 front(side_front, e.y() + (side_front - e.x()) * std::tan(d.outlet_side_slope_deg * kPi / 180.0));
+    const double cw = 0.5 * d.carrying_width;
+    for (double sign : {-1.0, 1.0})
+      append_mesh(out.seed_box, quad_mesh(in_plane(e, sign * cw), in_plane(front, sign * cw),
+                                          in_plane(front, sign * half), in_plane(e, sign * half), n, n));
+  }
 
   // Chain rack on the rising run: from its foot up to the separator's rear edge, rack_offset outward.
   const Vec2 lift_dir = (lift.b - lift.a).normalized();

@@ -40,7 +40,17 @@ struct SpoonAssemblyDims {
   // (centripetal acceleration beats the slope); without the plate it leaves the tip and never reaches
   // the small spoon (tests/device/device_geometry_test.cpp follows one seed over the sprocket). 0 disables.
   double end_plate_lip = 0.030;  // m
-  int resolution = 16;           // segments round the small spoon; the rest scales with it
+  // The scoop rack (paper Fig 1, item 12), read as the bracket that carries the spoons on the chain link
+  // (items 10-12 detail the spoon assembly, item 2; the Chinese "shao jia" is a spoon holder): two cheek
+  // plates beside the large spoon, `rack_cheek_gap` outside its rims, from the cup's bottom to the
+  // trough's outer end and from its back to `rack_cheek_reach` ahead of its rim plane. They ride with the spoon,
+  // so they cannot pinch a potato against it (static guides did: docs/device.md), and they keep a seed
+  // lying on the trough's rims from rolling off sideways over sprocket I. The paper gives no bracket
+  // dimensions: reach 0 (no cheeks) to 0.06 m (a potato's half length), gap 0 to 0.02 m (a potato,
+  // 61-75 mm across, must still drop between them). 0 disables.
+  double rack_cheek_reach = 0.0;  // m
+  double rack_cheek_gap = 0.008;  // m
+  int resolution = 16;            // segments round the small spoon; the rest scales with it
 };
 TriangleMesh spoon_assembly_mesh(const SpoonAssemblyDims& dims);
 // Largest distance of the assembly's mesh from its link frame's origin (m), and its outward reach.
@@ -87,8 +97,16 @@ struct DeviceLayoutDims {
   double guide_rear_drop = 0.10;       // m
   double guide_top_run_length = 0.05;  // m
   double carrying_width = 0.11;        // m, across, of the seed carrying box (one potato wide)
-  double carrying_clearance = 0.015;   // m, from the spoons' reach to its front wall
-  int cells = 8;                       // subdivisions of each flat panel
+  // Choice: close the floor beside the outlet. The guard ends just past the bottom across the whole box
+  // width, so potatoes lying beside the spoons' lane creep round under sprocket III and drop over its
+  // front edge into the outlet, outside any spoon (6-53 strays in 20 s, docs/device.md). With this on,
+  // plates outside the carrying box's width run from the guard's front edge forward to the side walls'
+  // front, rising at outlet_side_slope_deg so what lands on them rolls back into the guard; the outlet
+  // is then only as wide as the carrying box.
+  bool close_outlet_sides = false;
+  double outlet_side_slope_deg = 20.0;
+  double carrying_clearance = 0.015;  // m, from the spoons' reach to its front wall
+  int cells = 8;                      // subdivisions of each flat panel
 };
 
 struct DeviceMeshes {

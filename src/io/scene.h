@@ -65,14 +65,14 @@
 //              mesh: {file, unit, scale} (optional; default: built from `dimensions`),
 //              dimensions: {small_spoon_diameter, small_spoon_depth, small_spoon_hole, large_spoon_width,
 //                           large_spoon_depth, large_spoon_length, mount_height, small_spoon_offset,
-//                           end_plate_lip (m),
+//                           end_plate_lip, rack_cheek_reach (<= 0.06), rack_cheek_gap (<= 0.02) (m),
 //                           resolution}}
 //     forward_speed_ratio: 2.17     machine forward speed / chain speed
 //     layout: {box_width, box_rear, box_top, floor_slope_deg, spoon_clearance, guard_start_deg,
 //              guard_end_deg, separator_rear_drop, separator_front_drop, separator_cross_slope_deg,
 //              rack_offset, guide_clearance, guide_reach_margin, guide_rear_drop, guide_top_run_length,
-//              carrying_width,
-//              carrying_clearance, cells}: the dimensions
+//              carrying_width, carrying_clearance, close_outlet_sides (bool), outlet_side_slope_deg,
+//              cells}: the dimensions
 //              the default sensor zones assume (device_geometry.h); keep them those of the static meshes
 //     sensors: {sample_interval: 0.2 s, outlet_z: m, ground_z: m, activity_zone: {lo, hi},
 //               clearing_zone: {lo, hi}, bulk_density_zone: {lo, hi}, bounds: {lo, hi},
@@ -107,6 +107,9 @@
 //       clear_of_parts: true        optional: candidates overlapping a part's surface (at the pass's time)
 //                                   are rejected too, as EDEM's factories do; false: clumps only (LIGGGHTS
 //                                   insert/pack), and a clump made inside a wall is shot out of it
+//       over_parts: false           optional: true places a clump only where the vertical line down from its
+//                                   centre meets a part (a floor under it): a box-shaped region round a
+//                                   seed box with a sloping floor then fills above the floor only
 //     Passes run at t = 0 and every `every` (rounded to whole steps) while the entry has fewer than `count`
 //     in and t <= until; entries in file order, after the `particles:`, drawing from the run's RNG.
 //     Template draws (mixes and variants only; a single template draws none, as before): for each clump
@@ -245,6 +248,7 @@ struct FillSpec {
   double until = std::numeric_limits<double>::infinity();  // s, last time a pass may run
   bool overlap_by_spheres = false;                         // PackingRequest::overlap_by_spheres
   bool clear_of_parts = true;                              // PackingRequest::clear_of_parts
+  bool over_parts = false;                                 // PackingRequest::over_parts
   int max_attempts = 500;                                  // candidates per clump still wanted, in each pass
   std::optional<TopUpSpec> top_up;                         // keep a zone's population during long runs
 };

@@ -79,7 +79,7 @@ void read_chain(const Field& f, ChainSpec& c) {
 void read_spoon_dims(const Field& f, SpoonAssemblyDims& d) {
   f.allow_only({"small_spoon_diameter", "small_spoon_depth", "small_spoon_hole", "large_spoon_width",
                 "large_spoon_depth", "large_spoon_length", "mount_height", "small_spoon_offset", "end_plate_lip",
-                "resolution"});
+                "rack_cheek_reach", "rack_cheek_gap", "resolution"});
   if (const auto v = f.get("small_spoon_diameter")) d.small_spoon_diameter = v->positive();
   if (const auto v = f.get("small_spoon_depth")) d.small_spoon_depth = v->positive();
   if (const auto v = f.get("small_spoon_hole")) d.small_spoon_hole = v->non_negative();
@@ -89,14 +89,32 @@ void read_spoon_dims(const Field& f, SpoonAssemblyDims& d) {
   if (const auto v = f.get("mount_height")) d.mount_height = v->positive();
   if (const auto v = f.get("small_spoon_offset")) d.small_spoon_offset = v->number();
   if (const auto v = f.get("end_plate_lip")) d.end_plate_lip = v->non_negative();
+  if (const auto v = f.get("rack_cheek_reach")) d.rack_cheek_reach = v->between(0.0, 0.06);
+  if (const auto v = f.get("rack_cheek_gap")) d.rack_cheek_gap = v->between(0.0, 0.02);
   if (const auto v = f.get("resolution")) d.resolution = read_count(*v, 6, 512, "a whole number in [6, 512]");
 }
 
 void read_layout(const Field& f, DeviceLayoutDims& d) {
-  f.allow_only({"box_width", "box_rear", "box_top", "floor_slope_deg", "spoon_clearance", "guard_start_deg",
-                "guard_end_deg", "separator_rear_drop", "separator_front_drop", "separator_cross_slope_deg",
-                "rack_offset", "guide_clearance", "guide_reach_margin", "guide_rear_drop", "guide_top_run_length",
-                "carrying_width", "carrying_clearance", "cells"});
+  f.allow_only({"box_width",
+                "box_rear",
+                "box_top",
+                "floor_slope_deg",
+                "spoon_clearance",
+                "guard_start_deg",
+                "guard_end_deg",
+                "separator_rear_drop",
+                "separator_front_drop",
+                "separator_cross_slope_deg",
+                "rack_offset",
+                "guide_clearance",
+                "guide_reach_margin",
+                "guide_rear_drop",
+                "guide_top_run_length",
+                "carrying_width",
+                "carrying_clearance",
+                "close_outlet_sides",
+                "outlet_side_slope_deg",
+                "cells"});
   if (const auto v = f.get("box_width")) d.box_width = v->positive();
   if (const auto v = f.get("box_rear")) d.box_rear = v->number();
   if (const auto v = f.get("box_top")) d.box_top = v->number();
@@ -114,6 +132,8 @@ void read_layout(const Field& f, DeviceLayoutDims& d) {
   if (const auto v = f.get("rack_offset")) d.rack_offset = v->non_negative();
   if (const auto v = f.get("carrying_width")) d.carrying_width = v->positive();
   if (const auto v = f.get("carrying_clearance")) d.carrying_clearance = v->positive();
+  if (const auto v = f.get("close_outlet_sides")) d.close_outlet_sides = v->boolean();
+  if (const auto v = f.get("outlet_side_slope_deg")) d.outlet_side_slope_deg = v->between(0.0, 80.0);
   if (const auto v = f.get("cells")) d.cells = read_count(*v, 1, 1000, "a whole number in [1, 1000]");
 }
 

@@ -94,10 +94,10 @@ FillSpec read_fill(const Field& f, const Model& model) {
   // A mix entry lists `templates` among its keys; a single-template entry's message stays as it was.
   if (f.has("templates"))
     f.allow_only({"templates", "template", "count", "region", "velocity", "every", "until", "overlap_by_spheres",
-                  "max_attempts", "top_up", "clear_of_parts"});
+                  "max_attempts", "top_up", "clear_of_parts", "over_parts"});
   else
     f.allow_only({"template", "count", "region", "velocity", "every", "until", "overlap_by_spheres", "max_attempts",
-                  "top_up", "clear_of_parts"});
+                  "top_up", "clear_of_parts", "over_parts"});
   FillSpec s;
   read_fill_templates(f, model, s);
   // The largest bounding sphere the entry can insert sets the smallest region.
@@ -130,6 +130,7 @@ FillSpec read_fill(const Field& f, const Model& model) {
   if (const auto a = f.get("max_attempts")) s.max_attempts = read_count(*a, 1000000);
   if (const auto t = f.get("top_up")) s.top_up = read_top_up(*t);
   if (const auto c = f.get("clear_of_parts")) s.clear_of_parts = c->boolean();
+  if (const auto o = f.get("over_parts")) s.over_parts = o->boolean();
   return s;
 }
 

@@ -91,6 +91,7 @@ std::vector<ClumpInit> FillPasses::pack(const FillSpec& f, int count, const Worl
   request.random_orientation = true;
   request.overlap_by_spheres = f.overlap_by_spheres;
   request.clear_of_parts = f.clear_of_parts;
+  request.over_parts = f.over_parts;
   request.mix_templates = f.mix_templates;  // empty for a single template: no template draws
   request.mix_weights = f.mix_weights;
   request.max_attempts = attempts_for(f, count);

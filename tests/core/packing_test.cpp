@@ -279,6 +279,41 @@ TEST(RandomPacking, ClearOfPartsKeepsEverySphereOffTheirSurfaces) {
   }
 }
 
+// over_parts: a fill region that a tilted floor cuts fills only above the floor (a seed box with a
+// sloping floor and a box-shaped region: nothing placed under it, whence it would fall out of the machine).
+TEST(RandomPacking, OverPartsPlacesOnlyAboveThePlate) {
+  World world(model_with_plate());
+  PackingRequest r = box_request(800);
+  r.clear_of_parts = true;
+  std::mt19937_64 rng(13);
+  const auto both_sides = random_packing(world, r, rng);
+  r.over_parts = true;
+  const auto above = random_packing(world, r, rng);
+  const double tan30 = std::tan(M_PI / 6);
+  const auto over_plate = [&](const ClumpInit& c) { return c.pose.position.z() > 0.2 + c.pose.position.y() * tan30; };
+  int under = 0;
+  for (const ClumpInit& c : both_sides) under += !over_plate(c);
+  EXPECT_GT(under, 50) << "without the check, the region's part under the plate fills too";
+  ASSERT_GT(above.size(), 200u);
+  for (const ClumpInit& c : above) EXPECT_TRUE(over_plate(c)) << c.pose.position.transpose();
+}
+
+TEST(PartClearance, OverATriangleLooksStraightDown) {
+  Model m = test_model();
+  KinematicPart tri;
+  tri.name = "triangle";
+  tri.mesh.vertices = {Vec3(0, 0, 0), Vec3(1, 0, 0.5), Vec3(0, 1, 0)};  // rises by 0.5 along x
+  tri.mesh.triangles = {{0, 1, 2}};
+  tri.motion = std::make_shared<StaticMotion>(Pose{});
+  m.parts.push_back(std::move(tri));
+  World world(std::move(m));
+  const PartClearance c(world, Vec3(-1, -1, -1), Vec3(2, 2, 2), 0.1);
+  EXPECT_TRUE(c.over_a_triangle(Vec3(0.2, 0.2, 0.11)));   // the face is at z = 0.1 there
+  EXPECT_FALSE(c.over_a_triangle(Vec3(0.2, 0.2, 0.09)));  // under it
+  EXPECT_FALSE(c.over_a_triangle(Vec3(0.6, 0.6, 1.0)));   // past the hypotenuse: nothing below
+  EXPECT_FALSE(c.over_a_triangle(Vec3(-0.1, 0.2, 1.0)));  // beside it
+}
+
 TEST(PartClearance, SphereAgainstOneTriangleByFeature) {
   Model m = test_model();
   KinematicPart tri;

@@ -83,6 +83,31 @@ TEST(SpoonAssembly, SmallSpoonStandsAheadOfTheTroughsRims) {
   EXPECT_NEAR(cup_extent(d).first, -0.0295, 1e-9);
 }
 
+// The scoop rack's cheeks (rack_cheek_reach > 0): two plates in y = +-(width / 2 + gap), from the trough's
+// back to `reach` ahead of its rims and from the cup's bottom (clear of the racks) to the trough's outer
+// end; none by default.
+TEST(SpoonAssembly, ScoopRackCheeksFlankTheTrough) {
+  SpoonAssemblyDims d;
+  const std::size_t plain = spoon_assembly_mesh(d).vertices.size();
+  d.rack_cheek_reach = 0.05;
+  d.rack_cheek_gap = 0.012;
+  const TriangleMesh mesh = spoon_assembly_mesh(d);
+  ASSERT_GT(mesh.vertices.size(), plain);
+  double x_lo = 1e9, x_hi = -1e9, z_lo = 1e9, z_hi = -1e9;
+  for (std::size_t v = plain; v < mesh.vertices.size(); ++v) {
+    const Vec3& p = mesh.vertices[v];
+    EXPECT_NEAR(std::abs(p.y()), 0.0295 + 0.012, 1e-12);
+    x_lo = std::min(x_lo, p.x()), x_hi = std::max(x_hi, p.x());
+    z_lo = std::min(z_lo, p.z()), z_hi = std::max(z_hi, p.z());
+  }
+  EXPECT_NEAR(x_lo, -d.large_spoon_depth, 1e-12);
+  EXPECT_NEAR(x_hi, 0.05, 1e-12);
+  EXPECT_NEAR(z_lo, d.mount_height - d.small_spoon_depth, 1e-12);
+  EXPECT_NEAR(z_hi, d.mount_height + d.large_spoon_length, 1e-12);
+  d.rack_cheek_gap = -0.001;
+  EXPECT_THROW(spoon_assembly_mesh(d), std::invalid_argument);
+}
+
 TEST(SpoonAssembly, RejectsImpossibleDimensions) {
   SpoonAssemblyDims d;
   d.small_spoon_hole = 0.07;
@@ -116,28 +141,32 @@ TEST(MeteringDevice, ASpoonCountThatDoesNotFitTheChainIsRefused) {
 
 // Over one spoon period every assembly visits every place another one does, so this covers the lap.
 TEST(MeteringDevice, SpoonsNeverTouchTheStaticParts) {
-  Model model;
-  const DeviceSpec spec;
-  const MeteringDevice device = add_metering_device(spec, model);
-  const DeviceMeshes meshes = device_meshes(*device.path, spec.spoons.dims, DeviceLayoutDims{}, "III", "I", "II");
-  TriangleMesh statics = meshes.seed_box;
-  append_mesh(statics, meshes.chain_rack);
-  append_mesh(statics, meshes.seed_separator);
-  append_mesh(statics, meshes.carrying_box);
-  append_mesh(statics, meshes.spoon_guides);
-  const TriangleMesh& spoon = model.parts[device.spoon_parts[0]].mesh;
-  const double period = device.spacing() / spec.chain.speed;
-  double closest = 1e300;
-  for (int step = 0; step < 40; ++step)
-    for (const auto& motion : device.spoon_motions) {
-      const Pose pose = motion->pose_at(period * step / 40.0);
-      for (std::size_t v = 0; v < spoon.vertices.size(); v += 3)
-        closest = std::min(closest, min_distance(pose.to_world(spoon.vertices[v]), statics));
-    }
-  EXPECT_GT(closest, 0.002);  // m: machine parts clear each other
-  // and the guard round sprocket III is within the clearance of the spoons' sweep: a potato (61 mm thin
-  // at the smallest) cannot pass between them.
-  EXPECT_LT(closest, DeviceLayoutDims{}.spoon_clearance + 0.01);
+  for (const double cheeks : {0.0, 0.05}) {
+    Model model;
+    DeviceSpec spec;
+    spec.spoons.dims.rack_cheek_reach = cheeks;  // the scoop rack's cheeks widen the sweep
+    spec.spoons.mesh = spoon_assembly_mesh(spec.spoons.dims);
+    const MeteringDevice device = add_metering_device(spec, model);
+    const DeviceMeshes meshes = device_meshes(*device.path, spec.spoons.dims, DeviceLayoutDims{}, "III", "I", "II");
+    TriangleMesh statics = meshes.seed_box;
+    append_mesh(statics, meshes.chain_rack);
+    append_mesh(statics, meshes.seed_separator);
+    append_mesh(statics, meshes.carrying_box);
+    append_mesh(statics, meshes.spoon_guides);
+    const TriangleMesh& spoon = model.parts[device.spoon_parts[0]].mesh;
+    const double period = device.spacing() / spec.chain.speed;
+    double closest = 1e300;
+    for (int step = 0; step < 40; ++step)
+      for (const auto& motion : device.spoon_motions) {
+        const Pose pose = motion->pose_at(period * step / 40.0);
+        for (std::size_t v = 0; v < spoon.vertices.size(); v += 3)
+          closest = std::min(closest, min_distance(pose.to_world(spoon.vertices[v]), statics));
+      }
+    EXPECT_GT(closest, 0.002);  // m: machine parts clear each other
+    // and the guard round sprocket III is within the clearance of the spoons' sweep: a potato (61 mm thin
+    // at the smallest) cannot pass between them.
+    EXPECT_LT(closest, DeviceLayoutDims{}.spoon_clearance + 0.01);
+  }
 }
 
 // With a cross slope, the separator is a ridge along the chain's plane that falls by half the box width x

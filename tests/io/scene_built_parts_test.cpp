@@ -74,6 +74,50 @@ TEST(SceneBuiltParts, TheLayoutKeysMoveTheBuiltGeometry) {
   EXPECT_LT(z35 - z15, 0.35) << z15 << " " << z35;
 }
 
+// close_outlet_sides: two plates beside the carrying box's width, from the guard's front edge forward,
+// below sprocket III's centre; the spoons' lane (the carrying box's width) stays open.
+TEST(SceneBuiltParts, ClosingTheOutletSidesAddsTwoPlatesBesideTheLane) {
+  const std::string path = write_file(temp_dir(), "device.yaml", baseline_without_static_parts());
+  std::vector<std::string> closed = kBuildAll;
+  closed.push_back("device.layout={close_outlet_sides: true}");
+  const Scene open = load_scene(path, kBuildAll);
+  const TriangleMesh& open_box = part_named(open, "seed_box").mesh;
+  const Scene s = load_scene(path, closed);
+  const TriangleMesh& closed_box = part_named(s, "seed_box").mesh;
+  const int cells = DeviceLayoutDims{}.cells;
+  ASSERT_EQ(closed_box.triangles.size(), open_box.triangles.size() + std::size_t(4 * cells * cells));
+  const double c3_z = s.device->path->sprockets()[0].centre.y();
+  for (std::size_t v = open_box.vertices.size(); v < closed_box.vertices.size(); ++v) {
+    const Vec3& p = closed_box.vertices[v];
+    EXPECT_GE(std::abs(p.y()), 0.5 * DeviceLayoutDims{}.carrying_width - 1e-12);
+    EXPECT_LT(p.z(), c3_z);
+    EXPECT_GT(p.x(), 0.0);  // ahead of sprocket III: the guard's front edge and beyond
+  }
+  try {
+    load_scene(path, {kBuildAll[0], "device.layout={close_outlet_sides: true, outlet_side_slope_deg: 85}"});
+    FAIL() << "no SceneError";
+  } catch (const SceneError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("device.layout.outlet_side_slope_deg"));
+  }
+}
+
+// The scoop rack's cheeks are read from device.spoons.dimensions when the spoons are built (no mesh file).
+TEST(SceneBuiltParts, ScoopRackCheeksAreReadWithTheirRanges) {
+  std::string text = baseline_without_static_parts();
+  text = std::regex_replace(text, std::regex("    mesh: \\{file: [^\n]*spoon_assembly.obj[^\n]*\n"),
+                            "    dimensions: {rack_cheek_reach: 0.03, rack_cheek_gap: 0.012}\n");
+  const std::string path = write_file(temp_dir(), "device.yaml", text);
+  const Scene s = load_scene(path, kBuildAll);
+  EXPECT_DOUBLE_EQ(s.device->spec.spoons.dims.rack_cheek_reach, 0.03);
+  EXPECT_DOUBLE_EQ(bounding_box(part_named(s, "spoon_00").mesh).hi.y(), 0.0295 + 0.012);
+  try {
+    load_scene(path, {kBuildAll[0], "device.spoons.dimensions.rack_cheek_reach=0.6"});
+    FAIL() << "no SceneError";
+  } catch (const SceneError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("device.spoons.dimensions.rack_cheek_reach"));
+  }
+}
+
 TEST(SceneBuiltParts, LayoutKeysWithMeshFilePartsWarnThatTheyMoveOnlyTheSensors) {
   const std::string path = std::string(SPUDSIM_SOURCE_DIR) + "/scenes/paper/baseline.yaml";
   const Scene s = load_scene(path, {"device.layout={floor_slope_deg: 35}"});

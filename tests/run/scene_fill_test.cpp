@@ -80,6 +80,7 @@ TEST(SceneFill, EntryIsRead) {
                             "    until: 0.3\n"
                             "    overlap_by_spheres: true\n"
                             "    max_attempts: 50\n"
+                            "    over_parts: true\n"
                             "  - {template: tri, count: 1,\n"
                             "     region: {lo: [-0.03, -0.03, 0.2], hi: [0.03, 0.03, 0.25]}}\n");
   ASSERT_EQ(s.fills.size(), 2u);
@@ -94,7 +95,9 @@ TEST(SceneFill, EntryIsRead) {
   EXPECT_EQ(f.until, 0.3);
   EXPECT_TRUE(f.overlap_by_spheres);
   EXPECT_EQ(f.max_attempts, 50);
+  EXPECT_TRUE(f.over_parts);
   const FillSpec& g = s.fills[1];  // defaults
+  EXPECT_FALSE(g.over_parts);
   EXPECT_FALSE(g.every.has_value());
   EXPECT_EQ(g.until, std::numeric_limits<double>::infinity());
   EXPECT_FALSE(g.overlap_by_spheres);
@@ -320,7 +323,7 @@ const std::string kRegion = "{lo: [-0.035, -0.035, 0.0], hi: [0.035, 0.035, 0.3]
 TEST(SceneFillErrors, UnknownKey) {
   expect_names(scene_error_of(entry("5", kRegion, "    evry: 0.1\n")), 19, "fill[0].evry",
                "unknown key 'evry'; expected template, count, region, velocity, every, until, overlap_by_spheres, "
-               "max_attempts, top_up or clear_of_parts");
+               "max_attempts, top_up, clear_of_parts or over_parts");
 }
 
 TEST(SceneFillErrors, CountBelowOne) {
