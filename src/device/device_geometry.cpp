@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 #include <stdexcept>
 
 namespace spudsim {
@@ -167,7 +168,23 @@ DeviceMeshes device_meshes(const ChainPath& path, const SpoonAssemblyDims& spoon
   const double guard_radius = sweep + d.spoon_clearance;
 
   DeviceMeshes out;
-  // Guard: the seed box's bottom, a cylinder round sprocket III just outside the spoons' sweep.
+  // Guard: the seed box's bottom, a cylinder round sprocket III just outside the spoons' sweep. Behind
+  // the point where the spoons leave III's circle for the rising run, a run that leans back carries them
+  // outward of it: at an angle delta before that point a spoon's tip is sweep / cos(delta) from III's
+  // centre. Where that eats more than half the clearance, the guard would pinch potatoes against the
+  // spoons (or cut through them), so such a start is refused.
+  const double leave_deg = std::fmod(std::atan2(lift.a.y() - c3.y(), lift.a.x() - c3.x()) * 180.0 / kPi + 360.0, 360.0);
+  const double before = std::max(0.0, leave_deg - d.guard_start_deg) * kPi / 180.0;
+  if (before >= 0.5 * kPi || sweep / std::cos(before) - sweep > 0.5 * d.spoon_clearance) {
+    const double limit = leave_deg - std::acos(sweep / (sweep + 0.5 * d.spoon_clearance)) * 180.0 / kPi;
+    std::ostringstream m;
+    m << "device: the guard round sprocket III begins at guard_start_deg = " << d.guard_start_deg
+      << " deg, but the spoons leave III's circle for the rising run at " << leave_deg
+      << " deg (the run leans back over the box), so before that they pass within half of spoon_clearance of "
+         "the guard or through it: set guard_start_deg to at least "
+      << std::ceil(limit);
+    throw std::invalid_argument(m.str());
+  }
   const double a0 = d.guard_start_deg * kPi / 180.0, a1 = d.guard_end_deg * kPi / 180.0;
   append_mesh(out.seed_box, grid_mesh(3 * n, n, [&](double u, double v) {
                 const double a = a0 + (a1 - a0) * u;

@@ -69,6 +69,8 @@ struct DeviceLayoutDims {
   // Angles (from +x, towards +z) where the guard round the bottom sprocket begins, behind and just below
   // its centre (higher, it would cut the spoons' path up the straight run), and ends, just past the
   // bottom (so potatoes rest in its lowest point, not at its lip).
+  // The start is refused where the spoons, leaving III for a rising run that leans back, would pass within
+  // half the clearance of the guard (the error gives the least start that clears them).
   double guard_start_deg = 185.0;
   double guard_end_deg = 285.0;
   // The seed separator runs inside the loop from the rising rack's top, this far below sprocket I's

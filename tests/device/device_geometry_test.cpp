@@ -22,6 +22,21 @@ double min_distance(const Vec3& p, const TriangleMesh& mesh) {
   return best;
 }
 
+// The closest any spoon vertex (every third) comes to `statics` over one spoon period in `samples`
+// steps: every assembly visits every place another one does in that time, so this covers the lap.
+double closest_approach(const MeteringDevice& device, const Model& model, const TriangleMesh& statics, int samples) {
+  const TriangleMesh& spoon = model.parts[device.spoon_parts[0]].mesh;
+  const double period = device.spacing() / device.spec.chain.speed;
+  double closest = 1e300;
+  for (int step = 0; step < samples; ++step)
+    for (const auto& motion : device.spoon_motions) {
+      const Pose pose = motion->pose_at(period * step / samples);
+      for (std::size_t v = 0; v < spoon.vertices.size(); v += 3)
+        closest = std::min(closest, min_distance(pose.to_world(spoon.vertices[v]), statics));
+    }
+  return closest;
+}
+
 // The default device (metering_device.h): its chain and spoons, and the static meshes for a layout.
 struct DefaultDevice {
   Model model;
@@ -139,7 +154,6 @@ TEST(MeteringDevice, ASpoonCountThatDoesNotFitTheChainIsRefused) {
   EXPECT_THROW(add_metering_device(spec, model), std::invalid_argument);
 }
 
-// Over one spoon period every assembly visits every place another one does, so this covers the lap.
 TEST(MeteringDevice, SpoonsNeverTouchTheStaticParts) {
   for (const double cheeks : {0.0, 0.05}) {
     Model model;
@@ -153,20 +167,34 @@ TEST(MeteringDevice, SpoonsNeverTouchTheStaticParts) {
     append_mesh(statics, meshes.seed_separator);
     append_mesh(statics, meshes.carrying_box);
     append_mesh(statics, meshes.spoon_guides);
-    const TriangleMesh& spoon = model.parts[device.spoon_parts[0]].mesh;
-    const double period = device.spacing() / spec.chain.speed;
-    double closest = 1e300;
-    for (int step = 0; step < 40; ++step)
-      for (const auto& motion : device.spoon_motions) {
-        const Pose pose = motion->pose_at(period * step / 40.0);
-        for (std::size_t v = 0; v < spoon.vertices.size(); v += 3)
-          closest = std::min(closest, min_distance(pose.to_world(spoon.vertices[v]), statics));
-      }
+    const double closest = closest_approach(device, model, statics, 40);
     EXPECT_GT(closest, 0.002);  // m: machine parts clear each other
     // and the guard round sprocket III is within the clearance of the spoons' sweep: a potato (61 mm thin
     // at the smallest) cannot pass between them.
     EXPECT_LT(closest, DeviceLayoutDims{}.spoon_clearance + 0.01);
   }
+}
+
+// A rising run that leans back over the box (sprocket I moved rearward) leaves sprocket III's circle
+// later round it, carrying the spoons outward of the guard's start: that start is refused with the
+// angle to use, and at that angle the spoons clear the guard by at least half the clearance.
+TEST(MeteringDevice, AGuardThatALeaningRunWouldCutIsRefused) {
+  DeviceSpec spec;
+  spec.chain.sprockets[1].centre = Vec2(-0.20, 0.74);
+  spec.chain.sprockets[2].centre = Vec2(0.17, 0.94);
+  Model model;
+  const MeteringDevice device = add_metering_device(spec, model);
+  DeviceLayoutDims dims;
+  try {
+    device_meshes(*device.path, spec.spoons.dims, dims, "III", "I", "II");
+    FAIL() << "expected an error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_THAT(e.what(), testing::HasSubstr("guard_start_deg = 185 deg, but the spoons leave III's circle"));
+    EXPECT_THAT(e.what(), testing::HasSubstr("set guard_start_deg to at least 206"));
+  }
+  dims.guard_start_deg = 206.0;
+  const TriangleMesh guard = device_meshes(*device.path, spec.spoons.dims, dims, "III", "I", "II").seed_box;
+  EXPECT_GT(closest_approach(device, model, guard, 20), 0.5 * dims.spoon_clearance - 0.002);
 }
 
 // With a cross slope, the separator is a ridge along the chain's plane that falls by half the box width x

@@ -1,0 +1,44 @@
+// scenes/paper/candidate_leaning_run.yaml, the #17 candidate device (docs/device.md, "Screening, second
+// round"): it loads with the current keys, builds its parts, and its fill puts all 310 potatoes over the
+// 35 deg floor and inside the box. At that slope a box-shaped fill region without fill.over_parts put
+// about 50 under the floor, which fell out of the machine within 0.2 s as strays.
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "io/scene.h"
+#include "run/simulation.h"
+
+namespace spudsim {
+namespace {
+
+const std::string kCandidate = std::string(SPUDSIM_SOURCE_DIR) + "/scenes/paper/candidate_leaning_run.yaml";
+
+void expect_fill_stays_in_the_box(const std::vector<std::string>& overrides, bool expect_all_in) {
+  std::vector<std::string> all = overrides;
+  all.push_back("simulation.duration=0.45");
+  const Scene scene = load_scene(kCandidate, all);
+  Simulation sim = Simulation::from_scene(scene);
+  while (sim.world().time() < 0.45) sim.step();
+  ASSERT_NE(sim.sensors(), nullptr);
+  int outside = 0;
+  for (const Vec3& x : sim.world().particles().position)
+    outside += !(x.x() > -0.85 && std::abs(x.y()) < 0.15 && x.z() > 0.25 && x.z() < 1.45);
+  const int lost = int(sim.sensors()->deliveries().size());
+  if (expect_all_in) {
+    EXPECT_EQ(sim.filled()[0], 310);
+    EXPECT_EQ(outside, 0);
+    EXPECT_EQ(lost, 0) << "potatoes reached the outlet during the fill";
+  } else {
+    EXPECT_GT(outside + lost, 20) << "without over_parts the region's part under the floor fills too";
+  }
+}
+
+TEST(CandidateDevice, TheFillStaysOverTheFloorAndInTheBox) { expect_fill_stays_in_the_box({}, true); }
+
+TEST(CandidateDevice, WithoutOverPartsTheFillFallsUnderTheFloor) {
+  expect_fill_stays_in_the_box({"fill[0].over_parts=false"}, false);
+}
+
+}  // namespace
+}  // namespace spudsim
