@@ -8,6 +8,8 @@
 namespace spudsim {
 namespace {
 
+constexpr double kDegree = 3.14159265358979323846 / 180.0;  // rad
+
 // Number of times coordinate c has passed x (laps), floor((c - x) / L).
 std::int64_t laps_past(double c, double x, double length) { return std::int64_t(std::floor((c - x) / length)); }
 
@@ -39,7 +41,18 @@ SensorSpec default_sensor_spec(const MeteringDevice& device, const DeviceLayoutD
   const double half = 0.5 * layout.box_width;
   const Vec2 top_rear = path.sprockets()[1].centre, top_front = path.sprockets()[2].centre;
   s.activity_zone = {Vec3(-0.45, -half, guard_bottom), Vec3(c3.x() - r3 - 0.01, half, 0.70)};
-  s.bulk_density_zone = {Vec3(-0.70, -0.12, 0.30), Vec3(-0.30, 0.12, 0.50)};
+  // The bulk density zone: 0.40 x 0.24 x 0.20 m in the bed behind the spoons, its bottom one potato's
+  // half thickness (0.04 m) above the highest point of the floor under it, where the floor meets its rear
+  // face (device_geometry.cpp: the floor rises at floor_slope_deg from the guard's rear edge). A zone
+  // partly under the floor counts the space below it as empty bed: the fixed zone it replaces (z 0.30-0.50)
+  // read 550-585 kg/m^3 at a 15 deg floor and 11-176 kg/m^3 at 35 deg (docs/device.md).
+  const double guard_radius = r3 + reach + layout.spoon_clearance;
+  const double a0 = layout.guard_start_deg * kDegree;
+  const Vec2 guard_rear = c3 + guard_radius * Vec2(std::cos(a0), std::sin(a0));
+  const double zone_rear = -0.70, zone_front = -0.30;
+  const double floor_at_rear =
+      guard_rear.y() + std::max(0.0, guard_rear.x() - zone_rear) * std::tan(layout.floor_slope_deg * kDegree);
+  s.bulk_density_zone = {Vec3(zone_rear, -0.12, floor_at_rear + 0.04), Vec3(zone_front, 0.12, floor_at_rear + 0.24)};
   s.clearing_zone = {Vec3(top_rear.x() - r3, -half, top_rear.y() - 0.10),
                      Vec3(top_front.x() + r3, half, top_rear.y() + r3)};
   s.outlet_z = guard_bottom - 0.03;

@@ -3,6 +3,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <regex>
 #include <string>
 
@@ -115,6 +116,43 @@ TEST(SceneBuiltParts, ScoopRackCheeksAreReadWithTheirRanges) {
     FAIL() << "no SceneError";
   } catch (const SceneError& e) {
     EXPECT_THAT(e.what(), HasSubstr("device.spoons.dimensions.rack_cheek_reach"));
+  }
+}
+
+// Height of the highest triangle of `mesh` straight below (x, y) and under z_max; -1e9 if none.
+double surface_below(const TriangleMesh& mesh, double x, double y, double z_max) {
+  double best = -1e9;
+  for (const auto& t : mesh.triangles) {
+    const Vec3 &a = mesh.vertices[t[0]], &b = mesh.vertices[t[1]], &c = mesh.vertices[t[2]];
+    const Vec3 e1 = b - a, e2 = c - a;
+    const double det = e1.x() * e2.y() - e1.y() * e2.x();
+    if (std::abs(det) < 1e-14) continue;
+    const double u = ((x - a.x()) * e2.y() - (y - a.y()) * e2.x()) / det;
+    const double v = (e1.x() * (y - a.y()) - e1.y() * (x - a.x())) / det;
+    if (u < 0 || v < 0 || u + v > 1) continue;
+    const double z = a.z() + u * e1.z() + v * e2.z();
+    if (z < z_max) best = std::max(best, z);
+  }
+  return best;
+}
+
+// The bulk density zone lies in the bed: its bottom 0.03-0.06 m over the highest floor under it (the
+// zone it replaced, z 0.30-0.50, reached under a 15 deg floor and lay mostly under a 35 deg one).
+TEST(SceneBuiltParts, TheBulkDensityZoneLiesOverTheFloorAtAnySlope) {
+  const std::string path = write_file(temp_dir(), "device.yaml", baseline_without_static_parts());
+  for (const char* layout : {"device.layout={floor_slope_deg: 15}", "device.layout={floor_slope_deg: 35}",
+                             "device.layout={floor_slope_deg: 25, box_top: 1.4}"}) {
+    SCOPED_TRACE(layout);
+    const Scene s = load_scene(path, {kBuildAll[0], layout});
+    const Box3& zone = s.sensors.bulk_density_zone;
+    const TriangleMesh& box = part_named(s, "seed_box").mesh;
+    double highest = -1e9;
+    for (const double x : {zone.lo.x(), zone.hi.x()})
+      for (const double y : {zone.lo.y(), zone.hi.y()})
+        highest = std::max(highest, surface_below(box, x, y, zone.lo.z()));
+    EXPECT_GT(zone.lo.z() - highest, 0.03);
+    EXPECT_LT(zone.lo.z() - highest, 0.06);
+    EXPECT_NEAR(zone.hi.z() - zone.lo.z(), 0.20, 1e-12);
   }
 }
 
