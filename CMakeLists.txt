@@ -177,6 +177,8 @@ if(SPUDSIM_BUILD_TESTS AND CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
   add_dependencies(spudsim_tests spudsim)
   # An include up the layers, or around them with "../", fails this test (the build refuses the first).
   add_test(NAME LayerIncludes COMMAND ${PROJECT_SOURCE_DIR}/tools/check_layers.sh)
+  # The screening runner's summary (scenes/paper/screening/summarise.py, python3) on hand-made runs.
+  add_test(NAME ScreeningSummarise COMMAND bash ${PROJECT_SOURCE_DIR}/tests/scripts/screening_summarise_test.sh)
   include(GoogleTest)
   gtest_discover_tests(spudsim_tests DISCOVERY_TIMEOUT 60)
 endif()

@@ -19,6 +19,7 @@ PACKAGES=(build-essential cmake pkg-config
           gnuplot-nox          # spudsim plot: PNG plots of the sensor series (pngcairo terminal, no X11)
           libopenmpi-dev openmpi-bin   # optional: mpirun spreads an ensemble's runs over machines
           clang-format         # tools/format.sh: the committed .clang-format (run_tests.sh checks it)
+          python3              # scenes/paper/screening/summarise.py (standard library only)
           libgtest-dev libgmock-dev)   # GoogleTest and its matchers
 missing=()
 for p in "${PACKAGES[@]}"; do dpkg -s "$p" >/dev/null 2>&1 || missing+=("$p"); done
