@@ -22,16 +22,18 @@ double min_distance(const Vec3& p, const TriangleMesh& mesh) {
   return best;
 }
 
-// The closest any spoon vertex (every third) comes to `statics` over one spoon period in `samples`
-// steps: every assembly visits every place another one does in that time, so this covers the lap.
-double closest_approach(const MeteringDevice& device, const Model& model, const TriangleMesh& statics, int samples) {
+// The closest any spoon vertex (every third, from `first_vertex` on) comes to `statics` over one spoon
+// period in `samples` steps: every assembly visits every place another one does in that time, so this
+// covers the lap.
+double closest_approach(const MeteringDevice& device, const Model& model, const TriangleMesh& statics, int samples,
+                        std::size_t first_vertex = 0) {
   const TriangleMesh& spoon = model.parts[device.spoon_parts[0]].mesh;
   const double period = device.spacing() / device.spec.chain.speed;
   double closest = 1e300;
   for (int step = 0; step < samples; ++step)
     for (const auto& motion : device.spoon_motions) {
       const Pose pose = motion->pose_at(period * step / samples);
-      for (std::size_t v = 0; v < spoon.vertices.size(); v += 3)
+      for (std::size_t v = first_vertex; v < spoon.vertices.size(); v += 3)
         closest = std::min(closest, min_distance(pose.to_world(spoon.vertices[v]), statics));
     }
   return closest;
@@ -167,7 +169,10 @@ TEST(MeteringDevice, SpoonsNeverTouchTheStaticParts) {
     append_mesh(statics, meshes.seed_separator);
     append_mesh(statics, meshes.carrying_box);
     append_mesh(statics, meshes.spoon_guides);
-    const double closest = closest_approach(device, model, statics, 40);
+    // With cheeks, only their vertices (after the plain assembly's) are new: 20 steps of them (the sanitizer
+    // build runs this test too).
+    const std::size_t first = cheeks > 0.0 ? spoon_assembly_mesh(SpoonAssemblyDims{}).vertices.size() : 0;
+    const double closest = closest_approach(device, model, statics, cheeks > 0.0 ? 20 : 40, first);
     EXPECT_GT(closest, 0.002);  // m: machine parts clear each other
     // and the guard round sprocket III is within the clearance of the spoons' sweep: a potato (61 mm thin
     // at the smallest) cannot pass between them.
