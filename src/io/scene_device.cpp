@@ -269,7 +269,14 @@ void read_device(const Field& f, const std::string& scene_dir, Model& model, std
                    "scene's parts: meshes, not built from these dimensions. Add device.build_parts to build "
                    "them from device.layout"));
   }
-  scene.sensors = default_sensor_spec(*scene.device, layout);
+  try {
+    scene.sensors = default_sensor_spec(*scene.device, layout);
+  } catch (const std::invalid_argument& e) {  // found by fuzz_scene: a sprocket renamed from II
+    (f.has("chain") ? f.at("chain") : f)
+        .fail(std::string("the metering sensors need sprockets named III (bottom), I (top rear) and II (top "
+                          "front): ") +
+              e.what());
+  }
   if (const auto s = f.get("sensors")) {
     read_sensors(*s, scene.sensors);
     const StageCoordinates& c = scene.sensors.stages;

@@ -134,6 +134,19 @@ TEST(HostileInputs, ATemplateWithAFarSphereLoadsWithTheUnionsVolume) {
   EXPECT_TRUE(t.principal_inertia.allFinite());
 }
 
+TEST(HostileInputs, ARenamedSprocketIsAnErrorNotAnAbort) {
+  // Found by fuzz_scene: the baseline with sprocket II renamed; the default sensors' stages look for II,
+  // and the exception escaped the scene loader (std::terminate).
+  const std::string baseline = std::string(SPUDSIM_SOURCE_DIR) + "/scenes/paper/baseline.yaml";
+  try {
+    load_scene(baseline, {"device.chain.sprockets[2].name=IY", "device.chain.drive=I"});
+    FAIL() << "no SceneError";
+  } catch (const SceneError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("device.chain: the metering sensors need sprockets named III (bottom), I (top "
+                                    "rear) and II (top front): chain: no sprocket named 'II'"));
+  }
+}
+
 TEST(HostileInputs, AFillOfAMeshTooLargeForItsCellIsRefusedNotRunForMinutes) {
   // Found by fuzz_scene: every_key.yaml's potato mesh scaled by 4.5 at 1.5 mm cells asked for 1.2e7 voxels
   // per size variant and took over a minute to load.
