@@ -37,7 +37,9 @@ SensorSpec default_sensor_spec(const MeteringDevice& device, const DeviceLayoutD
 
   const Vec2 c3 = path.sprockets()[0].centre;
   const double r3 = path.pitch_radius(0);
-  const double guard_bottom = c3.y() - (r3 + reach + layout.spoon_clearance);
+  // The guard round III, as the sensors take it: the spoons' reach plus the clearance, from III's centre.
+  const double guard_radius = r3 + reach + layout.spoon_clearance;
+  const double guard_bottom = c3.y() - guard_radius;
   const double half = 0.5 * layout.box_width;
   const Vec2 top_rear = path.sprockets()[1].centre, top_front = path.sprockets()[2].centre;
   s.activity_zone = {Vec3(-0.45, -half, guard_bottom), Vec3(c3.x() - r3 - 0.01, half, 0.70)};
@@ -46,7 +48,6 @@ SensorSpec default_sensor_spec(const MeteringDevice& device, const DeviceLayoutD
   // face (device_geometry.cpp: the floor rises at floor_slope_deg from the guard's rear edge). A zone
   // partly under the floor counts the space below it as empty bed: the fixed zone it replaces (z 0.30-0.50)
   // read 550-585 kg/m^3 at a 15 deg floor and 11-176 kg/m^3 at 35 deg (docs/device.md).
-  const double guard_radius = r3 + reach + layout.spoon_clearance;
   const double a0 = layout.guard_start_deg * kDegree;
   const Vec2 guard_rear = c3 + guard_radius * Vec2(std::cos(a0), std::sin(a0));
   const double zone_rear = -0.70, zone_front = -0.30;
