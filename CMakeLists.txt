@@ -38,6 +38,10 @@ endif()
 if(SPUDSIM_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+  # -O1 after the build type's -O3 (the last one counts): gcc compiles an instrumented file in less than
+  # half the time at -O1 (device_results.cpp 59 s -> 29 s, sweep_test.cpp 138 s -> 52 s), which is most
+  # of what the sanitizer half of CI spends; the sanitizers find the same faults at either level.
+  add_compile_options(-O1)
 endif()
 if(SPUDSIM_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
@@ -169,6 +173,9 @@ if(SPUDSIM_BUILD_TESTS AND CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
   target_include_directories(spudsim_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests    # "test_support.h"
                                                    ${PROJECT_SOURCE_DIR}/fuzz)    # "fuzz_entries.h"
   target_compile_definitions(spudsim_tests PRIVATE SPUDSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  # The tests' own code (GoogleTest's expansions, mostly) at -O1: it drives the layers, which keep the
+  # build type's level, and at -O3 its compilation was half of the whole build for no speed that matters.
+  target_compile_options(spudsim_tests PRIVATE -O1)
   # The sweep test runs the real executable as its child processes.
   target_compile_definitions(spudsim_tests PRIVATE SPUDSIM_EXECUTABLE="$<TARGET_FILE:spudsim>")
   if(MPI_C_FOUND AND MPIEXEC_EXECUTABLE)   # tests/app/mpi_ranks_test.cpp runs the executable under it
@@ -179,6 +186,12 @@ if(SPUDSIM_BUILD_TESTS AND CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
   add_test(NAME LayerIncludes COMMAND ${PROJECT_SOURCE_DIR}/tools/check_layers.sh)
   # The screening runner's summary (scenes/paper/screening/summarise.py, python3) on hand-made runs.
   add_test(NAME ScreeningSummarise COMMAND bash ${PROJECT_SOURCE_DIR}/tests/scripts/screening_summarise_test.sh)
+  # The Python reader (python/, pytest) on results files the executable makes; in the optimised build only,
+  # as its C++ side is what the other tests already run under the sanitizers.
+  if(NOT SPUDSIM_SANITIZE)
+    add_test(NAME PythonPackage COMMAND bash ${PROJECT_SOURCE_DIR}/tests/scripts/python_package_test.sh
+                                        $<TARGET_FILE:spudsim>)
+  endif()
   include(GoogleTest)
   gtest_discover_tests(spudsim_tests DISCOVERY_TIMEOUT 60)
 endif()
