@@ -20,7 +20,8 @@ struct RunArguments {
   std::vector<std::string> overrides;  // --set key=value
   std::string restart;                 // --restart CHECKPOINT
   bool quiet = false;
-  int threads = 0;  // --threads N; 0: every core
+  bool strict = false;  // --strict: the scene's load-time warnings are errors
+  int threads = 0;      // --threads N; 0: every core
 };
 
 struct SweepArguments {

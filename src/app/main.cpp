@@ -22,6 +22,8 @@ int main(int argc, char** argv) {
       ->allow_extra_args(false);
   run->add_option("--restart", run_args.restart, "continue from this checkpoint");
   run->add_flag("--quiet", run_args.quiet, "no progress bar; a line every 10 % instead");
+  run->add_flag("--strict", run_args.strict,
+                "the load's warnings (a likely unit mistake: a 21 m potato, a density of 1.048 kg/m^3) are errors");
   run->add_option("--threads", run_args.threads, "threads to step on (0: every core); the results do not depend on it")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();

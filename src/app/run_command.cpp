@@ -9,6 +9,7 @@
 #include "app/run_report.h"
 #include "app/stop_signal.h"
 #include "io/scene_error.h"
+#include "io/scene_plausibility.h"
 #include "run/runner.h"
 
 namespace spudsim {
@@ -17,6 +18,7 @@ int run_command(const RunArguments& args) {
   Scene scene;
   try {
     scene = load_scene(args.scene, args.overrides);
+    if (args.strict) refuse_warnings(scene);
   } catch (const SceneError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 2;

@@ -21,9 +21,14 @@ std::string format(const std::string& file, int line, const std::string& key, co
 
 SceneError::SceneError(std::string file, int line, std::string key, const std::string& what, std::string origin)
     : std::runtime_error(format(file, line, key, what, origin)),
+      detail_(what),
       file_(std::move(file)),
       line_(line),
       key_(std::move(key)),
       origin_(std::move(origin)) {}
+
+SceneError SceneError::with_note(const std::string& note) const {
+  return SceneError(file_, line_, key_, detail_ + note, origin_);
+}
 
 }  // namespace spudsim

@@ -17,8 +17,11 @@ class SceneError : public std::runtime_error {
   int line() const { return line_; }
   const std::string& key() const { return key_; }
   const std::string& origin() const { return origin_; }
+  // The same error with `note` after its text (the file, line and key kept).
+  SceneError with_note(const std::string& note) const;
 
  private:
+  std::string detail_;  // the `what` given, without the file, line and key
   std::string file_;
   int line_;
   std::string key_;

@@ -9,6 +9,7 @@
 #include "io/scene.h"
 #include "io/scene_error.h"
 #include "io/scene_overrides.h"
+#include "io/scene_plausibility.h"
 #include "io/scene_sections.h"
 
 namespace spudsim {
@@ -105,7 +106,17 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& overri
     for (const FillSpec& fill : scene.fills) reserved += std::uint64_t(fill.count);
     scene.model.loads = read_loads(*l, reserved);
   }
-  read_simulation(top.at("simulation"), scene.model, scene.run);
+  // Before the simulation section: a likely unit mistake explains the errors it causes there (a potato
+  // in m read as mm has a Rayleigh time a thousandth of the intended, and dt fails its limit).
+  warn_implausible_values(top, scene);
+  try {
+    read_simulation(top.at("simulation"), scene.model, scene.run);
+  } catch (const SceneError& e) {
+    if (scene.warnings.empty()) throw;
+    std::string note = "\nwhich may follow from a likely unit mistake the load found:";
+    for (const std::string& w : scene.warnings) note += "\n  " + w;
+    throw e.with_note(note);
+  }
   scene.hash = scene_hash(root, scene.model, true);
   scene.state_hash = scene_hash(root, scene.model, false);
   return scene;
