@@ -20,6 +20,7 @@ PACKAGES=(build-essential cmake pkg-config
           libopenmpi-dev openmpi-bin   # optional: mpirun spreads an ensemble's runs over machines
           clang-format         # tools/format.sh: the committed .clang-format (run_tests.sh checks it)
           python3              # scenes/paper/screening/summarise.py (standard library only)
+          python3-numpy python3-h5py python3-pytest   # python/: the results reader and its tests
           libgtest-dev libgmock-dev)   # GoogleTest and its matchers
 missing=()
 for p in "${PACKAGES[@]}"; do dpkg -s "$p" >/dev/null 2>&1 || missing+=("$p"); done
