@@ -81,6 +81,9 @@ function(spudsim_layer name dir)
 endfunction()
 
 spudsim_layer(stats src/stats)
+# Boost.Math (headers only) for the t, F and normal distributions and the incomplete beta function.
+find_package(Boost 1.74 REQUIRED)
+target_link_libraries(spudsim_stats PUBLIC Boost::headers)
 
 spudsim_layer(core src/core)
 target_link_libraries(spudsim_core PUBLIC PkgConfig::BULLET Eigen3::Eigen)
@@ -119,7 +122,9 @@ target_link_libraries(spudsim_experiments PUBLIC spudsim_run spudsim_verify nloh
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 find_package(PNG REQUIRED)
 spudsim_layer(render render)
-target_link_libraries(spudsim_render PUBLIC spudsim_io PkgConfig::OSMESA PNG::PNG)
+# FreeType draws the labels over frames (render/text/font_face.h), in Debian's DejaVu Sans.
+find_package(Freetype REQUIRED)
+target_link_libraries(spudsim_render PUBLIC spudsim_io PkgConfig::OSMESA PNG::PNG Freetype::Freetype)
 
 # app: the command line. A library (every command, main.cpp aside) so the tests can call the commands'
 # parts, and the executable over it.

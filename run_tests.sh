@@ -9,11 +9,16 @@
 #   ./run_tests.sh --fast       the optimised build only
 set -euo pipefail
 cd "$(dirname "$0")"
-./setup.sh build
+TEST_PACKAGES=(libgtest-dev libgmock-dev   # GoogleTest and its matchers
+               clang-format                # tools/format.sh: the committed .clang-format, checked below
+               python3-pytest              # python/tests (ctest PythonPackage)
+               libxdmf3)                   # python/tests/test_xdmf.py reads results.xdmf with Kitware's Xdmf3
+tools/apt_install.sh "${TEST_PACKAGES[@]}"
+SPUDSIM_BUILD_TESTS=ON ./setup.sh build
 tools/format.sh --check   # the committed .clang-format holds for every C++ file (tools/format.sh applies it)
 ctest --test-dir build --output-on-failure -j"$(nproc)"
 if [ "${1:-}" != "--fast" ]; then
-  SPUDSIM_SANITIZE=ON ./setup.sh build-asan
+  SPUDSIM_SANITIZE=ON SPUDSIM_BUILD_TESTS=ON ./setup.sh build-asan
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
     LSAN_OPTIONS=suppressions=$PWD/fuzz/lsan_suppressions.txt \
     ctest --test-dir build-asan --output-on-failure -j"$(nproc)" -E Regression

@@ -4,13 +4,15 @@
 #include <cmath>
 #include <cstdio>
 
-#include "render/text/bitmap_font.h"
+#include "render/text/font_face.h"
 
 namespace spudsim {
 
 namespace {
 
-const Rgb kInk{0.05, 0.05, 0.08};
+// Neutral black: its anti-aliased edges over the white panel are greys, never the chain's blue-grey
+// (chain_lines.h), which the render tests count.
+const Rgb kInk{0.0, 0.0, 0.0};
 const Rgb kPanel{1.0, 1.0, 1.0};
 constexpr double kPanelOpacity = 0.82;
 
@@ -46,29 +48,14 @@ std::string bar_label(double value, double lo, double hi) {
 
 int text_scale(const Image& image) { return std::max(1, image.height / 240); }
 
-int text_width(const std::string& text, int scale) {
-  return text.empty() ? 0 : (int(text.size()) * kGlyphAdvance - 1) * scale;
-}
-
-void draw_text(Image& image, int x, int y, const std::string& text, const Rgb& colour, int scale) {
-  for (std::size_t i = 0; i < text.size(); ++i) {
-    const auto& g = glyph(text[i]);
-    const int left = x + int(i) * kGlyphAdvance * scale;
-    for (int col = 0; col < kGlyphWidth; ++col)
-      for (int row = 0; row < kGlyphHeight; ++row)
-        if (g[std::size_t(col)] & (1u << row))
-          fill_rect(image, left + col * scale, y + row * scale, left + (col + 1) * scale, y + (row + 1) * scale,
-                    colour);
-  }
-}
-
 void draw_overlay(Image& image, const Overlay& overlay) {
   const int s = text_scale(image);
-  const int pad = 3 * s, line = (kGlyphHeight + 4) * s, margin = 4 * s;
+  const int glyph_h = text_height(s);  // a line of text, ascender to descender
+  const int pad = 3 * s, line = glyph_h + 4 * s, margin = 4 * s;
 
   // Top left: the time.
   const std::string t = overlay.label.empty() ? time_label(overlay.time) : overlay.label;
-  fill_rect(image, margin, margin, margin + text_width(t, s) + 2 * pad, margin + kGlyphHeight * s + 2 * pad, kPanel,
+  fill_rect(image, margin, margin, margin + text_width(t, s) + 2 * pad, margin + glyph_h + 2 * pad, kPanel,
             kPanelOpacity);
   draw_text(image, margin + pad, margin + pad, t, kInk, s);
 
@@ -81,7 +68,7 @@ void draw_overlay(Image& image, const Overlay& overlay) {
     const int bar_w = 5 * s, bar_h = std::max(image.height * 2 / 5, 8);
     const int labels_w = std::max(text_width(hi, s), text_width(lo, s));
     const int width = std::max(text_width(title, s), bar_w + 2 * s + labels_w);
-    const int half_glyph = kGlyphHeight * s / 2;  // the labels are centred on the bar's ends
+    const int half_glyph = glyph_h / 2;  // the labels are centred on the bar's ends
     const int x0 = right - width - 2 * pad, y0 = margin;
     const int bar_x = x0 + pad, bar_y = y0 + pad + line + half_glyph;
     fill_rect(image, x0, y0, right, bar_y + bar_h + half_glyph + pad, kPanel, kPanelOpacity);
@@ -92,7 +79,7 @@ void draw_overlay(Image& image, const Overlay& overlay) {
     draw_text(image, bar_x + bar_w + 2 * s, bar_y + bar_h - half_glyph, lo, kInk, s);
   } else if (!overlay.legend.empty() || !overlay.caption.empty()) {
     // One row per entry: a swatch and its label.
-    const int swatch = kGlyphHeight * s;
+    const int swatch = glyph_h;
     int width = text_width(overlay.caption, s);
     for (const LegendEntry& e : overlay.legend) width = std::max(width, swatch + 2 * s + text_width(e.label, s));
     const int rows = int(overlay.legend.size()) + (overlay.caption.empty() ? 0 : 1);

@@ -1,6 +1,6 @@
 #pragma once
-// What is printed over a frame, drawn in software into the Image after the 3-D pass with the built-in
-// 5 x 7 font (bitmap_font.h), scaled by whole pixels so it stays crisp: the simulated time at the top
+// What is printed over a frame, drawn in software into the Image after the 3-D pass in DejaVu Sans
+// (font_face.h), sized by the image's text scale: the simulated time at the top
 // left ("t = 3.00 s") and, at the top right, the colour bar of the speed map with its max and min
 // labels and the unit, or the legend of a categorical colouring. Each sits on a light panel so it reads
 // over parts and potatoes alike.
@@ -9,6 +9,7 @@
 
 #include "render/frames/colour_map.h"
 #include "render/frames/image.h"
+#include "render/text/font_face.h"
 
 namespace spudsim {
 
@@ -35,9 +36,6 @@ std::string bar_label(double value, double lo, double hi);
 
 // The pixel scale of the font for an image: 1 below 240 rows, 3 at 720.
 int text_scale(const Image& image);
-int text_width(const std::string& text, int scale);
-// Writes `text` with its top-left corner at (x, y), clipped to the image.
-void draw_text(Image& image, int x, int y, const std::string& text, const Rgb& colour, int scale);
 
 void draw_overlay(Image& image, const Overlay& overlay);
 

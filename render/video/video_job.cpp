@@ -1,6 +1,7 @@
 #include "render/video/video_job.h"
 
 #include <chrono>
+#include <cmath>
 
 #include "render/render_error.h"
 #include "render/video/video_encoder.h"
@@ -33,7 +34,14 @@ VideoResult render_video(const RenderRequest& request, const VideoOptions& video
   const ChosenFrames chosen = read_chosen_frames(results, extras.geometry, choices);
   const Camera camera = request_camera(request, chosen.bounds);
 
-  VideoEncoder encoder(video.path, request.width, request.height, video.fps, video.ffmpeg);
+  // The frames' mean spacing in simulated time sets the real-time rate.
+  const double spacing = chosen.frames.size() > 1 ? (chosen.frames.back().time - chosen.frames.front().time) /
+                                                        double(chosen.frames.size() - 1)
+                                                  : results.output_interval();
+  if (video.fps == 0.0 && !(video.speed > 0.0 && std::isfinite(video.speed)))
+    throw RenderError("--speed: expected simulated seconds per second > 0");
+  const double fps = video.fps > 0.0 || !(spacing > 0.0) ? video.fps : video.speed / spacing;
+  VideoEncoder encoder(video.path, request.width, request.height, fps, video.ffmpeg);
   const FrameRenderer renderer(request.width, request.height, extras.geometry);
   VideoResult r;
   r.path = video.path;
@@ -47,6 +55,8 @@ VideoResult render_video(const RenderRequest& request, const VideoOptions& video
   }
   encoder.finish();
   r.frames = encoder.frames();
+  r.fps = fps;
+  r.speed = fps * spacing;
   r.seconds = since(start);
   return r;
 }

@@ -10,8 +10,11 @@
 namespace spudsim {
 
 struct VideoOptions {
-  std::string path;               // FILE.mp4; its folder is created if missing
-  double fps = 25.0;              // frames per second of the video
+  std::string path;  // FILE.mp4; its folder is created if missing
+  // Frames per second of the video; 0: real time times `speed`, speed / the chosen frames' spacing (a run
+  // written every 0.1 s plays at 10 frames/s, not 2.5 times too fast at a fixed 25).
+  double fps = 0.0;
+  double speed = 1.0;             // simulated seconds per second of video, when fps is 0
   int step = 1;                   // every step-th saved frame (>= 1); not used when times are requested
   std::string ffmpeg = "ffmpeg";  // the encoder command (on PATH, or a path)
 };
@@ -19,6 +22,8 @@ struct VideoOptions {
 struct VideoResult {
   std::string path;
   std::size_t frames = 0;
+  double fps = 0.0;             // frames per second written
+  double speed = 0.0;           // simulated seconds per second of video, at that rate
   double seconds = 0.0;         // wall time, all of it
   double render_seconds = 0.0;  // of which drawing the frames (the rest: reading, and waiting on ffmpeg)
 };

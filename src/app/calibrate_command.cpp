@@ -34,10 +34,10 @@ CLI::App* add_device(CLI::App* calibrate, const std::string& device, const std::
   sub->add_option("--replicates", args.replicates, "runs per value (seeds first-seed, +1, ...)")->capture_default_str();
   sub->add_option("--first-seed", args.first_seed, "simulation.seed of the first replicate")->capture_default_str();
   sub->add_option("--set", args.overrides, "override a scene value in every run");
-  sub->add_option("--jobs", args.jobs, "runs at a time (0: all cores)")->capture_default_str();
+  sub->add_option("-j,--jobs", args.jobs, "runs at a time (0: all cores)")->capture_default_str();
   sub->add_option("--threads", args.threads, "threads per run (0: the cores shared out between the runs at a time)")
       ->capture_default_str();
-  sub->add_option("--out", args.out, "folder (default out/<scene name>_" + device + "_calibration/)");
+  sub->add_option("-o,--out", args.out, "folder (default out/<scene name>_" + device + "_calibration/)");
   return sub;
 }
 
@@ -93,10 +93,10 @@ CLI::App* add_calibrate_subcommand(CLI::App& app, CalibrateArgumentSet& set) {
       "all", "every device on every plate of the paper (Tables 1-3, Fig 8): one table and plot against the bench");
   all_cmd->add_option("--scenes", all.scenes, "folder of the device scenes")->capture_default_str();
   all_cmd->add_option("--scale", all.scale, "replicates x this (at least 2 per value)")->capture_default_str();
-  all_cmd->add_option("--jobs", all.jobs, "runs at a time (0: all cores)")->capture_default_str();
+  all_cmd->add_option("-j,--jobs", all.jobs, "runs at a time (0: all cores)")->capture_default_str();
   all_cmd->add_option("--threads", all.threads, "threads per run (0: the cores shared out between the runs at a time)")
       ->capture_default_str();
-  all_cmd->add_option("--out", all.out, "folder of the table, the plot and each device's report")
+  all_cmd->add_option("-o,--out", all.out, "folder of the table, the plot and each device's report")
       ->capture_default_str();
   return calibrate;
 }

@@ -76,7 +76,8 @@ struct RenderArguments {
   std::vector<double> stream;                    // --stream T0,T1 (s): a stream display of that window
   std::vector<double> stream_zone;               // --stream-zone x,y,z,x,y,z (m): only the potatoes in this box at T0
   std::string video;                             // --video FILE.mp4
-  double fps = 25.0;                             // --fps (frames/s of the video)
+  double fps = 0.0;                              // --fps (frames/s of the video); 0: real time x --speed
+  double speed = 1.0;                            // --speed: the video's simulated seconds per second
   int step = 1;                                  // --step N: every N-th saved frame into the video
   std::string preview;                           // --preview SCENE.yaml: the scene at t = 0, no results file
 };

@@ -33,14 +33,14 @@ CLI::App* add_diagnose_subcommand(CLI::App& app, DiagnoseArguments& args) {
   d->add_option("--replicates", args.replicates, "seeds per model and magnitude (>= 2)")->capture_default_str();
   d->add_option("--first-seed", args.first_seed, "simulation.seed of the first replicate")->capture_default_str();
   d->add_option("--set", args.overrides, "override a scene value in every run, e.g. simulation.duration=6");
-  d->add_option("--jobs", args.jobs, "runs at a time (0: all cores)")->capture_default_str();
+  d->add_option("-j,--jobs", args.jobs, "runs at a time (0: all cores)")->capture_default_str();
   d->add_option("--threads", args.threads, "threads per run (0: the cores shared out between the runs at a time)")
       ->capture_default_str();
   d->add_option("--naming-threshold", args.naming_threshold, "QAIC lead needed to name an effect")
       ->capture_default_str();
   d->add_option("--hold-out", args.hold_out,
                 "a condition left out of the joint magnitude fit, to check that the best effect shrinks its gap");
-  d->add_option("--out", args.out, "folder (default out/<scene name>_diagnosis/)");
+  d->add_option("-o,--out", args.out, "folder (default out/<scene name>_diagnosis/)");
   d->add_option("--restart", args.restart, kRestartHelp);
   return d;
 }

@@ -4,6 +4,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "app/command_suggestions.h"
 #include "app/commands.h"
 #include "app/mpi_ranks.h"
 #include "io/version.h"
@@ -12,19 +13,21 @@ int main(int argc, char** argv) {
   CLI::App app{"spudsim: DEM simulation of potato seed-metering machines"};
   app.set_version_flag("--version", spudsim::kVersion);
   app.require_subcommand(1);
+  app.failure_message(spudsim::failure_with_suggestion);
 
   spudsim::RunArguments run_args;
   CLI::App* run = app.add_subcommand("run", "run a scene file");
   run->add_option("scene", run_args.scene, "scene file (YAML)")->required();
-  run->add_option("--out", run_args.out, "output folder (default out/<scene name>/)");
+  run->add_option("-o,--out", run_args.out, "output folder (default out/<scene name>/)");
   run->add_option("--set", run_args.overrides, "override a scene value before it is read, e.g. simulation.dt=1e-5")
       ->take_all()
       ->allow_extra_args(false);
   run->add_option("--restart", run_args.restart, "continue from this checkpoint");
-  run->add_flag("--quiet", run_args.quiet, "no progress bar; a line every 10 % instead");
+  run->add_flag("-q,--quiet", run_args.quiet, "no progress bar; a line every 10 % instead");
   run->add_flag("--strict", run_args.strict,
                 "the load's warnings (a likely unit mistake: a 21 m potato, a density of 1.048 kg/m^3) are errors");
-  run->add_option("--threads", run_args.threads, "threads to step on (0: every core); the results do not depend on it")
+  run->add_option("-j,--threads", run_args.threads,
+                  "threads to step on (0: every core); the results do not depend on it")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
 
@@ -48,12 +51,12 @@ int main(int argc, char** argv) {
   sweep->add_option("--set", sweep_args.overrides, "override a scene value in every run, e.g. simulation.duration=2")
       ->take_all()
       ->allow_extra_args(false);
-  sweep->add_option("--jobs", sweep_args.jobs, "runs at a time (0: all cores)")->capture_default_str();
+  sweep->add_option("-j,--jobs", sweep_args.jobs, "runs at a time (0: all cores)")->capture_default_str();
   sweep
       ->add_option("--threads", sweep_args.threads,
                    "threads per run (0: the cores shared out between the runs at a time)")
       ->capture_default_str();
-  sweep->add_option("--out", sweep_args.out, "sweep folder (default out/<scene name>_<parameter>_sweep/)");
+  sweep->add_option("-o,--out", sweep_args.out, "sweep folder (default out/<scene name>_<parameter>_sweep/)");
   sweep->add_option("--restart", sweep_args.restart, spudsim::kRestartHelp);
   sweep
       ->add_option("--anova-start", sweep_args.anova_start,
@@ -63,11 +66,12 @@ int main(int argc, char** argv) {
   spudsim::ExportArguments export_args;
   CLI::App* export_ = app.add_subcommand("export", "write a metering run's sensor series (/device) as CSV files");
   export_->add_option("results", export_args.results, "results.h5 of a metering run")->required();
-  export_->add_option("--out", export_args.out, "folder for activity.csv, clearing.csv, ... (created)")->required();
+  export_->add_option("-o,--out", export_args.out, "folder for activity.csv, clearing.csv, ... (created)")->required();
 
   std::string models_out = "models";
   CLI::App* generate = app.add_subcommand("generate-models", "write the default device and potato meshes (OBJ, mm)");
-  generate->add_option("--out", models_out, "folder: device/ and potatoes/ are written inside")->capture_default_str();
+  generate->add_option("-o,--out", models_out, "folder: device/ and potatoes/ are written inside")
+      ->capture_default_str();
 
   spudsim::ZoneArguments zone_args;
   CLI::App* zone =
@@ -75,7 +79,7 @@ int main(int argc, char** argv) {
   zone->add_option("results", zone_args.results, "results.h5 of any run")->required();
   zone->add_option("--lo", zone_args.lo, "box corner x,y,z (m)")->required()->delimiter(',');
   zone->add_option("--hi", zone_args.hi, "box corner x,y,z (m)")->required()->delimiter(',');
-  zone->add_option("--out", zone_args.out, "CSV file to write")->required();
+  zone->add_option("-o,--out", zone_args.out, "CSV file to write")->required();
 
   spudsim::RenderArguments render_args;
   CLI::App* render = spudsim::add_render_subcommand(app, render_args);

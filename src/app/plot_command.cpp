@@ -18,7 +18,7 @@ CLI::App* add_plot_subcommand(CLI::App& app, PlotArguments& args) {
       app.add_subcommand("plot", "plot metering runs' sensor series (zone velocity, seeds per spoon, clearing) as PNG");
   plot->add_option("inputs", args.inputs, "results.h5 files of metering runs, or one sweep folder (sweep.json)")
       ->required();
-  plot->add_option("--out", args.out, "folder for the PNG figures, plots.gp and data/ (created)")->required();
+  plot->add_option("-o,--out", args.out, "folder for the PNG figures, plots.gp and data/ (created)")->required();
   plot->add_option("--labels", args.labels, "legend labels, comma-separated: one per results file (or sweep value)");
   plot->add_option("--size", args.size, "figure size WIDTHxHEIGHT (pixels)")->capture_default_str();
   return plot;

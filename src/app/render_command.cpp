@@ -25,7 +25,7 @@ CLI::App* add_render_subcommand(CLI::App& app, RenderArguments& args) {
   CLI::App* render =
       app.add_subcommand("render", "draw PNG frames, a stream display, an MP4 or a scene preview off-screen");
   CLI::Option* results = render->add_option("results", args.results, "results.h5 of any run (read only)");
-  render->add_option("--out", args.out, "folder for frame_tSS.SSSs.png, stream_t...s.png or preview.png (created)");
+  render->add_option("-o,--out", args.out, "folder for frame_tSS.SSSs.png, stream_t...s.png or preview.png (created)");
   CLI::Option* times =
       render->add_option("--times", args.times, "times to draw (s), e.g. 1,3,6; default every frame")->delimiter(',');
   CLI::Option* preset =
@@ -67,7 +67,15 @@ CLI::App* add_render_subcommand(CLI::App& app, RenderArguments& args) {
       ->needs(stream);
   CLI::Option* video =
       render->add_option("--video", args.video, "write an MP4 (H.264) of the frames through ffmpeg")->excludes(stream);
-  render->add_option("--fps", args.fps, "with --video: frames per second")->capture_default_str()->needs(video);
+  render
+      ->add_option("--fps", args.fps,
+                   "with --video: frames per second (default: real time, 1 / the frames' spacing, times --speed)")
+      ->needs(video);
+  render
+      ->add_option("--speed", args.speed,
+                   "with --video, without --fps: simulated seconds per second of video (0.25: slow motion)")
+      ->capture_default_str()
+      ->needs(video);
   render->add_option("--step", args.step, "with --video: every N-th saved frame (without --times)")
       ->capture_default_str()
       ->needs(video);
@@ -128,16 +136,17 @@ int video_command(const RenderArguments& args, const RenderRequest& r) {
   VideoOptions v;
   v.path = args.video;
   v.fps = args.fps;
+  v.speed = args.speed;
   v.step = args.step;
   // A bar on a terminal, a line per 10 % in a log; its "steps" are the video's frames.
-  ProgressReporter progress(std::cerr, progress_mode(false));
+  ProgressReporter progress(std::cerr, progress_mode(false), terminal_columns());
   const VideoResult out = render_video(
       r, v,
       [&](std::size_t done, std::size_t total, double time, double end) { progress.update(time, end, done, total); },
       [](const std::string& line) { std::cerr << line << "\n"; });  // before the bar starts: scene_extras' warnings
   progress.finish();
-  std::cout << out.frames << " frames at " << v.fps << " frames/s -> " << out.path << " (" << out.seconds << " s, "
-            << out.render_seconds << " s drawing)\n";
+  std::cout << out.frames << " frames at " << out.fps << " frames/s (" << out.speed << " x real time) -> " << out.path
+            << " (" << out.seconds << " s, " << out.render_seconds << " s drawing)\n";
   return 0;
 }
 

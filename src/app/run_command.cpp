@@ -5,14 +5,50 @@
 #include <thread>
 
 #include "app/commands.h"
+#include "app/metering_report.h"
 #include "app/progress.h"
 #include "app/run_report.h"
 #include "app/stop_signal.h"
 #include "io/scene_error.h"
 #include "io/scene_plausibility.h"
+#include "render/frames/render_job.h"
 #include "run/runner.h"
 
 namespace spudsim {
+
+namespace {
+
+// The run's last frame as a picture (render/, as `spudsim render --times T` draws it), so the first run a
+// user makes shows the machine; a drawing that fails is a warning, not a failed run.
+void print_last_frame(const RunSummary& summary, const std::string& out_dir) {
+  try {
+    RenderRequest request;
+    request.results = summary.results_path;
+    request.out_dir = out_dir;
+    request.times = {summary.last_time};
+    for (const RenderedFrame& f : render_frames(request, [](const std::string&) {}))
+      std::cout << "picture    " << f.path << "\n";
+  } catch (const std::exception& e) {
+    std::cerr << "warning: the last frame was not drawn: " << e.what() << "\n";
+  }
+}
+
+// What the progress line shows of the state: clumps, contacts (sphere pairs and sphere-part), and the
+// kinetic energy, 1/2 m v^2 + 1/2 w.L summed over the clumps.
+ProgressThermo thermo_of(const World& world) {
+  const ParticleState& p = world.particles();
+  ProgressThermo t;
+  t.potatoes = p.size();
+  t.contacts = world.contacts().sphere_sphere.size() + world.contacts().sphere_wall.size();
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const double mass = world.model().templates[std::size_t(p.template_id[i])].mass;
+    t.kinetic_energy +=
+        0.5 * mass * p.velocity[i].squaredNorm() + 0.5 * p.angular_velocity[i].dot(p.angular_momentum[i]);
+  }
+  return t;
+}
+
+}  // namespace
 
 int run_command(const RunArguments& args) {
   Scene scene;
@@ -28,12 +64,13 @@ int run_command(const RunArguments& args) {
 
   RunOptions options;
   options.out_dir = args.out.empty() ? "out/" + scene.name : args.out;
-  options.restart = args.restart;
+  options.restart = args.restart.empty() ? scene.run.restart_from : args.restart;
   options.threads = args.threads > 0 ? args.threads : int(std::max(1u, std::thread::hardware_concurrency()));
   options.stop = &g_stop_signal;
-  ProgressReporter progress(std::cerr, progress_mode(args.quiet));
+  ProgressReporter progress(std::cerr, progress_mode(args.quiet), terminal_columns());
   options.on_step = [&](const RunProgress& p) {
-    progress.update(p.world.time(), scene.run.duration, p.world.step_count(), p.total_steps);
+    progress.update(p.world.time(), scene.run.duration, p.world.step_count(), p.total_steps,
+                    [&] { return thermo_of(p.world); });
   };
   options.on_message = [&](const std::string& line) {
     if (args.quiet) return;
@@ -66,8 +103,10 @@ int run_command(const RunArguments& args) {
   std::snprintf(line, sizeof line, "%.0f steps in %.2f s (%.0f steps/s); %zu frames\n", steps, summary.wall_seconds,
                 summary.wall_seconds > 0.0 ? steps / summary.wall_seconds : 0.0, summary.frames);
   std::cout << line << "results    " << summary.results_path << "\ncheckpoint " << summary.checkpoint_path << "\n";
-  if (!summary.summary_path.empty())
-    std::cout << "summary    " << summary.summary_path << "\nparaview   " << summary.xdmf_path << "\n";
+  if (!summary.summary_path.empty()) std::cout << "summary    " << summary.summary_path << "\n";
+  if (!summary.xdmf_path.empty()) std::cout << "paraview   " << summary.xdmf_path << "\n";
+  if (!args.quiet) print_last_frame(summary, options.out_dir);
+  if (!summary.summary_path.empty()) print_metering_report(std::cout, summary.summary_path);
   if (summary.interrupted) {
     std::cerr << "stopped by signal " << g_stop_signal << " at step " << summary.last_step << " of "
               << summary.total_steps << "; the results file is closed and complete up to its last frame.\n"

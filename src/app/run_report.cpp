@@ -1,6 +1,7 @@
 #include "app/run_report.h"
 
 #include <cstdio>
+#include <filesystem>
 #include <limits>
 
 #include "core/timestep.h"
@@ -21,6 +22,10 @@ std::size_t sphere_count(const Scene& scene, const std::string& template_name) {
   for (const ClumpTemplate& t : scene.model.templates)
     if (t.name == template_name) return t.spheres.size();
   return 0;
+}
+
+bool same_mesh(const MeshReport& a, const MeshReport& b) {
+  return a.source == b.source && a.vertices == b.vertices && a.triangles == b.triangles && a.lo == b.lo && a.hi == b.hi;
 }
 
 }  // namespace
@@ -57,20 +62,33 @@ void print_scene_report(std::ostream& out, const Scene& scene) {
                 scene.run.output_interval);
   out << line;
 
-  for (std::size_t i = 0; i < scene.meshes.size(); ++i) {
+  // One line per part, or per run of identical parts (the device's 12 spoon assemblies: the same mesh,
+  // each at its own place on the chain), with the world box round all of them at t = 0.
+  for (std::size_t i = 0; i < scene.meshes.size();) {
     const MeshReport& r = scene.meshes[i];
-    // The part frame box as read, and where it sits in the world at t = 0 (corners moved by the pose).
-    const Pose pose = m.parts[i].motion->pose_at(0.0);
+    std::size_t end = i + 1;
+    while (end < scene.meshes.size() && same_mesh(scene.meshes[end], r)) ++end;
     Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
-    for (int c = 0; c < 8; ++c) {
-      const Vec3 corner((c & 1) ? r.hi.x() : r.lo.x(), (c & 2) ? r.hi.y() : r.lo.y(), (c & 4) ? r.hi.z() : r.lo.z());
-      const Vec3 w = pose.to_world(corner);
-      lo = lo.cwiseMin(w);
-      hi = hi.cwiseMax(w);
+    for (std::size_t k = i; k < end; ++k) {
+      // The part frame box as read, and where it sits in the world at t = 0 (corners moved by the pose).
+      const Pose pose = m.parts[k].motion->pose_at(0.0);
+      for (int c = 0; c < 8; ++c) {
+        const Vec3 corner((c & 1) ? r.hi.x() : r.lo.x(), (c & 2) ? r.hi.y() : r.lo.y(), (c & 4) ? r.hi.z() : r.lo.z());
+        const Vec3 w = pose.to_world(corner);
+        lo = lo.cwiseMin(w);
+        hi = hi.cwiseMax(w);
+      }
     }
-    out << "part '" << r.part << "' (" << r.source << "): " << r.vertices << " vertices, " << r.triangles
-        << " triangles, bounding box " << vec(r.lo) << " .. " << vec(r.hi) << " m; at t = 0 in the world " << vec(lo)
-        << " .. " << vec(hi) << " m\n";
+    const std::string names =
+        end - i == 1 ? "part '" + r.part + "'"
+                     : std::to_string(end - i) + " parts '" + r.part + "' .. '" + scene.meshes[end - 1].part + "'";
+    const std::string source = std::filesystem::path(r.source).lexically_normal().string();
+    out << names << " (" << source << "): " << r.vertices << " vertices, " << r.triangles << " triangles, box "
+        << vec(r.lo) << " .. " << vec(r.hi) << " m";
+    if (!(lo.isApprox(r.lo, 1e-12) && hi.isApprox(r.hi, 1e-12)) || end - i > 1)
+      out << "; at t = 0 " << vec(lo) << " .. " << vec(hi) << " m";  // where it sits, if not as read
+    out << "\n";
+    i = end;
   }
 
   // Templates filled from a mesh or shape: how far the spheres are from the solid they stand for.

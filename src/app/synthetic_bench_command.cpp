@@ -19,14 +19,14 @@ CLI::App* add_synthetic_bench_subcommand(CLI::App& app, SyntheticBenchArguments&
   CLI::App* s = app.add_subcommand(
       "synthetic-bench", "bench measurements simulated with a withheld effect, as a file for spudsim diagnose");
   s->add_option("--scene", args.scene, "the device scene")->required();
-  s->add_option("--out", args.out, "the measurements file to write (YAML)")->required();
+  s->add_option("-o,--out", args.out, "the measurements file to write (YAML)")->required();
   s->add_option("--conditions", args.conditions, "NAME=CHAIN_SPEED (m/s), comma-separated")->delimiter(',')->required();
   s->add_option("--effect", args.effect, "EFFECT=MAGNITUDE of the effect library, or none")->capture_default_str();
   s->add_option("--runs", args.runs, "bench groups per condition")->capture_default_str();
   s->add_option("--seed", args.seed, "the hidden seed (the runs' seeds derive from it)")->capture_default_str();
   s->add_flag("--stages", args.stages, "also write collecting, bridging and carrying counts (a high-speed camera)");
   s->add_option("--set", args.overrides, "override a scene value in every run, e.g. simulation.duration=6");
-  s->add_option("--jobs", args.jobs, "runs at a time (0: all cores)")->capture_default_str();
+  s->add_option("-j,--jobs", args.jobs, "runs at a time (0: all cores)")->capture_default_str();
   s->add_option("--threads", args.threads, "threads per run (0: the cores shared out between the runs at a time)")
       ->capture_default_str();
   s->add_option("--restart", args.restart, kRestartHelp);

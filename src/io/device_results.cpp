@@ -2,9 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
 #include <fstream>
-#include <sstream>
 
 #include <nlohmann/json.hpp>
 
@@ -12,7 +10,6 @@
 #include "device/spacing_indices.h"
 #include "io/hdf5_handle.h"
 #include "io/impact_results.h"
-#include "io/results_reader.h"
 #include "io/version.h"
 
 namespace spudsim {
@@ -205,7 +202,23 @@ void write_summary_json(const std::string& path, const Scene& scene, const Meter
 
   const std::vector<int> seeds = sensors.delivered_per_passage();
   j["seeds_per_passage"] = seeds;
-  if (!seeds.empty()) {
+  // Rates from less than one chain lap of passages say little (a 3 s run: D 0 %, interval [0, 0], from one
+  // passage), and the interval's blocks are laps: below one, "not enough passages" instead of a rate.
+  const int lap = sensors.device().spec.spoons.count;
+  nlohmann::ordered_json warnings = nlohmann::ordered_json::array();
+  if (int(seeds.size()) < lap) {
+    const std::string why = "not enough passages: " + std::to_string(seeds.size()) +
+                            " complete, fewer than one chain lap (" + std::to_string(lap) +
+                            "); D, M1 and their intervals need at least one (run longer: simulation.duration)";
+    j["rates"] = why;
+    warnings.push_back(why);
+  }
+  if (strays > 0)
+    warnings.push_back(std::to_string(strays) + " of " + std::to_string(sensors.deliveries().size()) +
+                       " deliveries were strays: potatoes that reached the outlet outside any spoon (passage -1 in "
+                       "/device/deliveries); D counts only the spoons' seeds");
+  j["warnings"] = warnings;
+  if (int(seeds.size()) >= lap && !seeds.empty()) {
     const RunRates rates = run_rates(seeds);
     j["D"] = rates.single_rate;
     j["M1"] = rates.missing_rate;
@@ -233,44 +246,6 @@ void write_summary_json(const std::string& path, const Scene& scene, const Meter
   std::ofstream out(path);
   out << j.dump(2) << "\n";
   if (!out) throw std::runtime_error(path + ": cannot write the run summary");
-}
-
-void write_xdmf(const std::string& xdmf_path, const std::string& results_path) {
-  const ResultsReader reader(results_path);
-  if (!reader.has_frames()) throw Hdf5Error(results_path + ": no /frames group");
-  const std::string h5 = std::filesystem::path(results_path).filename().string();
-  std::ostringstream x;
-  x << "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n <Domain>\n"
-       "  <Grid Name=\"particles\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
-  for (std::size_t k = 0; k < reader.frame_count(); ++k) {
-    const std::string& name = reader.frame_name(k);
-    const double time = reader.frame_time(k);
-    const std::size_t n = reader.frame_clumps(k);
-    const auto at = [&](FrameFields field) { return h5 + ":" + reader.frame_dataset(k, field); };
-    x << "   <Grid Name=\"frame " << name << "\" GridType=\"Uniform\">\n"
-      << "    <Time Value=\"" << time << "\"/>\n"
-      << "    <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << n << "\"/>\n"
-      << "    <Geometry GeometryType=\"XYZ\"><DataItem Dimensions=\"" << n
-      << " 3\" Format=\"HDF\" NumberType=\"Float\" "
-         "Precision=\"8\">"
-      << at(kFramePosition) << "</DataItem></Geometry>\n";
-    const auto attribute = [&](const char* key, FrameFields field, const char* type, int width, const char* number,
-                               int precision) {
-      x << "    <Attribute Name=\"" << key << "\" AttributeType=\"" << type
-        << "\" Center=\"Node\"><DataItem Dimensions=\"" << n
-        << (width > 1 ? " " + std::to_string(width) : std::string()) << "\" Format=\"HDF\" NumberType=\"" << number
-        << "\" Precision=\"" << precision << "\">" << at(field) << "</DataItem></Attribute>\n";
-    };
-    attribute("velocity", kFrameVelocity, "Vector", 3, "Float", 8);
-    attribute("angular_velocity", kFrameAngularVelocity, "Vector", 3, "Float", 8);
-    attribute("id", kFrameId, "Scalar", 1, "UInt", 8);
-    attribute("template_id", kFrameTemplateId, "Scalar", 1, "Int", 4);
-    x << "   </Grid>\n";
-  }
-  x << "  </Grid>\n </Domain>\n</Xdmf>\n";
-  std::ofstream out(xdmf_path);
-  out << x.str();
-  if (!out) throw std::runtime_error(xdmf_path + ": cannot write the XDMF sidecar");
 }
 
 }  // namespace spudsim

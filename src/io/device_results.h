@@ -1,6 +1,6 @@
 #pragma once
-// What a metering run reports, beside the particle frames: the device group of results.h5, summary.json
-// (the indices a user reads first), and an XDMF sidecar so that ParaView opens the particle frames.
+// What a metering run reports, beside the particle frames: the device group of results.h5 and summary.json
+// (the indices a user reads first). The XDMF sidecar that every run writes is io/xdmf_writer.h's.
 //
 // results.h5 /device (written at the end of a run, replaced by a restart, which restarts the sensors):
 //   attributes chain_speed (m/s), forward_speed (m/s), spacing (m of chain), theoretical_spacing (m on
@@ -42,9 +42,5 @@ struct RunTotals {
 // of the impact energies the potatoes received (impact_results.h).
 void write_summary_json(const std::string& path, const Scene& scene, const MeteringSensors& sensors,
                         const RunTotals& totals, const ImpactReport* impacts = nullptr);
-
-// results.xdmf next to results.h5: a temporal collection of the frames' particle positions, with
-// velocity, angular velocity, id and template id as attributes.
-void write_xdmf(const std::string& xdmf_path, const std::string& results_path);
 
 }  // namespace spudsim

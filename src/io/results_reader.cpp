@@ -384,6 +384,14 @@ std::string ResultsReader::frame_dataset(std::size_t k, FrameFields field) const
   return "/frames/" + frame_name(k) + "/" + name;
 }
 
+std::string ResultsReader::part_triangles_dataset(std::size_t k) const {
+  return guarded(path_, "/parts", [&] {
+    const std::vector<std::string> names = numbered_members(open_group(file_.get(), "parts").get());
+    if (k >= names.size()) fail(path_, "/parts", "no part " + std::to_string(k));
+    return "/parts/" + names[k] + "/triangles";
+  });
+}
+
 bool ResultsReader::has_device() const { return link_exists(file_.get(), "device"); }
 
 DeviceAttributes ResultsReader::device_attributes() const {

@@ -196,6 +196,8 @@ class ResultsReader {
   // Where one clump field of frame k lies in the file, "/frames/NNNNNN/position" (`field` one bit), for a
   // sidecar that points into it (results.xdmf).
   std::string frame_dataset(std::size_t k, FrameFields field) const;
+  // Where part k's triangles (parts()' order) lie in the file, "/parts/3/triangles", for the same sidecar.
+  std::string part_triangles_dataset(std::size_t k) const;
 
   // /device (metering runs).
   bool has_device() const;

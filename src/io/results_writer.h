@@ -38,6 +38,9 @@
 // (ResultsReader reads each as empty, or unknown, where it is absent). The surfaces, moves and zones are
 // written by create() only: a file continued by reopen() keeps what it has.
 // ResultsReader (io/results_reader.h) is the one reader of this layout: read the file through it.
+// Not in this file, and no part of its layout: results.xdmf and results.xdmf.h5 beside it (io/xdmf_writer.h,
+// io/xdmf_heavy_data.h), ParaView's view of a run (world sphere centres and part vertices), derived from it
+// after the run and made again from it at will.
 //
 // Why a group per frame rather than extendible datasets: the number of particles will change during a run
 // (fill, sinks), which extendible (frames x n x 3) datasets cannot hold without an offsets index; a group

@@ -130,6 +130,8 @@
 //     max_rayleigh_fraction: 0.4      broadphase_margin: 0.002 m
 //     restart_jitter: 0 m/s           velocity kick at a restart, seeded by `seed` (replicates from one
 //                                     checkpoint); `seed` and this are not part of the state hash
+//     restart_from: FILE              continue from this checkpoint (relative to the scene's folder)
+//                                     unless the command line says --restart
 //     impact_speed_floor: 0.05 m/s    slower contact onsets are not counted as impacts (an output only)
 //     friction_variability: {static_cv: 0, rolling_cv: 0}   per-potato friction factors 1 + cv z (z normal,
 //                                     truncated at +-2, from the clump's id and `seed`; cv <= 0.5):
@@ -190,6 +192,10 @@ struct RunSettings {
   // drawn from a generator seeded by `seed` (not the checkpoint's stream): replicate runs from one
   // filled checkpoint (--restart ... --set simulation.seed=K). 0: the restart continues bit for bit.
   double restart_jitter = 0.0;
+  // The checkpoint a run continues from when the command line gives no --restart (LIGGGHTS'
+  // read_restart in the input): a path relative to the scene file's folder, resolved at load; "" none.
+  // Not part of either hash: where to start is not what the dynamics are.
+  std::string restart_from;
   // m/s: contacts that begin at a slower normal approach are settling, not impacts (impact_recorder.h).
   // 0.05 m/s is the approach of a fall of 0.13 mm: far below any bruising drop, well above the rattle of
   // a settled bed (its mean speeds are ~1e-3 m/s).

@@ -90,11 +90,10 @@ void check_templates(const Field& top, Scene& scene, const PlausibleRanges& r) {
           unit_hint(size, unit_of(*mesh, "unit"), "mesh.unit", r.min_potato_size, r.max_potato_size);
       hint = unit.empty() ? "check the mesh" : "a mesh file " + unit;
     }
-    scene.warnings.push_back(f->warning(
-        "this clump is " + length_text(size) + " across; a potato " +
-        (size > r.max_potato_size ? "larger than " + length_text(r.max_potato_size)
-                                  : "smaller than " + length_text(r.min_potato_size)) +
-        " is likely a unit mistake: " + hint));
+    scene.warnings.push_back(f->warning("this clump is " + length_text(size) + " across; a potato " +
+                                        (size > r.max_potato_size ? "larger than " + length_text(r.max_potato_size)
+                                                                  : "smaller than " + length_text(r.min_potato_size)) +
+                                        " is likely a unit mistake: " + hint));
   }
 }
 

@@ -33,8 +33,8 @@ std::string read_text(const std::string& path) {
 std::uint64_t scene_hash(const YAML::Node& root, const Model& model, bool contact_parameters) {
   YAML::Node copy = YAML::Clone(root);
   if (copy["simulation"].IsMap())
-    for (const char* key :
-         {"duration", "output_interval", "checkpoint_interval", "impact_speed_floor", "broadphase_margin", "guard"})
+    for (const char* key : {"duration", "output_interval", "checkpoint_interval", "impact_speed_floor",
+                            "broadphase_margin", "guard", "restart_from"})
       copy["simulation"].remove(key);
   if (!contact_parameters) {
     copy.remove("materials");
@@ -116,6 +116,13 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& overri
     std::string note = "\nwhich may follow from a likely unit mistake the load found:";
     for (const std::string& w : scene.warnings) note += "\n  " + w;
     throw e.with_note(note);
+  }
+  if (!scene.run.restart_from.empty()) {
+    std::filesystem::path from(scene.run.restart_from);
+    if (from.is_relative()) from = std::filesystem::path(scene_dir) / from;
+    if (!std::filesystem::is_regular_file(from))
+      top.at("simulation").at("restart_from").fail("no checkpoint file " + from.string());
+    scene.run.restart_from = from.string();
   }
   scene.hash = scene_hash(root, scene.model, true);
   scene.state_hash = scene_hash(root, scene.model, false);

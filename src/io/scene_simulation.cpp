@@ -54,8 +54,8 @@ void check_rayleigh(const Field& dt_field, const Model& model) {
 
 void read_simulation(const Field& f, Model& model, RunSettings& run) {
   f.allow_only({"dt", "duration", "gravity", "output_interval", "checkpoint_interval", "seed", "restart_jitter",
-                "impact_speed_floor", "max_rayleigh_fraction", "contact", "broadphase_margin", "friction_variability",
-                "guard"});
+                "restart_from", "impact_speed_floor", "max_rayleigh_fraction", "contact", "broadphase_margin",
+                "friction_variability", "guard"});
   if (const auto g = f.get("guard")) read_guard(*g, run.guard);
   const Field dt = f.at("dt");
   model.dt = dt.positive();                    // s
@@ -69,7 +69,11 @@ void read_simulation(const Field& f, Model& model, RunSettings& run) {
   }
   if (const auto g = f.get("gravity")) model.gravity = g->vec3();  // m/s^2
   if (const auto s = f.get("seed")) run.seed = s->unsigned_integer();
-  if (const auto j = f.get("restart_jitter")) run.restart_jitter = j->non_negative();          // m/s
+  if (const auto j = f.get("restart_jitter")) run.restart_jitter = j->non_negative();  // m/s
+  if (const auto r = f.get("restart_from")) {
+    run.restart_from = r->text();
+    if (run.restart_from.empty()) r->fail("expected a checkpoint file's path");
+  }
   if (const auto i = f.get("impact_speed_floor")) run.impact_speed_floor = i->non_negative();  // m/s
   if (const auto m = f.get("broadphase_margin")) model.broadphase_margin = m->non_negative();  // m
   if (const auto c = f.get("contact")) read_contact(*c, model.contact);

@@ -11,6 +11,7 @@
 
 #include "io/device_results.h"
 #include "io/results_writer.h"
+#include "io/xdmf_writer.h"
 #include "run/simulation.h"
 
 namespace spudsim {
@@ -104,6 +105,7 @@ RunSummary run_scene(const Scene& scene, const RunOptions& options) {
   summary.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   sim.write_checkpoint(summary.checkpoint_path);  // at the end, or where a stop request left the run
   summary.last_step = world.step_count();
+  summary.last_time = world.time();
   summary.frames = results.frames();
   const ImpactReport impacts = sim.impacts().report();
   results.write_impacts(impacts);
@@ -117,9 +119,13 @@ RunSummary run_scene(const Scene& scene, const RunOptions& options) {
                        &impacts);
   }
   results.close();
-  if (sim.sensors()) {
-    summary.xdmf_path = (std::filesystem::path(options.out_dir) / "results.xdmf").string();
-    write_xdmf(summary.xdmf_path, summary.results_path);
+  // Every run: ParaView's view of the results file as it now stands (a restart's earlier frames included),
+  // read back from the closed file rather than kept alongside the run, so the run loop knows nothing of it.
+  try {
+    summary.xdmf_path = write_xdmf(summary.results_path).xdmf;
+  } catch (const std::exception& e) {
+    if (!blow_up) throw;  // a blow-up's own error is the one to report; the XDMF is only a view of the file
+    if (options.on_warning) options.on_warning(std::string("warning: results.xdmf not written: ") + e.what());
   }
   if (blow_up) throw BlowUpError(*blow_up);  // after every output is written
   return summary;

@@ -48,9 +48,11 @@ struct RunSummary {
   bool interrupted = false;
   std::uint64_t first_step = 0, last_step = 0, total_steps = 0;
   std::size_t frames = 0;     // frames now in the results file
+  double last_time = 0.0;     // s, of the last step done
   double wall_seconds = 0.0;  // s, of the stepping loop
   std::string results_path, checkpoint_path;
-  std::string summary_path, xdmf_path;  // metering runs (a `device:` section) only; else empty
+  std::string summary_path;  // metering runs (a `device:` section) only; else empty
+  std::string xdmf_path;     // every run: results.xdmf, ParaView's view of results.h5 (io/xdmf_writer.h)
 };
 
 // Throws SceneError/CheckpointError/Hdf5Error for bad inputs; a stop request is not an error. When the

@@ -1,21 +1,16 @@
 #pragma once
 // Distribution functions for the statistics of metering experiments (device/metering_indices,
 // experiments/anova): the regularized incomplete beta function and, built on it, Student's t and
-// Fisher's F; the standard normal. Pure functions of doubles, standard library only.
+// Fisher's F; the standard normal. Pure functions of doubles, evaluated by Boost.Math.
 //
-// Accuracy: 1e-13 relative or better in the CDFs, far tails included (checked against mpmath for
-// a, b in 0.05 .. 1000 down to values of 1e-300): an upper tail is computed as its own incomplete beta,
-// never as 1 - CDF, so p-values like 1e-33 keep their digits, and B(a, b) comes from Stirling's series
-// rather than a difference of lgammas. Quantiles are solved by bisection to a few ulps of the root. Arguments out of range (df <= 0, p outside (0, 1), x outside [0, 1]) throw
-// std::invalid_argument; NaN arguments give NaN.
+// Accuracy: 1e-13 relative or better in the CDFs, far tails included (tests/stats checks against mpmath
+// for a, b in 0.05 .. 1000 down to values of 1e-300): an upper tail is computed as its own incomplete
+// beta (Boost's complement), never as 1 - CDF, so p-values like 1e-33 keep their digits. Arguments out of
+// range (df <= 0, p outside (0, 1), x outside [0, 1]) throw std::invalid_argument; NaN arguments give NaN.
 namespace spudsim {
 
 // Regularized incomplete beta function I_x(a, b) = B(x; a, b) / B(a, b), a > 0, b > 0, 0 <= x <= 1:
 //   B(x; a, b) = integral_0^x t^(a-1) (1-t)^(b-1) dt.
-// Evaluated from the continued fraction
-//   I_x(a, b) = x^a (1-x)^b / (a B(a, b)) * 1 / (1 + d1 / (1 + d2 / (1 + ...))),
-//   d_(2m+1) = -(a+m)(a+b+m) x / ((a+2m)(a+2m+1)),   d_(2m) = m (b-m) x / ((a+2m-1)(a+2m)),
-// by the modified Lentz method, for x < (a+1)/(a+b+2), and otherwise through I_x(a, b) = 1 - I_(1-x)(b, a).
 double regularized_incomplete_beta(double a, double b, double x);
 
 // 1 - I_x(a, b), computed without cancellation when it is small (= I_(1-x)(b, a) with 1-x exact).

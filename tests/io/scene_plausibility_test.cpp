@@ -24,8 +24,7 @@ std::string scene_text(const std::string& template_body, const std::string& part
          template_body +
          "parts:\n"
          "  - {name: plate, material: steel, mesh: {rectangle: {size: [0.4, 0.4]}}}\n" +
-         parts +
-         "simulation: {dt: 1.0e-5, duration: 0.01, output_interval: 0.01}\n";
+         parts + "simulation: {dt: 1.0e-5, duration: 0.01, output_interval: 0.01}\n";
 }
 
 std::string source_path(const std::string& relative) { return std::string(SPUDSIM_SOURCE_DIR) + "/" + relative; }
@@ -118,8 +117,8 @@ TEST(ScenePlausibility, StrictModeMakesEveryWarningAnErrorThatListsThem) {
     refuse_warnings(s);
     FAIL() << "expected a SceneError";
   } catch (const SceneError& e) {
-    EXPECT_EQ(std::string(e.what()), path + ": --strict: 2 warnings are an error:\n  " + s.warnings[0] + "\n  " +
-                                         s.warnings[1]);
+    EXPECT_EQ(std::string(e.what()),
+              path + ": --strict: 2 warnings are an error:\n  " + s.warnings[0] + "\n  " + s.warnings[1]);
   }
   EXPECT_NO_THROW(refuse_warnings(load_scene(source_path("scenes/default.yaml"))));
 }

@@ -162,14 +162,28 @@ TEST(RenderOverlay, LabelsAndTextPixels) {
   Image image(60, 20);
   std::fill(image.rgba.begin(), image.rgba.end(), std::uint8_t(255));
   draw_text(image, 2, 3, "t = 1", Rgb{0, 0, 0}, 1);
-  int dark = 0;
+  int dark = 0;  // pixels inked more than half (the glyphs are anti-aliased)
   for (int y = 0; y < image.height; ++y)
     for (int x = 0; x < image.width; ++x)
-      if (image.rgba[image.at(x, y)] == 0) {
+      if (image.rgba[image.at(x, y)] < 128) {
         ++dark;
-        EXPECT_TRUE(x >= 2 && x < 2 + text_width("t = 1", 1) && y >= 3 && y < 10) << x << "," << y;
+        EXPECT_TRUE(x >= 2 && x < 2 + text_width("t = 1", 1) && y >= 3 && y < 3 + text_height(1)) << x << "," << y;
       }
   EXPECT_GT(dark, 15);
+}
+
+TEST(RenderOverlay, TheTypefaceTellsGFromNine) {  // the 5 x 7 bitmap font it replaced drew them alike
+  const auto drawn = [](const std::string& text) {
+    Image image(20, 20);
+    std::fill(image.rgba.begin(), image.rgba.end(), std::uint8_t(255));
+    draw_text(image, 2, 2, text, Rgb{0, 0, 0}, 1);
+    return image.rgba;
+  };
+  const auto g = drawn("g"), nine = drawn("9");
+  int differing = 0;
+  for (std::size_t i = 0; i < g.size(); i += 4) differing += std::abs(int(g[i]) - int(nine[i])) > 128 ? 1 : 0;
+  EXPECT_GT(differing, 5);
+  EXPECT_NE(font_path().find("DejaVuSans.ttf"), std::string::npos);
 }
 
 TEST(RenderOverlay, ColourBarRunsFromBlueAtTheBottomToRedAtTheTop) {

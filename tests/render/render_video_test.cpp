@@ -92,8 +92,28 @@ TEST(RenderVideo, StepAndTimesChooseTheFrames) {
   const std::string cli = (dir / "cli.mp4").string();
   EXPECT_THAT(command_output(std::string(SPUDSIM_EXECUTABLE) + " render " + r.results + " --video " + cli +
                              " --fps 10 --step 2 --size 64x48 2>/dev/null"),
-              HasSubstr("3 frames at 10 frames/s -> " + cli));
+              HasSubstr("3 frames at 10 frames/s (0.1 x real time) -> " + cli));
   EXPECT_EQ(probe(cli), "64,48,3");
+}
+
+TEST(RenderVideo, TheDefaultRatePlaysInRealTimeAndSpeedScalesIt) {
+  const std::filesystem::path dir = temp_dir();
+  const RenderRequest r = small_request(dir);  // frames 0.005 s apart
+  VideoOptions v;
+  v.path = (dir / "real_time.mp4").string();
+  VideoResult out = render_video(r, v, nullptr);
+  EXPECT_DOUBLE_EQ(out.fps, 200.0);  // 1 / 0.005 s
+  EXPECT_DOUBLE_EQ(out.speed, 1.0);
+  EXPECT_EQ(command_output("ffprobe -v error -select_streams v:0 -show_entries stream=r_frame_rate -of csv=p=0 '" +
+                           v.path + "'"),
+            "200/1\n");
+  v.path = (dir / "slow.mp4").string();
+  v.speed = 0.25;  // slow motion
+  out = render_video(r, v, nullptr);
+  EXPECT_DOUBLE_EQ(out.fps, 50.0);
+  EXPECT_DOUBLE_EQ(out.speed, 0.25);
+  v.speed = 0.0;
+  EXPECT_THROW(render_video(r, v, nullptr), RenderError);
 }
 
 TEST(RenderVideo, ErrorsNameThePathTheSizeAndTheEncoder) {

@@ -111,6 +111,16 @@ TEST(DeviceRun, OneSeedPassesEveryStage) {
   EXPECT_EQ(j["impacts"]["potatoes_hit"].get<int>(), 1);
   EXPECT_DOUBLE_EQ(j["impacts"]["max_energy_J"].get<double>(), impacts[0].max_energy);
   EXPECT_DOUBLE_EQ(j["impacts"]["part_energy_share"].get<double>(), 1.0);
+  // 2.6 s is less than a chain lap of complete passages: no rate, the reason instead, as a warning too.
+  const std::string too_few = "not enough passages: " + std::to_string(j["complete_passages"].get<int>()) +
+                              " complete, fewer than one chain lap (12); D, M1 and their intervals need at least "
+                              "one (run longer: simulation.duration)";
+  EXPECT_LT(j["complete_passages"].get<int>(), 12);
+  EXPECT_FALSE(j.contains("D"));
+  EXPECT_FALSE(j.contains("D_interval"));
+  EXPECT_EQ(j["rates"].get<std::string>(), too_few);
+  ASSERT_EQ(j["warnings"].size(), 1u);
+  EXPECT_EQ(j["warnings"][0].get<std::string>(), too_few);
 }
 
 // A potato at rest in the large spoon's pocket box as the spoon passes the collecting count (a bed potato
