@@ -15,6 +15,7 @@ TEST_PACKAGES=(libgtest-dev libgmock-dev   # GoogleTest and its matchers
                libxdmf3)                   # python/tests/test_xdmf.py reads results.xdmf with Kitware's Xdmf3
 tools/apt_install.sh "${TEST_PACKAGES[@]}"
 SPUDSIM_BUILD_TESTS=ON ./setup.sh build
+export SPUDSIM_REQUIRE_XDMF3=1   # python/tests/test_xdmf.py fails, not skips, without the XDMF reader
 tools/format.sh --check   # the committed .clang-format holds for every C++ file (tools/format.sh applies it)
 ctest --test-dir build --output-on-failure -j"$(nproc)"
 if [ "${1:-}" != "--fast" ]; then

@@ -2,15 +2,20 @@
 (xdmf3_library.py), against what results.h5 holds (read by the spudsim package): the frames and their times,
 every potato sphere with its radius, speed and potato, the potatoes' centres and orientations, every part as
 its triangles with a moving part's vertices equal to pose x mesh, and a metering run's sensor zones as boxes.
-Skipped where libxdmf3 is not installed (apt-get install libxdmf3).
+Skipped where libxdmf3 is not installed (apt-get install libxdmf3), except where SPUDSIM_REQUIRE_XDMF3=1
+(run_tests.sh, so CI cannot pass without the reader having read the file).
 """
+import os
+
 import numpy as np
 import pytest
 
 import spudsim
 import xdmf3_library
 
-pytestmark = pytest.mark.skipif(not xdmf3_library.available(),
+REQUIRED = os.environ.get("SPUDSIM_REQUIRE_XDMF3") == "1"
+
+pytestmark = pytest.mark.skipif(not REQUIRED and not xdmf3_library.available(),
                                 reason="Kitware's Xdmf3 library is not installed (apt-get install libxdmf3): "
                                        "no XDMF reader to check results.xdmf with")
 
