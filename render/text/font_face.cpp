@@ -77,7 +77,7 @@ void draw_text(Image& image, int x, int y, const std::string& text, const Rgb& c
   const FT_Face face = face_at(pixel_size(scale));
   const int baseline = y + int(face->size->metrics.ascender >> 6);
   const double ink[3] = {colour.r, colour.g, colour.b};
-  long pen = long(x) << 6;
+  long pen = long(x) * 64;  // 26.6 fixed point (x may be negative: text clipped at the left edge)
   for (const char c : text) {
     if (FT_Load_Char(face, FT_ULong(static_cast<unsigned char>(c)), FT_LOAD_RENDER) != 0) continue;
     const FT_GlyphSlot g = face->glyph;
