@@ -164,7 +164,7 @@ endif()
 file(GLOB SPUDSIM_BENCH_SOURCES CONFIGURE_DEPENDS bench/*.cpp)
 if(SPUDSIM_BENCH_SOURCES)
   add_executable(spudsim_bench ${SPUDSIM_BENCH_SOURCES})
-  target_link_libraries(spudsim_bench PRIVATE spudsim_verify)
+  target_link_libraries(spudsim_bench PRIVATE spudsim_experiments)
 endif()
 
 if(SPUDSIM_BUILD_TESTS AND CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
