@@ -35,7 +35,8 @@ int bridging_main(const std::vector<std::string>& args) {
   }
   if (scene_path.empty()) throw std::invalid_argument("give a device scene");
   const SingleSeedBenchResult r = run_single_seed_bench(load_scene(scene_path, overrides), o);
-  std::printf("single-seed bench: %s, %d seeds, %d complete seeded passages\n", scene_path.c_str(), r.seeds, r.passages);
+  std::printf("single-seed bench: %s, %d seeds, %d complete seeded passages\n", scene_path.c_str(), r.seeds,
+              r.passages);
   const double per = r.passages > 0 ? 100.0 / r.passages : 0.0;
   std::printf("  passages delivering one seed %d (%.1f %%), none %d (%.1f %%), more %d (%.1f %%)\n", r.single,
               r.single * per, r.missed, r.missed * per, r.multiple, r.multiple * per);

@@ -97,7 +97,8 @@ int passage_trace_main(const std::vector<std::string>& args) {
         if (std::floor((b - probes[j].coordinate) / L) <= std::floor((a - probes[j].coordinate) / L)) continue;
         // The passage's collect time: when this spoon reaches the top of the rising run on this lap.
         const double to_collect = std::fmod(spec.stages.collect - probes[j].coordinate + 2 * L, L);
-        const double collect_time = now + (to_collect < 0.5 * L ? to_collect : to_collect - L) / device.spec.chain.speed;
+        const double collect_time =
+            now + (to_collect < 0.5 * L ? to_collect : to_collect - L) / device.spec.chain.speed;
         if (collect_time < from) continue;
         const Pose& pose = world.parts()[device.spoon_parts[k]].pose;
         const Twist twist = device.spoon_motions[k]->twist_at(now);

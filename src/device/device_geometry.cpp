@@ -94,11 +94,12 @@ TriangleMesh spoon_assembly_mesh(const SpoonAssemblyDims& d) {
   if (!(d.small_spoon_diameter > d.small_spoon_hole && d.small_spoon_hole >= 0.0 && d.small_spoon_depth > 0.0 &&
         d.large_spoon_width > 0.0 && d.large_spoon_depth > 0.0 && d.large_spoon_length > 0.0 &&
         d.mount_height >= d.small_spoon_depth && d.end_plate_lip >= 0.0 && std::isfinite(d.small_spoon_offset) &&
-        d.rack_cheek_reach >= 0.0 && d.rack_cheek_gap >= 0.0))
+        d.rack_cheek_reach >= 0.0 && d.rack_cheek_gap >= 0.0 && d.large_spoon_tilt_deg >= 0.0 &&
+        d.large_spoon_tilt_deg <= 40.0))
     throw std::invalid_argument(
         "spoon assembly: need diameter > hole >= 0, positive depths, width and length, and "
         "mount_height >= small spoon depth (the cup must not reach through the chain), and "
-        "non-negative rack_cheek_reach and rack_cheek_gap");
+        "non-negative rack_cheek_reach and rack_cheek_gap, and large_spoon_tilt_deg in [0, 40]");
   if (d.resolution < 6) throw std::invalid_argument("spoon assembly: resolution must be >= 6");
   TriangleMesh mesh;
   // Small spoon: a spherical cap with its rim in the plane z = mount_height, opening outward (+z),
@@ -114,7 +115,9 @@ TriangleMesh spoon_assembly_mesh(const SpoonAssemblyDims& d) {
                             rs * std::sin(theta) * std::sin(phi), centre_z - rs * std::cos(theta));
               }));
   // Large spoon: a cylindrical trough along z from the small spoon's rim outward, hollow towards +x
-  // (the direction of travel), its rim edges in the plane x = 0, small_spoon_offset behind the cup's centre.
+  // (the direction of travel), its rim edges in the plane x = 0, small_spoon_offset behind the cup's centre;
+  // it, its end plate and the cheeks are then turned forward by large_spoon_tilt_deg about its root.
+  const std::size_t large_spoon_first_vertex = mesh.vertices.size();
   const double rl = segment_radius(d.large_spoon_width, d.large_spoon_depth);
   const double axis_x = rl - d.large_spoon_depth;
   const double psi_rim = std::asin(0.5 * d.large_spoon_width / rl);
@@ -143,6 +146,15 @@ TriangleMesh spoon_assembly_mesh(const SpoonAssemblyDims& d) {
       const double y = sign * (0.5 * d.large_spoon_width + d.rack_cheek_gap);
       append_mesh(mesh,
                   quad_mesh(Vec3(x0, y, z0), Vec3(x1, y, z0), Vec3(x1, y, z1), Vec3(x0, y, z1), cells, 2 * cells));
+    }
+  }
+  if (d.large_spoon_tilt_deg > 0.0) {
+    // Turn about the line x = 0, z = mount_height: the outward axis (0, 0, 1) goes to (sin a, 0, cos a).
+    const double a = d.large_spoon_tilt_deg * kPi / 180.0, c = std::cos(a), s = std::sin(a);
+    for (std::size_t k = large_spoon_first_vertex; k < mesh.vertices.size(); ++k) {
+      Vec3& v = mesh.vertices[k];
+      const double dx = v.x(), dz = v.z() - d.mount_height;
+      v = Vec3(c * dx + s * dz, v.y(), d.mount_height - s * dx + c * dz);
     }
   }
   return mesh;

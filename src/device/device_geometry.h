@@ -40,6 +40,13 @@ struct SpoonAssemblyDims {
   // (centripetal acceleration beats the slope); without the plate it leaves the tip and never reaches
   // the small spoon (tests/device/device_geometry_test.cpp follows one seed over the sprocket). 0 disables.
   double end_plate_lip = 0.030;  // m
+  // Choice (not in the paper, which says only that the spoons "are vertically facing each other"): the
+  // large spoon (trough, end plate and cheeks) turned about its root, the line across the link at the
+  // small spoon's rim plane, by this angle towards the direction of travel. On a rising run that leans
+  // back over the box the untilted trough points outward and down by the lean (34 deg on the #17
+  // candidate), and a seed lies against its end plate; turned forward by about the lean, the trough is
+  // level there. Range: 0 to 40 deg (past that the trough closes over the small spoon's opening).
+  double large_spoon_tilt_deg = 0.0;
   // The scoop rack (paper Fig 1, item 12), read as the bracket that carries the spoons on the chain link
   // (items 10-12 detail the spoon assembly, item 2; the Chinese "shao jia" is a spoon holder): two cheek
   // plates beside the large spoon, `rack_cheek_gap` outside its rims, from the cup's bottom to the

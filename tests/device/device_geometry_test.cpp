@@ -125,6 +125,38 @@ TEST(SpoonAssembly, ScoopRackCheeksFlankTheTrough) {
   EXPECT_THROW(spoon_assembly_mesh(d), std::invalid_argument);
 }
 
+// large_spoon_tilt_deg turns the trough and its end plate about the root line (x = 0, z = mount_height)
+// towards +x; the small spoon stays. Every turned vertex keeps its distance from the root line, and the
+// trough's outer end (its rim corners, x = 0 and z = mount + length untilted) moves to length * (sin a,
+// cos a) from the root.
+TEST(SpoonAssembly, TiltTurnsTheLargeSpoonForwardAboutItsRoot) {
+  SpoonAssemblyDims d;
+  d.end_plate_lip = 0.0;  // the trough's last vertices are then its outer rim corners
+  const TriangleMesh plain = spoon_assembly_mesh(d);
+  d.large_spoon_tilt_deg = 30.0;
+  const TriangleMesh tilted = spoon_assembly_mesh(d);
+  ASSERT_EQ(plain.vertices.size(), tilted.vertices.size());
+  const double a = 30.0 * M_PI / 180.0;
+  int moved = 0, corners = 0;
+  for (std::size_t v = 0; v < plain.vertices.size(); ++v) {
+    const Vec3 p = plain.vertices[v], q = tilted.vertices[v];
+    if ((p - q).norm() < 1e-15) continue;  // the small spoon, and points on the root line
+    ++moved;
+    const Vec2 root_p(p.x(), p.z() - d.mount_height), root_q(q.x(), q.z() - d.mount_height);
+    EXPECT_NEAR(root_p.norm(), root_q.norm(), 1e-12);
+    EXPECT_DOUBLE_EQ(p.y(), q.y());
+    if (std::abs(p.x()) < 1e-12 && std::abs(p.z() - d.mount_height - d.large_spoon_length) < 1e-12) {
+      ++corners;
+      EXPECT_NEAR(q.x(), d.large_spoon_length * std::sin(a), 1e-12);
+      EXPECT_NEAR(q.z(), d.mount_height + d.large_spoon_length * std::cos(a), 1e-12);
+    }
+  }
+  EXPECT_GT(moved, 0);
+  EXPECT_EQ(corners, 2);
+  d.large_spoon_tilt_deg = 41.0;
+  EXPECT_THROW(spoon_assembly_mesh(d), std::invalid_argument);
+}
+
 TEST(SpoonAssembly, RejectsImpossibleDimensions) {
   SpoonAssemblyDims d;
   d.small_spoon_hole = 0.07;

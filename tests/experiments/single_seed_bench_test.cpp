@@ -1,7 +1,7 @@
 // The single-seed bench (experiments/calibration/single_seed_bench.h) on the shipped devices: the
 // baseline carries every lone seed to the outlet; the #17 candidate, whose rising run leans 34 deg back,
-// flings a lone seed over its large spoon's 30 mm end plate round sprocket I (measured 1 of 100 kept,
-// docs/device.md), and keeps it with a 60 mm plate (99 of 100). Twelve spoons each: with a retention near
+// keeps a lone seed with its 60 mm end plate (99 of 100, docs/device.md) and flings it off round
+// sprocket I with the baseline's 30 mm plate (1 of 100 kept). Twelve spoons each: with a retention near
 // 0.99 (or 0.01), 11 or more (3 or fewer) of 12 fail with a chance under 1 %.
 #include <string>
 
@@ -28,12 +28,12 @@ TEST(SingleSeedBench, TheBaselineDeliversEveryLoneSeed) {
   EXPECT_EQ(r.seeds, 12);
   ASSERT_GE(r.passages, 10);  // the last seeds' passages may end with the run
   EXPECT_GE(r.single, r.passages - 1);
-  EXPECT_EQ(r.multiple, 0);  // one seed a spoon: a passage cannot deliver two
+  EXPECT_EQ(r.multiple, 0);          // one seed a spoon: a passage cannot deliver two
   EXPECT_EQ(r.held[0], r.passages);  // every seed was on its spoon at the collecting count
 }
 
 TEST(SingleSeedBench, TheLeaningRunFlingsALoneSeedOverAShortEndPlateRoundSprocketI) {
-  const SingleSeedBenchResult r = bench("candidate_leaning_run.yaml");
+  const SingleSeedBenchResult r = bench("candidate_leaning_run.yaml", {"device.spoons.dimensions.end_plate_lip=0.03"});
   ASSERT_GE(r.passages, 10);
   EXPECT_LE(r.single, 3);
   EXPECT_GE(r.held[0], r.passages - 1);  // held at the collecting count, lost after it
@@ -43,18 +43,17 @@ TEST(SingleSeedBench, TheLeaningRunFlingsALoneSeedOverAShortEndPlateRoundSprocke
   EXPECT_GE(near_sprocket_i, r.seeds - r.delivered - 1) << "lost elsewhere than round sprocket I";
 }
 
-TEST(SingleSeedBench, ATallerEndPlateKeepsTheSeed) {
-  const SingleSeedBenchResult r = bench("candidate_leaning_run.yaml", {"device.spoons.dimensions.end_plate_lip=0.06"});
+TEST(SingleSeedBench, TheCandidatesTallerEndPlateKeepsTheSeed) {
+  const SingleSeedBenchResult r = bench("candidate_leaning_run.yaml");
   ASSERT_GE(r.passages, 10);
   EXPECT_GE(r.single, r.passages - 1);
 }
 
 TEST(SingleSeedBench, ASceneWithoutADeviceIsRefusedByName) {
-  const std::string path =
-      write_file(temp_dir(), "box.yaml",
-                 "materials: {builtin: paper_table4}\n"
-                 "templates: {ball: {material: potato, spheres: [[0, 0, 0, 0.03]]}}\n"
-                 "simulation: {dt: 1.0e-5, duration: 0.01, output_interval: 0.01}\n");
+  const std::string path = write_file(temp_dir(), "box.yaml",
+                                      "materials: {builtin: paper_table4}\n"
+                                      "templates: {ball: {material: potato, spheres: [[0, 0, 0, 0.03]]}}\n"
+                                      "simulation: {dt: 1.0e-5, duration: 0.01, output_interval: 0.01}\n");
   try {
     run_single_seed_bench(load_scene(path), {});
     FAIL() << "no error";

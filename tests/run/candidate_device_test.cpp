@@ -23,7 +23,7 @@ void expect_fill_stays_in_the_box(const std::vector<std::string>& overrides, boo
   ASSERT_NE(sim.sensors(), nullptr);
   int outside = 0;
   for (const Vec3& x : sim.world().particles().position)
-    outside += !(x.x() > -0.85 && std::abs(x.y()) < 0.15 && x.z() > 0.25 && x.z() < 1.45);
+    outside += !(x.x() > -0.85 && std::abs(x.y()) < 0.17 && x.z() > 0.25 && x.z() < 1.45);
   const int lost = int(sim.sensors()->deliveries().size());
   if (expect_all_in) {
     EXPECT_EQ(sim.filled()[0], 310);

@@ -51,8 +51,7 @@ std::string bin_of(const std::string& where) {
   const bool deg = where.compare(unit, 4, " deg") == 0;
   const double step = deg ? 10.0 : 0.1, a = std::floor(std::stod(where.substr(number + 1)) / step) * step;
   char b[96];
-  std::snprintf(b, sizeof b, deg ? "%s %.0f-%.0f deg" : "%s %.1f-%.1f m", where.substr(0, number).c_str(), a,
-                a + step);
+  std::snprintf(b, sizeof b, deg ? "%s %.0f-%.0f deg" : "%s %.1f-%.1f m", where.substr(0, number).c_str(), a, a + step);
   return b;
 }
 
@@ -83,7 +82,6 @@ std::string where_on_chain(const ChainPath& path, double s) {
   return "?";
 }
 
-
 SingleSeedBenchResult run_single_seed_bench(Scene scene, const SingleSeedBenchOptions& o) {
   if (!scene.device) throw std::invalid_argument(scene.file + ": the single-seed bench needs a device: section");
   if (o.spoons < 1) throw std::invalid_argument("single-seed bench: spoons must be at least 1");
@@ -108,6 +106,12 @@ SingleSeedBenchResult run_single_seed_bench(Scene scene, const SingleSeedBenchOp
   if (complete_after_insert < bridge_after_insert) complete_after_insert += L;
   complete_after_insert = std::min(complete_after_insert, L - 0.05);
 
+  // Where a seed is dropped, in the link frame: over the large spoon, turned with it when it is tilted.
+  const SpoonAssemblyDims& dims = device.spec.spoons.dims;
+  const double tilt = dims.large_spoon_tilt_deg * kDegree, dx = 0.075, dz = 0.08 - dims.mount_height;
+  const Vec3 drop_point(std::cos(tilt) * dx + std::sin(tilt) * dz, 0.0,
+                        dims.mount_height - std::sin(tilt) * dx + std::cos(tilt) * dz);
+
   Simulation sim = Simulation::from_scene(scene);
   std::mt19937_64 rng(o.rng_seed);
   std::discrete_distribution<std::size_t> pick(weights.begin(), weights.end());
@@ -122,7 +126,7 @@ SingleSeedBenchResult run_single_seed_bench(Scene scene, const SingleSeedBenchOp
   for (int steps = 1;; ++steps) {
     const double t = sim.world().time();
     // A spoon passing the insertion point gets its seed: 75 mm ahead of the large spoon's rim plane and
-    // 80 mm out, clear of the spoon in any orientation (a potato's half length is at most 49 mm); it falls
+    // 80 mm out (drop_point), clear of the spoon in any orientation (a potato's half length is at most 49 mm); it falls
     // onto the spoon as it rises. One seed only: the 130 mm between the rim plane and the back of the
     // assembly ahead hold one potato, and a second placed anywhere else falls off before a bed would let it.
     for (int k = 0; k < int(device.spoon_motions.size()) && seeded < o.spoons; ++k) {
@@ -133,7 +137,7 @@ SingleSeedBenchResult run_single_seed_bench(Scene scene, const SingleSeedBenchOp
       ++seeded;
       ClumpInit c;
       c.template_id = templates[pick(rng)];
-      c.pose.position = motion.pose_at(t).to_world(Vec3(0.075, 0.0, 0.08));
+      c.pose.position = motion.pose_at(t).to_world(drop_point);
       c.pose.orientation = Quat(normal(rng), normal(rng), normal(rng), normal(rng)).normalized();
       c.velocity = motion.twist_at(t).velocity_at(c.pose.position);
       const int index = sim.world().add_clump(c);
@@ -189,7 +193,7 @@ SingleSeedBenchResult run_single_seed_bench(Scene scene, const SingleSeedBenchOp
       ++result.delivered;
       continue;
     }
-    const std::string where = s.stuck             ? "stuck on the assembly past the outlet"
+    const std::string where = s.stuck            ? "stuck on the assembly past the outlet"
                               : s.left_at >= 0.0 ? bin_of(where_on_chain(path, insert_at + s.left_at))
                                                  : "after the top run (or in flight at the end)";
     ++result.lost_where[where];

@@ -21,7 +21,7 @@ struct SingleSeedBenchOptions {
 };
 
 struct SingleSeedBenchResult {
-  int passages = 0;  // complete passages of seeded spoons
+  int passages = 0;                          // complete passages of seeded spoons
   int single = 0, missed = 0, multiple = 0;  // of those, delivering one seed, none, more
   int held[4] = {0, 0, 0, 0};                // of those, holding a seed at stages I..IV
   int seeds = 0, delivered = 0;
