@@ -5,7 +5,10 @@
 // the sensors' held speed. Where the bed still covers a probe the count includes bed potatoes carried up
 // with the spoon; past the bed's surface it is what the spoon holds. The table gives, per probe, the
 // share of passages holding none, one, two and more, over the passages collected after --from seconds:
-// where the empty spoons appear is where the seeds are lost.
+// where the empty spoons appear is where the seeds are lost. The last row is what each spoon holds on
+// leaving the bed: at the first step past the first probe at which no potato lies within 40 mm of its
+// pockets that neither moves with the spoon nor has ridden in them (a candidate for an honest stage-I
+// count, issue #17).
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -79,6 +82,20 @@ int passage_trace_main(const std::vector<std::string>& args) {
   Simulation sim = Simulation::from_scene(scene);
   // counts[probe][n]: passages (collected after `from`) holding n potatoes (n capped at 3) at the probe.
   std::vector<std::array<int, 4>> counts(probes.size(), {0, 0, 0, 0});
+  // On leaving the bed: between the first probe and the bridging count, the first step at which no potato
+  // lies in its pockets grown by kBedMargin that neither moves with the spoon now nor has ridden in its
+  // pockets since the first probe (those are extras sliding off, not the bed). What it holds then, and
+  // where (m of chain past the start of wrap I); passages that never clear are counted apart.
+  constexpr double kBedMargin = 0.04;  // m, about half a potato's thickness
+  const double window_start = probes.front().coordinate, window_end = spec.stages.bridge;
+  std::array<int, 4> on_leaving = {0, 0, 0, 0};
+  int never_clear = 0;
+  double leaving_at_sum = 0.0;
+  std::vector<std::int64_t> cleared_lap(device.spoon_motions.size(), -1000000);
+  std::vector<std::int64_t> watched_lap(device.spoon_motions.size(), -1000000);
+  std::vector<std::vector<std::uint64_t>> ever_held(device.spoon_motions.size());  // ids, this lap's window
+  auto grow = [](const Box3& b, double m) { return Box3{b.lo - Vec3::Constant(m), b.hi + Vec3::Constant(m)}; };
+  const Box3 large_near = grow(spec.large_pocket, kBedMargin), small_near = grow(spec.small_pocket, kBedMargin);
   std::string stopped;
   while (sim.world().time() < scene.run.duration - 1e-12) {
     const double before = sim.world().time();
@@ -90,6 +107,42 @@ int passage_trace_main(const std::vector<std::string>& args) {
     }
     const World& world = sim.world();
     const double now = world.time();
+    for (int k = 0; k < int(device.spoon_motions.size()) && now >= from; ++k) {
+      const double joint = device.spoon_motions[k]->trailing_joint_at(now);
+      const std::int64_t lap = std::int64_t(std::floor(joint / L));
+      const double along = joint - double(lap) * L;
+      if (along < window_start) continue;
+      if (along > window_end) {  // the window is over: did this lap's passage clear the bed?
+        if (watched_lap[k] == lap && cleared_lap[k] != lap) ++never_clear, cleared_lap[k] = lap;
+        continue;
+      }
+      if (watched_lap[k] != lap) ever_held[k].clear();
+      watched_lap[k] = lap;
+      if (cleared_lap[k] == lap) continue;
+      const Pose& pose = world.parts()[device.spoon_parts[k]].pose;
+      const Twist twist = device.spoon_motions[k]->twist_at(now);
+      const ParticleState& p = world.particles();
+      int held = 0, bed = 0;
+      for (std::size_t i = 0; i < p.size(); ++i) {
+        const Vec3 local = pose.to_local(p.position[i]);
+        if (!large_near.contains(local) && !small_near.contains(local)) continue;
+        const bool moves_with = spec.held_relative_speed <= 0.0 ||
+                                (p.velocity[i] - twist.velocity_at(p.position[i])).norm() < spec.held_relative_speed;
+        const bool in_pocket = spec.large_pocket.contains(local) || spec.small_pocket.contains(local);
+        std::vector<std::uint64_t>& seen = ever_held[k];
+        const bool was_held = std::find(seen.begin(), seen.end(), p.id[i]) != seen.end();
+        if (in_pocket && moves_with) {
+          ++held;
+          if (!was_held) seen.push_back(p.id[i]);
+        } else if (!moves_with && !was_held) {
+          ++bed;  // not an extra sliding off after riding with the spoon, nor a neighbour's seed riding along
+        }
+      }
+      if (bed > 0) continue;
+      cleared_lap[k] = lap;
+      ++on_leaving[std::min(held, 3)];
+      leaving_at_sum += along - chain.wrap_start("I");
+    }
     for (int k = 0; k < int(device.spoon_motions.size()); ++k) {
       const double a = device.spoon_motions[k]->trailing_joint_at(before);
       const double b = device.spoon_motions[k]->trailing_joint_at(now);
@@ -126,6 +179,12 @@ int passage_trace_main(const std::vector<std::string>& args) {
     std::printf("%-22s %6d %7.1f %7.1f %7.1f %7.1f\n", probes[j].label.c_str(), n, 100.0 * c[0] / n, 100.0 * c[1] / n,
                 100.0 * c[2] / n, 100.0 * c[3] / n);
   }
+  const int cleared = on_leaving[0] + on_leaving[1] + on_leaving[2] + on_leaving[3];
+  if (cleared > 0)
+    std::printf("%-22s %6d %7.1f %7.1f %7.1f %7.1f   (on average %.3f m of chain past the start of wrap I)\n",
+                "on leaving the bed", cleared, 100.0 * on_leaving[0] / cleared, 100.0 * on_leaving[1] / cleared,
+                100.0 * on_leaving[2] / cleared, 100.0 * on_leaving[3] / cleared, leaving_at_sum / cleared);
+  std::printf("passages that did not leave the bed before the bridging count: %d\n", never_clear);
   if (!stopped.empty()) std::printf("stopped by the blow-up guard: %s\n", stopped.c_str());
   return 0;
 }
