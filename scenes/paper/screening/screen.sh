@@ -21,7 +21,7 @@ run_one() {
   [ -f "$out/$name/summary.json" ] && return 0
   mkdir -p "$out/$name"
   if ! "$spudsim" run "$scene" --threads 1 --quiet --out "$out/$name" "$@" > "$out/$name/log.txt" 2>&1; then
-    echo "screen.sh: $name failed: $(grep -m1 -i error "$out/$name/log.txt" || tail -1 "$out/$name/log.txt")" >&2
+    echo "screen.sh: $name failed: $(grep -m1 '^error: ' "$out/$name/log.txt" || tail -1 "$out/$name/log.txt")" >&2
   fi
 }
 export -f run_one; export out spudsim here scene
