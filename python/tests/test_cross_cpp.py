@@ -117,7 +117,9 @@ def test_summary_is_what_the_file_holds(meter):
     d = r.device
     assert spudsim.stage_table(d.passages) == s["stage_totals"]
     assert s["passages"] == len(d.passages) and s["complete_passages"] == int(d.passages.complete.sum())
-    assert s["deliveries"] == len(d.deliveries) and s["strays"] == int((d.deliveries.passage < 0).sum())
+    assert s["deliveries"] == len(d.deliveries) and s["strays"] == int((d.deliveries.passage == -1).sum())
+    # -2: carried by a passage that began before the sensors (metering_sensors.h, kPassageBeforeSensors)
+    assert s["deliveries_before_sensors"] == int((d.deliveries.passage == -2).sum())
     assert s["lost"] == d.lost and s["chain_speed"] == d.chain_speed and s["forward_speed"] == d.forward_speed
     assert s["theoretical_spacing_m"] == d.theoretical_spacing
     settled = np.flatnonzero(d.activity.time >= 1.0 - 1e-9)[0]  # the first sample at or after 1 s

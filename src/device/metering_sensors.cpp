@@ -75,6 +75,21 @@ MeteringSensors::MeteringSensors(const MeteringDevice& device, const SensorSpec&
   // Laps are counted from the lap each assembly is on at the start, so vectors index from there.
   first_lap_ =
       laps_past(device.spoon_motions[0]->trailing_joint_at(world.time()), c.collect, device.path->length()) - 2;
+  const double length = device.path->length();
+  for (int k = 0; k < int(device.spoon_motions.size()); ++k) {
+    const double joint = device.spoon_motions[k]->trailing_joint_at(world.time());
+    start_lap_.push_back(laps_past(joint, c.collect, length));
+    // A spoon already past its carrying count (a restart mid-carry): what its cell holds now came in it.
+    const double along = joint - c.collect - double(start_lap_.back()) * length;
+    if (along > c.carry - c.collect && along < c.complete - c.collect) {
+      std::vector<std::uint64_t> ids;
+      count_in(world, k, spec_.carry_pocket, &ids);
+      for (std::uint64_t id : ids) {
+        if (id >= carried_by_.size()) carried_by_.resize(id + 1, -1);
+        carried_by_[id] = kPassageBeforeSensors;
+      }
+    }
+  }
 }
 
 int MeteringSensors::count_in(const World& world, int assembly, const Box3& pocket,
@@ -130,15 +145,29 @@ void MeteringSensors::check_stages(const World& world, double previous, double n
       if (s && *s >= 0) count(passages_[*s], *s);
     };
     record(c.bridge, [&](PassageRecord& r, int) { r.held[1] = count_in(world, k, spec_.small_pocket, nullptr); });
+    auto carried = [&](const std::vector<std::uint64_t>& ids, int passage) {
+      for (std::uint64_t id : ids) {
+        if (id >= carried_by_.size()) carried_by_.resize(id + 1, -1);
+        carried_by_[id] = passage;
+      }
+    };
     record(c.carry, [&](PassageRecord& r, int index) {
       std::vector<std::uint64_t> ids;
       r.held[2] = count_in(world, k, spec_.carry_pocket, &ids);
-      for (std::uint64_t id : ids) {
-        if (id >= carried_by_.size()) carried_by_.resize(id + 1, -1);
-        carried_by_[id] = index;
-      }
+      carried(ids, index);
       r.held[3] = 0;
     });
+    // The passage this spoon was in when the sensors began has no record; what its cell carries came in a
+    // spoon all the same (the fill drops potatoes onto spoons past the collecting count; a restart finds
+    // seeds mid-passage), so its deliveries are not strays.
+    if (std::int64_t l = 0; passed(c.carry, &l) && l == start_lap_[std::size_t(k)]) {
+      int* s = slot(l);
+      if (!s || *s < 0) {
+        std::vector<std::uint64_t> ids;
+        count_in(world, k, spec_.carry_pocket, &ids);
+        carried(ids, kPassageBeforeSensors);
+      }
+    }
     record(c.complete, [&](PassageRecord& r, int) {
       if (r.held[3] < 0) r.held[3] = 0;
       r.complete = true;

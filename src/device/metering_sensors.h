@@ -75,9 +75,16 @@ struct PassageRecord {
   bool complete = false;           // stage IV is final
 };
 
+// Delivery::passage of a seed carried in the cell of a passage that began before the sensors did (its
+// spoon was past the collecting count at t = 0 or at a restart, so the passage has no record): it came in
+// a spoon, so it is no stray, but no passage's count includes it.
+constexpr int kPassageBeforeSensors = -2;
+
 struct Delivery {
   std::uint64_t id = 0;
-  int passage = -1;                                       // index into passages(); -1: not seen in any carrying cell
+  // Index into passages(); -1: not seen in any carrying cell (a stray); kPassageBeforeSensors: carried by a
+  // passage that began before the sensors.
+  int passage = -1;
   double time = 0.0;                                      // s, when it crossed the outlet plane
   Vec3 position = Vec3::Zero(), velocity = Vec3::Zero();  // at the crossing, machine frame
   double landing_time = 0.0;                              // s, when it reaches the ground (ballistic from the crossing)
@@ -134,8 +141,9 @@ class MeteringSensors {
   std::vector<PassageRecord> passages_;
   std::vector<std::vector<int>> passage_of_lap_;  // [assembly] -> lap offset -> passage (-1: none)
   std::int64_t first_lap_ = 0;
-  std::vector<int> carried_by_;    // id -> passage whose carrying cell held it (-1)
-  std::vector<char> in_clearing_;  // id -> inside the clearing zone at the last step
+  std::vector<std::int64_t> start_lap_;  // [assembly] -> the lap whose collecting count it passed before the sensors
+  std::vector<int> carried_by_;          // id -> passage whose carrying cell held it (-1, kPassageBeforeSensors)
+  std::vector<char> in_clearing_;        // id -> inside the clearing zone at the last step
   int clearing_entries_ = 0;
   std::vector<Delivery> deliveries_;
   std::vector<ActivitySample> activity_;

@@ -194,9 +194,14 @@ void write_summary_json(const std::string& path, const Scene& scene, const Meter
   j["deliveries"] = sensors.deliveries().size();
   // Strays: deliveries seen in no spoon's carrying cell (passage -1), potatoes that reached the outlet
   // outside a spoon. The device fidelity issue (#17) wants none; D counts only the passages' seeds.
-  std::size_t strays = 0;
-  for (const Delivery& d : sensors.deliveries()) strays += d.passage < 0 ? 1 : 0;
+  // Deliveries carried by a passage that began before the sensors (at t = 0 or a restart) are counted apart.
+  std::size_t strays = 0, before_sensors = 0;
+  for (const Delivery& d : sensors.deliveries()) {
+    strays += d.passage == -1 ? 1 : 0;
+    before_sensors += d.passage == kPassageBeforeSensors ? 1 : 0;
+  }
   j["strays"] = strays;
+  j["deliveries_before_sensors"] = before_sensors;
   j["lost"] = sensors.lost();
   if (impacts != nullptr) j["impacts"] = impact_summary_json(summarize_impacts(impacts->totals), impacts->speed_floor);
 

@@ -123,6 +123,41 @@ TEST(DeviceRun, OneSeedPassesEveryStage) {
   EXPECT_EQ(j["warnings"][0].get<std::string>(), too_few);
 }
 
+// The same seed, the run restarted after its spoon passed the collecting count: the restarted sensors have
+// no record of that passage, but the seed still rides in the spoon's carrying cell, so its delivery is
+// credited to a passage that began before the sensors (kPassageBeforeSensors), not counted as a stray; no
+// recorded passage gets it. Restarts of the device (the quick start's) used to report such seeds as strays.
+TEST(DeviceRun, ASeedCarriedByAPassageBegunBeforeARestartIsNoStray) {
+  const std::string dir = temp_dir().string();
+  const std::string path = write_file(dir, "device.yaml", device_scene());
+  Scene scene = load_scene(path);
+  const MeteringDevice& device = *scene.device;
+  const Pose spoon = device.spoon_motions[2]->pose_at(0.0);
+  ClumpInit seed;
+  seed.pose.position = spoon.to_world(Vec3(0.045, 0.0, 0.08));
+  seed.pose.orientation = spoon.orientation * Quat(Eigen::AngleAxisd(M_PI / 2, Vec3::UnitY()));
+  scene.particles.push_back(seed);
+  Simulation first = Simulation::from_scene(scene);
+  while (first.world().time() < 1.2) first.step();
+  ASSERT_EQ(first.sensors()->deliveries().size(), 0u);
+  ASSERT_FALSE(first.sensors()->passages().empty());
+  EXPECT_EQ(first.sensors()->passages()[0].held[0], 1);  // picked before the restart
+  first.write_checkpoint(dir + "/mid.bin");
+
+  Simulation second = Simulation::from_checkpoint(scene, dir + "/mid.bin");
+  while (second.world().time() < 2.6) second.step();
+  const MeteringSensors& sensors = *second.sensors();
+  ASSERT_EQ(sensors.deliveries().size(), 1u);
+  EXPECT_EQ(sensors.deliveries()[0].passage, kPassageBeforeSensors);
+  for (const PassageRecord& r : sensors.passages()) EXPECT_LE(r.held[3], 0);
+  const std::string summary = dir + "/summary.json";
+  write_summary_json(summary, scene, sensors, RunTotals{}, nullptr);
+  std::ifstream in(summary);
+  const nlohmann::json j = nlohmann::json::parse(in);
+  EXPECT_EQ(j["strays"].get<int>(), 0);
+  EXPECT_EQ(j["deliveries_before_sensors"].get<int>(), 1);
+}
+
 // A potato at rest in the large spoon's pocket box as the spoon passes the collecting count (a bed potato
 // beside an empty spoon, where the bed reaches the top of the rising run) is not picked: only potatoes that
 // move with the spoon are held. With the check off (held_relative_speed 0) the same potato counts.
