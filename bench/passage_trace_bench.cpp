@@ -126,8 +126,7 @@ int passage_trace_main(const std::vector<std::string>& args) {
       for (std::size_t i = 0; i < p.size(); ++i) {
         const Vec3 local = pose.to_local(p.position[i]);
         if (!large_near.contains(local) && !small_near.contains(local)) continue;
-        const bool moves_with = spec.held_relative_speed <= 0.0 ||
-                                (p.velocity[i] - twist.velocity_at(p.position[i])).norm() < spec.held_relative_speed;
+        const bool moves_with = moves_with_spoon(spec, twist, p.position[i], p.velocity[i]);
         const bool in_pocket = spec.large_pocket.contains(local) || spec.small_pocket.contains(local);
         std::vector<std::uint64_t>& seen = ever_held[k];
         const bool was_held = std::find(seen.begin(), seen.end(), p.id[i]) != seen.end();
@@ -160,9 +159,7 @@ int passage_trace_main(const std::vector<std::string>& args) {
         for (std::size_t i = 0; i < p.size(); ++i) {
           const Vec3 local = pose.to_local(p.position[i]);
           if (!spec.large_pocket.contains(local) && !spec.small_pocket.contains(local)) continue;
-          if (spec.held_relative_speed > 0.0 &&
-              (p.velocity[i] - twist.velocity_at(p.position[i])).norm() >= spec.held_relative_speed)
-            continue;
+          if (!moves_with_spoon(spec, twist, p.position[i], p.velocity[i])) continue;
           ++n;
         }
         ++counts[j][std::min(n, 3)];

@@ -148,16 +148,16 @@ TriangleMesh spoon_assembly_mesh(const SpoonAssemblyDims& d) {
                   quad_mesh(Vec3(x0, y, z0), Vec3(x1, y, z0), Vec3(x1, y, z1), Vec3(x0, y, z1), cells, 2 * cells));
     }
   }
-  if (d.large_spoon_tilt_deg > 0.0) {
-    // Turn about the line x = 0, z = mount_height: the outward axis (0, 0, 1) goes to (sin a, 0, cos a).
-    const double a = d.large_spoon_tilt_deg * kPi / 180.0, c = std::cos(a), s = std::sin(a);
-    for (std::size_t k = large_spoon_first_vertex; k < mesh.vertices.size(); ++k) {
-      Vec3& v = mesh.vertices[k];
-      const double dx = v.x(), dz = v.z() - d.mount_height;
-      v = Vec3(c * dx + s * dz, v.y(), d.mount_height - s * dx + c * dz);
-    }
-  }
+  if (d.large_spoon_tilt_deg > 0.0)
+    for (std::size_t k = large_spoon_first_vertex; k < mesh.vertices.size(); ++k)
+      mesh.vertices[k] = turned_with_large_spoon(d, mesh.vertices[k]);
   return mesh;
+}
+
+Vec3 turned_with_large_spoon(const SpoonAssemblyDims& d, const Vec3& v) {
+  const double a = d.large_spoon_tilt_deg * kPi / 180.0, c = std::cos(a), s = std::sin(a);
+  const double dx = v.x(), dz = v.z() - d.mount_height;
+  return Vec3(c * dx + s * dz, v.y(), d.mount_height - s * dx + c * dz);
 }
 
 double spoon_outward_reach(const SpoonAssemblyDims& dims) { return dims.mount_height + dims.large_spoon_length; }

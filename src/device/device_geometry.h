@@ -62,6 +62,9 @@ struct SpoonAssemblyDims {
 TriangleMesh spoon_assembly_mesh(const SpoonAssemblyDims& dims);
 // Largest distance of the assembly's mesh from its link frame's origin (m), and its outward reach.
 double spoon_outward_reach(const SpoonAssemblyDims& dims);
+// A point of the untilted large spoon (link frame), turned with it by large_spoon_tilt_deg about its root,
+// the line x = 0, z = mount_height: the outward axis (0, 0, 1) goes to (sin a, 0, cos a).
+Vec3 turned_with_large_spoon(const SpoonAssemblyDims& dims, const Vec3& untilted);
 
 // The static parts round the chain. Every dimension the paper does not give is a choice made here to
 // match Fig 1 and the process of Figs 9, 12 and 14: the seed box behind the rising (collecting) run, the

@@ -84,12 +84,20 @@ MeteringSensors::MeteringSensors(const MeteringDevice& device, const SensorSpec&
     if (along > c.carry - c.collect && along < c.complete - c.collect) {
       std::vector<std::uint64_t> ids;
       count_in(world, k, spec_.carry_pocket, &ids);
-      for (std::uint64_t id : ids) {
-        if (id >= carried_by_.size()) carried_by_.resize(id + 1, -1);
-        carried_by_[id] = kPassageBeforeSensors;
-      }
+      mark_carried(ids, kPassageBeforeSensors);
     }
   }
+}
+
+void MeteringSensors::mark_carried(const std::vector<std::uint64_t>& ids, int passage) {
+  for (std::uint64_t id : ids) {
+    if (id >= carried_by_.size()) carried_by_.resize(id + 1, -1);
+    carried_by_[id] = passage;
+  }
+}
+
+bool moves_with_spoon(const SensorSpec& spec, const Twist& twist, const Vec3& position, const Vec3& velocity) {
+  return spec.held_relative_speed <= 0.0 || (velocity - twist.velocity_at(position)).norm() < spec.held_relative_speed;
 }
 
 int MeteringSensors::count_in(const World& world, int assembly, const Box3& pocket,
@@ -97,11 +105,9 @@ int MeteringSensors::count_in(const World& world, int assembly, const Box3& pock
   const Pose& pose = world.parts()[device_.spoon_parts[assembly]].pose;
   const Twist twist = device_.spoon_motions[assembly]->twist_at(world.time());
   const ParticleState& p = world.particles();
-  const double limit = spec_.held_relative_speed;
   int n = 0;
   for (std::size_t i = 0; i < p.size(); ++i)
-    if (pocket.contains(pose.to_local(p.position[i])) &&
-        (limit <= 0.0 || (p.velocity[i] - twist.velocity_at(p.position[i])).norm() < limit)) {
+    if (pocket.contains(pose.to_local(p.position[i])) && moves_with_spoon(spec_, twist, p.position[i], p.velocity[i])) {
       ++n;
       if (ids) ids->push_back(p.id[i]);
     }
@@ -145,16 +151,10 @@ void MeteringSensors::check_stages(const World& world, double previous, double n
       if (s && *s >= 0) count(passages_[*s], *s);
     };
     record(c.bridge, [&](PassageRecord& r, int) { r.held[1] = count_in(world, k, spec_.small_pocket, nullptr); });
-    auto carried = [&](const std::vector<std::uint64_t>& ids, int passage) {
-      for (std::uint64_t id : ids) {
-        if (id >= carried_by_.size()) carried_by_.resize(id + 1, -1);
-        carried_by_[id] = passage;
-      }
-    };
     record(c.carry, [&](PassageRecord& r, int index) {
       std::vector<std::uint64_t> ids;
       r.held[2] = count_in(world, k, spec_.carry_pocket, &ids);
-      carried(ids, index);
+      mark_carried(ids, index);
       r.held[3] = 0;
     });
     // The passage this spoon was in when the sensors began has no record; what its cell carries came in a
@@ -165,7 +165,7 @@ void MeteringSensors::check_stages(const World& world, double previous, double n
       if (!s || *s < 0) {
         std::vector<std::uint64_t> ids;
         count_in(world, k, spec_.carry_pocket, &ids);
-        carried(ids, kPassageBeforeSensors);
+        mark_carried(ids, kPassageBeforeSensors);
       }
     }
     record(c.complete, [&](PassageRecord& r, int) {

@@ -63,6 +63,10 @@ struct SensorSpec {
   double sample_interval = 0.2;  // s, of the activity, clearing and load series (paper: ~99 samples in 20 s)
 };
 
+// Whether a potato at `position` with `velocity` moves with the spoon whose motion is `twist`, to within
+// spec.held_relative_speed (always, when that is 0): the test that a pocket's potato is held.
+bool moves_with_spoon(const SensorSpec& spec, const Twist& twist, const Vec3& position, const Vec3& velocity);
+
 // Sensible defaults for the default layout (device_geometry.h): stage coordinates at the ends of the top
 // run and so on, pockets from the spoon dimensions, zones from the seed box.
 SensorSpec default_sensor_spec(const MeteringDevice& device, const DeviceLayoutDims& layout);
@@ -132,6 +136,8 @@ class MeteringSensors {
   // Potatoes whose centre is in `pocket` (the assembly's link frame) and that move with it (see
   // SensorSpec::held_relative_speed); their ids are appended to `ids` when given.
   int count_in(const World& world, int assembly, const Box3& pocket, std::vector<std::uint64_t>* ids) const;
+  // Books `ids` as carried by `passage` (an index, or kPassageBeforeSensors) for their deliveries.
+  void mark_carried(const std::vector<std::uint64_t>& ids, int passage);
   void sample(const World& world);
 
   MeteringDevice device_;

@@ -45,10 +45,13 @@ for sets in points.values():
     lo = pair(sets["fill[0].region.lo"]); hi = pair(sets["fill[0].region.hi"])
     assert abs(lo[1] + (w / 2 - 0.01)) < 1e-3 and abs(hi[1] - (w / 2 - 0.01)) < 1e-3, "fill sides 10 mm inside the walls"
     assert abs(lo[0] - (rear + 0.03)) < 1e-3, "fill rear 30 mm inside the rear wall"
+# The strata, on the design's own values (the lines round them to 4 decimals, which can cross an edge).
+import random
+lhs = design.latin_hypercube(8, random.Random(3))
 for name, (low, high, _, _) in design.PARAMETERS.items():
-    strata = sorted(int((v - low) / (high - low) * 8 - 1e-6 * (v >= high)) for v in values[name])
-    # written to 4 decimals, so a value may sit a rounding's width past its stratum's edge
-    tolerant = sorted(min(7, max(0, s)) for s in strata)
-    assert tolerant == list(range(8)), f"{name}: strata {strata}, not one value in each of 8"
+    strata = sorted(int((v - low) / (high - low) * 8) for v in lhs[name])
+    assert strata == list(range(8)), f"{name}: strata {strata}, not one value in each of 8"
+    written = sorted(values[name])
+    assert all(abs(a - b) <= 1e-3 * (high - low) + 1e-4 for a, b in zip(sorted(lhs[name]), written)), name
 print("ok")
 PY

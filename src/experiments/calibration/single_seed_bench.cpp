@@ -43,43 +43,46 @@ void fill_templates(const Scene& scene, std::vector<int>& templates, std::vector
     }
 }
 
-// "round I 43 deg" -> "round I 40-50 deg"; "run I-II 0.23 m" -> "run I-II 0.2-0.3 m".
-std::string bin_of(const std::string& where) {
-  const std::size_t unit = std::min(where.find(" deg"), where.find(" m"));
-  if (unit == std::string::npos) return where;
-  const std::size_t number = where.rfind(' ', unit - 1);
-  const bool deg = where.compare(unit, 4, " deg") == 0;
-  const double step = deg ? 10.0 : 0.1, a = std::floor(std::stod(where.substr(number + 1)) / step) * step;
+// Where chain coordinate s lies: on which wrap or run, and how far into it (deg of wrap, m of run).
+struct ChainPlace {
+  std::string part;  // "round I", "run I-II"
+  bool wrap = false;
+  double into = 0.0;
+};
+
+ChainPlace place_on_chain(const ChainPath& path, double s) {
+  s = std::fmod(s, path.length());
+  if (s < 0) s += path.length();
+  const std::vector<Sprocket>& sprockets = path.sprockets();
+  const auto& segments = path.segments();
+  const std::size_t n = segments.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto& g = segments[i];
+    if (s < g.start || s >= g.start + g.length) continue;
+    if (g.kind == ChainPath::Segment::kWrap)
+      return {"round " + sprockets[g.sprocket].name, true, std::abs(g.sweep) * (s - g.start) / g.length / kDegree};
+    return {"run " + sprockets[segments[(i + n - 1) % n].sprocket].name + "-" +
+                sprockets[segments[(i + 1) % n].sprocket].name,
+            false, s - g.start};
+  }
+  return {"?", false, 0.0};
+}
+
+// The place in bins of 10 deg of wrap or 0.1 m of run: "round I 40-50 deg", "run I-II 0.2-0.3 m".
+std::string binned(const ChainPlace& p) {
+  const double step = p.wrap ? 10.0 : 0.1, lo = std::floor(p.into / step) * step;
   char b[96];
-  std::snprintf(b, sizeof b, deg ? "%s %.0f-%.0f deg" : "%s %.1f-%.1f m", where.substr(0, number).c_str(), a, a + step);
+  std::snprintf(b, sizeof b, p.wrap ? "%s %.0f-%.0f deg" : "%s %.1f-%.1f m", p.part.c_str(), lo, lo + step);
   return b;
 }
 
 }  // namespace
 
-// Where a chain coordinate lies on the loop, in words: "round I 40 deg", "run I-II 0.12 m" (from I to II).
 std::string where_on_chain(const ChainPath& path, double s) {
-  s = std::fmod(s, path.length());
-  if (s < 0) s += path.length();
-  const std::vector<Sprocket>& sprockets = path.sprockets();
-  const auto& segments = path.segments();
-  for (std::size_t i = 0; i < segments.size(); ++i) {
-    const auto& g = segments[i];
-    if (s < g.start || s >= g.start + g.length) continue;
-    char text[96];
-    if (g.kind == ChainPath::Segment::kWrap)
-      std::snprintf(text, sizeof text, "round %s %.0f deg", sprockets[g.sprocket].name.c_str(),
-                    std::abs(g.sweep) * (s - g.start) / g.length / kDegree);
-    else {
-      const std::size_t n = segments.size();
-      const auto& from = segments[(i + n - 1) % n];
-      const auto& to = segments[(i + 1) % n];
-      std::snprintf(text, sizeof text, "run %s-%s %.2f m", sprockets[from.sprocket].name.c_str(),
-                    sprockets[to.sprocket].name.c_str(), s - g.start);
-    }
-    return text;
-  }
-  return "?";
+  const ChainPlace p = place_on_chain(path, s);
+  char text[96];
+  std::snprintf(text, sizeof text, p.wrap ? "%s %.0f deg" : "%s %.2f m", p.part.c_str(), p.into);
+  return text;
 }
 
 SingleSeedBenchResult run_single_seed_bench(Scene scene, const SingleSeedBenchOptions& o) {
@@ -107,10 +110,7 @@ SingleSeedBenchResult run_single_seed_bench(Scene scene, const SingleSeedBenchOp
   complete_after_insert = std::min(complete_after_insert, L - 0.05);
 
   // Where a seed is dropped, in the link frame: over the large spoon, turned with it when it is tilted.
-  const SpoonAssemblyDims& dims = device.spec.spoons.dims;
-  const double tilt = dims.large_spoon_tilt_deg * kDegree, dx = 0.075, dz = 0.08 - dims.mount_height;
-  const Vec3 drop_point(std::cos(tilt) * dx + std::sin(tilt) * dz, 0.0,
-                        dims.mount_height - std::sin(tilt) * dx + std::cos(tilt) * dz);
+  const Vec3 drop_point = turned_with_large_spoon(device.spec.spoons.dims, Vec3(0.075, 0.0, 0.08));
 
   Simulation sim = Simulation::from_scene(scene);
   std::mt19937_64 rng(o.rng_seed);
@@ -194,7 +194,7 @@ SingleSeedBenchResult run_single_seed_bench(Scene scene, const SingleSeedBenchOp
       continue;
     }
     const std::string where = s.stuck            ? "stuck on the assembly past the outlet"
-                              : s.left_at >= 0.0 ? bin_of(where_on_chain(path, insert_at + s.left_at))
+                              : s.left_at >= 0.0 ? binned(place_on_chain(path, insert_at + s.left_at))
                                                  : "after the top run (or in flight at the end)";
     ++result.lost_where[where];
   }
