@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <iostream>
 #include <random>
@@ -28,13 +29,17 @@ struct HeapOptions {
   std::uint64_t seed = 32452867;  // heap_ms.in's insert/pack seed (the generators differ, so only a label)
   double margin = -1.0;           // broadphase margin (m); < 0: Model's default
   bool insert_by_spheres = true;  // overlap check on the clumps' spheres, as LIGGGHTS' multisphere insert/pack
+  // The scaling bed (issue #18): `scale` times the floor area and the clumps, the same depth.
+  double scale = 1.0;
+  int threads = 1;
+
+  int target_clumps() const { return int(std::lround(310.0 * scale)); }  // heap_ms.in: 310
+  double half_width() const { return 0.2 * std::sqrt(scale); }           // m: heap_ms.in's box -0.2 .. 0.2
 };
 
-constexpr double kDt = 1.11e-4;  // s
-constexpr int kTargetClumps = 310;
+constexpr double kDt = 1.11e-4;            // s
 constexpr int kInsertEvery = 900;          // steps (insert_every 900)
 constexpr int kMaxAttemptsPerClump = 500;  // maxattempt 500
-constexpr double kHalfWidth = 0.2;         // m, box -0.2 .. 0.2 in x and y
 constexpr double kHeight = 1.0;            // m, box and insertion region z 0 .. 1
 
 double parse_double(const std::vector<std::string>& args, std::size_t& i) {
@@ -55,12 +60,18 @@ HeapOptions parse(const std::vector<std::string>& args) {
       o.seed = std::uint64_t(parse_double(args, i));
     else if (args[i] == "--margin")
       o.margin = parse_double(args, i);
+    else if (args[i] == "--scale")
+      o.scale = parse_double(args, i);
+    else if (args[i] == "--threads")
+      o.threads = int(parse_double(args, i));
     else if (args[i] == "--insert-bounding")
       o.insert_by_spheres = false;
     else
       throw std::invalid_argument("unknown option '" + args[i] + "'");
   }
   if (!(o.settle >= 0.0) || !(o.time > 0.0)) throw std::invalid_argument("--settle must be >= 0 and --time > 0");
+  if (!(o.scale >= 1.0 && o.scale <= 100.0)) throw std::invalid_argument("--scale must be in [1, 100]");
+  if (o.threads < 1) throw std::invalid_argument("--threads must be >= 1");
   return o;
 }
 
@@ -88,12 +99,13 @@ Model heap_model(const HeapOptions& o) {
   // Steel box: floor z = 0 and four side walls, as flat two-triangle rectangles (LIGGGHTS: primitive planes).
   const Quat about_y(Eigen::AngleAxisd(M_PI / 2, Vec3::UnitY()));   // local z -> world x, local x -> world -z
   const Quat about_x(Eigen::AngleAxisd(-M_PI / 2, Vec3::UnitX()));  // local z -> world y, local y -> world -z
-  const double w = 2.0 * kHalfWidth;
+  const double half = o.half_width();
+  const double w = 2.0 * half;
   m.parts.push_back(wall("floor", w, w, Pose{Vec3(0, 0, 0), Quat::Identity()}, steel));
-  m.parts.push_back(wall("x-", kHeight, w, Pose{Vec3(-kHalfWidth, 0, kHeight / 2), about_y}, steel));
-  m.parts.push_back(wall("x+", kHeight, w, Pose{Vec3(kHalfWidth, 0, kHeight / 2), about_y}, steel));
-  m.parts.push_back(wall("y-", w, kHeight, Pose{Vec3(0, -kHalfWidth, kHeight / 2), about_x}, steel));
-  m.parts.push_back(wall("y+", w, kHeight, Pose{Vec3(0, kHalfWidth, kHeight / 2), about_x}, steel));
+  m.parts.push_back(wall("x-", kHeight, w, Pose{Vec3(-half, 0, kHeight / 2), about_y}, steel));
+  m.parts.push_back(wall("x+", kHeight, w, Pose{Vec3(half, 0, kHeight / 2), about_y}, steel));
+  m.parts.push_back(wall("y-", w, kHeight, Pose{Vec3(0, -half, kHeight / 2), about_x}, steel));
+  m.parts.push_back(wall("y+", w, kHeight, Pose{Vec3(0, half, kHeight / 2), about_x}, steel));
 
   m.gravity = Vec3(0, 0, -9.81);
   m.dt = kDt;
@@ -133,6 +145,18 @@ std::uint64_t state_hash(const ParticleState& p) {
   return h;
 }
 
+// The process' peak resident memory (MB), from /proc/self/status (VmHWM); 0 where that is not readable.
+double peak_rss_mb() {
+  std::FILE* f = std::fopen("/proc/self/status", "r");
+  if (!f) return 0.0;
+  char line[256];
+  double kb = 0.0;
+  while (std::fgets(line, sizeof line, f))
+    if (std::strncmp(line, "VmHWM:", 6) == 0) kb = std::atof(line + 6);
+  std::fclose(f);
+  return kb / 1024.0;
+}
+
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
@@ -142,6 +166,9 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 int heap_main(const std::vector<std::string>& args) {
   const HeapOptions o = parse(args);
   World world(heap_model(o));
+  world.set_threads(o.threads);
+  const int target = o.target_clumps();
+  const double half = o.half_width();
   std::mt19937_64 rng(o.seed);
   const long settle_steps = std::lround(o.settle / kDt);  // 1.5 s -> 13514, as NSETTLE
   const long timed_steps = std::lround(o.time / kDt);     // 1.0 s -> 9009, as NTIME
@@ -152,12 +179,12 @@ int heap_main(const std::vector<std::string>& args) {
   int insertions = 0, first_insert = 0;
   for (long step = 0; step < settle_steps; ++step) {
     const int have = int(world.particles().size());
-    if (step % kInsertEvery == 0 && have < kTargetClumps) {
+    if (step % kInsertEvery == 0 && have < target) {
       PackingRequest r;
       r.template_id = 0;
-      r.count = kTargetClumps - have;
-      r.region_lo = Vec3(-kHalfWidth, -kHalfWidth, 0.0);
-      r.region_hi = Vec3(kHalfWidth, kHalfWidth, kHeight);
+      r.count = target - have;
+      r.region_lo = Vec3(-half, -half, 0.0);
+      r.region_hi = Vec3(half, half, kHeight);
       r.velocity = Vec3(0, 0, -0.5);
       r.random_orientation = true;
       r.max_attempts = kMaxAttemptsPerClump * r.count;
@@ -171,8 +198,8 @@ int heap_main(const std::vector<std::string>& args) {
     world.step();
   }
   const double settle_wall = seconds_since(settle_start);
-  if (world.particles().size() < std::size_t(kTargetClumps))
-    std::cerr << "warning: only " << world.particles().size() << " of " << kTargetClumps
+  if (world.particles().size() < std::size_t(target))
+    std::cerr << "warning: only " << world.particles().size() << " of " << target
               << " clumps inserted during the settle phase\n";
 
   // ---- timed part ----
@@ -197,6 +224,7 @@ int heap_main(const std::vector<std::string>& args) {
   const std::uint64_t hash = state_hash(p);
   const std::size_t ss = world.contacts().sphere_sphere.size(), sw = world.contacts().sphere_wall.size();
   const double ms_per_step = 1e3 * timed_wall / double(timed_steps);
+  const double ns_per_clump_step = 1e6 * ms_per_step / double(std::max<std::size_t>(p.size(), 1));
   const struct {
     const char* name;
     double seconds;
@@ -215,10 +243,11 @@ int heap_main(const std::vector<std::string>& args) {
         "\"timed_wall_s\": %.4f, \"ms_per_step\": %.5f, \"sphere_sphere_contacts\": %zu, "
         "\"sphere_wall_contacts\": %zu, \"ke_translational_J\": %.6e, \"ke_rotational_J\": %.6e, "
         "\"max_speed_m_s\": %.4e, \"mean_z_m\": %.5f, \"top_z_m\": %.5f, \"state_hash\": \"%016llx\", "
+        "\"scale\": %.4g, \"threads\": %d, \"ns_per_clump_step\": %.2f, \"peak_rss_mb\": %.1f, "
         "\"stages_ms_per_step\": {",
         p.size(), world.spheres().size(), kDt, settle_steps, timed_steps, insertions, first_insert, last_insert_step,
         settle_wall, timed_wall, ms_per_step, ss, sw, ke_trans, ke_rot, max_speed, mean_z, top_z,
-        (unsigned long long)hash);
+        (unsigned long long)hash, o.scale, o.threads, ns_per_clump_step, peak_rss_mb());
     for (int i = 0; i < 4; ++i)
       std::printf("%s\"%s\": %.5f", i ? ", " : "", stages[i].name, 1e3 * stages[i].seconds / double(timed_steps));
     std::printf("}}\n");
@@ -227,8 +256,9 @@ int heap_main(const std::vector<std::string>& args) {
                 world.spheres().size(), kDt);
     std::printf("settle: %ld steps (%.3g s) in %.2f s wall; %d insertions (%d clumps in the first), last at step %ld\n",
                 settle_steps, o.settle, settle_wall, insertions, first_insert, last_insert_step);
-    std::printf("timed:  %ld steps (%.3g s) in %.3f s wall: %.4f ms/step\n", timed_steps, o.time, timed_wall,
-                ms_per_step);
+    std::printf("timed:  %ld steps (%.3g s) in %.3f s wall: %.4f ms/step, %.1f ns per clump-step (%d thread%s)\n",
+                timed_steps, o.time, timed_wall, ms_per_step, ns_per_clump_step, o.threads, o.threads == 1 ? "" : "s");
+    std::printf("peak resident memory: %.1f MB\n", peak_rss_mb());
     std::printf("contacts at end: %zu sphere-sphere, %zu sphere-wall\n", ss, sw);
     std::printf("kinetic energy: %.4e J translational, %.4e J rotational; max speed %.3e m/s\n", ke_trans, ke_rot,
                 max_speed);

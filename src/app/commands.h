@@ -21,7 +21,7 @@ struct RunArguments {
   std::string restart;                 // --restart CHECKPOINT
   bool quiet = false;
   bool strict = false;  // --strict: the scene's load-time warnings are errors
-  int threads = 0;      // --threads N; 0: every core
+  int threads = 1;      // --threads N; 0: every core (run_command.cpp: why 1 is the default)
 };
 
 struct SweepArguments {

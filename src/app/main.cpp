@@ -27,7 +27,7 @@ int main(int argc, char** argv) {
   run->add_flag("--strict", run_args.strict,
                 "the load's warnings (a likely unit mistake: a 21 m potato, a density of 1.048 kg/m^3) are errors");
   run->add_option("-j,--threads", run_args.threads,
-                  "threads to step on (0: every core); the results do not depend on it")
+                  "threads to step on (default 1; 0: every core); the results do not depend on it")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
 

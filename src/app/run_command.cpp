@@ -65,6 +65,9 @@ int run_command(const RunArguments& args) {
   RunOptions options;
   options.out_dir = args.out.empty() ? "out/" + scene.name : args.out;
   options.restart = args.restart.empty() ? scene.run.restart_from : args.restart;
+  // 0: every core. Not the default: on the 2-vCPU machines measured, a run on 2 threads took longer than
+  // on 1 (the device 1.27 times, the 3100-potato bed 1.07 times; docs/benchmarks.md), because the stages
+  // that stay serial read and write every clump, and the data then crosses between the cores each step.
   options.threads = args.threads > 0 ? args.threads : int(std::max(1u, std::thread::hardware_concurrency()));
   options.stop = &g_stop_signal;
   ProgressReporter progress(std::cerr, progress_mode(args.quiet), terminal_columns());

@@ -19,11 +19,26 @@ constexpr int kPartGroup = 2;
 constexpr int kKindClump = 0;
 constexpr int kKindPart = 1;
 
+// The plane of a triangle in the part's frame: unit normal . x = offset. A sphere whose centre is farther
+// from the plane than its radius cannot touch the triangle (the triangle lies in the plane), so most listed
+// triangles are ruled out by one dot product before the closest-point test. A degenerate triangle has a
+// zero normal (Eigen's normalized() leaves a zero vector as it is) and is never ruled out.
+struct TrianglePlane {
+  Vec3 normal;
+  double offset;
+};
+
+// How much farther than the radius the plane must be before a triangle is skipped: far above the rounding
+// of the dot product (~1e-16 m per metre of coordinates), so a skipped triangle is one the closest-point
+// test would have rejected too, and the contacts are the same bits.
+constexpr double kPlaneSlack = 1e-9;  // m
+
 struct PartShape {
   std::unique_ptr<btTriangleMesh> mesh;
   std::unique_ptr<btBvhTriangleMeshShape> shape;
   std::unique_ptr<btCollisionObject> object;
   std::vector<std::array<Vec3, 3>> triangles;  // the mesh's triangles in the part's frame, by index
+  std::vector<TrianglePlane> planes;           // their planes, by index
   Vec3 local_lo, local_hi;                     // AABB of the mesh in the part's frame
   double reach = 0.0;                          // largest distance of a vertex from the part's frame origin
 };
@@ -57,15 +72,19 @@ void add_if_touching(const Vec3& centre, double radius, const Vec3& a, const Vec
 
 class TriangleCollector final : public btTriangleCallback {
  public:
-  TriangleCollector(const Vec3& centre, double radius, std::vector<TriangleCandidate>& out)
-      : centre_(centre), radius_(radius), out_(out) {}
+  TriangleCollector(const Vec3& centre, double radius, const std::vector<TrianglePlane>& planes,
+                    std::vector<TriangleCandidate>& out)
+      : centre_(centre), radius_(radius), planes_(planes), out_(out) {}
   void processTriangle(btVector3* tri, int, int triangle_index) override {
+    const TrianglePlane& plane = planes_[std::size_t(triangle_index)];
+    if (std::abs(plane.normal.dot(centre_) - plane.offset) > radius_ + kPlaneSlack) return;
     add_if_touching(centre_, radius_, from_bt(tri[0]), from_bt(tri[1]), from_bt(tri[2]), triangle_index, out_);
   }
 
  private:
   Vec3 centre_;
   double radius_;
+  const std::vector<TrianglePlane>& planes_;
   std::vector<TriangleCandidate>& out_;
 };
 
@@ -192,6 +211,9 @@ void CollisionDetection::add_part(const TriangleMesh& mesh) {
   p.mesh = std::make_unique<btTriangleMesh>(true, true);
   for (const auto& t : mesh.triangles) {
     p.triangles.push_back({mesh.vertices.at(t[0]), mesh.vertices.at(t[1]), mesh.vertices.at(t[2])});
+    const std::array<Vec3, 3>& v = p.triangles.back();
+    const Vec3 normal = (v[1] - v[0]).cross(v[2] - v[0]).normalized();
+    p.planes.push_back(TrianglePlane{normal, normal.dot(v[0])});
     p.mesh->addTriangle(to_bt(mesh.vertices.at(t[0])), to_bt(mesh.vertices.at(t[1])), to_bt(mesh.vertices.at(t[2])),
                         /*removeDuplicateVertices=*/false);
   }
@@ -487,7 +509,7 @@ void CollisionDetection::near_clump_part(int clump, int part, const SphereArrays
     if (((local.array() + reach) < ps.local_lo.array()).any() || ((local.array() - reach) > ps.local_hi.array()).any())
       continue;
     candidates.clear();
-    TriangleCollector collector(local, reach, candidates);
+    TriangleCollector collector(local, reach, ps.planes, candidates);
     ps.shape->processAllTriangles(&collector, to_bt(local - Vec3::Constant(reach)),
                                   to_bt(local + Vec3::Constant(reach)));
     if (candidates.empty()) continue;
@@ -525,6 +547,8 @@ void CollisionDetection::sphere_part(const NearWall& wall, const SphereArrays& s
   candidates.clear();
   for (std::uint32_t k = wall.first; k < wall.first + wall.count; ++k) {
     const int triangle = wall_triangles_[k];
+    const TrianglePlane& plane = ps.planes[triangle];
+    if (std::abs(plane.normal.dot(local) - plane.offset) > r + kPlaneSlack) continue;
     const std::array<Vec3, 3>& v = ps.triangles[triangle];
     add_if_touching(local, r, v[0], v[1], v[2], triangle, candidates);
   }

@@ -6,10 +6,36 @@
 namespace spudsim {
 
 namespace {
-// Spins (each a sched_yield) a worker makes on the generation counter before it sleeps: a few
-// milliseconds, far longer than the serial stretches between the parallel regions of one step, so the
-// worker is awake when the next region starts; a longer pause (output, the end of a run) puts it to sleep.
-constexpr int kSpins = 20000;
+// How a waiting thread watches an atomic: first kBusySpins reads with the CPU's spin-wait hint between
+// them (a few hundred microseconds: the serial stretches between the parallel regions of one step are
+// shorter, so the next region is seen within a fraction of a microsecond), then reads with a sched_yield
+// between them (each a system call of about a microsecond on these VMs: measured, 2 threads took 2.3 times
+// as long as 1 for the sphere centres' loop when every wait was a yield), and after kYieldSpins of those
+// (a few milliseconds: output, the end of a run) a worker sleeps.
+constexpr int kBusySpins = 1 << 14;
+constexpr int kYieldSpins = 20000;
+
+inline void spin_wait_hint() {
+#if defined(__x86_64__) || defined(__i386__)
+  __builtin_ia32_pause();
+#elif defined(__aarch64__)
+  asm volatile("yield");
+#endif
+}
+
+// Waits while done() is false, spinning then yielding; returns false if it gave up after both.
+template <typename Done>
+bool spin_until(Done done, int yield_spins) {
+  for (int spin = 0; spin < kBusySpins; ++spin) {
+    if (done()) return true;
+    spin_wait_hint();
+  }
+  for (int spin = 0; spin < yield_spins; ++spin) {
+    if (done()) return true;
+    std::this_thread::yield();
+  }
+  return done();
+}
 }  // namespace
 
 ThreadPool::ThreadPool(int threads) {
@@ -41,12 +67,11 @@ void ThreadPool::run_chunk(int chunk) {
 void ThreadPool::work(int chunk) {
   unsigned seen = 0;
   for (;;) {
+    spin_until(
+        [&] { return generation_.load(std::memory_order_acquire) != seen || stop_.load(std::memory_order_relaxed); },
+        kYieldSpins);
     unsigned now = generation_.load(std::memory_order_acquire);
-    for (int spin = 0; now == seen && spin < kSpins && !stop_.load(std::memory_order_relaxed); ++spin) {
-      std::this_thread::yield();
-      now = generation_.load(std::memory_order_acquire);
-    }
-    if (now == seen) {
+    if (now == seen && !stop_.load()) {
       std::unique_lock<std::mutex> lock(mutex_);
       wake_.wait(lock, [&] { return stop_.load() || generation_.load(std::memory_order_acquire) != seen; });
       now = generation_.load(std::memory_order_acquire);
@@ -72,7 +97,7 @@ void ThreadPool::for_chunks(std::size_t n, const std::function<void(std::size_t,
   }
   wake_.notify_all();
   run_chunk(0);
-  while (pending_.load(std::memory_order_acquire) != 0) std::this_thread::yield();
+  while (!spin_until([&] { return pending_.load(std::memory_order_acquire) == 0; }, kYieldSpins)) {}
   body_ = nullptr;
   if (error_) std::rethrow_exception(error_);
 }
