@@ -6,6 +6,7 @@ option(SPUDSIM_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(SPUDSIM_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 option(SPUDSIM_WERROR "Treat warnings as errors" OFF)
 option(SPUDSIM_FUZZ "Build the libFuzzer targets in fuzz/ (clang; everything under ASan + UBSan)" OFF)
+option(SPUDSIM_TSAN "Build with ThreadSanitizer, and spudsim_thread_tests: the threaded step's tests" OFF)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -42,6 +43,11 @@ if(SPUDSIM_SANITIZE)
   # half the time at -O1 (device_results.cpp 59 s -> 29 s, sweep_test.cpp 138 s -> 52 s), which is most
   # of what the sanitizer half of CI spends; the sanitizers find the same faults at either level.
   add_compile_options(-O1)
+endif()
+if(SPUDSIM_TSAN)
+  # The threaded step under ThreadSanitizer (run_tests.sh): -O1 as the ASan build, for compile time.
+  add_compile_options(-fsanitize=thread -O1 -g)
+  add_link_options(-fsanitize=thread)
 endif()
 if(SPUDSIM_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
@@ -165,6 +171,15 @@ file(GLOB SPUDSIM_BENCH_SOURCES CONFIGURE_DEPENDS bench/*.cpp)
 if(SPUDSIM_BENCH_SOURCES)
   add_executable(spudsim_bench ${SPUDSIM_BENCH_SOURCES})
   target_link_libraries(spudsim_bench PRIVATE spudsim_experiments)
+endif()
+
+# The threaded step's tests alone (the pool, and the same bytes on 1, 2 and 3 threads on the device), for the
+# ThreadSanitizer build: the whole suite under it would cost CI more than it finds.
+if(SPUDSIM_TSAN)
+  find_package(GTest REQUIRED)
+  add_executable(spudsim_thread_tests tests/run/thread_identity_test.cpp)
+  target_link_libraries(spudsim_thread_tests PRIVATE spudsim_run spudsim_verify GTest::gtest GTest::gtest_main)
+  target_compile_definitions(spudsim_thread_tests PRIVATE SPUDSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
 
 if(SPUDSIM_BUILD_TESTS AND CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The threaded step on the paper's 20 s baseline (scenes/paper/baseline.yaml): wall time with 1 and 2
-# threads (and any other count in THREADS), beside a reference build (the commit before, REF_BIN),
+# threads (and any other count in THREADS), beside a reference build on 1 thread (the commit before, REF_BIN),
 # alternating run by run so that the machine's drift falls on all alike. Wall time is the run loop's
 # (summary.json wall_time_s), without loading.
 #
@@ -25,7 +25,7 @@ trap 'rm -rf "$WORK"' EXIT
 LOAD_BEFORE=$(cut -d' ' -f1-3 /proc/loadavg)
 for r in $(seq 1 "$RUNS"); do
   if [ -n "$REF_BIN" ]; then
-    "$REF_BIN" run "$ROOT/scenes/paper/baseline.yaml" --set simulation.duration="$DURATION" --out "$WORK/ref_$r" \
+    "$REF_BIN" run "$ROOT/scenes/paper/baseline.yaml" --set simulation.duration="$DURATION" --threads 1 --out "$WORK/ref_$r" \
       --quiet >/dev/null 2>&1
   fi
   for t in $THREADS; do
