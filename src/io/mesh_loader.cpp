@@ -3,16 +3,9 @@
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
-#include <poll.h>
-#include <signal.h>
-#include <sys/prctl.h>
-#include <sys/wait.h>
-#include <unistd.h>
 #include <assimp/Importer.hpp>
 
 #include <cctype>
-#include <cerrno>
-#include <chrono>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -24,6 +17,7 @@
 
 #include "io/bounded_read.h"
 #include "io/hash.h"
+#include "io/mesh_reader_process.h"
 
 namespace spudsim {
 
@@ -238,118 +232,6 @@ TriangleMesh read_with_assimp(const std::string& path, double metres_per_unit) {
 
 constexpr int kMeshReadSeconds = 120;  // a 1 GiB file reads in well under that
 
-bool write_all(int fd, const void* data, std::size_t size) {
-  const char* p = static_cast<const char*>(data);
-  while (size > 0) {
-    const ssize_t n = ::write(fd, p, size);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) return false;
-    p += n;
-    size -= std::size_t(n);
-  }
-  return true;
-}
-
-// The child's report on the pipe: 'M', vertex count, vertices, triangle count, triangles; or 'E' and a message.
-void report_from_child(int fd, const std::string& path, double metres_per_unit, pid_t parent) {
-  // A crash in assimp should end the child at once, as the parent's message says: not run the handlers
-  // inherited from the parent (a sanitizer's report, a fuzzer's artifact writer), which can take seconds.
-  for (const int sig : {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT}) ::signal(sig, SIG_DFL);
-  // Nor outlive its reader: it dies with the parent, and by itself past the parent's deadline (a reader
-  // stuck in a loop would otherwise spin on after the parent has given up or been killed).
-  ::prctl(PR_SET_PDEATHSIG, SIGKILL);
-  if (::getppid() != parent) ::_exit(1);  // the parent died before the line above
-  ::signal(SIGALRM, SIG_DFL);
-  ::alarm(kMeshReadSeconds + 5);
-  std::string message;
-  try {
-    const TriangleMesh mesh = read_with_assimp(path, metres_per_unit);
-    const std::uint64_t nv = mesh.vertices.size(), nt = mesh.triangles.size();
-    const bool ok = write_all(fd, "M", 1) && write_all(fd, &nv, sizeof nv) &&
-                    write_all(fd, mesh.vertices.data(), nv * sizeof(Vec3)) && write_all(fd, &nt, sizeof nt) &&
-                    write_all(fd, mesh.triangles.data(), nt * sizeof(mesh.triangles[0]));
-    ::_exit(ok ? 0 : 1);
-  } catch (const std::exception& e) {
-    message = e.what();
-  }
-  write_all(fd, "E", 1);
-  write_all(fd, message.data(), message.size());
-  ::_exit(0);
-}
-
-// Assimp's readers crash on some malformed files (a binary PLY with a damaged header segfaults inside
-// ReadFile) and its code is not ours to fix, so it runs in a forked child: a crash, or a read that does
-// not end, becomes a MeshError naming the file, and the caller's process and its output survive.
-TriangleMesh read_isolated(const std::string& path, double metres_per_unit) {
-  int fds[2];
-  if (::pipe(fds) != 0) throw MeshError("mesh file " + path + ": cannot create a pipe to read it");
-  const pid_t parent = ::getpid();
-  const pid_t pid = ::fork();
-  if (pid < 0) {
-    ::close(fds[0]);
-    ::close(fds[1]);
-    throw MeshError("mesh file " + path + ": cannot fork to read it");
-  }
-  if (pid == 0) {
-    ::close(fds[0]);
-    report_from_child(fds[1], path, metres_per_unit, parent);
-  }
-  ::close(fds[1]);
-  std::string bytes;
-  char buffer[1 << 16];
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(kMeshReadSeconds);
-  bool timed_out = false;
-  for (;;) {
-    const auto left =
-        std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
-    if (left.count() <= 0) {
-      timed_out = true;
-      break;
-    }
-    pollfd p{fds[0], POLLIN, 0};
-    const int ready = ::poll(&p, 1, int(left.count()));
-    if (ready < 0 && errno == EINTR) continue;
-    if (ready <= 0) {
-      timed_out = ready == 0;
-      break;
-    }
-    const ssize_t n = ::read(fds[0], buffer, sizeof buffer);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) break;
-    bytes.append(buffer, std::size_t(n));
-  }
-  ::close(fds[0]);
-  if (timed_out) ::kill(pid, SIGKILL);
-  int status = 0;
-  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {}
-  if (timed_out)
-    throw MeshError("mesh file " + path + ": assimp did not finish reading it in " + std::to_string(kMeshReadSeconds) +
-                    " s");
-  if (WIFSIGNALED(status))
-    throw MeshError("mesh file " + path + ": assimp crashed reading it (signal " + std::to_string(WTERMSIG(status)) +
-                    "): the file is corrupt or in a form assimp cannot read");
-  if (!bytes.empty() && bytes[0] == 'E') throw MeshError(bytes.substr(1));
-  TriangleMesh mesh;
-  std::size_t at = 1;
-  const auto take = [&](void* out, std::size_t n) {
-    if (bytes.size() < at + n) throw MeshError("mesh file " + path + ": reading it ended early");
-    if (n > 0) std::memcpy(out, bytes.data() + at, n);
-    at += n;
-  };
-  if (bytes.empty() || bytes[0] != 'M' || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
-    throw MeshError("mesh file " + path + ": reading it failed");
-  std::uint64_t nv = 0, nt = 0;
-  take(&nv, sizeof nv);
-  if (nv > bytes.size() / sizeof(Vec3)) throw MeshError("mesh file " + path + ": reading it ended early");
-  mesh.vertices.resize(std::size_t(nv));
-  take(mesh.vertices.data(), std::size_t(nv) * sizeof(Vec3));
-  take(&nt, sizeof nt);
-  if (nt > bytes.size() / sizeof(mesh.triangles[0])) throw MeshError("mesh file " + path + ": reading it ended early");
-  mesh.triangles.resize(std::size_t(nt));
-  take(mesh.triangles.data(), std::size_t(nt) * sizeof(mesh.triangles[0]));
-  return mesh;
-}
-
 }  // namespace
 
 LoadedMesh load_mesh(const std::string& path, double metres_per_unit) {
@@ -363,7 +245,7 @@ LoadedMesh load_mesh(const std::string& path, double metres_per_unit) {
     throw MeshError("mesh file " + path + ": unit times scale must be a positive finite number");
   check_ply_header(path, content);
   // A process that loads many scenes (a sweep's plan, a calibration, the fuzzer) reads the same meshes
-  // again and again, each time through a forked assimp: the meshes read in this process are kept, keyed
+  // again and again, each time through the reading process: the meshes read in this process are kept, keyed
   // by the file's bytes (not its name, so an edited file is read again) and the unit.
   Fnv1a key;
   key.text(content);
@@ -376,7 +258,7 @@ LoadedMesh load_mesh(const std::string& path, double metres_per_unit) {
     if (const auto it = loaded.find(key.value()); it != loaded.end()) return it->second;
   }
   LoadedMesh out;
-  out.mesh = read_isolated(path, metres_per_unit);
+  out.mesh = read_in_child(path, metres_per_unit, read_with_assimp, kMeshReadSeconds);  // assimp isolated
   if (out.mesh.triangles.empty()) throw MeshError("mesh file " + path + " holds no triangles");
   out.bounds = bounding_box(out.mesh);
   const std::lock_guard<std::mutex> lock(mutex);

@@ -29,8 +29,9 @@ struct LoadedMesh {
 // that face's normal). metres_per_unit: 1 for m, 1e-3 for mm, times any scale. Assimp stores vertices as
 // float: positions carry a relative error of about 6e-8 of their magnitude.
 // Before assimp's post-processing the raw arrays are checked (finite vertices within 10 km, face indices in
-// range, a binary PLY as long as its header says), and assimp runs in a forked child, so a file that
-// crashes or hangs assimp's reader is a MeshError naming it rather than the end of the caller.
+// range, a binary PLY as long as its header says), and assimp runs in a child process
+// (io/mesh_reader_process.h), so a file that crashes or hangs assimp's reader is a MeshError naming it
+// rather than the end of the caller.
 LoadedMesh load_mesh(const std::string& path, double metres_per_unit);
 
 }  // namespace spudsim
