@@ -2,7 +2,6 @@
 
 #include <poll.h>
 #include <signal.h>
-#include <sys/prctl.h>
 #include <sys/socket.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -67,16 +66,16 @@ std::string reply_for(const std::string& path, double metres_per_unit, MeshFileR
 
 // The child: a request is (path length, path, metres per unit, reader, deadline), a reply (length,
 // reply_for). The reader travels as a function pointer, valid in the child since it is a fork of the
-// parent's image. The child ends when the parent closes its end, and dies with the parent.
-[[noreturn]] void serve(int fd, pid_t parent) {
+// parent's image. The child ends when the parent closes its end.
+[[noreturn]] void serve(int fd) {
   // A crash in the reader should end the child at once, as the parent's message says: not run the
   // handlers inherited from the parent (a sanitizer's report, a fuzzer's artifact writer), which can take
   // seconds.
   for (const int sig : {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT}) ::signal(sig, SIG_DFL);
-  // Nor outlive its parent: it dies with it, and by itself past the parent's deadline (a reader stuck in
-  // a loop would otherwise spin on after the parent has given up or been killed).
-  ::prctl(PR_SET_PDEATHSIG, SIGKILL);
-  if (::getppid() != parent) ::_exit(1);  // the parent died before the line above
+  // Nor outlive its parent. Idle, it ends when the socket closes, which the parent's end does; busy, its
+  // alarm ends it a little after the parent's deadline (a reader stuck in a loop would otherwise spin on
+  // after the parent has given up or died). Not PR_SET_PDEATHSIG: that follows the thread that forked, and
+  // a scene loaded on a thread that then ends would take the child with it.
   ::signal(SIGALRM, SIG_DFL);
   for (;;) {
     std::uint64_t length = 0;
@@ -99,7 +98,7 @@ std::string reply_for(const std::string& path, double metres_per_unit, MeshFileR
 
 struct Child {
   pid_t pid = -1;
-  int fd = -1;      // the parent's end of the socket pair
+  int fd = -1;       // the parent's end of the socket pair
   pid_t owner = -1;  // the process that forked it
 };
 
@@ -112,8 +111,7 @@ int stop_child(bool kill) {
   if (g_child.fd >= 0) ::close(g_child.fd);
   if (g_child.pid > 0) {
     if (kill) ::kill(g_child.pid, SIGKILL);
-    while (::waitpid(g_child.pid, &status, 0) < 0 && errno == EINTR) {
-    }
+    while (::waitpid(g_child.pid, &status, 0) < 0 && errno == EINTR) {}
   }
   g_child = Child{};
   return status;
@@ -132,7 +130,7 @@ void start_child(const std::string& path) {
   }
   if (pid == 0) {
     ::close(fds[0]);
-    serve(fds[1], parent);
+    serve(fds[1]);
   }
   ::close(fds[1]);
   g_child.pid = pid;
@@ -142,8 +140,7 @@ void start_child(const std::string& path) {
 
 // Waits for `size` bytes of the reply until the deadline. false: the child ended or the time ran out
 // (timed_out says which).
-bool receive_by(int fd, void* data, std::size_t size, std::chrono::steady_clock::time_point deadline,
-                bool& timed_out) {
+bool receive_by(int fd, void* data, std::size_t size, std::chrono::steady_clock::time_point deadline, bool& timed_out) {
   char* p = static_cast<char*>(data);
   while (size > 0) {
     const auto left =
@@ -193,8 +190,7 @@ TriangleMesh parse_reply(const std::string& path, const std::string& bytes) {
 
 }  // namespace
 
-TriangleMesh read_in_child(const std::string& path, double metres_per_unit, MeshFileReader read,
-                           int deadline_seconds) {
+TriangleMesh read_in_child(const std::string& path, double metres_per_unit, MeshFileReader read, int deadline_seconds) {
   if (read == nullptr || deadline_seconds <= 0) throw std::invalid_argument("read_in_child: no reader or deadline");
   if (path.size() > kMaxPathBytes) throw MeshError("mesh file " + path.substr(0, 200) + "...: the path is too long");
   const std::lock_guard<std::mutex> lock(g_mutex);
@@ -204,8 +200,8 @@ TriangleMesh read_in_child(const std::string& path, double metres_per_unit, Mesh
     ::close(g_child.fd);
     g_child = Child{};
   }
-  // A child that has ended since the last read (killed from outside, or with the thread that forked it:
-  // PR_SET_PDEATHSIG follows the thread) is reaped and replaced before the file is handed over.
+  // A child that has ended since the last read (killed from outside) is reaped and replaced before the
+  // file is handed over.
   int status = 0;
   if (g_child.pid > 0 && ::waitpid(g_child.pid, &status, WNOHANG) == g_child.pid) {
     g_child.pid = -1;
@@ -237,8 +233,8 @@ TriangleMesh read_in_child(const std::string& path, double metres_per_unit, Mesh
       throw MeshError("mesh file " + path + ": assimp did not finish reading it in " +
                       std::to_string(deadline_seconds) + " s");
     if (WIFSIGNALED(status))
-      throw MeshError("mesh file " + path + ": assimp crashed reading it (signal " +
-                      std::to_string(WTERMSIG(status)) + "): the file is corrupt or in a form assimp cannot read");
+      throw MeshError("mesh file " + path + ": assimp crashed reading it (signal " + std::to_string(WTERMSIG(status)) +
+                      "): the file is corrupt or in a form assimp cannot read");
     throw MeshError("mesh file " + path + ": reading it failed");
   }
   return parse_reply(path, bytes);

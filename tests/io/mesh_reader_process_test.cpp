@@ -64,8 +64,8 @@ TEST(MeshReaderProcess, ACrashIsAnErrorNamingTheFileAndTheNextReadGetsAFreshChil
     read_in_child("crash.ply", 1.0, crashes, 10);
     FAIL() << "no error";
   } catch (const MeshError& e) {
-    EXPECT_THAT(e.what(), HasSubstr("mesh file crash.ply: assimp crashed reading it (signal " +
-                                    std::to_string(SIGSEGV) + ")"));
+    EXPECT_THAT(e.what(),
+                HasSubstr("mesh file crash.ply: assimp crashed reading it (signal " + std::to_string(SIGSEGV) + ")"));
   }
   EXPECT_EQ(mesh_reader_pid(), -1);  // reaped
   EXPECT_EQ(read_in_child("after.obj", 3.0, one_triangle, 10).vertices[0].x(), 3.0);
