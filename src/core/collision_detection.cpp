@@ -24,14 +24,19 @@ constexpr int kKindPart = 1;
 // triangles are ruled out by one dot product before the closest-point test. A degenerate triangle has a
 // zero normal (Eigen's normalized() leaves a zero vector as it is) and is never ruled out.
 struct TrianglePlane {
+  // How much farther than the radius the plane must be before a triangle is skipped: far above the
+  // rounding of the dot product (~1e-16 m per metre of coordinates), so a skipped triangle is one the
+  // closest-point test would have rejected too, and the contacts are the same bits.
+  static constexpr double kSlack = 1e-9;  // m
+
   Vec3 normal;
   double offset;
-};
 
-// How much farther than the radius the plane must be before a triangle is skipped: far above the rounding
-// of the dot product (~1e-16 m per metre of coordinates), so a skipped triangle is one the closest-point
-// test would have rejected too, and the contacts are the same bits.
-constexpr double kPlaneSlack = 1e-9;  // m
+  // True when a sphere of `radius` at `centre` cannot touch the triangle.
+  bool out_of_reach(const Vec3& centre, double radius) const {
+    return std::abs(normal.dot(centre) - offset) > radius + kSlack;
+  }
+};
 
 struct PartShape {
   std::unique_ptr<btTriangleMesh> mesh;
@@ -76,8 +81,7 @@ class TriangleCollector final : public btTriangleCallback {
                     std::vector<TriangleCandidate>& out)
       : centre_(centre), radius_(radius), planes_(planes), out_(out) {}
   void processTriangle(btVector3* tri, int, int triangle_index) override {
-    const TrianglePlane& plane = planes_[std::size_t(triangle_index)];
-    if (std::abs(plane.normal.dot(centre_) - plane.offset) > radius_ + kPlaneSlack) return;
+    if (planes_[std::size_t(triangle_index)].out_of_reach(centre_, radius_)) return;
     add_if_touching(centre_, radius_, from_bt(tri[0]), from_bt(tri[1]), from_bt(tri[2]), triangle_index, out_);
   }
 
@@ -547,8 +551,7 @@ void CollisionDetection::sphere_part(const NearWall& wall, const SphereArrays& s
   candidates.clear();
   for (std::uint32_t k = wall.first; k < wall.first + wall.count; ++k) {
     const int triangle = wall_triangles_[k];
-    const TrianglePlane& plane = ps.planes[triangle];
-    if (std::abs(plane.normal.dot(local) - plane.offset) > r + kPlaneSlack) continue;
+    if (ps.planes[triangle].out_of_reach(local, r)) continue;
     const std::array<Vec3, 3>& v = ps.triangles[triangle];
     add_if_touching(local, r, v[0], v[1], v[2], triangle, candidates);
   }

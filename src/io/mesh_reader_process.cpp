@@ -6,12 +6,15 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
+#include <climits>
 #include <cstdint>
 #include <cstring>
 #include <exception>
 #include <mutex>
+#include <optional>
 #include <stdexcept>
 
 #include "io/mesh_loader.h"
@@ -35,10 +38,25 @@ bool send_all(int fd, const void* data, std::size_t size) {
   return true;
 }
 
-// Reads exactly size bytes; false at the end of the stream or an error.
-bool receive_all(int fd, void* data, std::size_t size) {
+using Clock = std::chrono::steady_clock;
+
+// Reads exactly `size` bytes, waiting at most until `deadline` when there is one. false: the stream
+// ended, failed, or the time ran out (then `timed_out` is set).
+bool receive_all(int fd, void* data, std::size_t size, std::optional<Clock::time_point> deadline = std::nullopt,
+                 bool* timed_out = nullptr) {
   char* p = static_cast<char*>(data);
   while (size > 0) {
+    if (deadline) {
+      const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(*deadline - Clock::now()).count();
+      pollfd ready{fd, POLLIN, 0};
+      const int r = left > 0 ? ::poll(&ready, 1, int(std::min<long long>(left, INT_MAX))) : 0;
+      if (r < 0 && errno == EINTR) continue;
+      if (r == 0) {
+        if (timed_out) *timed_out = true;
+        return false;
+      }
+      if (r < 0) return false;
+    }
     const ssize_t n = ::recv(fd, p, size, 0);
     if (n < 0 && errno == EINTR) continue;
     if (n <= 0) return false;
@@ -72,6 +90,11 @@ std::string reply_for(const std::string& path, double metres_per_unit, MeshFileR
   // handlers inherited from the parent (a sanitizer's report, a fuzzer's artifact writer), which can take
   // seconds.
   for (const int sig : {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT}) ::signal(sig, SIG_DFL);
+  // Nor run the parent's stop handlers (a fuzzer's writes a crash file for the empty input): a terminal's
+  // Ctrl-C, which reaches the whole group, is the parent's to act on (the child ends with it, and a read
+  // under way is not blamed on the file); a SIGTERM sent to the child ends it (the next read replaces it).
+  ::signal(SIGINT, SIG_IGN);
+  ::signal(SIGTERM, SIG_DFL);
   // Nor outlive its parent. Idle, it ends when the socket closes, which the parent's end does; busy, its
   // alarm ends it a little after the parent's deadline (a reader stuck in a loop would otherwise spin on
   // after the parent has given up or died). Not PR_SET_PDEATHSIG: that follows the thread that forked, and
@@ -138,34 +161,6 @@ void start_child(const std::string& path) {
   g_child.owner = parent;
 }
 
-// Waits for `size` bytes of the reply until the deadline. false: the child ended or the time ran out
-// (timed_out says which).
-bool receive_by(int fd, void* data, std::size_t size, std::chrono::steady_clock::time_point deadline, bool& timed_out) {
-  char* p = static_cast<char*>(data);
-  while (size > 0) {
-    const auto left =
-        std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
-    if (left.count() <= 0) {
-      timed_out = true;
-      return false;
-    }
-    pollfd ready{fd, POLLIN, 0};
-    const int r = ::poll(&ready, 1, int(left.count()));
-    if (r < 0 && errno == EINTR) continue;
-    if (r == 0) {
-      timed_out = true;
-      return false;
-    }
-    if (r < 0) return false;
-    const ssize_t n = ::recv(fd, p, size, 0);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) return false;
-    p += n;
-    size -= std::size_t(n);
-  }
-  return true;
-}
-
 TriangleMesh parse_reply(const std::string& path, const std::string& bytes) {
   if (!bytes.empty() && bytes[0] == 'E') throw MeshError(bytes.substr(1));
   if (bytes.empty() || bytes[0] != 'M') throw MeshError("mesh file " + path + ": reading it failed");
@@ -218,14 +213,14 @@ TriangleMesh read_in_child(const std::string& path, double metres_per_unit, Mesh
   }
   if (!sent) throw MeshError("mesh file " + path + ": cannot hand it to the reading process");
 
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(deadline_seconds);
+  const Clock::time_point deadline = Clock::now() + std::chrono::seconds(deadline_seconds);
   bool timed_out = false;
   std::uint64_t size = 0;
   std::string bytes;
-  bool whole = receive_by(g_child.fd, &size, sizeof size, deadline, timed_out);
+  bool whole = receive_all(g_child.fd, &size, sizeof size, deadline, &timed_out);
   if (whole) {
     bytes.resize(std::size_t(size));
-    whole = receive_by(g_child.fd, bytes.data(), bytes.size(), deadline, timed_out);
+    whole = receive_all(g_child.fd, bytes.data(), bytes.size(), deadline, &timed_out);
   }
   if (!whole) {
     const int status = stop_child(timed_out);

@@ -33,6 +33,16 @@ TriangleMesh hangs(const std::string&, double) {
   for (;;) ::pause();
 }
 
+// The MeshError a read gives, or "no error".
+std::string error_reading(const std::string& path, MeshFileReader read, int deadline_seconds = 10) {
+  try {
+    read_in_child(path, 1.0, read, deadline_seconds);
+  } catch (const MeshError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
 TEST(MeshReaderProcess, OneChildReadsOneFileAfterAnother) {
   const TriangleMesh a = read_in_child("a.obj", 0.25, one_triangle, 10);
   const pid_t child = mesh_reader_pid();
@@ -48,25 +58,15 @@ TEST(MeshReaderProcess, OneChildReadsOneFileAfterAnother) {
 }
 
 TEST(MeshReaderProcess, AReaderThatRefusesTheFileGivesItsMessage) {
-  try {
-    read_in_child("bad.ply", 1.0, refuses, 10);
-    FAIL() << "no error";
-  } catch (const MeshError& e) {
-    EXPECT_STREQ(e.what(), "mesh file bad.ply: no, thanks");
-  }
+  EXPECT_EQ(error_reading("bad.ply", refuses), "mesh file bad.ply: no, thanks");
   EXPECT_EQ(read_in_child("good.ply", 2.0, one_triangle, 10).vertices[0].x(), 2.0);  // the child goes on
 }
 
 TEST(MeshReaderProcess, ACrashIsAnErrorNamingTheFileAndTheNextReadGetsAFreshChild) {
   read_in_child("warm.obj", 1.0, one_triangle, 10);
   const pid_t before = mesh_reader_pid();
-  try {
-    read_in_child("crash.ply", 1.0, crashes, 10);
-    FAIL() << "no error";
-  } catch (const MeshError& e) {
-    EXPECT_THAT(e.what(),
-                HasSubstr("mesh file crash.ply: assimp crashed reading it (signal " + std::to_string(SIGSEGV) + ")"));
-  }
+  EXPECT_THAT(error_reading("crash.ply", crashes),
+              HasSubstr("mesh file crash.ply: assimp crashed reading it (signal " + std::to_string(SIGSEGV) + ")"));
   EXPECT_EQ(mesh_reader_pid(), -1);  // reaped
   EXPECT_EQ(read_in_child("after.obj", 3.0, one_triangle, 10).vertices[0].x(), 3.0);
   EXPECT_GT(mesh_reader_pid(), 0);
@@ -83,12 +83,7 @@ TEST(MeshReaderProcess, AChildKilledFromOutsideIsReplacedBeforeTheNextRead) {
 }
 
 TEST(MeshReaderProcess, AReadPastTheDeadlineIsAnErrorAndTheChildIsKilled) {
-  try {
-    read_in_child("slow.stl", 1.0, hangs, 1);
-    FAIL() << "no error";
-  } catch (const MeshError& e) {
-    EXPECT_STREQ(e.what(), "mesh file slow.stl: assimp did not finish reading it in 1 s");
-  }
+  EXPECT_EQ(error_reading("slow.stl", hangs, 1), "mesh file slow.stl: assimp did not finish reading it in 1 s");
   EXPECT_EQ(mesh_reader_pid(), -1);
   EXPECT_EQ(read_in_child("quick.stl", 5.0, one_triangle, 10).vertices[0].x(), 5.0);
 }
