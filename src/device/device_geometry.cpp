@@ -162,6 +162,41 @@ Vec3 turned_with_large_spoon(const SpoonAssemblyDims& d, const Vec3& v) {
 
 double spoon_outward_reach(const SpoonAssemblyDims& dims) { return dims.mount_height + dims.large_spoon_length; }
 
+namespace {
+
+// The hopper's two side plates (DeviceLayoutDims::hopper_side_slope_deg): each a ruled surface over the
+// floor's profile (the guard's arc from a1 back to a0 round sprocket III, then the floor up to the rear
+// wall), from the lane's edge at the profile up to the side wall, rising at the slope; closed at the
+// guard's front end, so nothing creeps in under a plate. The rear wall closes the other end.
+void append_hopper_sides(TriangleMesh& box, const DeviceLayoutDims& d, const Vec2& c3, double guard_radius, double a0,
+                         double a1, const Vec2& rear_floor) {
+  const double half = 0.5 * d.box_width, lane = 0.5 * d.hopper_lane_width;
+  if (!(d.hopper_side_slope_deg < 75.0 && lane > 0.0 && lane < half))
+    throw std::invalid_argument(
+        "device: the hopper needs hopper_side_slope_deg in [0, 75) and 0 < hopper_lane_width < box_width");
+  const double rise = (half - lane) * std::tan(d.hopper_side_slope_deg * kPi / 180.0);
+  const Vec2 g = c3 + guard_radius * Vec2(std::cos(a0), std::sin(a0));
+  const Vec2 e = c3 + guard_radius * Vec2(std::cos(a1), std::sin(a1));
+  const int n = d.cells;
+  for (double sign : {-1.0, 1.0}) {
+    const auto plate = [&](const Vec2& p, double v) {
+      return Vec3(p.x(), sign * (lane + (half - lane) * v), p.y() + rise * v);
+    };
+    append_mesh(box, grid_mesh(3 * n, n, [&](double u, double v) {
+                  const double a = a0 + (a1 - a0) * u;
+                  return plate(c3 + guard_radius * Vec2(std::cos(a), std::sin(a)), v);
+                }));
+    append_mesh(box, quad_mesh(plate(rear_floor, 0.0), plate(g, 0.0), plate(g, 1.0), plate(rear_floor, 1.0), n, n));
+    // The front end: a triangle under the plate's end, from the guard's edge up to the plate.
+    TriangleMesh end;
+    end.vertices = {plate(e, 0.0), plate(e, 1.0), Vec3(e.x(), sign * half, e.y())};
+    end.triangles = {{0, 1, 2}};
+    append_mesh(box, end);
+  }
+}
+
+}  // namespace
+
 DeviceMeshes device_meshes(const ChainPath& path, const SpoonAssemblyDims& spoon, const DeviceLayoutDims& d,
                            const std::string& bottom, const std::string& top_rear, const std::string& top_front) {
   const int iii = sprocket_index(path, bottom), i = sprocket_index(path, top_rear),
@@ -216,6 +251,8 @@ DeviceMeshes device_meshes(const ChainPath& path, const SpoonAssemblyDims& spoon
   for (double y : {-half, half})
     append_mesh(out.seed_box, quad_mesh(Vec3(d.box_rear, y, side_bottom), Vec3(side_front, y, side_bottom),
                                         Vec3(side_front, y, d.box_top), Vec3(d.box_rear, y, d.box_top), 2 * n, 2 * n));
+
+  if (d.hopper_side_slope_deg > 0.0) append_hopper_sides(out.seed_box, d, c3, guard_radius, a0, a1, rear_floor);
 
   if (d.close_outlet_sides) {
     if (!(d.carrying_width < d.box_width && d.outlet_side_slope_deg >= 0.0 && d.outlet_side_slope_deg < 80.0))

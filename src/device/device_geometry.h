@@ -70,12 +70,21 @@ Vec3 turned_with_large_spoon(const SpoonAssemblyDims& dims, const Vec3& untilted
 // match Fig 1 and the process of Figs 9, 12 and 14: the seed box behind the rising (collecting) run, the
 // seed carrying box in front of the falling run, the outlet under the bottom sprocket.
 struct DeviceLayoutDims {
-  double box_width = 0.30;         // m, across (y), of the seed box
-  double box_rear = -0.85;         // m, x of the seed box's rear wall
-  double box_top = 1.10;           // m, z of the seed box's walls' top
-  double floor_slope_deg = 15.0;   // floor falls towards the chain, so the bed feeds the spoons
-  double spoon_clearance = 0.012;  // m, between the spoons' sweep and the guard round the bottom
-                                   // sprocket (smaller than any potato: none can fall through)
+  double box_width = 0.30;        // m, across (y), of the seed box
+  double box_rear = -0.85;        // m, x of the seed box's rear wall
+  double box_top = 1.10;          // m, z of the seed box's walls' top
+  double floor_slope_deg = 15.0;  // floor falls towards the chain, so the bed feeds the spoons
+  // Choice: hopper sides. The paper's seed population "converges from top to bottom at the seed spoon
+  // assembly" (its Fig 12a), but it gives no box section. With hopper_side_slope_deg > 0, two plates
+  // rise from the edges of a lane hopper_lane_width wide along the floor and the guard, outward at that
+  // angle to the side walls, so that potatoes beside the spoons' 59 mm lane roll into it instead of
+  // resting on a flat floor out of the spoons' reach. 0 (the default): a flat floor, vertical walls.
+  // Plausible: 0-60 deg (a hopper steeper than potatoes' repose angle, about 35 deg, drains), a lane from
+  // the spoons' width plus a potato's half (0.09 m) to the box's width.
+  double hopper_side_slope_deg = 0.0;
+  double hopper_lane_width = 0.11;  // m, across, of the floor's flat strip under the spoons
+  double spoon_clearance = 0.012;   // m, between the spoons' sweep and the guard round the bottom
+                                    // sprocket (smaller than any potato: none can fall through)
   // Angles (from +x, towards +z) where the guard round the bottom sprocket begins, behind and just below
   // its centre (higher, it would cut the spoons' path up the straight run), and ends, just past the
   // bottom (so potatoes rest in its lowest point, not at its lip).

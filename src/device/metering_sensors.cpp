@@ -263,4 +263,20 @@ std::vector<int> MeteringSensors::delivered_per_passage() const {
   return out;
 }
 
+MissesByStage misses_by_stage(const std::vector<PassageRecord>& passages) {
+  MissesByStage out;
+  for (const PassageRecord& r : passages) {
+    if (!r.complete || r.held[3] != 0) continue;
+    if (r.held[0] == 0)
+      ++out.collecting;
+    else if (r.held[1] == 0)
+      ++out.bridging;
+    else if (r.held[2] == 0)
+      ++out.carrying;
+    else
+      ++out.throwing;
+  }
+  return out;
+}
+
 }  // namespace spudsim

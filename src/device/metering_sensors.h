@@ -79,6 +79,16 @@ struct PassageRecord {
   bool complete = false;           // stage IV is final
 };
 
+// Where the misses arose. For each complete passage that delivered no seed: the first of stages I-III
+// whose count was 0 (the spoon came out of the bed empty, lost its seed over sprocket I and the top run,
+// or had none in its carrying cell), or throwing when the carrying cell held a seed that did not reach the
+// outlet with this passage (it rode on round sprocket III, or landed in another passage's count). A count
+// not taken (-1, a passage begun before a restart) passes the miss on to the next stage.
+struct MissesByStage {
+  int collecting = 0, bridging = 0, carrying = 0, throwing = 0;
+};
+MissesByStage misses_by_stage(const std::vector<PassageRecord>& passages);
+
 // Delivery::passage of a seed carried in the cell of a passage that began before the sensors did (its
 // spoon was past the collecting count at t = 0 or at a restart, so the passage has no record): it came in
 // a spoon, so it is no stray, but no passage's count includes it.

@@ -184,6 +184,12 @@ void write_summary_json(const std::string& path, const Scene& scene, const Meter
   // (picks) and after bridging and clearing, scaled to 32 passages.
   if (counted[0] > 0) j["missing_per_32_after_collecting"] = 32.0 * empty[0] / counted[0];
   if (counted[1] > 0) j["missing_per_32_after_bridging"] = 32.0 * empty[1] / counted[1];
+  // Where each complete passage's miss arose (metering_sensors.h): the stage to look at first.
+  const MissesByStage misses = misses_by_stage(sensors.passages());
+  j["misses_by_stage"] = {{"collecting", misses.collecting},
+                          {"bridging", misses.bridging},
+                          {"carrying", misses.carrying},
+                          {"throwing", misses.throwing}};
   // Bulk density of the bed: the first sample at or after t = 1 s (settled; the paper fills within 1 s).
   for (const ActivitySample& a : sensors.activity())
     if (a.time >= 1.0 - 1e-9) {

@@ -100,6 +100,8 @@ void read_layout(const Field& f, DeviceLayoutDims& d) {
                 "box_rear",
                 "box_top",
                 "floor_slope_deg",
+                "hopper_side_slope_deg",
+                "hopper_lane_width",
                 "spoon_clearance",
                 "guard_start_deg",
                 "guard_end_deg",
@@ -120,6 +122,8 @@ void read_layout(const Field& f, DeviceLayoutDims& d) {
   if (const auto v = f.get("box_rear")) d.box_rear = v->number();
   if (const auto v = f.get("box_top")) d.box_top = v->number();
   if (const auto v = f.get("floor_slope_deg")) d.floor_slope_deg = v->non_negative();
+  if (const auto v = f.get("hopper_side_slope_deg")) d.hopper_side_slope_deg = v->between(0.0, 75.0);
+  if (const auto v = f.get("hopper_lane_width")) d.hopper_lane_width = v->positive();
   if (const auto v = f.get("spoon_clearance")) d.spoon_clearance = v->positive();
   if (const auto v = f.get("guard_start_deg")) d.guard_start_deg = v->number();
   if (const auto v = f.get("guard_end_deg")) d.guard_end_deg = v->number();

@@ -136,6 +136,41 @@ double surface_below(const TriangleMesh& mesh, double x, double y, double z_max)
   return best;
 }
 
+// The hopper sides: two plates rising outward from the lane's edges over the floor and the guard, so a
+// potato beside the spoons' lane rests on a slope towards it, not on a flat floor. The lane itself keeps
+// the floor's height.
+TEST(SceneBuiltParts, HopperSidesRiseFromTheLaneToTheSideWalls) {
+  const std::string path = write_file(temp_dir(), "device.yaml", baseline_without_static_parts());
+  std::vector<std::string> hopper = kBuildAll;
+  hopper.push_back("device.layout={hopper_side_slope_deg: 40, hopper_lane_width: 0.11}");
+  const Scene flat_box = load_scene(path, kBuildAll);
+  const TriangleMesh& flat = part_named(flat_box, "seed_box").mesh;
+  const Scene s = load_scene(path, hopper);
+  const TriangleMesh& box = part_named(s, "seed_box").mesh;
+  const double x = -0.5, top = 2.0;  // over the floor, halfway to the rear wall
+  const double floor = surface_below(flat, x, 0.0, top);
+  EXPECT_NEAR(surface_below(box, x, 0.0, top), floor, 1e-9);   // the lane is the floor
+  EXPECT_NEAR(surface_below(box, x, 0.05, top), floor, 1e-9);  // inside the 0.11 m lane
+  for (double y : {0.08, 0.12, -0.14}) {                       // over the plates
+    SCOPED_TRACE(y);
+    EXPECT_NEAR(surface_below(box, x, y, top) - floor, (std::abs(y) - 0.055) * std::tan(40.0 * M_PI / 180.0), 1e-9);
+  }
+  // Under sprocket III, on the guard, the same rise beside the lane.
+  const double c3_x = s.device->path->sprockets()[0].centre.x();
+  const double guard = surface_below(flat, c3_x, 0.0, 0.15);
+  EXPECT_NEAR(surface_below(box, c3_x, 0.12, 0.5) - guard, 0.065 * std::tan(40.0 * M_PI / 180.0), 2e-3);
+  for (const char* bad : {"device.layout={hopper_side_slope_deg: 80}",
+                          "device.layout={hopper_side_slope_deg: 30, hopper_lane_width: 0.4}"}) {
+    SCOPED_TRACE(bad);
+    try {
+      load_scene(path, {kBuildAll[0], bad});
+      FAIL() << "no SceneError";
+    } catch (const SceneError& e) {
+      EXPECT_THAT(e.what(), HasSubstr("hopper"));
+    }
+  }
+}
+
 // The bulk density zone lies in the bed: its bottom 0.03-0.06 m over the highest floor under it (the
 // zone it replaced, z 0.30-0.50, reached under a 15 deg floor and lay mostly under a 35 deg one).
 TEST(SceneBuiltParts, TheBulkDensityZoneLiesOverTheFloorAtAnySlope) {

@@ -156,6 +156,12 @@ TEST(DeviceRun, ASeedCarriedByAPassageBegunBeforeARestartIsNoStray) {
   const nlohmann::json j = nlohmann::json::parse(in);
   EXPECT_EQ(j["strays"].get<int>(), 0);
   EXPECT_EQ(j["deliveries_before_sensors"].get<int>(), 1);
+  // Every complete passage that delivered nothing is booked to exactly one stage.
+  int misses = 0, booked = 0;
+  for (const auto& s : j["seeds_per_passage"]) misses += s.get<int>() == 0 ? 1 : 0;
+  for (const char* stage : {"collecting", "bridging", "carrying", "throwing"})
+    booked += j["misses_by_stage"][stage].get<int>();
+  EXPECT_EQ(booked, misses);
 }
 
 // A potato at rest in the large spoon's pocket box as the spoon passes the collecting count (a bed potato

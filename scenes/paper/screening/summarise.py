@@ -3,7 +3,11 @@
 D, M1 and the multiple rate are over the complete passages (the paper's definitions: exactly one, no
 seed, more than one seed delivered); eC and eB are empty spoons per 32 after collecting and after
 bridging; strays are deliveries that belong to no passage; maxJ and p95 are the largest and the 95th
-percentile of each potato's largest impact; stopped marks a run the blow-up guard ended."""
+percentile of each potato's largest impact; stopped marks a run the blow-up guard ended. mC, mB, mK and
+mT split M1 by where each miss arose (summary.json "misses_by_stage"): the spoon left the bed empty (I),
+lost its seed over sprocket I and the top run (II), had no seed in its carrying cell (III), or carried
+one that did not reach the outlet with it (IV); in % of the complete passages, NaN for runs made before
+spudsim wrote that key."""
 import collections
 import json
 import os
@@ -34,7 +38,16 @@ def row(summary):
         "maxJ": im["max_energy_J"],
         "p95": im["p95_max_energy_J"],
         "stopped": stopped_by_guard(summary.get("guard", {})),
+        **miss_stages(summary, n),
     }
+
+
+def miss_stages(summary, n):
+    stages = summary.get("misses_by_stage")
+    keys = {"mC": "collecting", "mB": "bridging", "mK": "carrying", "mT": "throwing"}
+    if not stages or not n:
+        return {k: float("nan") for k in keys}
+    return {k: 100.0 * stages[name] / n for k, name in keys.items()}
 
 
 def main(out):
@@ -44,7 +57,7 @@ def main(out):
         if os.path.isfile(path):
             with open(path) as f:
                 runs[name] = row(json.load(f))
-    keys = ["D", "M1", "mult", "picks", "eC", "eB", "strays", "maxJ", "p95"]
+    keys = ["D", "M1", "mult", "mC", "mB", "mK", "mT", "picks", "eC", "eB", "strays", "maxJ", "p95"]
     print("run".ljust(30) + " n  " + " ".join(k.rjust(6) for k in keys))
     for name, r in runs.items():
         print(name.ljust(30) + f"{r['n']:3d} " + " ".join(f"{r[k]:6.2f}" for k in keys) + (" stopped" if r["stopped"] else ""))
