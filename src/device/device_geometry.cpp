@@ -95,11 +95,12 @@ TriangleMesh spoon_assembly_mesh(const SpoonAssemblyDims& d) {
         d.large_spoon_width > 0.0 && d.large_spoon_depth > 0.0 && d.large_spoon_length > 0.0 &&
         d.mount_height >= d.small_spoon_depth && d.end_plate_lip >= 0.0 && std::isfinite(d.small_spoon_offset) &&
         d.rack_cheek_reach >= 0.0 && d.rack_cheek_gap >= 0.0 && d.large_spoon_tilt_deg >= 0.0 &&
-        d.large_spoon_tilt_deg <= 40.0))
+        d.large_spoon_tilt_deg <= 40.0 && d.end_plate_flare_deg >= 0.0 && d.end_plate_flare_deg <= 45.0))
     throw std::invalid_argument(
         "spoon assembly: need diameter > hole >= 0, positive depths, width and length, and "
         "mount_height >= small spoon depth (the cup must not reach through the chain), and "
-        "non-negative rack_cheek_reach and rack_cheek_gap, and large_spoon_tilt_deg in [0, 40]");
+        "non-negative rack_cheek_reach and rack_cheek_gap, large_spoon_tilt_deg in [0, 40] and end_plate_flare_deg in "
+        "[0, 45]");
   if (d.resolution < 6) throw std::invalid_argument("spoon assembly: resolution must be >= 6");
   TriangleMesh mesh;
   // Small spoon: a spherical cap with its rim in the plane z = mount_height, opening outward (+z),
@@ -127,12 +128,14 @@ TriangleMesh spoon_assembly_mesh(const SpoonAssemblyDims& d) {
                 return Vec3(axis_x - rl * std::cos(psi), rl * std::sin(psi), d.mount_height + d.large_spoon_length * v);
               }));
   if (d.end_plate_lip > 0.0) {
-    // End plate at the outer end: from the trough's curved back forward to x = end_plate_lip.
+    // End plate at the outer end: from the trough's curved back forward to x = end_plate_lip, its part
+    // ahead of the rims leaning outward by end_plate_flare_deg.
+    const double flare = std::tan(d.end_plate_flare_deg * kPi / 180.0);
     append_mesh(mesh, grid_mesh(across, 3, [&](double u, double v) {
                   const double psi = -psi_rim + 2.0 * psi_rim * u;
                   const double back = axis_x - rl * std::cos(psi);
-                  return Vec3(back + (d.end_plate_lip - back) * v, rl * std::sin(psi),
-                              d.mount_height + d.large_spoon_length);
+                  const double x = back + (d.end_plate_lip - back) * v;
+                  return Vec3(x, rl * std::sin(psi), d.mount_height + d.large_spoon_length + std::max(0.0, x) * flare);
                 }));
   }
   if (d.rack_cheek_reach > 0.0) {
@@ -160,7 +163,10 @@ Vec3 turned_with_large_spoon(const SpoonAssemblyDims& d, const Vec3& v) {
   return Vec3(c * dx + s * dz, v.y(), d.mount_height - s * dx + c * dz);
 }
 
-double spoon_outward_reach(const SpoonAssemblyDims& dims) { return dims.mount_height + dims.large_spoon_length; }
+double spoon_outward_reach(const SpoonAssemblyDims& dims) {
+  const double flared_lip = dims.end_plate_lip * std::tan(dims.end_plate_flare_deg * kPi / 180.0);
+  return dims.mount_height + dims.large_spoon_length + flared_lip;
+}
 
 namespace {
 

@@ -40,6 +40,14 @@ struct SpoonAssemblyDims {
   // (centripetal acceleration beats the slope); without the plate it leaves the tip and never reaches
   // the small spoon (tests/device/device_geometry_test.cpp follows one seed over the sprocket). 0 disables.
   double end_plate_lip = 0.030;  // m
+  // Choice (not in the paper): the end plate's lip, ahead of the trough's rims, leans outward by this
+  // angle, so the trough widens towards the lip. Upright (0), a plate reaching 60 mm ahead stands 90 mm
+  // from the small spoon's front rim, and an oval potato (97 mm long) jams lengthwise between the two and
+  // rides on round sprocket III instead of dropping at the outlet (traced, docs/device.md). Range 0-45 deg
+  // (past that it no longer stops a seed sliding outward over sprocket I). It costs lone seeds on the top
+  // run: on the #17 candidate (60 mm lip) the single-seed bench delivered 99 of 100 upright, 94 at 15 deg
+  // and 79 at 25 deg. So 0 by default.
+  double end_plate_flare_deg = 0.0;
   // Choice (not in the paper, which says only that the spoons "are vertically facing each other"): the
   // large spoon (trough, end plate and cheeks) turned about its root, the line across the link at the
   // small spoon's rim plane, by this angle towards the direction of travel. On a rising run that leans

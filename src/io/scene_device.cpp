@@ -79,7 +79,7 @@ void read_chain(const Field& f, ChainSpec& c) {
 void read_spoon_dims(const Field& f, SpoonAssemblyDims& d) {
   f.allow_only({"small_spoon_diameter", "small_spoon_depth", "small_spoon_hole", "large_spoon_width",
                 "large_spoon_depth", "large_spoon_length", "mount_height", "small_spoon_offset", "end_plate_lip",
-                "rack_cheek_reach", "rack_cheek_gap", "large_spoon_tilt_deg", "resolution"});
+                "end_plate_flare_deg", "rack_cheek_reach", "rack_cheek_gap", "large_spoon_tilt_deg", "resolution"});
   if (const auto v = f.get("small_spoon_diameter")) d.small_spoon_diameter = v->positive();
   if (const auto v = f.get("small_spoon_depth")) d.small_spoon_depth = v->positive();
   if (const auto v = f.get("small_spoon_hole")) d.small_spoon_hole = v->non_negative();
@@ -89,6 +89,7 @@ void read_spoon_dims(const Field& f, SpoonAssemblyDims& d) {
   if (const auto v = f.get("mount_height")) d.mount_height = v->positive();
   if (const auto v = f.get("small_spoon_offset")) d.small_spoon_offset = v->number();
   if (const auto v = f.get("end_plate_lip")) d.end_plate_lip = v->non_negative();
+  if (const auto v = f.get("end_plate_flare_deg")) d.end_plate_flare_deg = v->between(0.0, 45.0);
   if (const auto v = f.get("rack_cheek_reach")) d.rack_cheek_reach = v->between(0.0, 0.06);
   if (const auto v = f.get("rack_cheek_gap")) d.rack_cheek_gap = v->between(0.0, 0.02);
   if (const auto v = f.get("large_spoon_tilt_deg")) d.large_spoon_tilt_deg = v->between(0.0, 40.0);

@@ -157,6 +157,33 @@ TEST(SpoonAssembly, TiltTurnsTheLargeSpoonForwardAboutItsRoot) {
   EXPECT_THROW(spoon_assembly_mesh(d), std::invalid_argument);
 }
 
+// The end plate's flare leans its lip outward: the lip's edge (x = end_plate_lip) stands
+// end_plate_lip x tan(flare) farther out than the upright plate's, the part behind the rims does not move,
+// and the assembly's outward reach (the carrying box's depth, the sensors' pockets) grows with it.
+TEST(SpoonAssembly, FlareLeansTheEndPlatesLipOutward) {
+  SpoonAssemblyDims d;
+  d.end_plate_lip = 0.06;
+  const TriangleMesh upright = spoon_assembly_mesh(d);
+  d.end_plate_flare_deg = 20.0;
+  const TriangleMesh flared = spoon_assembly_mesh(d);
+  ASSERT_EQ(upright.vertices.size(), flared.vertices.size());
+  const double end = d.mount_height + d.large_spoon_length, rise = 0.06 * std::tan(20.0 * M_PI / 180.0);
+  int lip = 0;
+  for (std::size_t v = 0; v < upright.vertices.size(); ++v) {
+    const Vec3 p = upright.vertices[v], q = flared.vertices[v];
+    if (p.x() <= 0.0 || std::abs(p.z() - end) > 1e-12) {
+      EXPECT_LT((p - q).norm(), 1e-15);  // the cup, the trough, and the plate behind the rims
+      continue;
+    }
+    EXPECT_NEAR(q.z() - end, p.x() * std::tan(20.0 * M_PI / 180.0), 1e-12);
+    if (std::abs(p.x() - 0.06) < 1e-12) ++lip;
+  }
+  EXPECT_GT(lip, 0);
+  EXPECT_NEAR(spoon_outward_reach(d), end + rise, 1e-12);
+  d.end_plate_flare_deg = 46.0;
+  EXPECT_THROW(spoon_assembly_mesh(d), std::invalid_argument);
+}
+
 TEST(SpoonAssembly, RejectsImpossibleDimensions) {
   SpoonAssemblyDims d;
   d.small_spoon_hole = 0.07;
