@@ -83,7 +83,7 @@ MeteringSensors::MeteringSensors(const MeteringDevice& device, const SensorSpec&
     const double along = joint - c.collect - double(start_lap_.back()) * length;
     if (along > c.carry - c.collect && along < c.complete - c.collect) {
       std::vector<std::uint64_t> ids;
-      count_in(world, k, spec_.carry_pocket, &ids);
+      count_in(world, k, spec_.carry_pocket, &ids, false);
       mark_carried(ids, kPassageBeforeSensors);
     }
   }
@@ -100,14 +100,15 @@ bool moves_with_spoon(const SensorSpec& spec, const Twist& twist, const Vec3& po
   return spec.held_relative_speed <= 0.0 || (velocity - twist.velocity_at(position)).norm() < spec.held_relative_speed;
 }
 
-int MeteringSensors::count_in(const World& world, int assembly, const Box3& pocket,
-                              std::vector<std::uint64_t>* ids) const {
+int MeteringSensors::count_in(const World& world, int assembly, const Box3& pocket, std::vector<std::uint64_t>* ids,
+                              bool co_moving_only) const {
   const Pose& pose = world.parts()[device_.spoon_parts[assembly]].pose;
   const Twist twist = device_.spoon_motions[assembly]->twist_at(world.time());
   const ParticleState& p = world.particles();
   int n = 0;
   for (std::size_t i = 0; i < p.size(); ++i)
-    if (pocket.contains(pose.to_local(p.position[i])) && moves_with_spoon(spec_, twist, p.position[i], p.velocity[i])) {
+    if (pocket.contains(pose.to_local(p.position[i])) &&
+        (!co_moving_only || moves_with_spoon(spec_, twist, p.position[i], p.velocity[i]))) {
       ++n;
       if (ids) ids->push_back(p.id[i]);
     }
@@ -153,7 +154,7 @@ void MeteringSensors::check_stages(const World& world, double previous, double n
     record(c.bridge, [&](PassageRecord& r, int) { r.held[1] = count_in(world, k, spec_.small_pocket, nullptr); });
     record(c.carry, [&](PassageRecord& r, int index) {
       std::vector<std::uint64_t> ids;
-      r.held[2] = count_in(world, k, spec_.carry_pocket, &ids);
+      r.held[2] = count_in(world, k, spec_.carry_pocket, &ids, false);
       mark_carried(ids, index);
       r.held[3] = 0;
     });
@@ -164,7 +165,7 @@ void MeteringSensors::check_stages(const World& world, double previous, double n
       int* s = slot(l);
       if (!s || *s < 0) {
         std::vector<std::uint64_t> ids;
-        count_in(world, k, spec_.carry_pocket, &ids);
+        count_in(world, k, spec_.carry_pocket, &ids, false);
         mark_carried(ids, kPassageBeforeSensors);
       }
     }

@@ -49,7 +49,9 @@ struct SensorSpec {
   // material point at its centre is below this (m/s). Where the bed reaches the top of the rising run, the
   // pocket box also holds bed potatoes at rest while the spoon passes them at the chain speed; counting
   // those made an empty spoon read 1 or 2 "picked" seeds that then "vanished" in bridging (a traced
-  // baseline passage, docs/device.md). Half the paper's chain speed; <= 0 turns the check off.
+  // baseline passage, docs/device.md). Half the paper's chain speed; <= 0 turns the check off. It applies
+  // to the collecting and bridging counts; the carrying count, inside the carrying box, takes every
+  // potato in its cell (2026-12-25: a seed bouncing there at the count had become a stray).
   double held_relative_speed = 0.3;
   Box3 activity_zone;  // world, m
   // World box inside the settled bed: mass of the potatoes whose centre is inside / its volume, each
@@ -145,7 +147,11 @@ class MeteringSensors {
   void check_stages(const World& world, double previous, double now);
   // Potatoes whose centre is in `pocket` (the assembly's link frame) and that move with it (see
   // SensorSpec::held_relative_speed); their ids are appended to `ids` when given.
-  int count_in(const World& world, int assembly, const Box3& pocket, std::vector<std::uint64_t>* ids) const;
+  // The potatoes whose centres lie in `pocket` of the assembly, and, with co_moving_only, move with it
+  // (moves_with_spoon). The carrying count takes them all: inside the carrying box there is no bed to
+  // mistake for seeds, and a seed bouncing on the back of the assembly ahead is still carried.
+  int count_in(const World& world, int assembly, const Box3& pocket, std::vector<std::uint64_t>* ids,
+               bool co_moving_only = true) const;
   // Books `ids` as carried by `passage` (an index, or kPassageBeforeSensors) for their deliveries.
   void mark_carried(const std::vector<std::uint64_t>& ids, int passage);
   void sample(const World& world);

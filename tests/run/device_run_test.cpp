@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <sstream>
 
 #include <nlohmann/json.hpp>
 
@@ -195,6 +196,37 @@ TEST(DeviceRun, APotatoAtRestBesideThePassingSpoonIsNotPicked) {
     EXPECT_LT(sim.world().particles().velocity[0].norm(), 1e-9);  // untouched: it was at rest throughout
     EXPECT_EQ(picked, check ? 0 : 1) << (check ? "with" : "without") << " the co-moving check";
   }
+}
+
+// Inside the carrying box a seed may bounce on the back of the assembly ahead: one did at the carrying count
+// of a 20 s run of scenes/paper/candidate_hopper.yaml (seed 8), so the co-moving test left it out, its
+// passage read as a miss at carrying and its delivery as a stray. There is no bed in the carrying box to
+// mistake for seeds, so the carrying count takes every potato in the cell, moving with the spoon or not.
+// Here a potato at rest (no gravity) lies in assembly 2's cell as it passes a carrying count set just ahead.
+TEST(DeviceRun, APotatoInTheCarryingCellIsCarriedWhetherOrNotItMovesWithTheSpoon) {
+  const Scene probe = load_scene(write_file(temp_dir(), "device_probe.yaml", device_scene()));
+  const double j0 = probe.device->spoon_motions[2]->trailing_joint_at(0.0);
+  std::ostringstream stages;
+  stages.precision(17);
+  stages << "  sensors: {stages: {collect: " << j0 + 0.001 << ", bridge: " << j0 + 0.002 << ", carry: " << j0 + 0.004
+         << ", complete: " << j0 + 1.0 << "}}\n";
+  std::string text = device_scene(stages.str());
+  text.replace(text.find("seed: 3}"), 8, "seed: 3, gravity: [0, 0, 0]}");
+  Scene scene = load_scene(write_file(temp_dir(), "device_cell.yaml", text));
+  const Pose spoon = scene.device->spoon_motions[2]->pose_at(0.0);
+  const Vec3 in_cell(0.076, 0.0, 0.10);  // clear of both assemblies: thin axis along the chain
+  ASSERT_TRUE(scene.sensors.carry_pocket.contains(in_cell));
+  ClumpInit potato;
+  potato.pose.position = spoon.to_world(in_cell);
+  potato.pose.orientation = spoon.orientation * Quat(Eigen::AngleAxisd(M_PI / 2, Vec3::UnitY()));
+  scene.particles.push_back(potato);
+  Simulation sim = Simulation::from_scene(scene);
+  while (sim.world().time() < 0.02) sim.step();
+  EXPECT_LT(sim.world().particles().velocity[0].norm(), 1e-9);  // at rest throughout: the spoon moves past it
+  int carried = -1;
+  for (const PassageRecord& r : sim.sensors()->passages())
+    if (r.assembly == 2) carried = r.held[2];
+  EXPECT_EQ(carried, 1);
 }
 
 TEST(DeviceRun, SpoonCountThatDoesNotFitTheChainNamesTheKey) {
