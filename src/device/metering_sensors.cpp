@@ -80,10 +80,11 @@ MeteringSensors::MeteringSensors(const MeteringDevice& device, const SensorSpec&
     const double joint = device.spoon_motions[k]->trailing_joint_at(world.time());
     start_lap_.push_back(laps_past(joint, c.collect, length));
     // A spoon already past its carrying count (a restart mid-carry): what its cell holds now came in it.
+    // Such a spoon may already be round sprocket III in the bed, so here only what moves with it counts.
     const double along = joint - c.collect - double(start_lap_.back()) * length;
     if (along > c.carry - c.collect && along < c.complete - c.collect) {
       std::vector<std::uint64_t> ids;
-      count_in(world, k, spec_.carry_pocket, &ids, false);
+      count_in(world, k, spec_.carry_pocket, &ids);
       mark_carried(ids, kPassageBeforeSensors);
     }
   }
