@@ -87,8 +87,9 @@ struct DeviceLayoutDims {
   // rise from the edges of a lane hopper_lane_width wide along the floor and the guard, outward at that
   // angle to the side walls, so that potatoes beside the spoons' 59 mm lane roll into it instead of
   // resting on a flat floor out of the spoons' reach. 0 (the default): a flat floor, vertical walls.
-  // Plausible: 0-60 deg (a hopper steeper than potatoes' repose angle, about 35 deg, drains), a lane from
-  // the spoons' width plus a potato's half (0.09 m) to the box's width.
+  // Plausible: 0-60 deg (the paper's heap of these potatoes stands at 24.7 deg, docs/calibration.md, so a
+  // side steeper than that drains into the lane), a lane from the spoons' 59 mm plus about half a potato
+  // (0.09 m) to the box's width. Screened on the #17 candidate: 30 and 45 deg, lanes 0.09 and 0.11 m.
   double hopper_side_slope_deg = 0.0;
   double hopper_lane_width = 0.11;  // m, across, of the floor's flat strip under the spoons
   double spoon_clearance = 0.012;   // m, between the spoons' sweep and the guard round the bottom

@@ -145,12 +145,10 @@ class MeteringSensors {
 
  private:
   void check_stages(const World& world, double previous, double now);
-  // Potatoes whose centre is in `pocket` (the assembly's link frame) and that move with it (see
-  // SensorSpec::held_relative_speed); their ids are appended to `ids` when given.
-  // The potatoes whose centres lie in `pocket` of the assembly, and, with co_moving_only, move with it
-  // (moves_with_spoon). The carrying count takes them all: at its point, mid falling run inside the
-  // carrying box, there is no bed to mistake for seeds, and a seed bouncing on the back of the assembly
-  // ahead is still carried.
+  // Potatoes whose centre is in `pocket` (the assembly's link frame) and, with co_moving_only, that move
+  // with it (SensorSpec::held_relative_speed); their ids are appended to `ids` when given. The carrying
+  // count takes them all: at its point, mid falling run inside the carrying box, there is no bed to
+  // mistake for seeds, and a seed bouncing on the back of the assembly ahead is still carried.
   int count_in(const World& world, int assembly, const Box3& pocket, std::vector<std::uint64_t>* ids,
                bool co_moving_only = true) const;
   // Books `ids` as carried by `passage` (an index, or kPassageBeforeSensors) for their deliveries.
