@@ -3,6 +3,8 @@
 # 2026-12-25 (docs/device.md, "Where the misses arose"), five 20 s runs, seeds 1-5: D 96.2 % (92.6-98.5),
 # M1 2.9 %, multiples 0.9 %, 2.37 seeds per large spoon, 0 strays, the 95th percentile of each potato's
 # largest impact 0.51-0.61 J, the largest impact 8.5 J (one potato in one run; the others below 1.3 J).
+# Seeds 1-10: D 96.4 %, M1 3.1 % over the 9 complete runs, no strays; seed 6 was stopped by the blow-up
+# guard at 11.3 s (a potato pinched at sprocket II), which is why this is not yet the baseline.
 # What differs from candidate_leaning_run.yaml, each a choice the paper leaves open:
 #   - hopper sides (device.layout.hopper_*): two plates rising at 45 deg from a lane 0.09 m wide along
 #     the floor and the guard to the side walls, so that the bed beside the spoons' 59 mm lane feeds into
