@@ -1,7 +1,9 @@
-// scenes/paper/candidate_leaning_run.yaml, the #17 candidate device (docs/device.md, "Screening, second
+// The #17 candidate devices. scenes/paper/candidate_leaning_run.yaml (docs/device.md, "Screening, second
 // round"): it loads with the current keys, builds its parts, and its fill puts all 310 potatoes over the
 // 35 deg floor and inside the box. At that slope a box-shaped fill region without fill.over_parts put
 // about 50 under the floor, which fell out of the machine within 0.2 s as strays.
+// scenes/paper/candidate_hopper.yaml ("Where the misses arose"): the same with hopper sides and the 30 mm
+// end plate; its seed box has the hopper's plates and its fill stays in the box too.
 #include <cmath>
 
 #include <gtest/gtest.h>
@@ -13,11 +15,13 @@ namespace spudsim {
 namespace {
 
 const std::string kCandidate = std::string(SPUDSIM_SOURCE_DIR) + "/scenes/paper/candidate_leaning_run.yaml";
+const std::string kHopper = std::string(SPUDSIM_SOURCE_DIR) + "/scenes/paper/candidate_hopper.yaml";
 
-void expect_fill_stays_in_the_box(const std::vector<std::string>& overrides, bool expect_all_in) {
+void expect_fill_stays_in_the_box(const std::vector<std::string>& overrides, bool expect_all_in,
+                                  const std::string& path = kCandidate) {
   std::vector<std::string> all = overrides;
   all.push_back("simulation.duration=0.45");
-  const Scene scene = load_scene(kCandidate, all);
+  const Scene scene = load_scene(path, all);
   Simulation sim = Simulation::from_scene(scene);
   while (sim.world().time() < 0.45) sim.step();
   ASSERT_NE(sim.sensors(), nullptr);
@@ -39,6 +43,24 @@ TEST(CandidateDevice, TheFillStaysOverTheFloorAndInTheBox) { expect_fill_stays_i
 TEST(CandidateDevice, WithoutOverPartsTheFillFallsUnderTheFloor) {
   expect_fill_stays_in_the_box({"fill[0].over_parts=false"}, false);
 }
+
+std::size_t seed_box_triangles(const Scene& scene) {
+  for (const KinematicPart& p : scene.model.parts)
+    if (p.name == "seed_box") return p.mesh.triangles.size();
+  return 0;
+}
+
+TEST(CandidateHopper, TheSeedBoxHasHopperSidesAndTheSpoonsThe30mmPlate) {
+  const Scene scene = load_scene(kHopper);
+  ASSERT_TRUE(scene.device.has_value());
+  EXPECT_DOUBLE_EQ(scene.device->spec.spoons.dims.end_plate_lip, 0.030);
+  const Scene flat = load_scene(kHopper, {"device.layout.hopper_side_slope_deg=0"});
+  // Two plates, each a grid over the guard's arc and one over the floor, and a closing triangle.
+  const std::size_t n = 8;  // DeviceLayoutDims::cells
+  EXPECT_EQ(seed_box_triangles(scene), seed_box_triangles(flat) + 2 * (2 * 3 * n * n + 2 * n * n + 1));
+}
+
+TEST(CandidateHopper, TheFillStaysInTheBox) { expect_fill_stays_in_the_box({}, true, kHopper); }
 
 }  // namespace
 }  // namespace spudsim
