@@ -206,6 +206,8 @@ if(SPUDSIM_BUILD_TESTS AND CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
   add_test(NAME LayerIncludes COMMAND ${PROJECT_SOURCE_DIR}/tools/check_layers.sh)
   # The screening runner's summary (scenes/paper/screening/summarise.py, python3) on hand-made runs.
   add_test(NAME ScreeningSummarise COMMAND bash ${PROJECT_SOURCE_DIR}/tests/scripts/screening_summarise_test.sh)
+  # The 95 % intervals for a series of 32 spoons (scenes/paper/screening/series_intervals.py, numpy).
+  add_test(NAME ScreeningSeriesIntervals COMMAND bash ${PROJECT_SOURCE_DIR}/tests/scripts/series_intervals_test.sh)
   # The device calibration's Latin-hypercube design (scenes/paper/screening/design.py, python3).
   add_test(NAME ScreeningDesign COMMAND bash ${PROJECT_SOURCE_DIR}/tests/scripts/screening_design_test.sh)
   # The Python reader (python/, pytest) on results files the executable makes; in the optimised build only,

@@ -1,10 +1,11 @@
 # A candidate device for issue #17, not yet the baseline: the leaning-run candidate
-# (candidate_leaning_run.yaml) with hopper sides in the seed box and the 30 mm end plate. Measured on
-# 2026-12-25 (docs/device.md, "Where the misses arose"), five 20 s runs, seeds 1-5: D 96.2 % (92.6-98.5),
-# M1 2.9 %, multiples 0.9 %, 2.37 seeds per large spoon, 0 strays, the 95th percentile of each potato's
-# largest impact 0.51-0.61 J, the largest impact 8.5 J (one potato in one run; the others below 1.3 J).
-# Seeds 1-10: D 96.4 %, M1 3.1 % over the 9 complete runs, no strays; seed 6 was stopped by the blow-up
-# guard at 11.3 s (a potato pinched at sprocket II), which is why this is not yet the baseline.
+# (candidate_leaning_run.yaml) with hopper sides in the seed box, the 30 mm end plate, a 30-tooth
+# sprocket I and sloped decks beside the carrying box's mouth. Measured on 2026-12-25 (docs/device.md,
+# "The closing cell over sprocket I"), ten 20 s runs, seeds 1-10: D 95.8 % (92.5-100), M1 3.3 %,
+# multiples 0.9 %, 3.76 seeds per large spoon, 0 strays, none stopped by the blow-up guard; the 95th
+# percentile of each potato's largest impact 0.49-0.61 J and the largest impact 1.26 J. With a 24-tooth I
+# and flat decks (the version of the day's second session): D 96.4 % over 9 complete runs, but one potato
+# shot out at 8.5 J and one run stopped by a pinch at sprocket II.
 # What differs from candidate_leaning_run.yaml, each a choice the paper leaves open:
 #   - hopper sides (device.layout.hopper_*): two plates rising at 45 deg from a lane 0.09 m wide along
 #     the floor and the guard to the side walls, so that the bed beside the spoons' 59 mm lane feeds into
@@ -14,6 +15,9 @@
 #     (97 mm long) jams lengthwise between the two and rides round sprocket III (traced, docs/device.md).
 #     The price: on this leaning run a lone seed goes over the 30 mm plate round sprocket I (the
 #     single-seed bench keeps 1 of 100); in the bed a spoon leaves with 2-3 potatoes, which hold it in.
+#   - sprocket I with 30 teeth instead of 24 (below, next to it: the cell between two assemblies closes
+#     less sharply as they leave I for the top run);
+#   - the decks beside the carrying box's mouth rising at 45 deg (device.layout.carrying_lead_in_deg).
 # Everything else is candidate_leaning_run.yaml's (its own header lists how that differs from the baseline).
 #   spudsim run scenes/paper/candidate_hopper.yaml
 materials:
@@ -44,7 +48,11 @@ device:
     # to exactly 72 x 25.4 = 1828.8 mm.
     sprockets:
       - {name: III, centre: [0.0, 0.15], teeth: 15}
-      - {name: I, centre: [-0.20, 0.74], teeth: 24}     # baseline: [-0.05, 0.74]
+      # I with 30 teeth (24 in the leaning candidate and the baseline): on 24 teeth consecutive assemblies
+      # stand 90 deg apart, and as they leave I for the top run the cell between them closes on the
+      # potatoes in it (one was squeezed 8.6 mm and shot out at 8.5 J, docs/device.md); on 30, 72 deg.
+      # Plausible: 15-36 teeth (the paper gives no sprocket sizes); 27 was worse than both (5 seeds).
+      - {name: I, centre: [-0.20, 0.74], teeth: 30}     # baseline: [-0.05, 0.74], 24 teeth
       - {name: II, centre: [0.17, 0.94], teeth: 24}     # baseline: [0.17, 0.86]
     tensioner: {sprocket: III, direction: [0, -1]}
   spoons:
@@ -62,6 +70,9 @@ device:
     close_outlet_sides: true   # baseline off: no potato creeps round the bottom into the outlet
     hopper_side_slope_deg: 45  # baseline 0 (flat floor); screened 0, 30, 45 (docs/device.md)
     hopper_lane_width: 0.09    # m, the floor's strip under the spoons; screened 0.09, 0.11
+    carrying_lead_in_deg: 45   # baseline 0 (flat decks beside the carrying box's mouth); flat, a potato
+                               # overhanging a spoon was pinched on a deck's edge in 2 of 10 runs at RF 0.12
+                               # or SF 1.0, none of 10 with 45 deg (docs/device.md)
   build_parts: {material: steel, parts: [seed_box, chain_rack, seed_separator, carrying_box]}
   forward_speed_ratio: 2.17    # forward 0.56-1.39 m/s for chain 0.26-0.64 m/s (paper)
 

@@ -52,10 +52,10 @@ int sprocket_index(const ChainPath& path, const std::string& name) {
 TriangleMesh spoon_guides_mesh(const ChainPath& path, const SpoonAssemblyDims& spoon, const DeviceLayoutDims& d,
                                const std::string& top_rear) {
   if (!(d.guide_clearance > 0.0 && d.guide_reach_margin >= 0.0 && d.guide_rear_drop >= 0.0 &&
-        d.guide_top_run_length >= 0.0))
+        d.guide_top_run_length >= 0.0 && d.guide_entry_length >= 0.0 && d.guide_entry_flare >= 0.0))
     throw std::invalid_argument(
         "device: the spoon guides need guide_clearance > 0 and non-negative "
-        "guide_reach_margin, guide_rear_drop and guide_top_run_length");
+        "guide_reach_margin, guide_rear_drop, guide_top_run_length, guide_entry_length and guide_entry_flare");
   const int i = sprocket_index(path, top_rear);
   const double wrap0 = path.wrap_start(top_rear), wrap1 = wrap0 + path.wrap_length(top_rear);
   // Where the rising run passes guide_rear_drop below sprocket I's centre: walk back from the wrap.
@@ -66,11 +66,16 @@ TriangleMesh spoon_guides_mesh(const ChainPath& path, const SpoonAssemblyDims& s
   const double outer = spoon_outward_reach(spoon) + d.guide_reach_margin;
   const int samples = std::max(8, int(std::ceil((s1 - s0) / 0.01)));
   TriangleMesh mesh;
+  // The lead-in: the plates' distance from the chain's plane, wider by the flare at the mouth (s0).
+  const auto half_gap = [&](double s) {
+    const double into = d.guide_entry_length > 0.0 ? std::clamp((s - s0) / d.guide_entry_length, 0.0, 1.0) : 1.0;
+    return 0.5 * spoon.large_spoon_width + d.guide_clearance + d.guide_entry_flare * (1.0 - into);
+  };
   for (double sign : {-1.0, 1.0}) {
-    const double y = sign * (0.5 * spoon.large_spoon_width + d.guide_clearance);
     append_mesh(mesh, grid_mesh(samples, 2, [&](double u, double v) {
-                  const PathPoint p = path.at(s0 + (s1 - s0) * u);
-                  return in_plane(p.position + outer * v * p.outward, y);
+                  const double s = s0 + (s1 - s0) * u;
+                  const PathPoint p = path.at(s);
+                  return in_plane(p.position + outer * v * p.outward, sign * half_gap(s));
                 }));
   }
   return mesh;
@@ -201,6 +206,27 @@ void append_hopper_sides(TriangleMesh& box, const DeviceLayoutDims& d, const Vec
   }
 }
 
+// The top run's chain rack: rack_offset outward of the chain from the end of wrap I along the top run,
+// then round sprocket II on a circle rack_offset outside its pitch circle (its links are chords inside
+// that circle, so the spoons' roots clear it as they do the straight racks) to where the falling run's
+// rack begins.
+void append_top_rack(TriangleMesh& rack, const ChainPath& path, const DeviceLayoutDims& d, int i, int ii) {
+  const ChainPath::Segment& top = span_between(path, i, ii);
+  const std::string& front = path.sprockets()[ii].name;
+  const double s0 = top.start, s_wrap = path.wrap_start(front), s1 = s_wrap + path.wrap_length(front);
+  const Vec2 c2 = path.sprockets()[ii].centre;
+  const double r2 = path.pitch_radius(ii) + d.rack_offset;
+  const double w = 0.5 * d.top_rack_width;
+  const int samples = std::max(8, int(std::ceil((s1 - s0) / 0.01)));
+  append_mesh(rack, grid_mesh(samples, 2, [&](double u, double v) {
+                const double s = s0 + (s1 - s0) * u;
+                const PathPoint p = path.at(s);
+                const Vec2 at = s < s_wrap ? Vec2(p.position + d.rack_offset * p.outward)
+                                           : Vec2(c2 + r2 * (p.position - c2).normalized());
+                return in_plane(at, -w + 2.0 * w * v);
+              }));
+}
+
 }  // namespace
 
 DeviceMeshes device_meshes(const ChainPath& path, const SpoonAssemblyDims& spoon, const DeviceLayoutDims& d,
@@ -298,6 +324,7 @@ DeviceMeshes device_meshes(const ChainPath& path, const SpoonAssemblyDims& spoon
   const Vec2 back_top = fall.a + d.rack_offset * fall_out, back_foot = fall.b + d.rack_offset * fall_out;
   append_mesh(out.chain_rack, quad_mesh(in_plane(back_top, -cw), in_plane(back_foot, -cw), in_plane(back_foot, cw),
                                         in_plane(back_top, cw), n, 4 * n));
+  if (d.top_rack_width > 0.0) append_top_rack(out.chain_rack, path, d, i, ii);
   // Seed separator: inside the loop, from the rising rack's top forward and up to the falling rack, so
   // seeds that fall off the spoons slide back into the seed box; with a cross slope, a ridge along the
   // chain's plane that also sends them to the sides.
@@ -330,9 +357,14 @@ DeviceMeshes device_meshes(const ChainPath& path, const SpoonAssemblyDims& spoon
   const Vec2 front_top(f_top.x(), d.box_top);
   append_mesh(out.carrying_box, quad_mesh(in_plane(f_top, -half), in_plane(front_top, -half), in_plane(front_top, half),
                                           in_plane(f_top, half), n, 2 * n));
+  if (!(d.carrying_lead_in_deg >= 0.0 && d.carrying_lead_in_deg <= 75.0))
+    throw std::invalid_argument("device: carrying_lead_in_deg must lie in [0, 75]");
+  const double deck_rise = (half - cw) * std::tan(d.carrying_lead_in_deg * kPi / 180.0);
+  const Vec3 deck_lift(0.0, 0.0, deck_rise);
   for (double sign : {-1.0, 1.0}) {
-    append_mesh(out.carrying_box, quad_mesh(in_plane(b_top, sign * cw), in_plane(f_top, sign * cw),
-                                            in_plane(f_top, sign * half), in_plane(b_top, sign * half), n, n));
+    append_mesh(out.carrying_box,
+                quad_mesh(in_plane(b_top, sign * cw), in_plane(f_top, sign * cw),
+                          in_plane(f_top, sign * half) + deck_lift, in_plane(b_top, sign * half) + deck_lift, n, n));
     const double y = sign * half;
     append_mesh(out.carrying_box, quad_mesh(Vec3(side_front, y, z_top), Vec3(f_top.x(), y, z_top),
                                             Vec3(f_top.x(), y, d.box_top), Vec3(side_front, y, d.box_top), n, 2 * n));

@@ -114,6 +114,15 @@ struct DeviceLayoutDims {
   double separator_cross_slope_deg = 0.0;
   double rack_offset = 0.004;  // m, outward of the chain: the spoon chain rack plates that keep
                                // potatoes out of the loop (the chain itself is not simulated)
+  // Choice: a chain rack along the top run as well, from where the chain leaves sprocket I, round
+  // sprocket II (an arc rack_offset outside its pitch circle) to the falling run's rack, this wide across.
+  // Without it the top run is open: an oval potato riding beside a small spoon across the chain's line was
+  // carried round II into the corner of the falling rack's top, the separator's front edge and the carrying
+  // box's side wall, and pinched there (docs/device.md). 0 (the default): no top rack. Plausible: the
+  // spoons' 59 mm to the carrying box's width (a plate as wide as the falling run's rack). Measured on
+  // the #17 candidate (docs/device.md): 0.11 m wide, the seeds that fall off the spoons on the top run stay
+  // on it and ride into the carrying box (15-19 % multiples against 1 %), so it stays off.
+  double top_rack_width = 0.0;  // m
   // Spoon guides (the paper's item 12, "scoop rack"; placement a choice): two plates beside the spoons,
   // guide_clearance outside the large spoon's rims, reaching guide_reach_margin beyond the spoons' reach,
   // from guide_rear_drop below sprocket I's centre on the rising run, round sprocket I, to
@@ -121,12 +130,22 @@ struct DeviceLayoutDims {
   // wider than the 59 mm trough) and, without them, rolls off sideways over sprocket I in 8 of 40
   // single-seed passages with random orientations (the bridging bench in docs/device.md; none of 40 with
   // them). They end on the top run, so that extra seeds can still fall off there (clearing). Not in the
-  // baseline: their entry pinches potatoes lying across the spoon (docs/device.md).
+  // baseline: their entry pinches potatoes lying across the spoon (docs/device.md). On the #17 candidate
+  // 1 of 5 runs stopped with these defaults, and 18 of 20 with a lead-in, an entry at I's centre height
+  // or a 3 mm clearance: potatoes are caught between the moving spoons and the static plates.
   double guide_clearance = 0.012;      // m
   double guide_reach_margin = 0.03;    // m
   double guide_rear_drop = 0.10;       // m
   double guide_top_run_length = 0.05;  // m
-  double carrying_width = 0.11;        // m, across, of the seed carrying box (one potato wide)
+  // Choice: a lead-in at the guides' entry. Over their first guide_entry_length along the path the plates
+  // stand guide_entry_flare further out at the mouth, closing linearly to guide_clearance, so that a potato
+  // lying across a spoon is pushed onto it or off it rather than caught on a square leading edge. 0 (the
+  // default) gives square plates. Plausible: a length of a potato or two (0.05-0.2 m) and a flare of up to
+  // half a potato (0-0.04 m), so the mouth stays narrower than the box. Measured on the #17 candidate
+  // (docs/device.md): a 0.1 m lead-in of 0.03 m did not stop the pinches (4 of 5 runs stopped).
+  double guide_entry_length = 0.0;  // m
+  double guide_entry_flare = 0.03;  // m
+  double carrying_width = 0.11;     // m, across, of the seed carrying box (one potato wide)
   // Choice: close the floor beside the outlet. The guard ends just past the bottom across the whole box
   // width, so potatoes lying beside the spoons' lane creep round under sprocket III and drop over its
   // front edge into the outlet, outside any spoon (6-53 strays in 20 s, docs/device.md). With this on,
@@ -136,7 +155,14 @@ struct DeviceLayoutDims {
   bool close_outlet_sides = false;
   double outlet_side_slope_deg = 20.0;
   double carrying_clearance = 0.015;  // m, from the spoons' reach to its front wall
-  int cells = 8;                      // subdivisions of each flat panel
+  // Choice: the decks beside the carrying box's mouth, at sprocket II's centre height, rise outward from
+  // its side walls at this angle, so that a potato overhanging a spoon's side (the box is 0.11 m wide, the
+  // spoon 59 mm) is steered into the mouth instead of being pressed by the spoon onto the deck's edge.
+  // 0 (the default): flat decks. Flat, 2 of 30 runs of the paper's sweeps on the #17 candidate stopped
+  // with a potato pinched there (docs/device.md). Plausible: 0-60 deg (the potato-steel friction angle is
+  // 27 deg, so a steeper deck sheds what lands on it).
+  double carrying_lead_in_deg = 0.0;
+  int cells = 8;  // subdivisions of each flat panel
 };
 
 struct DeviceMeshes {

@@ -110,12 +110,16 @@ void read_layout(const Field& f, DeviceLayoutDims& d) {
                 "separator_front_drop",
                 "separator_cross_slope_deg",
                 "rack_offset",
+                "top_rack_width",
                 "guide_clearance",
                 "guide_reach_margin",
                 "guide_rear_drop",
                 "guide_top_run_length",
+                "guide_entry_length",
+                "guide_entry_flare",
                 "carrying_width",
                 "carrying_clearance",
+                "carrying_lead_in_deg",
                 "close_outlet_sides",
                 "outlet_side_slope_deg",
                 "cells"});
@@ -135,9 +139,13 @@ void read_layout(const Field& f, DeviceLayoutDims& d) {
   if (const auto v = f.get("guide_reach_margin")) d.guide_reach_margin = v->non_negative();
   if (const auto v = f.get("guide_rear_drop")) d.guide_rear_drop = v->non_negative();
   if (const auto v = f.get("guide_top_run_length")) d.guide_top_run_length = v->non_negative();
+  if (const auto v = f.get("guide_entry_length")) d.guide_entry_length = v->non_negative();
+  if (const auto v = f.get("guide_entry_flare")) d.guide_entry_flare = v->non_negative();
   if (const auto v = f.get("rack_offset")) d.rack_offset = v->non_negative();
+  if (const auto v = f.get("top_rack_width")) d.top_rack_width = v->non_negative();
   if (const auto v = f.get("carrying_width")) d.carrying_width = v->positive();
   if (const auto v = f.get("carrying_clearance")) d.carrying_clearance = v->positive();
+  if (const auto v = f.get("carrying_lead_in_deg")) d.carrying_lead_in_deg = v->between(0.0, 75.0);
   if (const auto v = f.get("close_outlet_sides")) d.close_outlet_sides = v->boolean();
   if (const auto v = f.get("outlet_side_slope_deg")) d.outlet_side_slope_deg = v->between(0.0, 80.0);
   if (const auto v = f.get("cells")) d.cells = read_count(*v, 1, 1000, "a whole number in [1, 1000]");

@@ -239,6 +239,46 @@ TEST(MeteringDevice, SpoonsNeverTouchTheStaticParts) {
   }
 }
 
+// The top run's rack runs from sprocket I round II and meets the falling run's rack edge to edge (no gap
+// for a potato to enter the loop at II), within its width, and the spoons pass it without touching: on the
+// default chain and on the #17 candidate's (a leaning rising run, I with 30 teeth).
+TEST(MeteringDevice, TopRackClosesTheLoopFromSprocketIToTheFallingRack) {
+  DeviceSpec leaning;
+  leaning.chain.sprockets[1].centre = Vec2(-0.20, 0.74);
+  leaning.chain.sprockets[1].teeth = 30;
+  leaning.chain.sprockets[2].centre = Vec2(0.17, 0.94);
+  for (const DeviceSpec& spec : {DeviceSpec{}, leaning}) {
+    Model model;
+    const MeteringDevice device = add_metering_device(spec, model);
+    DeviceLayoutDims dims;
+    dims.guard_start_deg = 230.0;  // clear of a leaning run's spoons (see the test below)
+    const auto racks = [&](const DeviceLayoutDims& l) {
+      return device_meshes(*device.path, spec.spoons.dims, l, "III", "I", "II").chain_rack;
+    };
+    const TriangleMesh plain = racks(dims);
+    dims.top_rack_width = dims.carrying_width;
+    const TriangleMesh rack = racks(dims);
+    ASSERT_GT(rack.vertices.size(), plain.vertices.size());
+    // The top rack's vertices come after the rising and falling racks'.
+    const std::vector<Vec3> top(rack.vertices.begin() + long(plain.vertices.size()), rack.vertices.end());
+    const ChainPath& path = *device.path;
+    const Vec2 c2 = path.sprockets()[2].centre;
+    double nearest_falling = 1e9, highest = -1e9;
+    for (const Vec3& v : top) {
+      EXPECT_LE(std::abs(v.y()), 0.5 * dims.top_rack_width + 1e-12);
+      highest = std::max(highest, v.z());
+      for (const Vec3& w : plain.vertices) nearest_falling = std::min(nearest_falling, (v - w).norm());
+    }
+    EXPECT_LT(nearest_falling, 1e-9);  // shares the falling rack's top edge
+    // Round II it stands rack_offset outside the pitch circle, at the top.
+    EXPECT_NEAR(highest, c2.y() + path.pitch_radius(2) + dims.rack_offset, 1e-3);
+    // The spoons against the top rack's triangles alone (those after the plain racks').
+    TriangleMesh top_rack = rack;
+    top_rack.triangles.erase(top_rack.triangles.begin(), top_rack.triangles.begin() + long(plain.triangles.size()));
+    EXPECT_GT(closest_approach(device, model, top_rack, 40), 0.002);
+  }
+}
+
 // A rising run that leans back over the box (sprocket I moved rearward) leaves sprocket III's circle
 // later round it, carrying the spoons outward of the guard's start: that start is refused with the
 // angle to use, and at that angle the spoons clear the guard by at least half the clearance.
@@ -329,6 +369,40 @@ TEST(MeteringDevice, SpoonGuidesFlankTheSpoonsRoundSprocketI) {
   EXPECT_THROW(d.meshes(bad), std::invalid_argument);
 }
 
+// With a lead-in the guides' mouth stands guide_entry_flare further out, and they close linearly to
+// guide_clearance within guide_entry_length of chain: no vertex outside the two bounds, the widest ones at
+// the mouth, none widened beyond the lead-in.
+TEST(MeteringDevice, SpoonGuidesLeadInClosesFromTheMouthToTheirClearance) {
+  const DefaultDevice d;
+  DeviceLayoutDims dims;
+  dims.guide_entry_length = 0.10;
+  dims.guide_entry_flare = 0.03;
+  const TriangleMesh guides = d.meshes(dims).spoon_guides;
+  ASSERT_FALSE(guides.vertices.empty());
+  const double narrow = 0.0295 + 0.012, wide = narrow + 0.03;
+  double widest = 0.0, narrowest = 1.0;
+  Vec3 mouth = Vec3::Zero();
+  int narrow_count = 0;
+  for (const Vec3& v : guides.vertices) {
+    const double y = std::abs(v.y());
+    if (y > widest) widest = y, mouth = v;
+    narrowest = std::min(narrowest, y);
+    narrow_count += y < narrow + 1e-12;
+  }
+  EXPECT_NEAR(widest, wide, 1e-12);
+  EXPECT_NEAR(narrowest, narrow, 1e-12);
+  EXPECT_GT(narrow_count, int(guides.vertices.size()) / 2);  // most of the guides lie past the lead-in
+  // Every widened vertex lies within the lead-in's length of chain (plus the plate's outward reach) of the
+  // mouth's edge.
+  const double outer = spoon_outward_reach(d.spec.spoons.dims) + dims.guide_reach_margin;
+  for (const Vec3& v : guides.vertices)
+    if (std::abs(v.y()) > narrow + 1e-9) {
+      EXPECT_LT(std::hypot(v.x() - mouth.x(), v.z() - mouth.z()), dims.guide_entry_length + 2.0 * outer + 0.011);
+    }
+  DeviceLayoutDims bad = dims;
+  bad.guide_entry_flare = -0.01;
+  EXPECT_THROW(d.meshes(bad), std::invalid_argument);
+}
 TEST(MeteringDevice, SeedBoxFloorMeetsTheGuardWithoutAGap) {
   const DefaultDevice d;
   const MeteringDevice& device = d.device;

@@ -171,6 +171,60 @@ TEST(SceneBuiltParts, HopperSidesRiseFromTheLaneToTheSideWalls) {
   }
 }
 
+// The scene's keys reach the built racks: a top rack as wide as top_rack_width, guides whose mouth stands
+// guide_entry_flare further out; a negative value is refused with the key named.
+TEST(SceneBuiltParts, TopRackAndGuidesLeadInComeFromTheLayoutKeys) {
+  const std::string path = write_file(temp_dir(), "device.yaml", baseline_without_static_parts());
+  const std::vector<std::string> keys = {
+      "device.build_parts={material: steel, parts: [seed_box, chain_rack, seed_separator, carrying_box, "
+      "spoon_guides]}",
+      "device.layout={top_rack_width: 0.08, guide_entry_length: 0.1, guide_entry_flare: 0.02}"};
+  const Scene plain = load_scene(path, kBuildAll), s = load_scene(path, keys);
+  const TriangleMesh &racks = part_named(plain, "chain_rack").mesh, &with_top = part_named(s, "chain_rack").mesh;
+  ASSERT_GT(with_top.vertices.size(), racks.vertices.size());
+  double top_half = 0.0;
+  for (std::size_t k = racks.vertices.size(); k < with_top.vertices.size(); ++k)
+    top_half = std::max(top_half, std::abs(with_top.vertices[k].y()));
+  EXPECT_NEAR(top_half, 0.04, 1e-12);
+  double mouth = 0.0;
+  for (const Vec3& v : part_named(s, "spoon_guides").mesh.vertices) mouth = std::max(mouth, std::abs(v.y()));
+  EXPECT_NEAR(mouth, 0.0295 + 0.012 + 0.02, 1e-12);
+  for (const char* bad : {"device.layout={top_rack_width: -0.1}", "device.layout={guide_entry_flare: -0.01}"}) {
+    SCOPED_TRACE(bad);
+    try {
+      load_scene(path, {kBuildAll[0], bad});
+      FAIL() << "no SceneError";
+    } catch (const SceneError& e) {
+      EXPECT_THAT(e.what(), HasSubstr(std::string(bad).substr(15, 13)));
+    }
+  }
+}
+
+// The decks beside the carrying box's mouth rise outward from its side walls at carrying_lead_in_deg, so a
+// potato overhanging a spoon is steered into the mouth; the mouth itself is unchanged.
+TEST(SceneBuiltParts, CarryingBoxDecksRiseOutwardFromItsMouth) {
+  const std::string path = write_file(temp_dir(), "device.yaml", baseline_without_static_parts());
+  std::vector<std::string> lead_in = kBuildAll;
+  lead_in.push_back("device.layout={carrying_lead_in_deg: 40}");
+  const Scene plain = load_scene(path, kBuildAll), s = load_scene(path, lead_in);
+  const TriangleMesh& flat = part_named(plain, "carrying_box").mesh;
+  const TriangleMesh& box = part_named(s, "carrying_box").mesh;
+  const double x = 0.33, top = 2.0;  // over the decks, between the falling rack and the front wall
+  const double deck = surface_below(flat, x, 0.10, top);
+  ASSERT_GT(deck, 0.0);  // the flat deck (it follows the falling run's outward normal, so it tilts in x)
+  for (double y : {0.07, 0.10, -0.14}) {
+    SCOPED_TRACE(y);
+    EXPECT_NEAR(surface_below(box, x, y, top) - deck, (std::abs(y) - 0.055) * std::tan(40.0 * M_PI / 180.0), 1e-9);
+  }
+  EXPECT_NEAR(surface_below(box, x, 0.0, top), surface_below(flat, x, 0.0, top), 1e-12);  // the mouth
+  try {
+    load_scene(path, {kBuildAll[0], "device.layout={carrying_lead_in_deg: 80}"});
+    FAIL() << "no SceneError";
+  } catch (const SceneError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("carrying_lead_in_deg"));
+  }
+}
+
 // The bulk density zone lies in the bed: its bottom 0.03-0.06 m over the highest floor under it (the
 // zone it replaced, z 0.30-0.50, reached under a 15 deg floor and lay mostly under a 35 deg one).
 TEST(SceneBuiltParts, TheBulkDensityZoneLiesOverTheFloorAtAnySlope) {

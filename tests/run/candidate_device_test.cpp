@@ -5,6 +5,8 @@
 // scenes/paper/candidate_hopper.yaml ("Where the misses arose"): the same with hopper sides and the 30 mm
 // end plate; its seed box has the hopper's plates and its fill stays in the box too.
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 #include <gtest/gtest.h>
 
@@ -44,11 +46,13 @@ TEST(CandidateDevice, WithoutOverPartsTheFillFallsUnderTheFloor) {
   expect_fill_stays_in_the_box({"fill[0].over_parts=false"}, false);
 }
 
-std::size_t seed_box_triangles(const Scene& scene) {
+const TriangleMesh& part_mesh(const Scene& scene, const std::string& name) {
   for (const KinematicPart& p : scene.model.parts)
-    if (p.name == "seed_box") return p.mesh.triangles.size();
-  return 0;
+    if (p.name == name) return p.mesh;
+  throw std::runtime_error("no part " + name);
 }
+
+std::size_t seed_box_triangles(const Scene& scene) { return part_mesh(scene, "seed_box").triangles.size(); }
 
 TEST(CandidateHopper, TheSeedBoxHasHopperSidesAndTheSpoonsThe30mmPlate) {
   const Scene scene = load_scene(kHopper);
@@ -58,6 +62,32 @@ TEST(CandidateHopper, TheSeedBoxHasHopperSidesAndTheSpoonsThe30mmPlate) {
   // Two plates, each a grid over the guard's arc and one over the floor, and a closing triangle.
   const std::size_t n = 8;  // DeviceLayoutDims::cells
   EXPECT_EQ(seed_box_triangles(scene), seed_box_triangles(flat) + 2 * (2 * 3 * n * n + 2 * n * n + 1));
+}
+
+// Sprocket I of 30 teeth (the closing cell over it) and decks rising at 45 deg beside the carrying box's
+// mouth (docs/device.md, "The closing cell over sprocket I").
+TEST(CandidateHopper, SprocketIHas30TeethAndTheCarryingBoxALeadIn) {
+  const Scene scene = load_scene(kHopper);
+  ASSERT_TRUE(scene.device.has_value());
+  const auto& sprockets = scene.device->path->sprockets();
+  ASSERT_EQ(sprockets.size(), 3u);
+  EXPECT_EQ(sprockets[1].name, "I");
+  EXPECT_EQ(sprockets[1].teeth, 30);
+  EXPECT_EQ(sprockets[2].teeth, 24);
+  // The decks' outer edges (at the box's side walls, 0.17 m out) stand (0.17 - 0.055) tan 45 deg higher
+  // than flat decks'; nothing else of the carrying box moves.
+  const Scene flat = load_scene(kHopper, {"device.layout.carrying_lead_in_deg=0"});
+  const TriangleMesh &lead_in = part_mesh(scene, "carrying_box"), &decks = part_mesh(flat, "carrying_box");
+  ASSERT_EQ(lead_in.vertices.size(), decks.vertices.size());
+  double highest = 0.0, lowest = 0.0;
+  for (std::size_t k = 0; k < lead_in.vertices.size(); ++k) {
+    const Vec3 d = lead_in.vertices[k] - decks.vertices[k];
+    EXPECT_EQ(d.x(), 0.0);
+    EXPECT_EQ(d.y(), 0.0);
+    highest = std::max(highest, d.z()), lowest = std::min(lowest, d.z());
+  }
+  EXPECT_NEAR(highest, 0.115, 1e-9);
+  EXPECT_EQ(lowest, 0.0);
 }
 
 TEST(CandidateHopper, TheFillStaysInTheBox) { expect_fill_stays_in_the_box({}, true, kHopper); }
