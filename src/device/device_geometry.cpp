@@ -368,6 +368,18 @@ DeviceMeshes device_meshes(const ChainPath& path, const SpoonAssemblyDims& spoon
     const double y = sign * half;
     append_mesh(out.carrying_box, quad_mesh(Vec3(side_front, y, z_top), Vec3(f_top.x(), y, z_top),
                                             Vec3(f_top.x(), y, d.box_top), Vec3(side_front, y, d.box_top), n, 2 * n));
+    // Under a rising deck's rear edge, beside the falling rack (which is only as wide as the carrying
+    // box), the slot above the separator's front edge grows from 0.05 m to a potato's size: one fell
+    // through it and down beside the carrying box into the outlet (a stray, docs/device.md). Close it in
+    // the falling rack's plane. Flat decks keep the 0.05 m slot, which no potato passes.
+    if (deck_rise > 0.0) {
+      const auto separator_edge = [&](double y_abs) {
+        return Vec2(separator_front + (y_abs / half) * (separator_side_front - separator_front));
+      };
+      append_mesh(out.carrying_box,
+                  quad_mesh(in_plane(separator_edge(cw), sign * cw), in_plane(separator_edge(half), sign * half),
+                            in_plane(b_top, sign * half) + deck_lift, in_plane(b_top, sign * cw), n, n));
+    }
   }
   out.spoon_guides = spoon_guides_mesh(path, spoon, d, top_rear);
   return out;

@@ -66,13 +66,14 @@
 //              dimensions: {small_spoon_diameter, small_spoon_depth, small_spoon_hole, large_spoon_width,
 //                           large_spoon_depth, large_spoon_length, mount_height, small_spoon_offset,
 //                           end_plate_lip, rack_cheek_reach (<= 0.06), rack_cheek_gap (<= 0.02) (m),
-//                           resolution}}
+//                           end_plate_flare_deg, large_spoon_tilt_deg, resolution}}
 //     forward_speed_ratio: 2.17     machine forward speed / chain speed
-//     layout: {box_width, box_rear, box_top, floor_slope_deg, spoon_clearance, guard_start_deg,
-//              guard_end_deg, separator_rear_drop, separator_front_drop, separator_cross_slope_deg,
-//              rack_offset, guide_clearance, guide_reach_margin, guide_rear_drop, guide_top_run_length,
-//              carrying_width, carrying_clearance, close_outlet_sides (bool), outlet_side_slope_deg,
-//              cells}: the dimensions
+//     layout: {box_width, box_rear, box_top, floor_slope_deg, hopper_side_slope_deg,
+//              hopper_lane_width, spoon_clearance, guard_start_deg, guard_end_deg, separator_rear_drop,
+//              separator_front_drop, separator_cross_slope_deg, rack_offset, top_rack_width,
+//              guide_clearance, guide_reach_margin, guide_rear_drop, guide_top_run_length,
+//              guide_entry_length, guide_entry_flare, carrying_width, carrying_clearance,
+//              carrying_lead_in_deg, close_outlet_sides (bool), outlet_side_slope_deg, cells}: the dimensions
 //              the default sensor zones assume (device_geometry.h); keep them those of the static meshes
 //     sensors: {sample_interval: 0.2 s, outlet_z: m, ground_z: m, activity_zone: {lo, hi},
 //               clearing_zone: {lo, hi}, bulk_density_zone: {lo, hi}, bounds: {lo, hi},

@@ -136,6 +136,23 @@ double surface_below(const TriangleMesh& mesh, double x, double y, double z_max)
   return best;
 }
 
+// Whether the segment a-b crosses a triangle of `mesh` (Moller-Trumbore).
+bool segment_hits(const TriangleMesh& mesh, const Vec3& a, const Vec3& b) {
+  const Vec3 d = b - a;
+  for (const auto& t : mesh.triangles) {
+    const Vec3 &p0 = mesh.vertices[t[0]], e1 = mesh.vertices[t[1]] - p0, e2 = mesh.vertices[t[2]] - p0;
+    const Vec3 h = d.cross(e2);
+    const double det = e1.dot(h);
+    if (std::abs(det) < 1e-14) continue;
+    const Vec3 s = a - p0;
+    const double u = s.dot(h) / det;
+    const Vec3 q = s.cross(e1);
+    const double v = d.dot(q) / det, w = e2.dot(q) / det;
+    if (u >= 0 && v >= 0 && u + v <= 1 && w >= 0 && w <= 1) return true;
+  }
+  return false;
+}
+
 // The hopper sides: two plates rising outward from the lane's edges over the floor and the guard, so a
 // potato beside the spoons' lane rests on a slope towards it, not on a flat floor. The lane itself keeps
 // the floor's height.
@@ -217,6 +234,13 @@ TEST(SceneBuiltParts, CarryingBoxDecksRiseOutwardFromItsMouth) {
     EXPECT_NEAR(surface_below(box, x, y, top) - deck, (std::abs(y) - 0.055) * std::tan(40.0 * M_PI / 180.0), 1e-9);
   }
   EXPECT_NEAR(surface_below(box, x, 0.0, top), surface_below(flat, x, 0.0, top), 1e-12);  // the mouth
+  // Beside the falling rack, under the decks' rear edges and over the separator's front edge, a flat deck
+  // leaves a 0.05 m slot (no potato passes); a rising deck would leave one a potato fits through, so it is
+  // closed: a line through it, from inside the loop to the space beside the carrying box, is cut.
+  const double z = s.device->path->sprockets()[2].centre.y() - 0.025;
+  const Vec3 inside(0.20, 0.10, z), beside(0.30, 0.10, z);
+  EXPECT_FALSE(segment_hits(flat, inside, beside));
+  EXPECT_TRUE(segment_hits(box, inside, beside));
   try {
     load_scene(path, {kBuildAll[0], "device.layout={carrying_lead_in_deg: 80}"});
     FAIL() << "no SceneError";

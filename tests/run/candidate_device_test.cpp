@@ -74,20 +74,12 @@ TEST(CandidateHopper, SprocketIHas30TeethAndTheCarryingBoxALeadIn) {
   EXPECT_EQ(sprockets[1].name, "I");
   EXPECT_EQ(sprockets[1].teeth, 30);
   EXPECT_EQ(sprockets[2].teeth, 24);
-  // The decks' outer edges (at the box's side walls, 0.17 m out) stand (0.17 - 0.055) tan 45 deg higher
-  // than flat decks'; nothing else of the carrying box moves.
+  // The decks and the plates that close the slot under their rear edges (docs/device.md): two plates of
+  // (cells + 1)^2 vertices more than with flat decks.
   const Scene flat = load_scene(kHopper, {"device.layout.carrying_lead_in_deg=0"});
-  const TriangleMesh &lead_in = part_mesh(scene, "carrying_box"), &decks = part_mesh(flat, "carrying_box");
-  ASSERT_EQ(lead_in.vertices.size(), decks.vertices.size());
-  double highest = 0.0, lowest = 0.0;
-  for (std::size_t k = 0; k < lead_in.vertices.size(); ++k) {
-    const Vec3 d = lead_in.vertices[k] - decks.vertices[k];
-    EXPECT_EQ(d.x(), 0.0);
-    EXPECT_EQ(d.y(), 0.0);
-    highest = std::max(highest, d.z()), lowest = std::min(lowest, d.z());
-  }
-  EXPECT_NEAR(highest, 0.115, 1e-9);
-  EXPECT_EQ(lowest, 0.0);
+  const std::size_t n = 8;  // DeviceLayoutDims::cells
+  EXPECT_EQ(part_mesh(scene, "carrying_box").vertices.size(),
+            part_mesh(flat, "carrying_box").vertices.size() + 2 * (n + 1) * (n + 1));
 }
 
 TEST(CandidateHopper, TheFillStaysInTheBox) { expect_fill_stays_in_the_box({}, true, kHopper); }
