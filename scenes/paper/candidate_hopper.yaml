@@ -1,11 +1,11 @@
 # A candidate device for issue #17, not yet the baseline: the leaning-run candidate
 # (candidate_leaning_run.yaml) with hopper sides in the seed box, the 30 mm end plate, a 30-tooth
 # sprocket I and sloped decks beside the carrying box's mouth. Measured on 2026-12-25 (docs/device.md,
-# "The closing cell over sprocket I"), ten 20 s runs, seeds 1-10: D 95.8 % (92.5-100), M1 3.3 %,
-# multiples 0.9 %, 3.76 seeds per large spoon, 0 strays, none stopped by the blow-up guard; the 95th
-# percentile of each potato's largest impact 0.49-0.61 J and the largest impact 1.26 J. With a 24-tooth I
-# and flat decks (the version of the day's second session): D 96.4 % over 9 complete runs, but one potato
-# shot out at 8.5 J and one run stopped by a pinch at sprocket II.
+# "The closing cell over sprocket I"), ten 20 s runs, seeds 1-10: D 94.6 % (89.6-97.0), M1 3.7 %,
+# multiples 1.6 %, 3.87 seeds per large spoon, 0 strays, none stopped by the blow-up guard; the 95th
+# percentile of each potato's largest impact 0.50-0.61 J and the largest impact 2.27 J. Seeds 1-5:
+# D 94.9 %, M1 3.6 %. With a 24-tooth I and flat decks (the version of the day's second session): D 96.4 %
+# over 9 complete runs, but one potato shot out at 8.5 J and one run stopped by a pinch at sprocket II.
 # What differs from candidate_leaning_run.yaml, each a choice the paper leaves open:
 #   - hopper sides (device.layout.hopper_*): two plates rising at 45 deg from a lane 0.09 m wide along
 #     the floor and the guard to the side walls, so that the bed beside the spoons' 59 mm lane feeds into
@@ -72,7 +72,8 @@ device:
     hopper_lane_width: 0.09    # m, the floor's strip under the spoons; screened 0.09, 0.11
     carrying_lead_in_deg: 45   # baseline 0 (flat decks beside the carrying box's mouth); flat, a potato
                                # overhanging a spoon was pinched on a deck's edge in 2 of 10 runs at RF 0.12
-                               # or SF 1.0, none of 10 with 45 deg (docs/device.md)
+                               # or SF 1.0, none of 10 with 45 deg (docs/device.md); a plate closes the slot
+                               # under the rising decks' rear edges
   build_parts: {material: steel, parts: [seed_box, chain_rack, seed_separator, carrying_box]}
   forward_speed_ratio: 2.17    # forward 0.56-1.39 m/s for chain 0.26-0.64 m/s (paper)
 
