@@ -30,6 +30,17 @@ TriangleMesh grid_mesh(int n, int m, Surface surface) {
   return mesh;
 }
 
+// A strip along the chain from coordinate s0 to s1, a cell every centimetre of chain (at least 8) and two
+// across: point(s, path.at(s), v) places it, v in [0, 1] across.
+template <typename Point>
+TriangleMesh path_strip(const ChainPath& path, double s0, double s1, Point point) {
+  const int samples = std::max(8, int(std::ceil((s1 - s0) / 0.01)));
+  return grid_mesh(samples, 2, [&](double u, double v) {
+    const double s = s0 + (s1 - s0) * u;
+    return point(s, path.at(s), v);
+  });
+}
+
 // The span of `path` that leaves sprocket `from` for sprocket `to`.
 const ChainPath::Segment& span_between(const ChainPath& path, int from, int to) {
   const auto& segs = path.segments();
@@ -64,7 +75,6 @@ TriangleMesh spoon_guides_mesh(const ChainPath& path, const SpoonAssemblyDims& s
   while (s0 > wrap0 - 1.0 && path.at(s0).position.y() > target_z) s0 -= 0.001;
   const double s1 = wrap1 + d.guide_top_run_length;
   const double outer = spoon_outward_reach(spoon) + d.guide_reach_margin;
-  const int samples = std::max(8, int(std::ceil((s1 - s0) / 0.01)));
   TriangleMesh mesh;
   // The lead-in: the plates' distance from the chain's plane, wider by the flare at the mouth (s0).
   const auto half_gap = [&](double s) {
@@ -72,9 +82,7 @@ TriangleMesh spoon_guides_mesh(const ChainPath& path, const SpoonAssemblyDims& s
     return 0.5 * spoon.large_spoon_width + d.guide_clearance + d.guide_entry_flare * (1.0 - into);
   };
   for (double sign : {-1.0, 1.0}) {
-    append_mesh(mesh, grid_mesh(samples, 2, [&](double u, double v) {
-                  const double s = s0 + (s1 - s0) * u;
-                  const PathPoint p = path.at(s);
+    append_mesh(mesh, path_strip(path, s0, s1, [&](double s, const PathPoint& p, double v) {
                   return in_plane(p.position + outer * v * p.outward, sign * half_gap(s));
                 }));
   }
@@ -217,10 +225,7 @@ void append_top_rack(TriangleMesh& rack, const ChainPath& path, const DeviceLayo
   const Vec2 c2 = path.sprockets()[ii].centre;
   const double r2 = path.pitch_radius(ii) + d.rack_offset;
   const double w = 0.5 * d.top_rack_width;
-  const int samples = std::max(8, int(std::ceil((s1 - s0) / 0.01)));
-  append_mesh(rack, grid_mesh(samples, 2, [&](double u, double v) {
-                const double s = s0 + (s1 - s0) * u;
-                const PathPoint p = path.at(s);
+  append_mesh(rack, path_strip(path, s0, s1, [&](double s, const PathPoint& p, double v) {
                 const Vec2 at = s < s_wrap ? Vec2(p.position + d.rack_offset * p.outward)
                                            : Vec2(c2 + r2 * (p.position - c2).normalized());
                 return in_plane(at, -w + 2.0 * w * v);
@@ -361,6 +366,10 @@ DeviceMeshes device_meshes(const ChainPath& path, const SpoonAssemblyDims& spoon
     throw std::invalid_argument("device: carrying_lead_in_deg must lie in [0, 75]");
   const double deck_rise = (half - cw) * std::tan(d.carrying_lead_in_deg * kPi / 180.0);
   const Vec3 deck_lift(0.0, 0.0, deck_rise);
+  // The separator's front edge at a distance from the chain's plane (a ridge falls to the sides).
+  const auto separator_edge = [&](double y_abs) {
+    return Vec2(separator_front + (y_abs / half) * (separator_side_front - separator_front));
+  };
   for (double sign : {-1.0, 1.0}) {
     append_mesh(out.carrying_box,
                 quad_mesh(in_plane(b_top, sign * cw), in_plane(f_top, sign * cw),
@@ -372,14 +381,10 @@ DeviceMeshes device_meshes(const ChainPath& path, const SpoonAssemblyDims& spoon
     // box), the slot above the separator's front edge grows from 0.05 m to a potato's size: one fell
     // through it and down beside the carrying box into the outlet (a stray, docs/device.md). Close it in
     // the falling rack's plane. Flat decks keep the 0.05 m slot, which no potato passes.
-    if (deck_rise > 0.0) {
-      const auto separator_edge = [&](double y_abs) {
-        return Vec2(separator_front + (y_abs / half) * (separator_side_front - separator_front));
-      };
+    if (deck_rise > 0.0)
       append_mesh(out.carrying_box,
                   quad_mesh(in_plane(separator_edge(cw), sign * cw), in_plane(separator_edge(half), sign * half),
                             in_plane(b_top, sign * half) + deck_lift, in_plane(b_top, sign * cw), n, n));
-    }
   }
   out.spoon_guides = spoon_guides_mesh(path, spoon, d, top_rear);
   return out;

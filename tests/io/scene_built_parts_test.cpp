@@ -206,13 +206,13 @@ TEST(SceneBuiltParts, TopRackAndGuidesLeadInComeFromTheLayoutKeys) {
   double mouth = 0.0;
   for (const Vec3& v : part_named(s, "spoon_guides").mesh.vertices) mouth = std::max(mouth, std::abs(v.y()));
   EXPECT_NEAR(mouth, 0.0295 + 0.012 + 0.02, 1e-12);
-  for (const char* bad : {"device.layout={top_rack_width: -0.1}", "device.layout={guide_entry_flare: -0.01}"}) {
-    SCOPED_TRACE(bad);
+  for (const std::string key : {"top_rack_width", "guide_entry_flare"}) {
+    SCOPED_TRACE(key);
     try {
-      load_scene(path, {kBuildAll[0], bad});
+      load_scene(path, {kBuildAll[0], "device.layout={" + key + ": -0.01}"});
       FAIL() << "no SceneError";
     } catch (const SceneError& e) {
-      EXPECT_THAT(e.what(), HasSubstr(std::string(bad).substr(15, 13)));
+      EXPECT_THAT(e.what(), HasSubstr(key));
     }
   }
 }
