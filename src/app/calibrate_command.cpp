@@ -12,6 +12,9 @@
 #include "app/mpi_ranks.h"
 #include "app/stop_signal.h"
 #include "experiments/calibration/calibration_suite.h"
+#include "experiments/calibration/device_calibration.h"
+#include "experiments/calibration/device_campaign.h"
+#include "experiments/calibration/device_campaign_file.h"
 #include "experiments/calibration/drop_calibration.h"
 #include "experiments/calibration/incline_calibration.h"
 #include "experiments/calibration/repose_calibration.h"
@@ -87,6 +90,23 @@ CLI::App* add_calibrate_subcommand(CLI::App& app, CalibrateArgumentSet& set) {
       ->add_option("--rolled-share", slide.rolled_share,
                    "share of the travel explained by rotation beyond which the potato rolled, not slid")
       ->capture_default_str();
+
+  DeviceCalibrationArguments& device = set.device;
+  CLI::App* device_cmd = calibrate->add_subcommand(
+      "device",
+      "the metering device's free dimensions against the paper's own simulation: screening, a "
+      "space-filling design, emulators, history matching (resumable; docs/calibration.md)");
+  device_cmd->add_option("campaign", device.campaign, "campaign file (scenes/paper/calibration/ holds one)")
+      ->required();
+  device_cmd->add_option("--stage", device.stage, "screen, explore, fit (no runs), predict or all")
+      ->capture_default_str();
+  device_cmd->add_option("-j,--jobs", device.jobs, "runs at a time (0: all cores)")->capture_default_str();
+  device_cmd
+      ->add_option("--threads", device.threads, "threads per run (0: the cores shared out between the runs at a time)")
+      ->capture_default_str();
+  device_cmd->add_option("-o,--out", device.out,
+                         "campaign folder; runs already in it are kept and reused "
+                         "(default out/<campaign name>/)");
 
   CalibrateAllArguments& all = set.all;
   CLI::App* all_cmd = calibrate->add_subcommand(
@@ -247,9 +267,38 @@ int all_command(const CalibrateAllArguments& args) {
   }
 }
 
+int device_command(const DeviceCalibrationArguments& args) {
+  DeviceCalibrationSpec spec;
+  try {
+    check_stage(args.stage);
+    spec.campaign = read_device_campaign(args.campaign);
+    validate_campaign(spec.campaign);
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 2;
+  }
+  spec.stage = args.stage;
+  spec.jobs = args.jobs;
+  spec.out_dir = !args.out.empty() ? args.out : "out/" + std::filesystem::path(args.campaign).stem().string();
+  std::cout << "calibrate device: campaign " << args.campaign << ", stage " << spec.stage << ", into " << spec.out_dir
+            << "/" << std::endl;
+  try {
+    const DeviceCalibrationOutcome out = calibrate_device(spec, progress_options(args.threads), std::cout);
+    for (const std::string& path : out.reports) std::cout << "report " << path << "\n";
+    std::cout << out.runs << " runs in the stages asked for, " << out.reused << " found done, " << out.failed
+              << " failed\n";
+    if (out.stopped) std::cout << "stopped: run the same command again to continue (finished runs are kept)\n";
+    return out.stopped ? 130 : out.failed ? 1 : 0;
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 1;
+  }
+}
+
 }  // namespace
 
 int calibrate_command(const CalibrateArgumentSet& set, const std::string& device) {
+  if (device == "device") return device_command(set.device);
   if (device == "incline") return incline_command(set.incline);
   if (device == "drop") return drop_command(set.drop);
   if (device == "slide") return slide_command(set.slide);

@@ -153,8 +153,17 @@ struct CalibrateAllArguments {
   int threads = 0;  // --threads T per run; 0: the cores shared out between the runs at a time
   std::string out = "out/calibration";
 };
-// Every device's arguments: `calibrate repose|incline|drop|slide|all`.
+// `calibrate device CAMPAIGN`: the metering device's free dimensions against the paper's simulation.
+struct DeviceCalibrationArguments {
+  std::string campaign;       // the campaign file (experiments/calibration/device_campaign_file.h)
+  std::string stage = "all";  // screen | explore | fit | predict | all
+  int jobs = 0;
+  int threads = 0;  // --threads T per run; 0: the cores shared out between the runs at a time
+  std::string out;  // empty: out/<campaign name>/
+};
+// Every device's arguments: `calibrate repose|incline|drop|slide|device|all`.
 struct CalibrateArgumentSet {
+  DeviceCalibrationArguments device;
   ReposeArguments repose;
   InclineArguments incline;
   DropArguments drop;
@@ -164,7 +173,7 @@ struct CalibrateArgumentSet {
 // Adds `calibrate` and its devices (calibrate_command.cpp) to the command line, filling `args`.
 CLI::App* add_calibrate_subcommand(CLI::App& app, CalibrateArgumentSet& args);
 // 0 when the report is written; 2 for bad input (named), 1 when the runs could not be made.
-// `device`: the subcommand chosen (repose, incline, drop, slide or all).
+// `device`: the subcommand chosen (repose, incline, drop, slide, device or all).
 int calibrate_command(const CalibrateArgumentSet& args, const std::string& device);
 struct DiagnoseArguments {
   std::string measured;                 // --measured FILE

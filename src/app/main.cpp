@@ -99,7 +99,11 @@ int main(int argc, char** argv) {
   // Under mpirun, the commands that run one ensemble spread its runs over the ranks (app/mpi_ranks.h);
   // `calibrate all` runs one sweep per device and plate, which the ranks > 0 (they end after their first
   // share) cannot follow.
-  const bool calibrate_one = calibrate->parsed() && calibrate->get_subcommands().at(0)->get_name() != "all";
+  // `calibrate device` runs one ensemble per stage (none for fit), so `--stage all` is refused there too.
+  const std::string calibrated = calibrate->parsed() ? calibrate->get_subcommands().at(0)->get_name() : "";
+  const bool calibrate_one =
+      !calibrated.empty() && calibrated != "all" &&
+      (calibrated != "device" || (calibrate_args.device.stage != "all" && calibrate_args.device.stage != "fit"));
   const bool ensemble = sweep->parsed() || calibrate_one || synthetic->parsed() || diagnose->parsed();
   spudsim::MpiRanks ranks(ensemble);
   if (!ranks.refusal().empty()) {

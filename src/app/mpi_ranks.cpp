@@ -264,8 +264,9 @@ MpiRanks::MpiRanks(bool ensemble) {
   if (asked <= 1) return;
   if (!ensemble) {
     refusal_ = "started by an MPI launcher with " + std::to_string(asked) +
-               " ranks: only sweep, calibrate DEVICE (not all), diagnose and synthetic-bench spread their "
-               "runs over ranks; run this command without mpirun";
+               " ranks: only sweep, calibrate repose|incline|drop|slide (not all), calibrate device with --stage "
+               "screen, explore or predict, diagnose and synthetic-bench spread their runs over ranks; run this "
+               "command without mpirun";
     return;
   }
 #ifdef SPUDSIM_HAVE_MPI

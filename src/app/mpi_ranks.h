@@ -1,5 +1,6 @@
 #pragma once
-// Ensembles across machines (issue #6): `mpirun -np N spudsim sweep|calibrate DEVICE|diagnose|synthetic-bench`.
+// Ensembles across machines (issue #6): `mpirun -np N spudsim sweep|calibrate DEVICE|diagnose|synthetic-bench`
+// (DEVICE: repose, incline, drop, slide, or device with --stage screen, explore or predict).
 // Every rank plans the same ensemble from the same arguments. Rank 0 holds the queue: it hands out the
 // plan's runs in order, one whenever a rank (itself included) has one of its `--jobs` slots free, so a
 // faster machine or a shorter run takes more and no rank idles while runs are left. Each rank runs them as

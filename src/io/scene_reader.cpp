@@ -80,15 +80,8 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& overri
   scene.overrides = overrides;
 
   SceneSource source{path, {}};
-  YAML::Node root;
-  try {
-    root = YAML::Load(scene.text);
-  } catch (const YAML::ParserException& e) {
-    throw SceneError(path, e.mark.line + 1, "", "YAML syntax error: " + e.msg);
-  }
-  if (!root.IsMap())
-    throw SceneError(path, root.Mark().is_null() ? 0 : root.Mark().line + 1, "",
-                     "expected a map of sections (materials, templates, parts, particles, fill, simulation)");
+  YAML::Node root = load_yaml_map(
+      scene.text, path, "expected a map of sections (materials, templates, parts, particles, fill, simulation)");
   apply_overrides(root, overrides, source);
 
   const Field top(root, "", source);

@@ -233,4 +233,15 @@ std::size_t Field::choice(std::initializer_list<const char*> choices) const {
   fail("expected " + joined(choices) + ", got '" + s + "'");
 }
 
+YAML::Node load_yaml_map(const std::string& text, const std::string& file, const std::string& expected) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    throw SceneError(file, e.mark.line + 1, "", "YAML syntax error: " + e.msg);
+  }
+  if (!root.IsMap()) throw SceneError(file, root.Mark().is_null() ? 0 : root.Mark().line + 1, "", expected);
+  return root;
+}
+
 }  // namespace spudsim

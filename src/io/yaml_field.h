@@ -82,6 +82,10 @@ class Field {
   const SceneSource* source_;
 };
 
+// Parses a YAML document whose top is a map. Throws SceneError naming `file`: "line N: YAML syntax error:
+// ..." for bad YAML, or "<expected>" at the top's line when it is not a map.
+YAML::Node load_yaml_map(const std::string& text, const std::string& file, const std::string& expected);
+
 // Lists choices as "a, b or c" for messages.
 std::string list_choices(const std::vector<std::string>& choices);
 

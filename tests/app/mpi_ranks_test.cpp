@@ -117,16 +117,20 @@ TEST(MpiRanks, ACommandThatIsNotAnEnsembleIsRefusedUnderTheLauncher) {
   const Shell s =
       shell(dir, mpirun(dir, 2) + SPUDSIM_EXECUTABLE + " run '" + scene + "' --out '" + (dir / "run").string() + "'");
   EXPECT_NE(s.status, 0);
-  EXPECT_THAT(
-      s.output,
-      HasSubstr("only sweep, calibrate DEVICE (not all), diagnose and synthetic-bench spread their runs over ranks"));
+  EXPECT_THAT(s.output,
+              HasSubstr("only sweep, calibrate repose|incline|drop|slide (not all), calibrate device with --stage "
+                        "screen, explore or predict, diagnose and synthetic-bench spread their runs over ranks"));
   EXPECT_FALSE(fs::exists(dir / "run" / "results.h5"));
   // `calibrate all` runs a sweep per device and plate: the ranks could not follow it past the first.
   const Shell all =
       shell(dir, mpirun(dir, 2) + SPUDSIM_EXECUTABLE + " calibrate all --out '" + (dir / "cal").string() + "'");
   EXPECT_NE(all.status, 0);
-  EXPECT_THAT(all.output, HasSubstr("calibrate DEVICE (not all)"));
+  EXPECT_THAT(all.output, HasSubstr("calibrate repose|incline|drop|slide (not all)"));
   EXPECT_FALSE(fs::exists(dir / "cal"));
+  // `calibrate device --stage all` runs up to three ensembles, and `fit` none: both are refused too.
+  const Shell device = shell(dir, mpirun(dir, 2) + SPUDSIM_EXECUTABLE + " calibrate device campaign.yaml --stage all");
+  EXPECT_NE(device.status, 0);
+  EXPECT_THAT(device.output, HasSubstr("calibrate device with --stage screen, explore or predict"));
 }
 
 TEST(MpiRanks, BadInputEndsEveryRankWithTheMessage) {

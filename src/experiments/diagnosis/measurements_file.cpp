@@ -120,15 +120,8 @@ Measurements parse_measurements(const std::string& text, const std::string& file
   Measurements m;
   m.file = file;
   SceneSource source{file, {}};
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::ParserException& e) {
-    throw SceneError(file, e.mark.line + 1, "", "YAML syntax error: " + e.msg);
-  }
-  if (!root.IsMap())
-    throw SceneError(file, root.Mark().is_null() ? 0 : root.Mark().line + 1, "",
-                     "expected a map with the key 'conditions' (a list of test conditions)");
+  const YAML::Node root =
+      load_yaml_map(text, file, "expected a map with the key 'conditions' (a list of test conditions)");
   const Field top(root, "", source);
   top.allow_only({"conditions"});
   const Field conditions = top.at("conditions");
