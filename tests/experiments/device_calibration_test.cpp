@@ -250,6 +250,11 @@ TEST(DeviceCalibration, ScreeningRanksTheDimensionThatActsAndAResumedStageRunsNo
   EXPECT_FALSE(s["parameters"][1]["kept"].get<bool>());
   EXPECT_GT(s["parameters"][0]["score"].get<double>(), 1.0);
   EXPECT_LT(s["parameters"][1]["score"].get<double>(), 0.3 * s["parameters"][0]["score"].get<double>());
+  // Both break designs (a below 0.05 pinches, b past 0.9 makes 6 J impacts), which the targets cannot show:
+  // of the 3 trajectories, a's step crosses 0.05 in two (1 / delta = 1.5 each) and b's crosses 0.9 in one.
+  EXPECT_DOUBLE_EQ(s["parameters"][0]["feasibility"].get<double>(), 1.0);
+  EXPECT_DOUBLE_EQ(s["parameters"][1]["feasibility"].get<double>(), 0.5);
+  EXPECT_EQ(s["infeasible"].size(), 6u);
 
   const DeviceCalibrationOutcome again = calibrate_device(stand_in_spec(dir, "screen"), options, log);
   EXPECT_EQ(again.reused, 54u);

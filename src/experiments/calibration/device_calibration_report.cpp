@@ -56,9 +56,9 @@ std::vector<std::string> write_screening_report(const DeviceCampaign& c, const E
        "and the spread of the changes (a large sigma: interactions or curvature). Score: the largest mu* over "
        "the targets, each divided by its target's sd over the screening runs.\n\n| parameter |";
   for (const CampaignOutput& o : e.outputs) m << " " << output_name(c, o) << " |";
-  m << " score | kept |\n|---|";
+  m << " feasibility | score | kept |\n|---|";
   for (std::size_t k = 0; k < e.outputs.size(); ++k) m << "---|";
-  m << "---|---|\n";
+  m << "---|---|---|\n";
   Json params = Json::array();
   for (std::size_t i = 0; i < c.parameters.size(); ++i) {
     const bool is_kept = std::find(kept.begin(), kept.end(), int(i)) != kept.end();
@@ -77,9 +77,16 @@ std::vector<std::string> write_screening_report(const DeviceCampaign& c, const E
     }
     p["effects"] = effects;
     params.push_back(p);
-    m << " " << report_number(e.score[i], 3) << " | " << (is_kept ? "yes" : "") << " |\n";
+    p["feasibility"] = e.feasibility[i];
+    m << " " << report_number(e.feasibility[i], 2) << " | " << report_number(e.score[i], 3) << " | "
+      << (is_kept ? "yes" : "") << " |\n";
   }
   j["parameters"] = params;
+  j["infeasible"] = e.infeasible;
+  m << "\nFeasibility: mu* of the design's feasibility (1 or 0): how often a step of the parameter over its "
+       "range makes or breaks a design. Infeasible screening designs ("
+    << e.infeasible.size() << " of " << c.design.screening_trajectories * int(c.parameters.size() + 1) << "):\n\n";
+  for (const std::string& why : e.infeasible) m << "- " << why << "\n";
   write_report_text(files.md, m.str());
   write_report_text(files.json, j.dump(2) + "\n");
   return {files.md, files.json};

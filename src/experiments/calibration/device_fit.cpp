@@ -64,6 +64,20 @@ ElementaryEffects screening_effects(const DeviceCampaign& c, const std::vector<P
   ElementaryEffects e;
   e.outputs = fitted_outputs(c);
   e.score.assign(static_cast<std::size_t>(d), 0.0);
+  e.feasibility.assign(std::size_t(d), 0.0);
+  std::vector<int> feasibility_steps(std::size_t(d), 0);
+  for (std::size_t t = 0; t < trajectories.size(); ++t)
+    for (int k = 0; k < d; ++k) {
+      const std::size_t at = t * std::size_t(d + 1) + std::size_t(k);
+      const std::size_t i = std::size_t(trajectories[t].moved[std::size_t(k)]);
+      e.feasibility[i] += std::fabs(double(screening[at + 1].feasible) - double(screening[at].feasible)) /
+                          std::fabs(trajectories[t].step[std::size_t(k)]);
+      ++feasibility_steps[i];
+    }
+  for (int i = 0; i < d; ++i)
+    if (feasibility_steps[std::size_t(i)] > 0) e.feasibility[std::size_t(i)] /= feasibility_steps[std::size_t(i)];
+  for (const PointResponse& p : screening)
+    if (!p.feasible) e.infeasible.push_back(p.point.name + ": " + p.infeasible);
   for (const CampaignOutput& o : e.outputs) {
     std::vector<std::vector<double>> effects(static_cast<std::size_t>(d));
     std::vector<double> all;

@@ -41,6 +41,10 @@ struct ElementaryEffects {
   std::vector<std::vector<int>> count;              // effects that entered
   std::vector<double> scale;                        // [output] sd over the screening runs (0: flat)
   std::vector<double> score;                        // [parameter] max over outputs of mu* / scale
+  // [parameter] mu* of feasibility (1 feasible, 0 not): how often moving the parameter over its range makes
+  // or breaks a design (a pinch, a stray, an impact past the limit), which the targets' effects cannot show.
+  std::vector<double> feasibility;
+  std::vector<std::string> infeasible;  // "design: why", the screening's infeasible designs
 };
 
 // `screening` are the responses of screening_points(c), in that order.
