@@ -76,8 +76,8 @@ std::vector<std::string> write_screening_report(const DeviceCampaign& c, const E
                          {"effects", e.count[k][i]}});
     }
     p["effects"] = effects;
-    params.push_back(p);
     p["feasibility"] = e.feasibility[i];
+    params.push_back(p);
     m << " " << report_number(e.feasibility[i], 2) << " | " << report_number(e.score[i], 3) << " | "
       << (is_kept ? "yes" : "") << " |\n";
   }
