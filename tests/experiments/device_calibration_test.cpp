@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <numeric>
 #include <sstream>
 
 #include "experiments/calibration/design_points.h"
@@ -175,6 +176,44 @@ TEST(DeviceDesigns, TheLatinHypercubeUsesEveryStratumOnceAndTheMaximinPicksTheBe
   // The best of 32 candidates spreads at least as far as a single draw, and farther for this seed.
   EXPECT_GT(smallest_distance(design), smallest_distance(latin_hypercube(12, 3, 5, 1)));
   EXPECT_EQ(latin_hypercube(12, 3, 5), design);
+}
+
+TEST(DeviceDesigns, TheHaltonSequenceIsStratifiedScrambledAndTheSameWhateverItsLength) {
+  const auto points = halton_sequence(0, 27, 6, 11);
+  ASSERT_EQ(points.size(), 27u);
+  // The first 3^3 points of the base-3 coordinate: one in each stratum of 1/27; the first 2^4 of base 2:
+  // one in each sixteenth.
+  auto strata = [&](std::size_t coordinate, int n) {
+    std::vector<int> s;
+    for (int k = 0; k < n; ++k) s.push_back(int(std::floor(points[std::size_t(k)][coordinate] * n)));
+    std::sort(s.begin(), s.end());
+    return s;
+  };
+  std::vector<int> all27(27), all16(16);
+  std::iota(all27.begin(), all27.end(), 0);
+  std::iota(all16.begin(), all16.end(), 0);
+  EXPECT_EQ(strata(1, 27), all27);
+  EXPECT_EQ(strata(0, 16), all16);
+  // Growing the design keeps its points; a stretch from the middle is the same stretch.
+  const auto longer = halton_sequence(0, 40, 6, 11);
+  EXPECT_TRUE(std::equal(points.begin(), points.end(), longer.begin()));
+  EXPECT_EQ(halton_sequence(20, 7, 6, 11), std::vector<DesignPoint>(points.begin() + 20, points.end()));
+  // The plain sequence's first 10 points in the bases 11 and 13 are k/11 and k/13: one line (correlation
+  // 1). The scrambled ones are not on a line.
+  double sx = 0, sy = 0, sxx = 0, syy = 0, sxy = 0;
+  for (std::size_t k = 0; k < 10; ++k) {
+    const DesignPoint& p = points[k];
+    sx += p[4];
+    sy += p[5];
+    sxx += p[4] * p[4];
+    syy += p[5] * p[5];
+    sxy += p[4] * p[5];
+  }
+  const double n = 10.0;
+  const double r = (sxy - sx * sy / n) / std::sqrt((sxx - sx * sx / n) * (syy - sy * sy / n));
+  EXPECT_LT(std::fabs(r), 0.9);
+  EXPECT_NE(halton_sequence(0, 5, 2, 12), halton_sequence(0, 5, 2, 11));
+  EXPECT_THROW(halton_sequence(0, 5, 33, 1), std::invalid_argument);
 }
 
 // ---- a campaign on a stand-in for `spudsim run` ----

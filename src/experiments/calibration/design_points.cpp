@@ -98,4 +98,41 @@ std::vector<DesignPoint> latin_hypercube(int n, int d, std::uint64_t seed, int c
   return best;
 }
 
+std::vector<DesignPoint> halton_sequence(int first, int n, int d, std::uint64_t seed) {
+  static const int kPrimes[32] = {2,  3,  5,  7,  11, 13, 17, 19, 23, 29,  31,  37,  41,  43,  47,  53,
+                                  59, 61, 67, 71, 73, 79, 83, 89, 97, 101, 103, 107, 109, 113, 127, 131};
+  if (n < 0 || first < 0 || d < 1 || d > 32)
+    throw std::invalid_argument("a Halton sequence needs n >= 0 points from index >= 0 in 1 to 32 dimensions");
+  // Digits enough for double precision in base 2 (the finest); coarser bases need fewer, but more cost nothing.
+  constexpr int kDigits = 53;
+  std::mt19937_64 rng(seed);
+  std::vector<std::vector<std::vector<int>>> permutation(static_cast<std::size_t>(d));
+  for (int i = 0; i < d; ++i)
+    for (int k = 0; k < kDigits; ++k) {
+      std::vector<int> p(static_cast<std::size_t>(kPrimes[i]));
+      std::iota(p.begin(), p.end(), 0);
+      shuffle(p, rng);
+      permutation[std::size_t(i)].push_back(std::move(p));
+    }
+  std::vector<DesignPoint> points;
+  for (int j = first; j < first + n; ++j) {
+    DesignPoint x(static_cast<std::size_t>(d));
+    for (int i = 0; i < d; ++i) {
+      const int base = kPrimes[i];
+      double value = 0.0, scale = 1.0 / base;
+      long long rest = j;
+      // Every digit position is permuted, the index's leading zeros included, so that the sequence does
+      // not pile up near 0 for small indices.
+      for (int k = 0; k < kDigits && scale > 0x1.0p-53; ++k) {
+        value += permutation[std::size_t(i)][std::size_t(k)][std::size_t(rest % base)] * scale;
+        rest /= base;
+        scale /= base;
+      }
+      x[std::size_t(i)] = std::min(value, 1.0 - 0x1.0p-53);
+    }
+    points.push_back(std::move(x));
+  }
+  return points;
+}
+
 }  // namespace spudsim

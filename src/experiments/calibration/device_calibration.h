@@ -5,7 +5,8 @@
 //
 //   screen   the Morris trajectories over every parameter, at every fitted level: elementary effects,
 //            and the `design.keep` parameters that matter (screening.md, screening.json);
-//   explore  the Latin hypercube over those (the others at their base values), at every fitted level;
+//   explore  a space-filling sequence over those (the others at their base values), at every fitted level;
+//            raising design.points later adds designs to it and keeps those run;
 //   fit      no runs: the emulators over every feasible point run so far, history matching, the chosen
 //            geometry and the set still consistent with the paper (calibration.md, calibration.json);
 //   predict  the chosen geometry run at every level, the held-out ones included, against the emulators'

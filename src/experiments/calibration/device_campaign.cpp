@@ -123,8 +123,9 @@ std::vector<CampaignPoint> screening_points(const DeviceCampaign& c) {
 std::vector<CampaignPoint> exploration_points(const DeviceCampaign& c, const std::vector<int>& varied) {
   if (varied.empty()) throw std::invalid_argument("the space-filling design needs at least one parameter to vary");
   const DesignPoint base = base_point(c);
-  // A seed of its own, so that changing the screening's trajectories leaves this design as it was.
-  const auto design = latin_hypercube(c.design.points, int(varied.size()), c.design.seed + 1000003);
+  // A sequence, so that raising design.points adds designs and keeps the ones run; a seed of its own, so
+  // that changing the screening's trajectories leaves this design as it was.
+  const auto design = halton_sequence(0, c.design.points, int(varied.size()), c.design.seed + 1000003);
   std::vector<CampaignPoint> points;
   for (std::size_t k = 0; k < design.size(); ++k) {
     DesignPoint u = base;

@@ -41,8 +41,8 @@ void validate_campaign(const DeviceCampaign& c);
 
 // The Morris trajectories of the campaign (every parameter), named screen_t<T>_p<K>.
 std::vector<CampaignPoint> screening_points(const DeviceCampaign& c);
-// The Latin hypercube over the parameters `varied` (indices), the others at their base values, named
-// explore_p<K>.
+// The first design.points of the scrambled Halton sequence over the parameters `varied` (indices), the
+// others at their base values, named explore_p<K>: raising design.points keeps explore_p0... as they were.
 std::vector<CampaignPoint> exploration_points(const DeviceCampaign& c, const std::vector<int>& varied);
 
 struct CampaignJob {

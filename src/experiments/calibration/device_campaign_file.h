@@ -51,7 +51,7 @@ struct CampaignLevel {
 struct CampaignDesign {
   int screening_trajectories = 2;  // Morris trajectories (each of parameters + 1 points)
   int screening_grid = 4;          // Morris levels per parameter (even)
-  int points = 24;                 // the space-filling design's points
+  int points = 24;                 // the space-filling design's points (raise it to extend a campaign)
   int keep = 6;                    // parameters the space-filling design varies: the most influential
   std::uint64_t seed = 1;          // the designs' draws
 };
