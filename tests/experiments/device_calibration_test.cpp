@@ -53,6 +53,17 @@ TEST(DeviceTargets, CountsAreBinomialOverTheSeriesAndPicksAMeanOfItsSpoons) {
   const TargetDefinition& d = *find_target("D");  // in % of 160 spoons
   EXPECT_NEAR(series_variance(d, 98.0, 0.0, 160), 1e4 * 0.98 * 0.02 / 160, 1e-9);
   EXPECT_EQ(find_target("picked"), nullptr);
+
+  // One series' 95 % interval: within the target's bounds, widened by the model's own uncertainty.
+  const SeriesInterval none_missed = series_interval(misses, 0.0, 0.0, 32, 0.0);
+  EXPECT_EQ(none_missed.lower, 0.0);
+  EXPECT_NEAR(none_missed.upper, 1.96 * std::sqrt(32 * (0.5 / 32) * (31.5 / 32)), 1e-3);
+  const SeriesInterval picks_interval = series_interval(picks, 2.0, 1.6, 32, 0.0);
+  EXPECT_NEAR(picks_interval.upper - picks_interval.lower, 2 * 1.96 * 1.6 / std::sqrt(32.0), 1e-3);
+  EXPECT_GT(series_interval(picks, 2.0, 1.6, 32, 0.1).upper, picks_interval.upper);
+  EXPECT_LE(series_interval(d, 99.5, 0.0, 160, 0.0).upper, 100.0);
+  EXPECT_TRUE(picks_interval.contains(2.5));
+  EXPECT_FALSE(picks_interval.contains(2.6));
 }
 
 // ---- the campaign file ----
@@ -76,7 +87,7 @@ levels:
     held_out: true
     targets: {picks: 3.0}
 feasibility: {max_impact_j: 5}
-design: {screening_trajectories: 3, screening_grid: 4, points: 10, keep: 1, seed: 3}
+design: {screening_trajectories: 3, screening_grid: 4, points: 10, keep: 1, seed: 3, predict_replicates: 3}
 history_matching: {cutoff: 3, samples: 3000}
 )";
 
@@ -361,7 +372,7 @@ TEST(DeviceCalibration, AWholeCampaignFindsTheStandInsTruthAndPredictsTheHeldOut
   for (const auto& why : c["infeasible"])
     impact_listed = impact_listed || why.get<std::string>().find("6 J") != std::string::npos;
   EXPECT_TRUE(impact_listed) << c["infeasible"].dump();
-  // The held-out level was run at the chosen geometry: its picks are the stand-in's at a (about 3.09 at
+  // The held-out level was run at the chosen geometry: its picks are the stand-in's at a (about 3.06 at
   // SF 0.1 for a = 0.6, from the formula above).
   const nlohmann::json p = nlohmann::json::parse(file_text(dir / "out" / "prediction.json"));
   bool held_out_seen = false;
@@ -369,8 +380,14 @@ TEST(DeviceCalibration, AWholeCampaignFindsTheStandInsTruthAndPredictsTheHeldOut
     if (row["level"] == "sf_low") {
       held_out_seen = true;
       const double expected = (1 + 3 * a * (1 - 4 * 0.02)) * (1.2 - 0.04) / (1.2 - 0.4 * 0.48);
-      EXPECT_NEAR(row["runs_mean"].get<double>(), expected, 1e-3);
+      // Seeds 1-3 add +0.01, -0.01, +0.01: their mean is expected + 0.0033.
+      EXPECT_NEAR(row["runs_mean"].get<double>(), expected + 0.01 / 3, 1e-3);
       EXPECT_TRUE(row["emulated"].is_null());  // not fitted: nothing emulates it
+      EXPECT_EQ(row["runs"].get<int>(), 3);    // design.predict_replicates
+      // The stand-in's picks there (3.06) are not the campaign's 3.0, and 3 runs tell them apart.
+      EXPECT_FALSE(row["inside"].get<bool>());
+    } else if (row["level"] == "rf_low" && row["target"] == "picks") {
+      EXPECT_TRUE(row["inside"].get<bool>());  // the truth the fit found
     }
   EXPECT_TRUE(held_out_seen);
   EXPECT_THAT(file_text(dir / "out" / "calibration.md"), HasSubstr("## Sensitivities"));

@@ -3,7 +3,7 @@
 #   spudsim calibrate device scenes/paper/calibration/device_campaign.yaml --stage screen    # 88 runs
 #   spudsim calibrate device scenes/paper/calibration/device_campaign.yaml --stage explore   # 64 runs
 #   spudsim calibrate device scenes/paper/calibration/device_campaign.yaml --stage fit
-#   spudsim calibrate device scenes/paper/calibration/device_campaign.yaml --stage predict   # 7 runs
+#   spudsim calibrate device scenes/paper/calibration/device_campaign.yaml --stage predict   # 35 runs
 # A run of 20 s takes about a minute of one core; each stage resumes where an interrupted call stopped.
 scene: ../candidate_hopper.yaml
 replicates: 1          # per design and level: the emulators' nugget takes the run-to-run noise
@@ -88,5 +88,5 @@ levels:
     set: ["interactions[0].static_friction=1.0", "interactions[0].rolling_friction=0.022"]
     targets: {picks: 2.12, missing_after_collecting: 0, missing_after_clearing: 16}
 feasibility: {max_impact_j: 5.0, max_strays: 0}
-design: {screening_trajectories: 2, screening_grid: 4, points: 16, keep: 6, seed: 1}   # points: raise to extend
+design: {screening_trajectories: 2, screening_grid: 4, points: 16, keep: 6, seed: 1, predict_replicates: 5}   # points: raise to extend
 history_matching: {cutoff: 3.0, samples: 20000}

@@ -150,10 +150,14 @@ DeviceCalibrationOutcome calibrate_device(const DeviceCalibrationSpec& spec, con
   char name[32];
   std::snprintf(name, sizeof name, "chosen_%08llx", static_cast<unsigned long long>(hash.value() & 0xffffffffull));
   const std::vector<CampaignPoint> chosen = {make_point(c, "predict", name, fit.chosen.unit)};
-  const StageRuns p = run_stage(spec, chosen, every_level(c), true, options, log, "predict");
+  // The chosen geometry's own replicates (design.predict_replicates): the check of the fit and the
+  // held-out prediction rest on them alone.
+  DeviceCalibrationSpec predict = spec;
+  if (c.design.predict_replicates > 0) predict.campaign.replicates = c.design.predict_replicates;
+  const StageRuns p = run_stage(predict, chosen, every_level(c), true, options, log, "predict");
   add(out, p);
   if (out.stopped) return out;
-  const std::vector<PointResponse> r = gather_campaign(c, chosen, p.jobs, p.results);
+  const std::vector<PointResponse> r = gather_campaign(predict.campaign, chosen, p.jobs, p.results);
   for (const std::string& path : write_prediction_report(c, fit, r.front(), spec.out_dir)) out.reports.push_back(path);
   return out;
 }

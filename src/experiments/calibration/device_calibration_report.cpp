@@ -182,8 +182,11 @@ std::vector<std::string> write_prediction_report(const DeviceCampaign& c, const 
   j["feasible"] = chosen.feasible;
   m << "# Device calibration: the chosen geometry run (" << chosen.point.name << ")\n\n"
     << (chosen.feasible ? "" : "**Infeasible in these runs: " + chosen.infeasible + "**\n\n")
-    << "Held-out levels were not fitted: they are the prediction.\n\n"
-       "| level | held out | runs | target | paper | runs' mean | emulated |\n|---|---|---|---|---|---|---|\n";
+    << "Held-out levels were not fitted: they are the prediction. The interval is that of one of the paper's "
+       "series under the runs' mean (its sampling noise and the runs' spread; device_targets.h), and 'inside' "
+       "says whether the paper's count lies in it.\n\n"
+       "| level | held out | runs | target | paper | runs' mean | 95 % interval of a series | inside | emulated |\n"
+       "|---|---|---|---|---|---|---|---|---|\n";
   Json rows = Json::array();
   for (std::size_t l = 0; l < c.levels.size(); ++l) {
     const LevelResponse& lr = chosen.levels[l];
@@ -193,14 +196,27 @@ std::vector<std::string> write_prediction_report(const DeviceCampaign& c, const 
       double emulated = std::nan("");
       for (const OutputPrediction& p : fit.chosen.predictions)
         if (p.output.level == l && p.output.target == name) emulated = p.mean;
+      const TargetDefinition& t = *find_target(name);
+      const bool measured = !std::isnan(ran);
+      const SeriesInterval interval =
+          measured ? series_interval(t, ran, lr.spoon_sd, c.levels[l].spoons, lr.mean_var.at(name)) : SeriesInterval{};
       m << "| " << c.levels[l].name << " | " << (c.levels[l].held_out ? "yes" : "") << " | " << lr.runs << " | " << name
-        << " | " << report_number(paper) << " | " << report_number(ran) << " | " << report_number(emulated) << " |\n";
+        << " | " << report_number(paper) << " | " << report_number(ran) << " | ";
+      if (measured)
+        m << "[" << report_number(interval.lower, 3) << ", " << report_number(interval.upper, 3) << "] | "
+          << (interval.contains(paper) ? "yes" : "no");
+      else
+        m << "- | -";
+      m << " | " << report_number(emulated) << " |\n";
       rows.push_back({{"level", c.levels[l].name},
                       {"held_out", c.levels[l].held_out},
                       {"runs", lr.runs},
                       {"target", name},
                       {"paper", paper},
-                      {"runs_mean", std::isnan(ran) ? Json() : Json(ran)},
+                      {"runs_mean", measured ? Json(ran) : Json()},
+                      {"lower", measured ? Json(interval.lower) : Json()},
+                      {"upper", measured ? Json(interval.upper) : Json()},
+                      {"inside", measured ? Json(interval.contains(paper)) : Json()},
                       {"emulated", std::isnan(emulated) ? Json() : Json(emulated)}});
     }
   }

@@ -80,7 +80,7 @@ CampaignLevel read_level(const Field& f) {
 }
 
 void read_design(const Field& f, CampaignDesign& d) {
-  f.allow_only({"screening_trajectories", "screening_grid", "points", "keep", "seed"});
+  f.allow_only({"screening_trajectories", "screening_grid", "points", "keep", "seed", "predict_replicates"});
   if (const auto v = f.get("screening_trajectories")) d.screening_trajectories = int(v->between(1, 100));
   if (const auto v = f.get("screening_grid")) {
     d.screening_grid = int(v->between(2, 20));
@@ -89,6 +89,7 @@ void read_design(const Field& f, CampaignDesign& d) {
   if (const auto v = f.get("points")) d.points = int(v->between(2, 10000));
   if (const auto v = f.get("keep")) d.keep = int(v->between(1, 100));
   if (const auto v = f.get("seed")) d.seed = v->unsigned_integer();
+  if (const auto v = f.get("predict_replicates")) d.predict_replicates = int(v->between(1, 1000));
 }
 
 void read_matching(const Field& f, CampaignHistoryMatching& m) {

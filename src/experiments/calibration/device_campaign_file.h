@@ -21,7 +21,7 @@
 //       targets: {picks: 2.47, missing_after_collecting: 1, missing_after_clearing: 1}
 //       held_out: false               # true: not fitted, only predicted (the paper's SF sweep)
 //   feasibility: {max_impact_j: 5.0, max_strays: 0}   # a design breaking either in any run is infeasible
-//   design: {screening_trajectories: 2, screening_grid: 4, points: 24, keep: 6, seed: 1}
+//   design: {screening_trajectories: 2, screening_grid: 4, points: 24, keep: 6, seed: 1, predict_replicates: 5}
 //   history_matching: {cutoff: 3.0, samples: 20000, discrepancy: {picks: 0.1}}
 //
 // Targets and the sensor each is read from are frozen in device_targets.h. Errors are SceneErrors naming
@@ -53,6 +53,7 @@ struct CampaignDesign {
   int screening_grid = 4;          // Morris levels per parameter (even)
   int points = 24;                 // the space-filling design's points (raise it to extend a campaign)
   int keep = 6;                    // parameters the space-filling design varies: the most influential
+  int predict_replicates = 0;      // seeds of the chosen geometry at each level (0: replicates)
   std::uint64_t seed = 1;          // the designs' draws
 };
 

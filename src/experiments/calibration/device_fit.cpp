@@ -12,7 +12,6 @@ namespace spudsim {
 namespace {
 
 constexpr std::size_t kConsistentKept = 200;  // the draws not ruled out that a report lists
-constexpr double kZ95 = 1.959963984540054;
 
 double mean_of(const std::vector<double>& v) {
   double s = 0.0;
@@ -143,12 +142,9 @@ MatchedDesign evaluate_design(const DeviceCampaign& c, const std::vector<OutputE
     p.emulator_sd = std::sqrt(std::max(0.0, g.variance));
     p.series_sd = std::sqrt(series_variance(t, g.mean, em.spoon_sd, spoons));
     p.implausibility = implausibility(t, em.output.paper, g.mean, em.spoon_sd, spoons, g.variance, em.discrepancy_sd);
-    const double half = kZ95 * std::sqrt(p.series_sd * p.series_sd + g.variance);
-    const double top = t.kind == TargetKind::kPercentOfSpoons ? 100.0
-                       : t.kind == TargetKind::kCountInSeries ? double(spoons)
-                                                              : std::numeric_limits<double>::infinity();
-    p.lower = std::clamp(g.mean - half, 0.0, top);
-    p.upper = std::clamp(g.mean + half, 0.0, top);
+    const SeriesInterval interval = series_interval(t, g.mean, em.spoon_sd, spoons, g.variance);
+    p.lower = interval.lower;
+    p.upper = interval.upper;
     m.log_likelihood += series_log_likelihood(t, em.output.paper, g.mean, em.spoon_sd, spoons);
     m.max_implausibility = std::max(m.max_implausibility, p.implausibility);
     m.predictions.push_back(p);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace spudsim {
@@ -89,6 +90,17 @@ double series_log_likelihood(const TargetDefinition& target, double paper, doubl
       return binomial_log_pmf(paper / 100.0 * double(spoons), spoons, rate_of(target, model, spoons));
   }
   return 0.0;
+}
+
+SeriesInterval series_interval(const TargetDefinition& target, double model, double spoon_sd, int spoons,
+                               double extra_variance) {
+  constexpr double kZ95 = 1.959963984540054;
+  const double half =
+      kZ95 * std::sqrt(series_variance(target, model, spoon_sd, spoons) + std::max(0.0, extra_variance));
+  const double top = target.kind == TargetKind::kPercentOfSpoons ? 100.0
+                     : target.kind == TargetKind::kCountInSeries ? double(spoons)
+                                                                 : std::numeric_limits<double>::infinity();
+  return {std::clamp(model - half, 0.0, top), std::clamp(model + half, 0.0, top)};
 }
 
 double implausibility(const TargetDefinition& target, double paper, double model, double spoon_sd, int spoons,

@@ -49,6 +49,16 @@ double series_variance(const TargetDefinition& target, double model, double spoo
 // the paper's averaged counts need not be whole numbers).
 double series_log_likelihood(const TargetDefinition& target, double paper, double model, double spoon_sd, int spoons);
 
+// The 95 % interval of one of the paper's series under the model: model +- 1.96 sqrt(series variance +
+// extra_variance) (a normal approximation; extra_variance: the model's own uncertainty, an emulator's or
+// the replicate runs'), within the target's bounds (0, spoons, 100 %).
+struct SeriesInterval {
+  double lower = 0.0, upper = 0.0;
+  bool contains(double x) const { return x >= lower && x <= upper; }
+};
+SeriesInterval series_interval(const TargetDefinition& target, double model, double spoon_sd, int spoons,
+                               double extra_variance);
+
 // |paper - model| / sqrt(series variance + emulator variance + discrepancy^2) (Craig et al. 1997).
 double implausibility(const TargetDefinition& target, double paper, double model, double spoon_sd, int spoons,
                       double emulator_variance, double discrepancy_sd);
