@@ -361,6 +361,11 @@ TEST(DeviceCalibration, AWholeCampaignFindsTheStandInsTruthAndPredictsTheHeldOut
   EXPECT_GE(c["chosen"][0]["consistent_high"].get<double>(), 0.6);
   // The picks' series noise (sd floor 0.1 seed / sqrt(32)) pins a within a few hundredths.
   EXPECT_LT(c["chosen"][0]["consistent_high"].get<double>() - c["chosen"][0]["consistent_low"].get<double>(), 0.2);
+  // Feasibility is emulated from the designs run: the stand-in is infeasible for a < 0.05 or b > 0.9, so
+  // 0.95 x 0.9 = 0.855 of the cube is feasible; 19 designs place the boundary to within 0.1 of that.
+  EXPECT_TRUE(c["feasibility_emulated"].get<bool>());
+  EXPECT_NEAR(c["feasible_draws"].get<double>() / c["draws"].get<double>(), 0.855, 0.1);
+  EXPECT_GE(c["chosen_feasibility"].get<double>(), 0.5);
   // Every emulator says b does nothing and a does everything.
   for (const auto& em : c["emulators"]) {
     SCOPED_TRACE(em["output"].get<std::string>());

@@ -108,8 +108,14 @@ std::vector<std::string> write_calibration_report(const DeviceCampaign& c, const
     for (const std::string& s : fit.infeasible) m << "- " << s << "\n";
     m << "\n";
   }
-  m << "## History matching\n\n"
-    << fit.not_ruled_out << " of " << fit.samples << " space-filling draws have every implausibility within "
+  m << "## History matching\n\n";
+  if (fit.feasibility_emulated)
+    m << "Feasibility is emulated over every design run (1 or 0; leave-one-out residuals within 2 sd: "
+      << report_number(fit.feasibility_loo_within_2, 2) << "): " << fit.feasible_draws << " of " << fit.samples
+      << " space-filling draws are feasible (emulated feasibility at least 0.5). ";
+  else
+    m << "Every design run was feasible. ";
+  m << fit.not_ruled_out << " of the " << fit.feasible_draws << " feasible draws have every implausibility within "
     << report_number(c.matching.cutoff) << ". ";
   m << (fit.consistent ? "The chosen geometry is the one of highest likelihood of the paper's counts among them."
                        : "**No design is consistent with the paper**: the chosen geometry below is the least "
@@ -131,12 +137,17 @@ std::vector<std::string> write_calibration_report(const DeviceCampaign& c, const
   }
   j["consistent"] = fit.consistent;
   j["draws"] = fit.samples;
+  j["feasibility_emulated"] = fit.feasibility_emulated;
+  j["feasibility_loo_within_2"] = fit.feasibility_loo_within_2;
+  j["feasible_draws"] = fit.feasible_draws;
+  j["chosen_feasibility"] = fit.chosen.feasibility;
   j["not_ruled_out"] = fit.not_ruled_out;
   j["chosen"] = chosen;
   j["chosen_log_likelihood"] = fit.chosen.log_likelihood;
   j["chosen_max_implausibility"] = fit.chosen.max_implausibility;
   m << "\nLog-likelihood of the paper's counts " << report_number(fit.chosen.log_likelihood)
-    << ", largest implausibility " << report_number(fit.chosen.max_implausibility, 3) << ".\n\n## Fit table\n\n";
+    << ", largest implausibility " << report_number(fit.chosen.max_implausibility, 3) << ", emulated feasibility "
+    << report_number(fit.chosen.feasibility, 2) << ".\n\n## Fit table\n\n";
   prediction_table(m, c, fit.chosen.predictions);
   Json predictions = Json::array();
   for (const OutputPrediction& p : fit.chosen.predictions) predictions.push_back(prediction_json(c, p));

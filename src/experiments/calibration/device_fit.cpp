@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 
 #include "experiments/calibration/device_targets.h"
@@ -128,10 +129,11 @@ std::vector<int> most_influential(const ElementaryEffects& e, int keep) {
 }
 
 MatchedDesign evaluate_design(const DeviceCampaign& c, const std::vector<OutputEmulator>& emulators,
-                              const DesignPoint& unit) {
+                              const GaussianProcess* feasibility, const DesignPoint& unit) {
   MatchedDesign m;
   m.unit = unit;
   m.values = parameter_values(c, unit);
+  if (feasibility) m.feasibility = std::clamp(feasibility->predict(unit).mean, 0.0, 1.0);
   for (const OutputEmulator& em : emulators) {
     const TargetDefinition& t = *find_target(em.output.target);
     const int spoons = c.levels[em.output.level].spoons;
@@ -165,7 +167,7 @@ DeviceFit fit_device(const DeviceCampaign& c, const std::vector<PointResponse>& 
     std::vector<double> y, noise, spoon_sd;
     for (const PointResponse& p : responses) {
       double v = 0.0;
-      if (!p.feasible || !response_of(p, o, v)) continue;
+      if (!response_of(p, o, v)) continue;
       x.push_back(p.point.unit);
       y.push_back(v);
       noise.push_back(p.levels[o.level].mean_var.at(o.target));
@@ -174,8 +176,8 @@ DeviceFit fit_device(const DeviceCampaign& c, const std::vector<PointResponse>& 
     if (x.size() < 3)
       throw std::runtime_error("level " + c.levels[o.level].name + ", target " + o.target + ": " +
                                std::to_string(x.size()) +
-                               " feasible points with runs; an emulator needs at least 3 (run the screening or "
-                               "the space-filling design first)");
+                               " designs with runs; an emulator needs at least 3 (run the screening or the "
+                               "space-filling design first)");
     GaussianProcessOptions options;
     options.seed = c.design.seed;
     OutputEmulator em{o, int(x.size()), mean_of(spoon_sd), 0.0, {}, 0.0, GaussianProcess::fit(x, y, noise, options)};
@@ -189,6 +191,25 @@ DeviceFit fit_device(const DeviceCampaign& c, const std::vector<PointResponse>& 
     fit.emulators.push_back(std::move(em));
   }
 
+  // Feasibility, emulated where some design broke a rule (else every draw is feasible).
+  std::optional<GaussianProcess> feasibility;
+  if (fit.feasible_points < int(responses.size())) {
+    std::vector<std::vector<double>> x;
+    std::vector<double> y;
+    for (const PointResponse& p : responses) {
+      x.push_back(p.point.unit);
+      y.push_back(p.feasible ? 1.0 : 0.0);
+    }
+    GaussianProcessOptions options;
+    options.seed = c.design.seed;
+    feasibility = GaussianProcess::fit(x, y, {}, options);
+    fit.feasibility_emulated = true;
+    const std::vector<double> loo = feasibility->leave_one_out_residuals();
+    int within = 0;
+    for (double r : loo) within += std::fabs(r) <= 2.0;
+    fit.feasibility_loo_within_2 = loo.empty() ? 0.0 : double(within) / double(loo.size());
+  }
+
   const int d = int(c.parameters.size());
   const auto draws = latin_hypercube(c.matching.samples, d, c.design.seed + 2000003, 1);
   fit.samples = int(draws.size());
@@ -198,8 +219,15 @@ DeviceFit fit_device(const DeviceCampaign& c, const std::vector<PointResponse>& 
   least_implausible.max_implausibility = std::numeric_limits<double>::infinity();
   std::vector<MatchedDesign> kept;
   for (const DesignPoint& u : draws) {
-    MatchedDesign m = evaluate_design(c, fit.emulators, u);
-    if (m.max_implausibility < least_implausible.max_implausibility) least_implausible = m;
+    MatchedDesign m = evaluate_design(c, fit.emulators, feasibility ? &*feasibility : nullptr, u);
+    // The least implausible draw stands in when nothing is consistent: a feasible one if any is.
+    const bool feasible = m.feasibility >= 0.5;
+    const bool first_feasible = feasible && fit.feasible_draws == 0;
+    if (first_feasible ||
+        (feasible == (fit.feasible_draws > 0) && m.max_implausibility < least_implausible.max_implausibility))
+      least_implausible = m;
+    if (!feasible) continue;
+    ++fit.feasible_draws;
     if (m.max_implausibility > c.matching.cutoff) continue;
     ++fit.not_ruled_out;
     for (int i = 0; i < d; ++i) {

@@ -6,9 +6,12 @@
 //                      a parameter acts through interactions or curvature (Saltelli et al. 2008, ch. 3);
 //   most_influential   the `keep` parameters with the largest mu*, each mu* scaled by the spread of its
 //                      target over the screening runs so that targets of different units weigh alike;
-//   fit_device         one Gaussian-process emulator per fitted (level, target) over the feasible points,
-//                      then history matching (Craig et al. 1997; Vernon et al. 2010): a design is ruled out
-//                      where any target's implausibility exceeds the cutoff; the region not ruled out is
+//   fit_device         one Gaussian-process emulator per fitted (level, target) over every design with runs
+//                      there (a stray or a hard impact does not make a design's picks wrong, only the design
+//                      unusable), and one of feasibility (1 or 0 a design, regressed, not classified: with
+//                      tens of designs a probit link buys nothing); then history matching (Craig et al. 1997;
+//                      Vernon et al. 2010): a design is ruled out where any target's implausibility exceeds
+//                      the cutoff or its emulated feasibility is below one half; the region not ruled out is
 //                      mapped by `samples` space-filling draws; the chosen geometry is the draw of highest
 //                      likelihood of the paper's counts within it (or, if nothing survives, the draw whose
 //                      largest implausibility is least, reported as such); sensitivities are the emulators'
@@ -53,7 +56,7 @@ std::vector<int> most_influential(const ElementaryEffects& e, int keep);
 
 struct OutputEmulator {
   CampaignOutput output;
-  int points = 0;         // feasible points it was fitted to
+  int points = 0;         // designs it was fitted to
   double spoon_sd = 0.0;  // mean per-spoon sd of the picks at the level, for the series' noise
   double discrepancy_sd = 0.0;
   std::vector<double> sensitivity;  // main-effect index per parameter
@@ -73,6 +76,7 @@ struct MatchedDesign {
   std::vector<double> values;
   double log_likelihood = 0.0;
   double max_implausibility = 0.0;
+  double feasibility = 1.0;  // emulated (1: every design around it ran clean; 0.5 the threshold)
   std::vector<OutputPrediction> predictions;
 };
 
@@ -80,20 +84,24 @@ struct DeviceFit {
   std::vector<OutputEmulator> emulators;
   std::vector<std::string> infeasible;  // "point: why"
   int feasible_points = 0;
+  bool feasibility_emulated = false;  // some design was infeasible, so feasibility varies and is emulated
+  double feasibility_loo_within_2 = 0.0;
   int samples = 0;
-  int not_ruled_out = 0;    // draws whose largest implausibility is within the cutoff
+  int feasible_draws = 0;   // draws whose emulated feasibility is at least one half
+  int not_ruled_out = 0;    // of those, the draws whose largest implausibility is within the cutoff
   bool consistent = false;  // some draw was not ruled out
   MatchedDesign chosen;
   std::vector<MatchedDesign> consistent_set;            // the draws not ruled out, best first (at most 200 kept)
   std::vector<double> consistent_low, consistent_high;  // per parameter: the range of the consistent set
 };
 
-// Throws std::runtime_error when fewer than 3 feasible points have runs at a fitted level (no emulator
-// can be fitted): the message names the level and says how many points it has.
+// Throws std::runtime_error when fewer than 3 designs have runs at a fitted level (no emulator can be
+// fitted): the message names the level and says how many designs it has.
 DeviceFit fit_device(const DeviceCampaign& c, const std::vector<PointResponse>& responses);
 
-// The emulators' predictions at one design (for the held-out check and reports).
+// The emulators' predictions at one design (for the held-out check and reports); `feasibility` null: every
+// design is feasible.
 MatchedDesign evaluate_design(const DeviceCampaign& c, const std::vector<OutputEmulator>& emulators,
-                              const DesignPoint& unit);
+                              const GaussianProcess* feasibility, const DesignPoint& unit);
 
 }  // namespace spudsim
