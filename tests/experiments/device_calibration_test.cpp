@@ -287,6 +287,7 @@ DeviceCalibrationSpec stand_in_spec(const fs::path& dir, const std::string& stag
 
 TEST(DeviceCalibration, ScreeningRanksTheDimensionThatActsAndAResumedStageRunsNothingAgain) {
   const fs::path dir = temp_dir();
+  write_file(dir, "scene.yaml", "# the stand-in reads no scene; its bytes are hashed into each job.json\n");
   SweepRunOptions options;
   options.executable = write_stand_in(dir);
   std::ostringstream log;
@@ -327,6 +328,15 @@ TEST(DeviceCalibration, ScreeningRanksTheDimensionThatActsAndAResumedStageRunsNo
   } catch (const std::runtime_error& e) {
     EXPECT_THAT(e.what(), HasSubstr("job.json"));
     EXPECT_THAT(e.what(), HasSubstr("other overrides"));
+  }
+  // So did the scene: its runs are not mixed with the new scene's either.
+  write_file(dir, "scene.yaml", "# edited\n");
+  try {
+    calibrate_device(stand_in_spec(dir, "screen"), options, log);
+    ADD_FAILURE() << "a changed scene was run into the old folder";
+  } catch (const std::runtime_error& e) {
+    EXPECT_THAT(e.what(), HasSubstr("another version of"));
+    EXPECT_THAT(e.what(), HasSubstr("scene.yaml"));
   }
 }
 

@@ -1,6 +1,6 @@
 # The device calibration of issue #17 (docs/calibration.md, "The device against the paper's simulation"):
 # the free dimensions of scenes/paper/candidate_hopper.yaml against the paper's own EDEM results.
-#   spudsim calibrate device scenes/paper/calibration/device_campaign.yaml --stage screen    # 88 runs
+#   spudsim calibrate device scenes/paper/calibration/device_campaign.yaml --stage screen    # 132 runs
 #   spudsim calibrate device scenes/paper/calibration/device_campaign.yaml --stage explore   # 64 runs
 #   spudsim calibrate device scenes/paper/calibration/device_campaign.yaml --stage fit
 #   spudsim calibrate device scenes/paper/calibration/device_campaign.yaml --stage predict   # 35 runs
@@ -59,7 +59,7 @@ parameters:
     low: 24
     high: 36
     base: 30
-    why: "sprocket I, not in the paper: 24 keeps the small spoon's seed over it; 36 at 25.4 mm pitch is 0.29 m across, the box's depth"
+    why: "sprocket I, not in the paper: 24 keeps the small spoon's seed over it; 36 at 25.4 mm pitch is 0.29 m across, the box's depth (with this scene's separator and guard, past 32 teeth the parts cannot be built: such designs are infeasible)"
 levels:
   # Table 5's simulation, at the scene's own friction (SF 0.483, RF 0.022 between potatoes), 160 spoons.
   - {name: table5, spoons: 160, targets: {D: 98.17, M1: 1.83}}
@@ -88,5 +88,5 @@ levels:
     set: ["interactions[0].static_friction=1.0", "interactions[0].rolling_friction=0.022"]
     targets: {picks: 2.12, missing_after_collecting: 0, missing_after_clearing: 16}
 feasibility: {max_impact_j: 5.0, max_strays: 0}
-design: {screening_trajectories: 2, screening_grid: 4, points: 16, keep: 6, seed: 1, predict_replicates: 5}   # points: raise to extend
+design: {screening_trajectories: 3, screening_grid: 4, points: 16, keep: 6, seed: 1, predict_replicates: 5}   # points: raise to extend
 history_matching: {cutoff: 3.0, samples: 20000}

@@ -4,11 +4,14 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <stdexcept>
 
 #include <nlohmann/json.hpp>
 
 #include "experiments/calibration/device_targets.h"
+#include "io/bounded_read.h"
+#include "io/hash.h"
 #include "io/results_reader.h"
 #include "io/scene.h"
 
@@ -56,6 +59,18 @@ void write_json(const fs::path& path, const nlohmann::json& j) {
 // design ruled out.
 constexpr int kRefusedExit = 2;  // the scene refused the design (a geometry that cannot be built)
 constexpr int kGuardExit = 3;    // the blow-up guard stopped the run (a pinch)
+
+// FNV-1a of the scene file's bytes, in hex ("" when it cannot be read: the runs then fail, naming it).
+std::string scene_file_hash(const std::string& scene) {
+  std::string why;
+  const std::optional<std::string> text = read_file_bounded(scene, std::uintmax_t(16) << 20, why);
+  if (!text) return "";
+  Fnv1a hash;
+  hash.text(*text);
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(hash.value()));
+  return hex;
+}
 
 // The last line the run wrote, which says why it ended.
 std::string last_log_line(const fs::path& log) {
@@ -141,6 +156,7 @@ std::vector<CampaignPoint> exploration_points(const DeviceCampaign& c, const std
 
 std::vector<CampaignJob> plan_campaign(const DeviceCampaign& c, const std::vector<CampaignPoint>& points,
                                        const std::vector<std::size_t>& levels, const std::string& out_dir) {
+  const std::string scene_hash = scene_file_hash(c.scene);
   std::vector<CampaignJob> jobs;
   for (std::size_t p = 0; p < points.size(); ++p)
     for (std::size_t l : levels)
@@ -148,6 +164,7 @@ std::vector<CampaignJob> plan_campaign(const DeviceCampaign& c, const std::vecto
         CampaignJob cj;
         cj.point = p;
         cj.level = l;
+        cj.scene_hash = scene_hash;
         SweepJob& j = cj.job;
         j.index = jobs.size();
         j.value = points[p].name + "/" + c.levels[l].name;
@@ -165,6 +182,13 @@ std::vector<CampaignJob> plan_campaign(const DeviceCampaign& c, const std::vecto
                                      "/job.json: this folder holds a run with other overrides; the campaign "
                                      "file changed since the campaign began. Use a new --out folder, or restore "
                                      "the campaign file");
+          // Runs recorded before job.json carried the hash have none: they are taken as they are.
+          const std::string known_hash = known.value("scene_hash", std::string());
+          if (!known_hash.empty() && known_hash != scene_hash)
+            throw std::runtime_error(folder.string() + "/job.json: this run was made from another version of " +
+                                     c.scene + " (scene_hash " + known_hash + ", now " + scene_hash +
+                                     "); the scene changed since the campaign began. Use a new --out folder, or "
+                                     "restore the scene");
           if (fs::exists(folder / "outcome.json")) {
             const nlohmann::json outcome = read_json(folder / "outcome.json");
             const int exit_code = outcome.value("exit_status", -1);
@@ -187,7 +211,8 @@ void write_job_records(const std::vector<CampaignJob>& jobs) {
     if (j.reused) continue;
     const fs::path folder(j.job.out_dir);
     fs::remove(folder / "outcome.json");  // an interrupted run's leftovers are run again
-    write_json(folder / "job.json", {{"overrides", j.job.overrides}, {"seed", j.job.seed}});
+    write_json(folder / "job.json",
+               {{"overrides", j.job.overrides}, {"seed", j.job.seed}, {"scene_hash", j.scene_hash}});
   }
 }
 

@@ -4,12 +4,13 @@
 //
 // Folders, under the campaign's out folder:
 //   <stage>/<point>/<level>/seed<N>/   one run: results.h5, summary.json, log.txt, and
-//       job.json       the run's --set overrides, written before it starts;
+//       job.json       the run's --set overrides and a hash of the scene file, written before it starts;
 //       outcome.json   how it ended (exit status), written after.
 // A campaign is resumable: a run whose folder holds job.json with the same overrides and an outcome.json
 // that says it finished (or that the blow-up guard stopped it, or that the scene refused the design: both
-// properties of the design, not of an interruption) is kept and not run again. A folder whose job.json names other overrides is refused:
-// the campaign file changed under a campaign already begun, and mixing the two would be silent garbage.
+// properties of the design, not of an interruption) is kept and not run again. A folder whose job.json
+// names other overrides, or another hash of the scene file, is refused: the campaign file or the scene
+// changed under a campaign already begun, and mixing the two would be silent garbage.
 #include <cstddef>
 #include <map>
 #include <string>
@@ -47,14 +48,15 @@ std::vector<CampaignPoint> exploration_points(const DeviceCampaign& c, const std
 
 struct CampaignJob {
   SweepJob job;
-  std::size_t point = 0;  // index into the points planned
-  std::size_t level = 0;  // index into c.levels
-  bool reused = false;    // a finished run was found in its folder
+  std::size_t point = 0;   // index into the points planned
+  std::size_t level = 0;   // index into c.levels
+  std::string scene_hash;  // of the scene file's bytes, recorded in job.json
+  bool reused = false;     // a finished run was found in its folder
   JobResult reused_result;
 };
 
 // Every (point, level in `levels`, replicate) as a job, with resumption as above. Throws
-// std::runtime_error naming the folder whose job.json differs.
+// std::runtime_error naming the folder whose job.json differs (its overrides or its scene's hash).
 std::vector<CampaignJob> plan_campaign(const DeviceCampaign& c, const std::vector<CampaignPoint>& points,
                                        const std::vector<std::size_t>& levels, const std::string& out_dir);
 
