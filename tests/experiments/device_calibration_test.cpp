@@ -473,6 +473,16 @@ TEST(DeviceCalibration, AShortRunWithoutDSaysNothingOfItAndASummaryOfNoMeteringR
   }
 }
 
+TEST(DeviceCalibration, AnIntegerParameterIsRoundedBeforeTheEmulatorsAreAsked) {
+  DeviceCampaign c = parse_device_campaign(kCampaign, "campaign.yaml");
+  c.parameters[1] = {"device.chain.sprockets[1].teeth", 24, 36, 30, "teeth", true};
+  const MatchedDesign m = evaluate_design(c, {}, nullptr, {0.5, 0.54});  // 24 + 0.54 x 12 = 30.48
+  EXPECT_DOUBLE_EQ(m.values[1], 30.0);
+  EXPECT_DOUBLE_EQ(m.unit[1], 0.5);
+  EXPECT_DOUBLE_EQ(m.values[0], 0.5);                                            // the real one as drawn
+  EXPECT_DOUBLE_EQ(make_point(c, "explore", "p", {0.5, 0.54}).values[1], 30.0);  // and as run
+}
+
 // The shipped campaign loads, its scene takes every level's overrides at the base values, and a key the
 // scene does not know is refused before anything runs, naming the key.
 TEST(DeviceCalibration, TheShippedCampaignValidatesAndAWrongKeyIsRefusedBeforeAnyRun) {

@@ -37,6 +37,16 @@ bool response_of(const PointResponse& p, const CampaignOutput& o, double& y) {
   return true;
 }
 
+// A draw made realisable: integer parameters (teeth) rounded, and the unit point moved to match, so that
+// the emulators are asked about a design that can be run.
+DesignPoint realisable(const DeviceCampaign& c, DesignPoint unit) {
+  for (std::size_t i = 0; i < unit.size(); ++i) {
+    const CampaignParameter& q = c.parameters[i];
+    if (q.integer) unit[i] = (std::round(q.low + unit[i] * (q.high - q.low)) - q.low) / (q.high - q.low);
+  }
+  return unit;
+}
+
 std::vector<double> parameter_values(const DeviceCampaign& c, const DesignPoint& unit) {
   std::vector<double> v;
   for (std::size_t i = 0; i < unit.size(); ++i)
@@ -131,13 +141,13 @@ std::vector<int> most_influential(const ElementaryEffects& e, int keep) {
 MatchedDesign evaluate_design(const DeviceCampaign& c, const std::vector<OutputEmulator>& emulators,
                               const GaussianProcess* feasibility, const DesignPoint& unit) {
   MatchedDesign m;
-  m.unit = unit;
-  m.values = parameter_values(c, unit);
-  if (feasibility) m.feasibility = std::clamp(feasibility->predict(unit).mean, 0.0, 1.0);
+  m.unit = realisable(c, unit);
+  m.values = parameter_values(c, m.unit);
+  if (feasibility) m.feasibility = std::clamp(feasibility->predict(m.unit).mean, 0.0, 1.0);
   for (const OutputEmulator& em : emulators) {
     const TargetDefinition& t = *find_target(em.output.target);
     const int spoons = c.levels[em.output.level].spoons;
-    const GaussianProcessPrediction g = em.gp.predict(unit);
+    const GaussianProcessPrediction g = em.gp.predict(m.unit);
     OutputPrediction p;
     p.output = em.output;
     p.mean = g.mean;

@@ -99,8 +99,8 @@ struct DeviceFit {
 // fitted): the message names the level and says how many designs it has.
 DeviceFit fit_device(const DeviceCampaign& c, const std::vector<PointResponse>& responses);
 
-// The emulators' predictions at one design (for the held-out check and reports); `feasibility` null: every
-// design is feasible.
+// The emulators' predictions at one design (for the held-out check and reports), its integer parameters
+// rounded first (a design that can be run); `feasibility` null: every design is feasible.
 MatchedDesign evaluate_design(const DeviceCampaign& c, const std::vector<OutputEmulator>& emulators,
                               const GaussianProcess* feasibility, const DesignPoint& unit);
 
