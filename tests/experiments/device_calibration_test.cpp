@@ -387,6 +387,10 @@ TEST(DeviceCalibration, AWholeCampaignFindsTheStandInsTruthAndPredictsTheHeldOut
   for (const auto& why : c["infeasible"])
     impact_listed = impact_listed || why.get<std::string>().find("6 J") != std::string::npos;
   EXPECT_TRUE(impact_listed) << c["infeasible"].dump();
+  // The exploration began at the scene's own values: its base design ran at every fitted level.
+  EXPECT_TRUE(fs::exists(dir / "out" / "explore" / "explore_base" / "rf_high" / "seed2" / "summary.json"));
+  EXPECT_THAT(file_text(dir / "out" / "explore" / "explore_base" / "rf_high" / "seed2" / "job.json"),
+              HasSubstr("device.layout.a=0.5"));
   // The held-out level was run at the chosen geometry: its picks are the stand-in's at a (about 3.06 at
   // SF 0.1 for a = 0.6, from the formula above).
   const nlohmann::json p = nlohmann::json::parse(file_text(dir / "out" / "prediction.json"));

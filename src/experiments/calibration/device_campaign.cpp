@@ -141,7 +141,9 @@ std::vector<CampaignPoint> exploration_points(const DeviceCampaign& c, const std
   // A sequence, so that raising design.points adds designs and keeps the ones run; a seed of its own, so
   // that changing the screening's trajectories leaves this design as it was.
   const auto design = halton_sequence(0, c.design.points, int(varied.size()), c.design.seed + 1000003);
-  std::vector<CampaignPoint> points;
+  // The scene as it stands first: the design the campaign sets out from, often the one known to work,
+  // and the emulators should know it.
+  std::vector<CampaignPoint> points = {make_point(c, "explore", "explore_base", base)};
   for (std::size_t k = 0; k < design.size(); ++k) {
     DesignPoint u = base;
     for (std::size_t j = 0; j < varied.size(); ++j) {

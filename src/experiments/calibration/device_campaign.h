@@ -42,8 +42,9 @@ void validate_campaign(const DeviceCampaign& c);
 
 // The Morris trajectories of the campaign (every parameter), named screen_t<T>_p<K>.
 std::vector<CampaignPoint> screening_points(const DeviceCampaign& c);
-// The first design.points of the scrambled Halton sequence over the parameters `varied` (indices), the
-// others at their base values, named explore_p<K>: raising design.points keeps explore_p0... as they were.
+// The scene at its base values (explore_base), then the first design.points of the scrambled Halton
+// sequence over the parameters `varied` (indices), the others at their base values, named explore_p<K>:
+// raising design.points keeps explore_p0... as they were.
 std::vector<CampaignPoint> exploration_points(const DeviceCampaign& c, const std::vector<int>& varied);
 
 struct CampaignJob {
